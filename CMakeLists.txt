@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(swarmform VERSION 0.1.0 LANGUAGES CXX)
+
+# One library target per folder, namespaced swarmform::<folder>; apps/ builds the CLI.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # plugins link against the static libraries' symbols
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWARMFORM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SWARMFORM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SWARMFORM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(SWARMFORM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(SWARMFORM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The version string recorded in every output.
+add_compile_definitions(SWARMFORM_VERSION="${PROJECT_VERSION}")
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)              # lower-case; sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Headers are included as "collision/world.h", "planners/planner.h", ... from the repository root.
+set(SWARMFORM_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(collision)
+add_subdirectory(planners)
+add_subdirectory(formation)
+add_subdirectory(sim)
+add_subdirectory(apps)
+add_subdirectory(examples)
+
+if(SWARMFORM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(SWARMFORM_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

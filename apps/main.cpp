@@ -1,0 +1,55 @@
+// swarmform: plan a global path for a swarm, fly it, and self-organise into a shape.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "collision/error.h"
+#include "planners/registry.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace swarmform::apps;
+  CLI::App app{"swarmform " SWARMFORM_VERSION
+               ": global path planning + distributed shape formation for robot swarms.\n"
+               "Plans a path (grid A*, OMPL planners, plugins), flies an N-agent swarm along it and lets it\n"
+               "self-organise into a shape (shape discrete layers). Run `swarmform SUBCOMMAND --help`."};
+  app.set_version_flag("--version", SWARMFORM_VERSION);
+  app.require_subcommand(1);
+  GlobalOptions global;
+  app.add_option("--plugin", global.plugins,
+                 "Shared library registering more planners (repeatable); see README \"Planner plugins\"")
+      ->type_name("PATH.so");
+
+  std::vector<Command> commands = {addRunCommand(app), addScoreCommand(app), addPlanCommand(app),
+                                   addListCommand(app), addBenchCommand(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; real parse errors exit 2 with CLI11's one-line message.
+    return app.exit(e) == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    loadPlugins(global.plugins);
+    for (const Command& command : commands) {
+      if (command.subcommand->parsed()) return command.run(global);
+    }
+  } catch (const swarmform::collision::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

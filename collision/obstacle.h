@@ -1,0 +1,34 @@
+#pragma once
+// An obstacle as the world sees it: a union of convex pieces (circles and convex polygons).
+// Every geometry type (box, non-convex polygon, polygon with holes, thick polyline, occupancy image,
+// ...) is built into this form by its builder (see geometry_registry.h); the world extrudes each
+// piece into a tall FCL prism/cylinder.
+#include <string>
+#include <vector>
+
+#include "collision/vec2.h"
+
+namespace swarmform::collision {
+
+// A disc; radius 0 is a point obstacle.
+struct Circle {
+  Vec2 center;
+  double radius = 0.0;
+};
+
+// Vertices counter-clockwise, convex, at least 3, no repeated vertex.
+struct ConvexPolygon {
+  std::vector<Vec2> vertices;
+};
+
+struct Obstacle {
+  std::string type;  // registry type name that built it, e.g. "circle", "polygon", "geojson"
+  std::string name;  // label for figures and error messages (scenario key path, GeoJSON feature id)
+  std::vector<Circle> circles;
+  std::vector<ConvexPolygon> convex_pieces;
+  // Rings for drawing: outer boundary rings and hole rings (holes counter-clockwise or not, it is only
+  // for the figures). Circles are drawn from `circles`.
+  std::vector<std::vector<Vec2>> outline;
+};
+
+}  // namespace swarmform::collision

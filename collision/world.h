@@ -1,0 +1,64 @@
+#pragma once
+// The obstacle world: one source of truth for planners (validity and motion checks), the occupancy
+// grid (rasterisation), the agents' avoidance (eq. 17) and the collision count. Backed by FCL
+// (tall prisms in a dynamic AABB tree broad phase); FCL never appears in this header.
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "collision/obstacle.h"
+#include "collision/vec2.h"
+
+namespace swarmform::collision {
+
+// Result of a distance query from a point.
+struct NearestPoint {
+  Vec2 point;                    // nearest point on the obstacle boundary
+  double distance = std::numeric_limits<double>::infinity();  // signed: negative inside the obstacle
+  std::size_t obstacle = static_cast<std::size_t>(-1);        // index into ObstacleWorld::obstacles()
+};
+
+class ObstacleWorld {
+ public:
+  ObstacleWorld();
+  ~ObstacleWorld();
+  ObstacleWorld(ObstacleWorld&&) noexcept;
+  ObstacleWorld& operator=(ObstacleWorld&&) noexcept;
+  ObstacleWorld(const ObstacleWorld&) = delete;
+  ObstacleWorld& operator=(const ObstacleWorld&) = delete;
+
+  // Adds an obstacle (validated: finite coordinates, radius >= 0, convex CCW pieces); returns its index.
+  std::size_t add(Obstacle obstacle);
+  const std::vector<Obstacle>& obstacles() const;
+  std::size_t size() const;
+  bool empty() const { return size() == 0; }
+
+  // Signed distance from p to the nearest obstacle and the nearest point on it. Infinite distance when
+  // the world is empty. Thread-safe (const queries may run concurrently).
+  NearestPoint nearest(Vec2 p) const;
+
+  // One entry per obstacle whose signed distance from p is < radius (the nearest point of that
+  // obstacle), appended to `out` (cleared first), ordered by obstacle index. This is eq. 17's P_avo
+  // for obstacles. Cost O(log M + k) through the broad phase.
+  void nearestWithin(Vec2 p, double radius, std::vector<NearestPoint>& out) const;
+
+  // True when the closed disc of radius r at p touches no obstacle (signed distance >= r).
+  bool discFree(Vec2 p, double r) const;
+
+  // True when the disc of radius r swept along the segment a->b (a capsule) touches no obstacle.
+  // Exact (no sampling).
+  bool segmentFree(Vec2 a, Vec2 b, double r) const;
+
+  // Number of obstacles the disc of radius r at p overlaps (penetration, not touching).
+  std::size_t countOverlaps(Vec2 p, double r) const;
+
+  // Union of all obstacles' bounding boxes (empty Bounds when the world is empty).
+  Bounds boundingBox() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarmform::collision

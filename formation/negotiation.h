@@ -1,0 +1,38 @@
+#pragma once
+// Dynamic negotiation of the formation centre (paper §3.2, eqs. 4-13; DESIGN §4.4).
+// The communication graph is the sensing graph (agents within r_sense): a_ij = 1 for neighbours.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "collision/vec2.h"
+#include "formation/neighbours.h"
+
+namespace swarmform::formation {
+
+using collision::Vec2;
+
+// Eq. 11/12: u_i = -sum_j a_ij (x_i - x_j), for every agent.
+void consensusInput(std::span<const Vec2> x, const Neighbours& graph, std::span<Vec2> u);
+
+// Eqs. 10/13: x(k+1) = (I - eps L) x(k). Requires eps < 1 / d_max (checked by the caller; see
+// consensusStepSize).
+void consensusStep(std::span<const Vec2> x, const Neighbours& graph, double eps, std::span<Vec2> out);
+
+// The step size used: `fraction` / (d_max + 1), which is < 1 / d_max for any fraction <= 1.
+double consensusStepSize(const Neighbours& graph, double fraction = 0.9);
+
+// Scalar version (the heading estimate), same law.
+void consensusStepScalar(std::span<const double> x, const Neighbours& graph, double eps, std::span<double> out);
+
+// One negotiation step with informed agents (DESIGN §4.4): everyone runs eq. 10; an informed agent
+// also moves its estimate toward the reference: x_i += gain * (reference - x_i) (gain in [0, 1]).
+void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps, std::span<const std::uint8_t> informed,
+                     Vec2 reference, double gain, std::span<Vec2> out);
+
+// The informed agents: ceil(N * fraction) of them, chosen by the given permutation order (seeded by
+// the caller). Returns a 0/1 mask.
+std::vector<std::uint8_t> chooseInformed(std::size_t n, double fraction, std::span<const std::uint32_t> order);
+
+}  // namespace swarmform::formation

@@ -1,0 +1,73 @@
+#pragma once
+// Shape discrete layers (paper §3.1, DESIGN §4.1): the padded raster with gray values delta in [0,1]
+// from eq. 1's iteration, the physical cell side l from eq. 3, and the cell lookup for a pose.
+#include <cstddef>
+#include <vector>
+
+#include "collision/vec2.h"
+#include "formation/shape_raster.h"
+
+namespace swarmform::formation {
+
+// Where the layer sits: centre c and heading theta (radians).
+struct Pose {
+  Vec2 center;
+  double heading = 0.0;
+};
+
+struct CellIndex {
+  int col = 0;
+  int row = 0;
+  bool inside = false;  // 0 <= col < width and 0 <= row < height
+};
+
+// Eq. 3: l = (r_avoid / 2) * sqrt(pi * n_agents / black_cells).
+double cellSideEq3(double r_avoid, std::size_t n_agents, std::size_t black_cells);
+
+// Eq. 1 applied literally (K-1 sweeps of the 3x3 min mask), on a raster that is already padded.
+// Returned row-major like the raster. Used to check the distance-transform form.
+std::vector<float> grayIterationEq1(const ShapeRaster& raster, int K);
+
+class ShapeLayers {
+ public:
+  ShapeLayers() = default;
+  // Pads `raster` by K cells per side, computes delta = clip(d_inf / K, 0, 1) (equal to eq. 1), and
+  // l from eq. 3. Throws collision::InputError when the raster has no black cell.
+  ShapeLayers(const ShapeRaster& raster, int K, std::size_t n_agents, double r_avoid);
+
+  int width() const { return width_; }    // padded
+  int height() const { return height_; }  // padded
+  int levels() const { return K_; }
+  double cellSide() const { return cell_side_; }
+  std::size_t blackCount() const { return black_count_; }
+  const ShapeRaster& padded() const { return padded_; }
+
+  // delta of a cell; 1 outside the raster.
+  float delta(int col, int row) const {
+    if (col < 0 || row < 0 || col >= width_ || row >= height_) return 1.0f;
+    return delta_[static_cast<std::size_t>(row) * width_ + col];
+  }
+  bool isBlack(int col, int row) const { return padded_.isBlack(col, row); }
+
+  // DESIGN §4.1: (x, y) = R(-theta)(p - c); col = round(x/l) + ceil(W/2) - 1,
+  // row = H - ceil(H/2) - round(y/l), rounding half away from zero.
+  CellIndex cellOf(const Pose& pose, Vec2 p) const;
+  // Inverse of cellOf: the world position of a cell's centre.
+  Vec2 cellCenter(const Pose& pose, int col, int row) const;
+  // delta at a world point (1 outside).
+  float deltaAt(const Pose& pose, Vec2 p) const {
+    const CellIndex c = cellOf(pose, p);
+    return c.inside ? delta(c.col, c.row) : 1.0f;
+  }
+  // Physical extent of the padded layer: half-diagonal in metres (for culling).
+  double radius() const;
+
+ private:
+  int width_ = 0, height_ = 0, K_ = 30;
+  double cell_side_ = 1.0;
+  std::size_t black_count_ = 0;
+  ShapeRaster padded_;
+  std::vector<float> delta_;
+};
+
+}  // namespace swarmform::formation

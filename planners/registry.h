@@ -1,0 +1,107 @@
+#pragma once
+// Name -> factory registry of global planners (DESIGN §3), with metadata as data:
+// type id, one-line description, capabilities, declared parameters with defaults and ranges.
+// Instances (id -> type + parameter values) are separate from types, so one type can run twice
+// with different parameters in one benchmark.
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planners/planner.h"
+
+namespace swarmform::planners {
+
+enum class ParamKind { kReal, kInt, kBool, kEnum };
+
+struct ParamSpec {
+  std::string name;         // the OMPL name for OMPL planners, e.g. "range", "goal_bias"
+  ParamKind kind = ParamKind::kReal;
+  std::string default_value;  // as text, e.g. "0.05", "8", "true", "octile"
+  double min = 0.0;         // inclusive range for kReal / kInt
+  double max = 0.0;
+  std::vector<std::string> choices;  // for kEnum
+  std::string description;  // one line, including the trade-off it controls
+};
+
+struct Capabilities {
+  bool optimizing = false;     // improves path cost with more time
+  bool anytime = false;        // can return a valid path early and keep improving
+  bool deterministic = false;  // result independent of the seed
+};
+
+// Parameter values by name, as text (from YAML or --set). Validated against the specs on creation.
+using ParamValues = std::map<std::string, std::string>;
+
+// Validated parameters handed to a factory: every declared parameter present (default filled in).
+class Params {
+ public:
+  Params() = default;
+  explicit Params(ParamValues values) : values_(std::move(values)) {}
+  double real(const std::string& name) const;
+  long integer(const std::string& name) const;
+  bool boolean(const std::string& name) const;
+  const std::string& text(const std::string& name) const;
+  const ParamValues& values() const { return values_; }
+
+ private:
+  ParamValues values_;
+};
+
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlanningSpace& space, const Params& params)>;
+
+struct PlannerType {
+  std::string type;         // e.g. "grid_astar", "ompl_rrtstar"
+  std::string description;  // one line
+  Capabilities capabilities;
+  std::vector<ParamSpec> params;
+  PlannerFactory factory;
+};
+
+// A named, configured instance: `rrt_fast: {type: ompl_rrtstar, range: 5}`.
+struct PlannerInstance {
+  std::string id;
+  std::string type;
+  ParamValues params;  // only the ones given; defaults come from the type
+};
+
+class PlannerRegistry {
+ public:
+  // The process-wide registry, holding the built-in planners (and any plugin's) after first use.
+  static PlannerRegistry& instance();
+
+  // Throws std::logic_error on a duplicate type id.
+  void add(PlannerType type);
+  const PlannerType* find(const std::string& type) const;
+  const std::map<std::string, PlannerType>& all() const { return types_; }
+  std::vector<std::string> typeIds() const;
+
+  // Checks every value against the type's ParamSpec and fills defaults.
+  // Throws std::invalid_argument with a one-line message: unknown type (listing the valid ones),
+  // unknown parameter (listing the declared ones), wrong kind, out of range.
+  Params validate(const std::string& type, const ParamValues& values) const;
+
+  // validate() then the factory.
+  std::unique_ptr<Planner> create(const std::string& type, const ParamValues& values, const PlanningSpace& space) const;
+
+ private:
+  std::map<std::string, PlannerType> types_;
+};
+
+// Registers the built-in planners (grid_astar, straight, the OMPL adapters). Called by instance().
+void registerBuiltinPlanners(PlannerRegistry& registry);
+// Defined in planners/ompl/: registers every OMPL adapter.
+void registerOmplPlanners(PlannerRegistry& registry);
+
+// Run-time plugins: loads a shared library and calls its entry point
+//   extern "C" int swarmform_register_planners(swarmform::planners::PlannerRegistry* registry);
+// (returns 0 on success). Throws std::runtime_error with a one-line message naming the file on
+// failure (cannot open, missing entry point, entry point failed, duplicate type).
+void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry);
+
+}  // namespace swarmform::planners
+
+// The entry point a plugin defines (see examples/).
+#define SWARMFORM_PLUGIN_ENTRY_POINT "swarmform_register_planners"

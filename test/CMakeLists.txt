@@ -1,0 +1,19 @@
+# One GoogleTest binary per library folder; tests mirror the source folders.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(SWARMFORM_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+foreach(suite collision planners formation sim apps)
+  file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*_test.cpp)
+  if(suite_sources)
+    add_executable(test_${suite} ${suite_sources})
+    target_link_libraries(test_${suite} PRIVATE swarmform_sim swarmform_planners swarmform_formation swarmform_collision
+                          GTest::gtest_main GTest::gmock yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+    target_include_directories(test_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(test_${suite} PRIVATE
+      SWARMFORM_TEST_DATA="${SWARMFORM_TEST_DATA}"
+      SWARMFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      SWARMFORM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    set_target_properties(test_${suite} PROPERTIES ENABLE_EXPORTS ON)
+    gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
