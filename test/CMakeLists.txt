@@ -2,11 +2,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(SWARMFORM_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+# Each suite links only the library it tests (and what that pulls in), so suites build independently.
+set(test_libs_collision swarmform_collision)
+set(test_libs_planners swarmform_planners)
+set(test_libs_formation swarmform_formation)
+set(test_libs_sim swarmform_sim)
+set(test_libs_apps swarmform_sim)
 foreach(suite collision planners formation sim apps)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*_test.cpp)
   if(suite_sources)
     add_executable(test_${suite} ${suite_sources})
-    target_link_libraries(test_${suite} PRIVATE swarmform_sim swarmform_planners swarmform_formation swarmform_collision
+    target_link_libraries(test_${suite} PRIVATE ${test_libs_${suite}}
                           GTest::gtest_main GTest::gmock yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
     target_include_directories(test_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${suite} PRIVATE
@@ -14,6 +20,9 @@ foreach(suite collision planners formation sim apps)
       SWARMFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       SWARMFORM_BINARY_DIR="${PROJECT_BINARY_DIR}")
     set_target_properties(test_${suite} PROPERTIES ENABLE_EXPORTS ON)
+    if(TARGET swarmform)
+      add_dependencies(test_${suite} swarmform)  # CLI tests run the built executable
+    endif()
     gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
