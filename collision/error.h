@@ -19,9 +19,10 @@ class InputError : public std::runtime_error {
   static std::string format(const std::string& file, int line, const std::string& problem,
                             const std::string& expected) {
     std::string s = file.empty() ? std::string("<input>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": " + problem;
-    if (!expected.empty()) s += " (expected " + expected + ")";
+    // append() rather than `":" + std::to_string(...)`: GCC 12 reports a false -Wrestrict on the latter.
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ").append(problem);
+    if (!expected.empty()) s.append(" (expected ").append(expected).append(")");
     return s;
   }
 

@@ -56,6 +56,20 @@ class ObstacleWorld {
   // Union of all obstacles' bounding boxes (empty Bounds when the world is empty).
   Bounds boundingBox() const;
 
+  // Signed distance from p to obstacle i alone (its nearest piece; inside a multi-piece obstacle the
+  // depth is that of the deepest piece containing p, a lower bound of the union's depth; the sign is
+  // exact).
+  NearestPoint nearestTo(std::size_t obstacle, Vec2 p) const;
+
+  // Reference implementations for tests and benchmarks: no broad phase, every piece is tested.
+  NearestPoint nearestBruteForce(Vec2 p) const;  // the exact 2D narrow phase
+  void nearestWithinBruteForce(Vec2 p, double radius, std::vector<NearestPoint>& out) const;
+  // FCL's own narrow phase (fcl::distance with signed distance, GJK/libccd) of a zero-radius sphere at
+  // (p, 0) against every prism; its nearest point is FCL's (GJK tolerance ~1e-6 m).
+  NearestPoint nearestFcl(Vec2 p) const;
+  // FCL collide of an in-plane capsule (fcl::Capsuled rotated along a->b) with every prism.
+  bool segmentFreeFcl(Vec2 a, Vec2 b, double r) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -26,10 +26,26 @@ double consensusStepSize(const Neighbours& graph, double fraction = 0.9);
 // Scalar version (the heading estimate), same law.
 void consensusStepScalar(std::span<const double> x, const Neighbours& graph, double eps, std::span<double> out);
 
+// Angle version for the heading: the same law on wrapped differences,
+// u_i = -sum_j wrap(x_i - x_j) with wrap to (-pi, pi]; the result is wrapped to (-pi, pi]. Use this
+// instead of consensusStepScalar when the estimates can straddle +-pi.
+void consensusStepAngle(std::span<const double> x, const Neighbours& graph, double eps, std::span<double> out);
+
+// Wraps an angle to (-pi, pi].
+double wrapAngle(double a);
+
 // One negotiation step with informed agents (DESIGN §4.4): everyone runs eq. 10; an informed agent
 // also moves its estimate toward the reference: x_i += gain * (reference - x_i) (gain in [0, 1]).
+// Applied in that order (eq. 10 first, then the pull on the result), so each new estimate is a convex
+// combination of old estimates and the reference: no overshoot for any gain in [0, 1].
+// `out` must not alias `x` (all functions here); sizes must match the graph (std::invalid_argument).
 void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps, std::span<const std::uint8_t> informed,
                      Vec2 reference, double gain, std::span<Vec2> out);
+
+// Scalar version of negotiationStep (the heading, with wrapped differences as consensusStepAngle:
+// the pull toward the reference also takes the short way round).
+void negotiationStepAngle(std::span<const double> x, const Neighbours& graph, double eps,
+                          std::span<const std::uint8_t> informed, double reference, double gain, std::span<double> out);
 
 // The informed agents: ceil(N * fraction) of them, chosen by the given permutation order (seeded by
 // the caller). Returns a 0/1 mask.

@@ -1,6 +1,7 @@
 #pragma once
 // Shape discrete layers (paper §3.1, DESIGN §4.1): the padded raster with gray values delta in [0,1]
 // from eq. 1's iteration, the physical cell side l from eq. 3, and the cell lookup for a pose.
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -13,6 +14,25 @@ namespace swarmform::formation {
 struct Pose {
   Vec2 center;
   double heading = 0.0;
+};
+
+// A pose with its heading's cosine and sine precomputed (hot loops look up many points per pose).
+// cellOf(Pose) and cellOf(LayerFrame) give identical results.
+struct LayerFrame {
+  Vec2 center;
+  double cos_h = 1.0;
+  double sin_h = 0.0;
+  LayerFrame() = default;
+  explicit LayerFrame(const Pose& pose)
+      : center(pose.center), cos_h(std::cos(pose.heading)), sin_h(std::sin(pose.heading)) {}
+  // (x, y) = R(-theta)(p - c): world point -> layer frame.
+  Vec2 toLocal(Vec2 p) const {
+    const Vec2 d = p - center;
+    return {cos_h * d.x + sin_h * d.y, -sin_h * d.x + cos_h * d.y};
+  }
+  // Rotates a layer-frame vector to the world frame (no translation).
+  Vec2 rotateToWorld(Vec2 v) const { return {cos_h * v.x - sin_h * v.y, sin_h * v.x + cos_h * v.y}; }
+  Vec2 toWorld(Vec2 local) const { return center + rotateToWorld(local); }
 };
 
 struct CellIndex {
@@ -34,6 +54,8 @@ class ShapeLayers {
   // Pads `raster` by K cells per side, computes delta = clip(d_inf / K, 0, 1) (equal to eq. 1), and
   // l from eq. 3. Throws collision::InputError when the raster has no black cell.
   ShapeLayers(const ShapeRaster& raster, int K, std::size_t n_agents, double r_avoid);
+  // Same layers with an explicit cell side l (metres) instead of eq. 3 (tests, fixed-scale shapes).
+  static ShapeLayers withCellSide(const ShapeRaster& raster, int K, double cell_side);
 
   int width() const { return width_; }    // padded
   int height() const { return height_; }  // padded
@@ -52,18 +74,31 @@ class ShapeLayers {
   // DESIGN §4.1: (x, y) = R(-theta)(p - c); col = round(x/l) + ceil(W/2) - 1,
   // row = H - ceil(H/2) - round(y/l), rounding half away from zero.
   CellIndex cellOf(const Pose& pose, Vec2 p) const;
+  CellIndex cellOf(const LayerFrame& frame, Vec2 p) const { return cellOfLocal(frame.toLocal(p)); }
+  // Cell of a point already in the layer frame (x right, y up, origin at the layer centre).
+  CellIndex cellOfLocal(Vec2 local) const;
   // Inverse of cellOf: the world position of a cell's centre.
   Vec2 cellCenter(const Pose& pose, int col, int row) const;
+  Vec2 cellCenter(const LayerFrame& frame, int col, int row) const { return frame.toWorld(cellCenterLocal(col, row)); }
+  // A cell centre in the layer frame: ((col - ceil(W/2) + 1) l, (H - ceil(H/2) - row) l).
+  Vec2 cellCenterLocal(int col, int row) const {
+    return {(col - half_w_ + 1) * cell_side_, (height_ - half_h_ - row) * cell_side_};
+  }
   // delta at a world point (1 outside).
   float deltaAt(const Pose& pose, Vec2 p) const {
     const CellIndex c = cellOf(pose, p);
     return c.inside ? delta(c.col, c.row) : 1.0f;
   }
-  // Physical extent of the padded layer: half-diagonal in metres (for culling).
+  // Physical extent of the padded layer: an upper bound of the distance from the layer centre to any
+  // point of any cell, in metres (for culling): 0.5 l sqrt((W+1)^2 + (H+1)^2).
   double radius() const;
+  // Row-major delta of the padded raster (size width() * height()).
+  const std::vector<float>& deltas() const { return delta_; }
 
  private:
+  void build(const ShapeRaster& raster, int K);
   int width_ = 0, height_ = 0, K_ = 30;
+  int half_w_ = 0, half_h_ = 0;  // ceil(W/2), ceil(H/2)
   double cell_side_ = 1.0;
   std::size_t black_count_ = 0;
   ShapeRaster padded_;

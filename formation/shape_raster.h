@@ -35,6 +35,12 @@ ShapeRaster loadShapeImage(const std::string& path);
 ShapeRaster rasterizePolygon(const std::vector<std::vector<Vec2>>& rings, double cell_size,
                              const std::string& source = "<polygon>");
 
+// Loads a shape by extension: .pgm/.png -> loadShapeImage; .yaml/.yml -> a polygon file
+// `{polygon: [[x, y], ...], holes: [[[x, y], ...], ...], cell_size: s}` rasterised by
+// rasterizePolygon (cell_size in the polygon's units; holes optional). Throws InputError naming the
+// file (and the line for YAML problems).
+ShapeRaster loadShapeFile(const std::string& path);
+
 // Writes a P5 PGM (black = 0, white = 255); used by tools and tests.
 void writePgm(const ShapeRaster& raster, const std::string& path);
 

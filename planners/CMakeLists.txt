@@ -8,6 +8,9 @@ target_include_directories(swarmform_planners PUBLIC ${SWARMFORM_INCLUDE_ROOT})
 target_link_libraries(swarmform_planners PUBLIC swarmform_collision ${CMAKE_DL_LIBS}
                       PRIVATE yaml-cpp)
 if(PLANNERS_OMPL_SOURCES)
-  set_source_files_properties(${PLANNERS_OMPL_SOURCES} PROPERTIES INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}")
+  # Debian's omplConfig.cmake lists /usr/include itself; as -I it breaks libstdc++'s #include_next <math.h>.
+  set(SWARMFORM_OMPL_INCLUDE_DIRS ${OMPL_INCLUDE_DIRS})
+  list(REMOVE_ITEM SWARMFORM_OMPL_INCLUDE_DIRS /usr/include /usr/local/include)
+  set_source_files_properties(${PLANNERS_OMPL_SOURCES} PROPERTIES INCLUDE_DIRECTORIES "${SWARMFORM_OMPL_INCLUDE_DIRS}")
   target_link_libraries(swarmform_planners PRIVATE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
 endif()

@@ -26,3 +26,10 @@ foreach(suite collision planners formation sim apps)
     gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# --- ompl helper: the planner tests dlopen the example and fixture plugins (examples/) ---
+get_property(swarmform_test_plugins GLOBAL PROPERTY SWARMFORM_TEST_PLUGINS)
+if(TARGET test_planners AND swarmform_test_plugins)
+  add_dependencies(test_planners ${swarmform_test_plugins})
+endif()
+# --- end ompl helper block ---

@@ -1,0 +1,134 @@
+// `swarmform bench [CONFIG] ...` and `swarmform bench merge DIR... --out DIR` (docs/bench.md).
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "collision/error.h"
+#include "sim/bench_config.h"
+#include "sim/bench_report.h"
+#include "sim/bench_runner.h"
+#include "sim/ompl_log.h"
+
+namespace swarmform::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchArgs {
+  std::string config;
+  std::string out;
+  int jobs = 0;
+  std::string shard;
+  bool resume = false;
+  bool quiet = false;
+  bool no_plots = false;
+  std::string seeds;
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = nullptr;
+};
+
+// The bundled suite: ./data/bench/default.yaml, else next to the executable's source tree.
+std::string defaultConfig() {
+  std::vector<fs::path> candidates = {fs::path("data/bench/default.yaml")};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    fs::path dir = exe.parent_path();
+    for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path())
+      candidates.push_back(dir / "data/bench/default.yaml");
+  }
+#ifdef SWARMFORM_SOURCE_DIR
+  candidates.push_back(fs::path(SWARMFORM_SOURCE_DIR) / "data/bench/default.yaml");
+#endif
+  for (const auto& c : candidates)
+    if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+  throw collision::InputError("data/bench/default.yaml", 0, "the bundled bench suite was not found",
+                              "run from the repository root or pass CONFIG.yaml");
+}
+
+int runMerge(const BenchArgs& a) {
+  std::size_t missing = 0;
+  sim::ReportOptions ro;
+  ro.plots = !a.no_plots;
+  const auto rows = sim::mergeBenchDirs(a.merge_dirs, a.merge_out, missing, ro);
+  std::printf("merged %zu runs from %zu folders into %s\n", rows.size(), a.merge_dirs.size(), a.merge_out.c_str());
+  if (missing > 0) {
+    std::fprintf(stderr, "warning: %zu runs of the sweep are in none of the folders\n", missing);
+    return 1;
+  }
+  return 0;
+}
+
+int runBench(const BenchArgs& a) {
+  // Everything that can be wrong with the input is checked before the first run.
+  const std::string path = a.config.empty() ? defaultConfig() : a.config;
+  sim::BenchConfig config = sim::loadBenchConfig(path);
+  if (!a.seeds.empty()) config.seeds = sim::parseSeedList(a.seeds, "--seeds", 0);
+  sim::SweepOptions options;
+  if (!a.shard.empty()) options.shard = sim::parseShard(a.shard);
+  if (a.jobs < 0) throw collision::InputError("--jobs", 0, "negative job count", "N >= 1, or 0 for all cores");
+  sim::validateScenarios(config);
+  options.out_dir = a.out.empty() ? "bench_" + sim::safeFileName(config.name) : a.out;
+  sim::ensureWritableDir(options.out_dir);
+  options.jobs = a.jobs;
+  options.resume = a.resume;
+  options.progress = a.quiet ? sim::ProgressMode::kNone : sim::ProgressMode::kAuto;
+
+  // bench.json first, so even an interrupted shard folder can be merged or resumed.
+  sim::writeBenchMeta((fs::path(options.out_dir) / "bench.json").string(), config);
+  const sim::SweepResult result = sim::runSweep(config, options, sim::executePipelineRun);
+  sim::ReportOptions ro;
+  ro.plots = !a.no_plots;
+  sim::writeReports(config, result.rows, options.out_dir, result.rows.size(), ro);
+  if (!a.quiet)
+    std::fprintf(stderr, "bench: %zu runs (%zu executed, %zu resumed, %zu failed) in %.1f s\n", result.rows.size(),
+                 result.executed, result.skipped, result.failed, result.wall_s);
+  std::printf("%s\n", (fs::path(options.out_dir) / "summary.md").string().c_str());
+  return result.failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* bench = app.add_subcommand(
+      "bench",
+      "Benchmark planners: every planner instance x scenario x seed through the whole pipeline (plan, then the\n"
+      "swarm) -> runs.csv, summary.{md,csv,json}, plots/*.png, results.log (OMPL benchmark log). See docs/bench.md.");
+  bench->add_option("config", args->config, "Bench config (default: the bundled suite data/bench/default.yaml)")
+      ->type_name("CONFIG.yaml");
+  bench->add_option("--out", args->out, "Output folder (default: bench_<config name>)")->type_name("DIR");
+  bench->add_option("--jobs,-j", args->jobs, "Runs in parallel (default 0: all cores); results do not depend on it")
+      ->type_name("N");
+  bench->add_option("--shard", args->shard,
+                    "Run only the K-th of N deterministic slices (run index % N == K-1); combine with `bench merge`")
+      ->type_name("K/N");
+  bench->add_flag("--resume", args->resume, "Skip runs already in DIR/runs.csv (same scenario, planner, seed)");
+  bench->add_flag("--quiet,-q", args->quiet, "No progress output");
+  bench->add_option("--seeds", args->seeds, "Override the config's seeds, e.g. 1-5 or 1,3,7")->type_name("LIST");
+  bench->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+
+  args->merge = bench->add_subcommand(
+      "merge", "Combine the output folders of shards (or resumed partial sweeps) into one set of tables");
+  args->merge->add_option("dirs", args->merge_dirs, "Bench output folders")->required()->type_name("DIR...");
+  args->merge->add_option("--out", args->merge_out, "Output folder of the merged tables")->required()->type_name("DIR");
+  args->merge->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+
+  Command command;
+  command.subcommand = bench;
+  command.run = [args](const GlobalOptions&) {
+    if (args->merge->parsed()) return runMerge(*args);
+    return runBench(*args);
+  };
+  return command;
+}
+
+}  // namespace swarmform::apps

@@ -1,0 +1,299 @@
+// swarmform plan: global planning alone, without the swarm.
+//   plan SCENARIO                          the scenario's planning problem (its planner, clearance, seed)
+//   plan --map FILE.map --start X,Y --goal X,Y   one problem on a MovingAI map (cell coordinates)
+//   plan --scen FILE.scen [--map FILE.map]       every problem of a MovingAI scenario, as CSV
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "collision/error.h"
+#include "collision/world.h"
+#include "planners/movingai.h"
+#include "planners/registry.h"
+#include "sim/rng.h"
+#include "sim/scenario.h"
+
+namespace swarmform::apps {
+
+namespace {
+
+using collision::InputError;
+using collision::Vec2;
+using planners::PlanResult;
+using planners::PlanStatus;
+
+struct PlanArgs {
+  std::string scenario;
+  std::string map;
+  std::string scen;
+  std::string start;
+  std::string goal;
+  std::string planner;
+  std::vector<std::string> sets;
+  std::string out;
+  bool json = false;
+  double budget = 10.0;
+  double clearance = 0.0;
+  std::uint64_t seed = 1;
+  bool seed_given = false;
+};
+
+// "X,Y" with integer cell coordinates.
+collision::GridCell parseCell(const std::string& text, const std::string& option) {
+  const auto comma = text.find(',');
+  auto parseInt = [&](const std::string& s, long& v) {
+    char* end = nullptr;
+    errno = 0;
+    v = std::strtol(s.c_str(), &end, 10);
+    return !s.empty() && end == s.c_str() + s.size() && errno == 0;
+  };
+  long x = 0, y = 0;
+  if (comma == std::string::npos || !parseInt(text.substr(0, comma), x) || !parseInt(text.substr(comma + 1), y) ||
+      x < -1'000'000'000 || x > 1'000'000'000 || y < -1'000'000'000 || y > 1'000'000'000)
+    throw InputError(option, 0, "'" + text + "' is not a cell", "X,Y with integer column X and row Y from the top");
+  return {static_cast<int>(x), static_cast<int>(y)};
+}
+
+planners::ParamValues parseSets(const std::vector<std::string>& sets) {
+  planners::ParamValues values;
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set", 0, "'" + s + "' is not a parameter assignment", "key=value");
+    values[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  return values;
+}
+
+std::string fmt(double v, int digits = 8) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// A grid path point (y up, cell centres at +0.5) back in MovingAI coordinates (row from the top).
+Vec2 toMovingAiPoint(const collision::OccupancyGrid& g, Vec2 p) { return {p.x - 0.5, g.height - 0.5 - p.y}; }
+
+void printResult(const PlanResult& r, const std::string& planner, const std::string& type,
+                 const std::vector<Vec2>& path, bool json) {
+  if (json) {
+    nlohmann::json j;
+    j["planner"] = planner;
+    j["type"] = type;
+    j["status"] = std::string(planners::toString(r.status));
+    j["length"] = r.length;
+    j["time_s"] = r.time_s;
+    j["expansions"] = r.expansions;
+    j["message"] = r.message;
+    nlohmann::json pts = nlohmann::json::array();
+    for (const Vec2& p : path) pts.push_back({p.x, p.y});
+    j["path"] = pts;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "planner:    " << planner << (planner == type ? "" : " (" + type + ")") << "\n"
+            << "status:     " << planners::toString(r.status) << "\n"
+            << "length:     " << fmt(r.length, 6) << "\n"
+            << "time_s:     " << fmt(r.time_s, 6) << "\n"
+            << "expansions: " << r.expansions << "\n"
+            << "waypoints:  " << path.size() << "\n";
+  if (!r.message.empty()) std::cout << "message:    " << r.message << "\n";
+}
+
+std::unique_ptr<planners::Planner> makePlanner(const std::string& type, const planners::ParamValues& values,
+                                               const planners::PlanningSpace& space) {
+  return planners::PlannerRegistry::instance().create(type, values, space);
+}
+
+int planScenario(const PlanArgs& a) {
+  sim::Scenario s = sim::loadScenario(a.scenario, a.sets);
+  if (!a.planner.empty()) sim::selectPlanner(s, a.planner);
+  collision::ObstacleWorld world;
+  for (const collision::Obstacle& o : s.obstacles) world.add(o);
+  planners::PlanningSpace space{&world, nullptr, s.bounds};
+  std::unique_ptr<planners::Planner> planner;
+  try {
+    planner = makePlanner(s.planner.type, s.planner.params, space);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, "planner '" + s.planner.id + "': " + e.what());
+  }
+  // The same request `swarmform run` makes, so the path here is the path of the run.
+  planners::PlanRequest req;
+  req.start = s.start;
+  req.goal = s.goal;
+  req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : s.agents.r_avoid;
+  req.time_budget_s = s.planner.time_budget_s;
+  req.seed = sim::streamSeed(a.seed_given ? a.seed : s.seed, sim::Stream::kPlanner);
+  const PlanResult r = planner->plan(req);
+  printResult(r, s.planner.id, s.planner.type, r.path, a.json);
+  return planners::solved(r.status) ? 0 : 1;
+}
+
+planners::PlanningSpace gridSpace(const collision::OccupancyGrid& g) {
+  return planners::PlanningSpace{nullptr, &g, {0.0, 0.0, static_cast<double>(g.width), static_cast<double>(g.height)}};
+}
+
+int planMap(const PlanArgs& a) {
+  if (a.start.empty() || a.goal.empty())
+    throw InputError("--map", 0, "a map needs --start and --goal", "--start X,Y --goal X,Y");
+  const collision::OccupancyGrid g = planners::loadMovingAiMap(a.map);
+  const std::string type = a.planner.empty() ? "grid_astar" : a.planner;
+  auto planner = makePlanner(type, parseSets(a.sets), gridSpace(g));
+  const collision::GridCell s = parseCell(a.start, "--start"), t = parseCell(a.goal, "--goal");
+  planners::PlanRequest req;
+  // Out-of-map cells become points outside the bounds, which the planner reports as invalid.
+  req.start = g.cellCenter(planners::fromMovingAi(g, s.x, s.y));
+  req.goal = g.cellCenter(planners::fromMovingAi(g, t.x, t.y));
+  req.clearance = a.clearance;
+  req.time_budget_s = a.budget;
+  req.seed = a.seed;
+  const PlanResult r = planner->plan(req);
+  std::vector<Vec2> path;
+  for (const Vec2& p : r.path) path.push_back(toMovingAiPoint(g, p));
+  printResult(r, type, type, path, a.json);
+  return planners::solved(r.status) ? 0 : 1;
+}
+
+// The map a .scen line names: beside the .scen file first (MovingAI paths carry a benchmark folder
+// prefix such as maps/dao/), then relative to it, then as written.
+std::string resolveScenMap(const std::string& scen, const std::string& map_field) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(scen).parent_path();
+  std::error_code ec;
+  for (const fs::path& p : {dir / fs::path(map_field).filename(), dir / map_field, fs::path(map_field)})
+    if (fs::exists(p, ec)) return p.string();
+  throw InputError(scen, 0, "cannot find the map '" + map_field + "' the scenario names", "--map FILE.map");
+}
+
+int planScen(const PlanArgs& a) {
+  const auto problems = planners::loadMovingAiScenario(a.scen);
+  if (problems.empty()) throw InputError(a.scen, 0, "the scenario holds no problem");
+  const std::string map_path = a.map.empty() ? resolveScenMap(a.scen, problems.front().map) : a.map;
+  const collision::OccupancyGrid g = planners::loadMovingAiMap(map_path);
+  for (const auto& p : problems)
+    if (p.map_width != g.width || p.map_height != g.height)
+      throw InputError(a.scen, p.line,
+                       "problem for a " + std::to_string(p.map_width) + " x " + std::to_string(p.map_height) + " map",
+                       "the size of " + map_path + ": " + std::to_string(g.width) + " x " + std::to_string(g.height));
+
+  const std::string type = a.planner.empty() ? "grid_astar" : a.planner;
+  planners::ParamValues values = parseSets(a.sets);
+  // The MovingAI optimum is the unsmoothed 8-connected octile length: compare like with like.
+  const planners::PlannerType* info = planners::PlannerRegistry::instance().find(type);
+  if (info != nullptr && values.count("smooth") == 0)
+    for (const auto& spec : info->params)
+      if (spec.name == "smooth") values["smooth"] = "false";
+  auto planner = makePlanner(type, values, gridSpace(g));
+
+  std::ofstream file;
+  if (!a.out.empty()) {
+    file.open(a.out);
+    if (!file) throw InputError(a.out, 0, "cannot write the output file");
+  }
+  std::ostream& out = a.out.empty() ? std::cout : file;
+  out << "index,start_x,start_y,goal_x,goal_y,optimal,length,status,time_s\n";
+  std::size_t matched = 0, unexpected = 0;
+  double total_time = 0.0;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const auto& p = problems[i];
+    planners::PlanRequest req;
+    req.start = g.cellCenter(planners::fromMovingAi(g, p.start_x, p.start_y));
+    req.goal = g.cellCenter(planners::fromMovingAi(g, p.goal_x, p.goal_y));
+    req.clearance = a.clearance;
+    req.time_budget_s = a.budget;
+    req.seed = a.seed;
+    const PlanResult r = planner->plan(req);
+    total_time += r.time_s;
+    const bool same_cell = p.start_x == p.goal_x && p.start_y == p.goal_y;
+    const bool expect_path = p.optimal > 0.0 || same_cell;
+    bool match = false;
+    if (expect_path) {
+      match = planners::solved(r.status) && std::fabs(r.length - p.optimal) <= 1e-4 + 1e-5 * p.optimal;
+      if (!planners::solved(r.status)) ++unexpected;
+    } else {
+      match = !planners::solved(r.status);
+      if (planners::solved(r.status)) ++unexpected;
+    }
+    matched += match ? 1 : 0;
+    out << i << "," << p.start_x << "," << p.start_y << "," << p.goal_x << "," << p.goal_y << "," << fmt(p.optimal)
+        << "," << fmt(r.length) << "," << planners::toString(r.status) << "," << fmt(r.time_s, 6) << "\n";
+  }
+  std::ostringstream summary;
+  summary << "# matched " << matched << "/" << problems.size()
+          << " optimal lengths (tolerance 1e-4 + 1e-5*optimal); unexpected failures " << unexpected << "; planner "
+          << type << "; map " << map_path << "; total plan time " << fmt(total_time, 3) << " s";
+  out << summary.str() << "\n";
+  if (!a.out.empty()) std::cout << summary.str().substr(2) << "\n";
+  return unexpected == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+Command addPlanCommand(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "plan",
+      "Plan a global path alone, without the swarm: a scenario's problem, one problem on a MovingAI map, or every "
+      "problem of a MovingAI .scen file (CSV with the optimal lengths compared)");
+  sub->add_option("scenario", args->scenario, "Scenario YAML: plans its start -> goal with its planner and clearance")
+      ->type_name("SCENARIO");
+  sub->add_option("--map", args->map, "MovingAI .map grid (type octile; . G S free, @ O T W blocked)")
+      ->type_name("FILE.map");
+  sub->add_option("--start", args->start, "Start cell on --map: column X, row Y counted from the top (MovingAI)")
+      ->type_name("X,Y");
+  sub->add_option("--goal", args->goal, "Goal cell on --map, like --start")->type_name("X,Y");
+  sub->add_option("--scen", args->scen,
+                  "MovingAI .scen problem list: solves each, writes CSV "
+                  "index,start_x,start_y,goal_x,goal_y,optimal,length,status,time_s and a last '# matched' line. "
+                  "The map is --map or the one the file names (looked up beside it). smooth=false is forced "
+                  "unless --set smooth=... is given, because the optimum is the raw octile length")
+      ->type_name("FILE.scen");
+  sub->add_option("--planner", args->planner,
+                  "Planner: with a scenario an instance or type id, with --map/--scen a type id (default "
+                  "grid_astar); `swarmform list planners` shows them")
+      ->type_name("ID");
+  sub->add_option("--set", args->sets,
+                  "With a scenario: scenario override dotted.key=value (as for run). With --map/--scen: a planner "
+                  "parameter key=value (repeatable)")
+      ->type_name("KEY=VALUE");
+  sub->add_option("--out", args->out, "With --scen: write the CSV here instead of stdout")->type_name("CSV");
+  sub->add_flag("--json", args->json, "Print the result as one JSON object (status, length, time_s, expansions, "
+                                      "path; --map paths in MovingAI cell coordinates)");
+  sub->add_option("--budget", args->budget, "With --map/--scen: time budget per problem, s (default 10)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--clearance", args->clearance, "With --map/--scen: clearance, cells (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", args->seed, "Planner seed (--map/--scen: used as is; scenario: replaces its seed)");
+  return Command{sub, [args, sub](const GlobalOptions&) -> int {
+                   PlanArgs a = *args;
+                   // `plan FILE.map --start ... --goal ...` reads as --map FILE.map.
+                   if (a.map.empty() && a.scenario.size() > 4 &&
+                       a.scenario.compare(a.scenario.size() - 4, 4, ".map") == 0) {
+                     a.map = a.scenario;
+                     a.scenario.clear();
+                   }
+                   a.seed_given = sub->count("--seed") > 0;
+                   const int forms = !a.scenario.empty() + !a.scen.empty() + (!a.map.empty() && a.scen.empty());
+                   if (forms != 1)
+                     throw InputError("plan", 0,
+                                      "give exactly one of SCENARIO, --map with --start/--goal, or --scen "
+                                      "(see swarmform plan --help)");
+                   if (!a.scenario.empty()) return planScenario(a);
+                   if (!a.scen.empty()) return planScen(a);
+                   return planMap(a);
+                 }};
+}
+
+}  // namespace swarmform::apps

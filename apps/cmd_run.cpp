@@ -1,0 +1,107 @@
+// swarmform run: load a scenario, plan, fly the swarm, write the run's files.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "sim/outputs.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace swarmform::apps {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string out;
+  std::string planner;
+  std::string controller;
+  long long seed = -1;
+  int threads = 1;
+  bool quiet = false;
+  bool no_figures = false;
+};
+
+std::string seconds(const std::optional<double>& t) {
+  if (!t) return "never";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f s", *t);
+  return buf;
+}
+
+int runCommand(const RunArgs& a) {
+  std::vector<std::string> overrides = a.sets;
+  // Explicit flags win over --set (applied after it).
+  if (a.seed >= 0) overrides.push_back("seed=" + std::to_string(a.seed));
+  if (!a.planner.empty()) overrides.push_back("planner.id=" + a.planner);
+  if (!a.controller.empty()) overrides.push_back("controller.name=" + a.controller);
+  const sim::Scenario scenario = sim::loadScenario(a.scenario, overrides);
+  sim::RunOptions options;
+  options.threads = a.threads;
+  const sim::RunResult result = sim::runScenario(scenario, options);
+  const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
+  sim::OutputOptions out_options;
+  out_options.figures = !a.no_figures;
+  sim::writeRunOutputs(dir, scenario, result, out_options);
+
+  const sim::RunSummary& s = result.summary;
+  const bool planned = planners::solved(result.plan.status);
+  if (!a.quiet) {
+    std::printf("%s: %zu agents, seed %llu, planner %s (%s): %s", scenario.name.c_str(), result.n,
+                static_cast<unsigned long long>(result.seed), result.planner_id.c_str(), result.planner_type.c_str(),
+                std::string(planners::toString(result.plan.status)).c_str());
+    if (planned) {
+      std::printf(", %.2f m in %.3f s\n", result.plan.length, result.plan.time_s);
+    } else {
+      std::printf("%s%s\n", result.plan.message.empty() ? "" : ": ", result.plan.message.c_str());
+    }
+    if (planned) {
+      std::printf("controller %s, layer %s: final entering %.3f, coverage %.3f, uniformity %.3f at t = %.2f s\n",
+                  result.controller.c_str(), s.placement_mode.c_str(), s.final_entering, s.final_coverage,
+                  s.final_uniformity, static_cast<double>(s.steps) * scenario.dt);
+      std::printf("t_enter95 %s, t_cover95 %s; collisions %zu; min separation %.3f m; min obstacle clearance %.3f m; "
+                  "path tracking %.3f m (mean)\n",
+                  seconds(s.t_enter95_s).c_str(), seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,
+                  s.min_obstacle_clearance_m, s.path_tracking_error_m);
+    }
+    std::printf("wall %.3f s; outputs in %s\n", s.wall_time_s, dir.c_str());
+  }
+  return planned ? 0 : 1;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run a scenario: plan the global path, fly the swarm along it and let it form the shape.\n"
+      "Writes DIR/summary.json, metrics.csv, trajectories.csv, path.csv and three figures.\n"
+      "Exit code: 0 success, 1 no path (outputs still written; plan.status says why), 2 bad input.");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file (see docs/scenario.md)")->required();
+  cmd->add_option("--seed", args->seed, "Master seed (overrides the scenario's `seed`); every random stream derives from it")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--planner", args->planner,
+                  "Planner instance id from planner.instances, or a planner type id with its defaults "
+                  "(`swarmform list` shows them)");
+  cmd->add_option("--controller", args->controller, "Formation controller: paper (default) or shape_assembly");
+  cmd->add_option("--out", args->out, "Output folder (default out/<scenario name>); created if missing");
+  cmd->add_option("--set", args->sets,
+                  "Override a scenario key before validation, dotted path = YAML value; repeatable. "
+                  "E.g. --set swarm.n=50 --set controller.gains.c1=3 --set start=[5,5]")
+      ->type_name("KEY=VALUE");
+  cmd->add_option("--threads", args->threads,
+                  "Threads for the controller step (results are identical for any count)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
+  cmd->add_flag("--no-figures", args->no_figures, "Skip the three PNG figures (faster for sweeps)");
+  return {cmd, [args](const GlobalOptions&) { return runCommand(*args); }};
+}
+
+}  // namespace swarmform::apps

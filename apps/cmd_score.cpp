@@ -1,0 +1,196 @@
+// swarmform score: the shape metrics of DESIGN §4.2 for positions from any source (a recorded run,
+// another simulator), as one JSON object.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "collision/error.h"
+#include "formation/shape_layers.h"
+#include "formation/shape_raster.h"
+#include "sim/metrics.h"
+#include "sim/spatial_index.h"
+
+namespace swarmform::apps {
+
+namespace {
+
+using collision::InputError;
+using collision::Vec2;
+
+struct ScoreArgs {
+  std::string shape, positions, center;
+  double heading = 0.0;
+  long long agents = 0;
+  double r_avoid = 1.5, r_sense = 2.5;
+  int K = 30;
+  double time = std::nan("");
+  bool time_given = false;
+};
+
+std::string trim(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+
+bool parseDouble(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+// Positions from a CSV with a header naming x and y (other columns ignored). With a `t` column,
+// only the rows at `time` (default: the last time in the file) are used, so trajectories.csv works.
+std::vector<Vec2> readPositions(const std::string& path, std::optional<double> time) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the positions file", "a CSV file with a header row containing x,y");
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!trim(line).empty()) {
+      header = splitCsv(line);
+      break;
+    }
+  }
+  if (header.empty()) throw InputError(path, 0, "the positions file is empty", "a header row containing x,y");
+  int cx = -1, cy = -1, ct = -1;
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (header[k] == "x") cx = static_cast<int>(k);
+    if (header[k] == "y") cy = static_cast<int>(k);
+    if (header[k] == "t") ct = static_cast<int>(k);
+  }
+  if (cx < 0 || cy < 0) throw InputError(path, line_no, "the header has no 'x' and 'y' columns", "a header like x,y");
+  struct Row {
+    Vec2 p;
+    double t;
+  };
+  std::vector<Row> rows;
+  const int header_line = line_no;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> f = splitCsv(line);
+    const std::size_t need = static_cast<std::size_t>(std::max({cx, cy, ct})) + 1;
+    if (f.size() < need) {
+      throw InputError(path, line_no, "the row has " + std::to_string(f.size()) + " fields",
+                       "at least " + std::to_string(need) + " like the header");
+    }
+    Row r{};
+    if (!parseDouble(f[static_cast<std::size_t>(cx)], r.p.x)) {
+      throw InputError(path, line_no, "x = '" + f[static_cast<std::size_t>(cx)] + "' is not a number", "a finite real number");
+    }
+    if (!parseDouble(f[static_cast<std::size_t>(cy)], r.p.y)) {
+      throw InputError(path, line_no, "y = '" + f[static_cast<std::size_t>(cy)] + "' is not a number", "a finite real number");
+    }
+    r.t = 0.0;
+    if (ct >= 0 && !parseDouble(f[static_cast<std::size_t>(ct)], r.t)) {
+      throw InputError(path, line_no, "t = '" + f[static_cast<std::size_t>(ct)] + "' is not a number", "a finite real number");
+    }
+    rows.push_back(r);
+  }
+  if (rows.empty()) throw InputError(path, header_line, "the file has no data rows", "one row per agent");
+  double pick = 0.0;
+  if (ct >= 0) {
+    if (time) {
+      pick = *time;
+    } else {
+      pick = rows.front().t;
+      for (const Row& r : rows) pick = std::max(pick, r.t);
+    }
+  } else if (time) {
+    throw InputError(path, header_line, "--time given but the header has no 't' column", "a t column");
+  }
+  std::vector<Vec2> out;
+  for (const Row& r : rows) {
+    if (ct < 0 || std::abs(r.t - pick) <= 1e-9 * std::max(1.0, std::abs(pick))) out.push_back(r.p);
+  }
+  if (out.empty()) throw InputError(path, 0, "no row has t = " + std::to_string(pick), "a time present in the t column");
+  return out;
+}
+
+int scoreCommand(const ScoreArgs& a) {
+  const std::vector<std::string> c = splitCsv(a.center);
+  Vec2 center;
+  if (c.size() != 2 || !parseDouble(c[0], center.x) || !parseDouble(c[1], center.y)) {
+    throw InputError("--center", 0, "'" + a.center + "' is not a point", "X,Y in metres, e.g. --center 40,40");
+  }
+  if (!(a.r_avoid > 0.0) || !(a.r_sense > 0.0)) {
+    throw InputError("--r-avoid/--r-sense", 0, "radii must be positive", "r_avoid > 0 and r_sense > 0");
+  }
+  const std::vector<Vec2> pos = readPositions(a.positions, a.time_given ? std::optional<double>(a.time) : std::nullopt);
+  const std::size_t n = a.agents > 0 ? static_cast<std::size_t>(a.agents) : pos.size();
+  const formation::ShapeRaster raster = formation::loadShapeFile(a.shape);
+  const formation::ShapeLayers layers(raster, a.K, n, a.r_avoid);
+  const formation::Pose pose{center, a.heading};
+  sim::ShapeScorer scorer(layers, a.r_avoid);
+  formation::Neighbours nb;
+  sim::SpatialIndex index;
+  index.build(pos, a.r_sense, nb);
+  nlohmann::json j;
+  j["coverage"] = scorer.coverage(pose, pos);
+  j["entering"] = scorer.entering(pose, pos);
+  j["uniformity"] = sim::uniformity(pos, nb, a.r_sense);
+  j["cell_size_m"] = layers.cellSide();
+  j["agents"] = pos.size();
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addScoreCommand(CLI::App& app) {
+  auto args = std::make_shared<ScoreArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "score",
+      "Score agent positions against a shape (DESIGN §4.2): prints one JSON object with coverage, entering,\n"
+      "uniformity and cell_size_m. The layer's cell side follows eq. 3 from --agents and --r-avoid.");
+  cmd->add_option("--shape", args->shape, "Shape file: P2/P5 PGM or PNG (dark pixels are the shape) or a polygon .yaml (data/shapes/)")->required();
+  cmd->add_option("--positions", args->positions,
+                  "CSV with a header row containing x and y (other columns ignored); with a t column (e.g. a\n"
+                  "run's trajectories.csv) only the rows at --time are scored (default: the last time)")
+      ->required();
+  cmd->add_option("--center", args->center, "Layer centre X,Y in metres (e.g. the scenario's goal)")->required();
+  cmd->add_option("--heading", args->heading, "Layer heading in radians (default 0)");
+  cmd->add_option("--agents", args->agents,
+                  "N used for the cell side of eq. 3 (default: the number of positions scored)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--r-avoid", args->r_avoid, "Avoidance radius r_avoid in metres (default 1.5): eq. 3 and coverage marks");
+  cmd->add_option("--r-sense", args->r_sense, "Sensing radius r_sense in metres (default 2.5): uniformity's neighbours");
+  cmd->add_option("--K", args->K, "Gray levels K of eq. 1 (default 30)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--time", args->time, "With a t column: score the rows at this time (s)");
+  return {cmd, [args, cmd](const GlobalOptions&) {
+            args->time_given = cmd->count("--time") > 0;
+            return scoreCommand(*args);
+          }};
+}
+
+}  // namespace swarmform::apps

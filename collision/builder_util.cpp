@@ -1,0 +1,551 @@
+#include "collision/builder_util.h"
+
+#include <png.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "collision/error.h"
+#include "collision/geometry2d.h"
+
+namespace swarmform::collision::build {
+
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+thread_local std::string current_type;
+
+std::string prefixOf(const GeometrySource& source) {
+  std::string prefix = source.name;
+  if (!current_type.empty()) prefix += (prefix.empty() ? "" : " ") + std::string("(") + current_type + ")";
+  return prefix;
+}
+
+}  // namespace
+
+TypeScope::TypeScope(const std::string& type) : previous_(current_type) { current_type = type; }
+TypeScope::~TypeScope() { current_type = previous_; }
+
+int lineOf(const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return m.line >= 0 ? m.line + 1 : 0;
+}
+
+void fail(const YAML::Node& at, const GeometrySource& source, const std::string& problem, const std::string& expected) {
+  const std::string prefix = prefixOf(source);
+  throw InputError(source.file, lineOf(at), prefix.empty() ? problem : prefix + ": " + problem, expected);
+}
+
+namespace {
+[[noreturn]] void failAt(const YAML::Node& at, int fallback_line, const GeometrySource& source,
+                         const std::string& problem, const std::string& expected) {
+  const std::string prefix = prefixOf(source);
+  const int line = lineOf(at) > 0 ? lineOf(at) : fallback_line;
+  throw InputError(source.file, line, prefix.empty() ? problem : prefix + ": " + problem, expected);
+}
+}  // namespace
+
+void checkKeys(const YAML::Node& node, const GeometrySource& source, std::initializer_list<const char*> allowed) {
+  if (!node.IsMap()) fail(node, source, "obstacle entry is " + describe(node), "a mapping with a 'type' key");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    if (key == "type" || key == "name" || key == "label") continue;
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) != allowed.end())
+      continue;
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    failAt(kv.first, lineOf(node), source, "unknown key '" + key + "'", "one of: " + list);
+  }
+}
+
+bool has(const YAML::Node& node, const char* key) { return node.IsMap() && node[key].IsDefined(); }
+
+namespace {
+YAML::Node required(const YAML::Node& node, const char* key, const GeometrySource& source, const std::string& expected) {
+  if (!has(node, key)) fail(node, source, std::string("missing key '") + key + "'", expected);
+  return node[key];
+}
+
+double toNumber(const YAML::Node& v, const std::string& what, int fallback_line, const GeometrySource& source) {
+  double d = 0.0;
+  if (!v.IsScalar()) failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
+  try {
+    d = v.as<double>();
+  } catch (const YAML::Exception&) {
+    failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
+  }
+  if (!std::isfinite(d)) failAt(v, fallback_line, source, what + " is " + describe(v), "a finite number");
+  return d;
+}
+}  // namespace
+
+double number(const YAML::Node& node, const char* key, const GeometrySource& source) {
+  return toNumber(required(node, key, source, std::string(key) + ": a number"), std::string("'") + key + "'",
+                  lineOf(node), source);
+}
+
+double number(const YAML::Node& node, const char* key, const GeometrySource& source, double fallback) {
+  if (!has(node, key)) return fallback;
+  return toNumber(node[key], std::string("'") + key + "'", lineOf(node), source);
+}
+
+double numberValue(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
+  return toNumber(value, what, 0, source);
+}
+
+bool boolean(const YAML::Node& node, const char* key, const GeometrySource& source, bool fallback) {
+  if (!has(node, key)) return fallback;
+  const YAML::Node v = node[key];
+  try {
+    if (v.IsScalar()) return v.as<bool>();
+  } catch (const YAML::Exception&) {
+  }
+  // ROS map yaml files write negate as 0/1.
+  if (v.IsScalar() && (v.Scalar() == "0" || v.Scalar() == "1")) return v.Scalar() == "1";
+  failAt(v, lineOf(node), source, std::string("'") + key + "' is " + describe(v), "true or false");
+}
+
+std::string string(const YAML::Node& node, const char* key, const GeometrySource& source) {
+  const YAML::Node v = required(node, key, source, std::string(key) + ": a string");
+  if (!v.IsScalar() || v.Scalar().empty())
+    failAt(v, lineOf(node), source, std::string("'") + key + "' is " + describe(v), "a non-empty string");
+  return v.Scalar();
+}
+
+Vec2 vec2(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
+  if (!value.IsSequence() || value.size() != 2) fail(value, source, what + " is " + describe(value), "[x, y]");
+  return {toNumber(value[0], what + "[0]", lineOf(value), source), toNumber(value[1], what + "[1]", lineOf(value), source)};
+}
+
+Vec2 vec2(const YAML::Node& node, const char* key, const GeometrySource& source) {
+  const YAML::Node v = required(node, key, source, std::string(key) + ": [x, y]");
+  if (!v.IsSequence() || v.size() != 2)
+    failAt(v, lineOf(node), source, std::string("'") + key + "' is " + describe(v), "[x, y]");
+  return vec2(v, std::string("'") + key + "'", source);
+}
+
+std::vector<Vec2> points(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
+  if (!value.IsSequence()) fail(value, source, what + " is " + describe(value), "a list of [x, y]");
+  std::vector<Vec2> pts;
+  pts.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i) pts.push_back(vec2(value[i], what + "[" + std::to_string(i) + "]", source));
+  return pts;
+}
+
+std::string resolve(const GeometrySource& source, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_absolute() || source.base_dir.empty()) return p.string();
+  return (std::filesystem::path(source.base_dir) / p).lexically_normal().string();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Polygons
+
+namespace {
+
+bool pointInRing(Vec2 p, const std::vector<Vec2>& ring) {
+  bool in = false;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 a = ring[i], b = ring[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+void checkRing(std::vector<Vec2>& ring, const std::string& what) {
+  for (const Vec2& v : ring)
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw std::invalid_argument(what + " has a vertex that is not a finite number");
+  geom::dropRepeats(ring);
+  if (ring.size() < 3)
+    throw std::invalid_argument(what + " has " + std::to_string(ring.size()) + " distinct vertices (needs at least 3)");
+  if (geom::selfIntersects(ring)) throw std::invalid_argument(what + " is self-intersecting");
+  if (!(std::abs(geom::signedArea2(ring)) > 0.0)) throw std::invalid_argument(what + " has zero area");
+}
+
+bool ringsCross(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (geom::segmentsIntersect(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+  return false;
+}
+
+double yAt(Vec2 a, Vec2 b, double x) {
+  if (x == a.x) return a.y;
+  if (x == b.x) return b.y;
+  return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+}
+
+// Drops repeated and collinear vertices of a CCW ring.
+std::vector<Vec2> simplify(std::vector<Vec2> ring) {
+  geom::dropRepeats(ring);
+  bool changed = true;
+  while (changed && ring.size() > 3) {
+    changed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() > 3; ++i) {
+      const Vec2 p = ring[(i + ring.size() - 1) % ring.size()], c = ring[i], n = ring[(i + 1) % ring.size()];
+      const Vec2 e1 = c - p, e2 = n - c;
+      if (std::abs(e1.cross(e2)) <= 1e-14 * e1.norm() * e2.norm() && e1.dot(e2) > 0.0) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      }
+    }
+  }
+  return ring;
+}
+
+struct OpenPiece {
+  std::vector<Vec2> bottom, top;  // left to right
+  double y_lo, y_hi;              // right side at the current slab boundary
+  bool open = true;
+};
+
+std::vector<Vec2> ringOf(const OpenPiece& p) {
+  std::vector<Vec2> ring = p.bottom;
+  for (auto it = p.top.rbegin(); it != p.top.rend(); ++it) ring.push_back(*it);
+  return simplify(ring);
+}
+
+}  // namespace
+
+void validatePolygon(const std::vector<Vec2>& outer_in, const std::vector<std::vector<Vec2>>& holes_in) {
+  std::vector<Vec2> outer = outer_in;
+  checkRing(outer, "outer ring");
+  std::vector<std::vector<Vec2>> holes = holes_in;
+  for (std::size_t h = 0; h < holes.size(); ++h) {
+    const std::string what = "hole " + std::to_string(h);
+    checkRing(holes[h], what);
+    if (ringsCross(outer, holes[h])) throw std::invalid_argument(what + " touches or crosses the outer ring");
+    if (!pointInRing(holes[h][0], outer)) throw std::invalid_argument(what + " lies outside the outer ring");
+    for (std::size_t k = 0; k < h; ++k) {
+      if (ringsCross(holes[k], holes[h]))
+        throw std::invalid_argument(what + " touches or crosses hole " + std::to_string(k));
+      if (pointInRing(holes[h][0], holes[k]) || pointInRing(holes[k][0], holes[h]))
+        throw std::invalid_argument(what + " and hole " + std::to_string(k) + " are nested");
+    }
+  }
+}
+
+std::vector<ConvexPolygon> decomposePolygon(const std::vector<Vec2>& outer_in,
+                                            const std::vector<std::vector<Vec2>>& holes_in) {
+  validatePolygon(outer_in, holes_in);
+  std::vector<Vec2> outer = outer_in;
+  geom::dropRepeats(outer);
+  if (holes_in.empty()) {
+    std::vector<Vec2> ccw = outer;
+    if (geom::signedArea2(ccw) < 0.0) std::reverse(ccw.begin(), ccw.end());
+    ccw = simplify(ccw);
+    if (geom::isConvexCcw(ccw)) return {ConvexPolygon{ccw}};
+  }
+  // Vertical slab decomposition: between consecutive vertex x-coordinates the polygon (even-odd
+  // over all rings) is a stack of trapezoids; neighbouring trapezoids merge while convex.
+  struct Edge {
+    Vec2 a, b;
+  };
+  std::vector<Edge> edges;
+  std::vector<double> xs;
+  auto addRing = [&](std::vector<Vec2> ring) {
+    geom::dropRepeats(ring);
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+      xs.push_back(a.x);
+      if (a.x == b.x) continue;
+      if (a.x > b.x) std::swap(a, b);
+      edges.push_back({a, b});
+    }
+  };
+  addRing(outer);
+  for (const auto& h : holes_in) addRing(h);
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+
+  std::vector<OpenPiece> pieces;
+  std::vector<std::size_t> open;  // indices of pieces open at the previous boundary
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+    const double xa = xs[k], xb = xs[k + 1], xm = 0.5 * (xa + xb);
+    struct Cut {
+      double ya, yb, ym;
+    };
+    std::vector<Cut> cuts;
+    for (const Edge& e : edges)
+      if (e.a.x <= xa && e.b.x >= xb) cuts.push_back({yAt(e.a, e.b, xa), yAt(e.a, e.b, xb), yAt(e.a, e.b, xm)});
+    std::sort(cuts.begin(), cuts.end(), [](const Cut& l, const Cut& r) { return l.ym < r.ym; });
+    if (cuts.size() % 2 != 0) throw std::invalid_argument("polygon is not simple (odd crossing count)");
+    std::vector<std::size_t> next_open;
+    for (std::size_t c = 0; c + 1 < cuts.size(); c += 2) {
+      const Cut lo = cuts[c], hi = cuts[c + 1];
+      bool merged = false;
+      if (lo.ya < hi.ya) {
+        for (std::size_t oi : open) {
+          OpenPiece& p = pieces[oi];
+          if (!p.open || p.y_lo != lo.ya || p.y_hi != hi.ya) continue;
+          OpenPiece trial = p;
+          trial.bottom.push_back({xb, lo.yb});
+          trial.top.push_back({xb, hi.yb});
+          const std::vector<Vec2> ring = ringOf(trial);
+          if (ring.size() >= 3 && geom::isConvexCcw(ring)) {
+            p.bottom = std::move(trial.bottom);
+            p.top = std::move(trial.top);
+            p.y_lo = lo.yb;
+            p.y_hi = hi.yb;
+            p.open = false;  // consumed for this slab; reopened below
+            next_open.push_back(oi);
+            merged = true;
+          }
+          break;
+        }
+      }
+      if (!merged) {
+        OpenPiece p;
+        p.bottom = {{xa, lo.ya}, {xb, lo.yb}};
+        p.top = {{xa, hi.ya}, {xb, hi.yb}};
+        p.y_lo = lo.yb;
+        p.y_hi = hi.yb;
+        p.open = false;
+        pieces.push_back(std::move(p));
+        next_open.push_back(pieces.size() - 1);
+      }
+    }
+    for (std::size_t oi : next_open) pieces[oi].open = pieces[oi].y_lo < pieces[oi].y_hi;
+    open = std::move(next_open);
+  }
+  std::vector<ConvexPolygon> out;
+  for (const OpenPiece& p : pieces) {
+    std::vector<Vec2> ring = ringOf(p);
+    if (ring.size() < 3 || !(geom::signedArea2(ring) > 0.0)) continue;  // a sliver of zero area
+    out.push_back({std::move(ring)});
+  }
+  if (out.empty()) throw std::invalid_argument("polygon has zero area");
+  return out;
+}
+
+void thickPolyline(const std::vector<Vec2>& pts_in, double width, Obstacle& out) {
+  if (!std::isfinite(width) || !(width > 0.0)) throw std::invalid_argument("width must be a finite number > 0");
+  std::vector<Vec2> pts;
+  for (const Vec2& v : pts_in) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw std::invalid_argument("a point is not a finite number");
+    if (pts.empty() || !(pts.back() == v)) pts.push_back(v);
+  }
+  if (pts.size() < 2) throw std::invalid_argument("needs at least 2 distinct points");
+  const double h = 0.5 * width;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Vec2 a = pts[i], b = pts[i + 1];
+    const Vec2 u = (b - a).normalized();
+    const Vec2 n{-u.y * h, u.x * h};
+    ConvexPolygon quad{{a - n, b - n, b + n, a + n}};
+    out.outline.push_back(quad.vertices);
+    out.convex_pieces.push_back(std::move(quad));
+    if (i > 0) out.circles.push_back({a, h});
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rasters
+
+std::vector<CellRect> mergeCells(const std::vector<std::uint8_t>& occ, int w, int h) {
+  std::vector<std::uint8_t> used(occ.size(), 0);
+  auto free = [&](int c, int r) {
+    const std::size_t i = static_cast<std::size_t>(r) * w + c;
+    return occ[i] && !used[i];
+  };
+  std::vector<CellRect> rects;
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      if (!free(c, r)) continue;
+      int c1 = c;
+      while (c1 < w && free(c1, r)) ++c1;
+      int r1 = r + 1;
+      while (r1 < h) {
+        bool all = true;
+        for (int x = c; x < c1 && all; ++x) all = free(x, r1);
+        if (!all) break;
+        ++r1;
+      }
+      for (int y = r; y < r1; ++y)
+        for (int x = c; x < c1; ++x) used[static_cast<std::size_t>(y) * w + x] = 1;
+      rects.push_back({c, r, c1, r1});
+    }
+  }
+  return rects;
+}
+
+void rasterObstacles(const std::vector<std::uint8_t>& occ, int w, int h, double res, Vec2 origin, double yaw,
+                     const std::string& type, const std::string& name, std::vector<Obstacle>& out) {
+  // 8-connected component labels.
+  std::vector<int> label(occ.size(), -1);
+  int components = 0;
+  std::vector<int> stack;
+  for (int start = 0; start < w * h; ++start) {
+    if (!occ[start] || label[start] >= 0) continue;
+    label[start] = components;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int cx = i % w, cy = i / w;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = cx + dx, ny = cy + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int j = ny * w + nx;
+          if (occ[j] && label[j] < 0) {
+            label[j] = components;
+            stack.push_back(j);
+          }
+        }
+    }
+    ++components;
+  }
+  std::vector<Obstacle> obs(static_cast<std::size_t>(components));
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  auto world = [&](double lx, double ly) { return Vec2{origin.x + c * lx - s * ly, origin.y + s * lx + c * ly}; };
+  for (const CellRect& r : mergeCells(occ, w, h)) {
+    Obstacle& ob = obs[static_cast<std::size_t>(label[static_cast<std::size_t>(r.row0) * w + r.col0])];
+    const double x0 = r.col0 * res, x1 = r.col1 * res, y0 = (h - r.row1) * res, y1 = (h - r.row0) * res;
+    ConvexPolygon quad{{world(x0, y0), world(x1, y0), world(x1, y1), world(x0, y1)}};
+    ob.outline.push_back(quad.vertices);
+    ob.convex_pieces.push_back(std::move(quad));
+  }
+  for (int k = 0; k < components; ++k) {
+    obs[k].type = type;
+    obs[k].name = name + "#" + std::to_string(k);
+    out.push_back(std::move(obs[k]));
+  }
+}
+
+namespace {
+
+GrayImage readPgm(const std::string& path, const std::string& data) {
+  std::size_t pos = 2;
+  auto token = [&]() -> std::string {
+    while (pos < data.size()) {
+      if (data[pos] == '#') {
+        while (pos < data.size() && data[pos] != '\n') ++pos;
+      } else if (std::isspace(static_cast<unsigned char>(data[pos]))) {
+        ++pos;
+      } else {
+        break;
+      }
+    }
+    std::string t;
+    while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos])) && data[pos] != '#') t += data[pos++];
+    return t;
+  };
+  auto integer = [&](const char* what) {
+    const std::string t = token();
+    if (t.empty() || t.size() > 9 || !std::all_of(t.begin(), t.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+      throw std::runtime_error(std::string("PGM header: bad ") + what + " '" + t + "'");
+    return std::stoi(t);
+  };
+  const bool binary = data[1] == '5';
+  const int w = integer("width"), h = integer("height"), maxval = integer("maxval");
+  if (w <= 0 || h <= 0) throw std::runtime_error("PGM has an empty size");
+  if (w > kMaxImageSide || h > kMaxImageSide)
+    throw std::runtime_error("image is " + std::to_string(w) + " x " + std::to_string(h) + " pixels (at most " +
+                             std::to_string(kMaxImageSide) + " per side)");
+  if (maxval <= 0 || maxval > 65535) throw std::runtime_error("PGM maxval out of range 1..65535");
+  GrayImage img;
+  img.width = w;
+  img.height = h;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  img.pixels.resize(n);
+  auto scale = [&](long v) {
+    if (v < 0 || v > maxval) throw std::runtime_error("PGM pixel value out of range");
+    return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval);
+  };
+  if (binary) {
+    ++pos;  // the single whitespace after maxval
+    const std::size_t bpp = maxval < 256 ? 1 : 2;
+    if (data.size() < pos + n * bpp) throw std::runtime_error("PGM pixel data is truncated");
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto* b = reinterpret_cast<const unsigned char*>(data.data() + pos + i * bpp);
+      img.pixels[i] = scale(bpp == 1 ? b[0] : (b[0] << 8 | b[1]));
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string t = token();
+      if (t.empty()) throw std::runtime_error("PGM pixel data is truncated");
+      char* end = nullptr;
+      const long v = std::strtol(t.c_str(), &end, 10);
+      if (*end != '\0') throw std::runtime_error("PGM pixel '" + t + "' is not a number");
+      img.pixels[i] = scale(v);
+    }
+  }
+  (void)path;
+  return img;
+}
+
+GrayImage readPng(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    throw std::runtime_error(std::string("PNG does not decode: ") + png.message);
+  if (png.width > static_cast<png_uint_32>(kMaxImageSide) || png.height > static_cast<png_uint_32>(kMaxImageSide)) {
+    png_image_free(&png);
+    throw std::runtime_error("image is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+                             " pixels (at most " + std::to_string(kMaxImageSide) + " per side)");
+  }
+  GrayImage img;
+  img.width = static_cast<int>(png.width);
+  img.height = static_cast<int>(png.height);
+  img.pixels.resize(static_cast<std::size_t>(img.width) * img.height);
+  auto finish = [&](void* buffer) {
+    if (!png_image_finish_read(&png, nullptr, buffer, 0, nullptr)) {
+      const std::string msg = png.message;
+      png_image_free(&png);
+      throw std::runtime_error("PNG does not decode: " + msg);
+    }
+  };
+  if (png.format & PNG_FORMAT_FLAG_LINEAR) {
+    // 16-bit files: libpng treats them as linear; reading them as 8-bit sRGB would re-encode the
+    // values, so read 16-bit linear (alpha-premultiplied) and undo the premultiplication.
+    png.format = PNG_FORMAT_LINEAR_RGB_ALPHA;
+    std::vector<std::uint16_t> rgba(PNG_IMAGE_SIZE(png) / 2);
+    finish(rgba.data());
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+      const double a = rgba[4 * i + 3];
+      const double mean = (static_cast<double>(rgba[4 * i]) + rgba[4 * i + 1] + rgba[4 * i + 2]) / 3.0;
+      img.pixels[i] = a > 0 ? static_cast<std::uint8_t>(std::lround(std::min(255.0, mean / a * 255.0))) : 255;
+    }
+  } else {
+    png.format = PNG_FORMAT_RGBA;
+    std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(png));
+    finish(rgba.data());
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+      img.pixels[i] = static_cast<std::uint8_t>((rgba[4 * i] + rgba[4 * i + 1] + rgba[4 * i + 2] + 1) / 3);
+  }
+  return img;
+}
+
+}  // namespace
+
+GrayImage readGrayImage(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open the image file");
+  std::string head(8, '\0');
+  in.read(head.data(), 8);
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.size() >= 2 && head[0] == 'P' && (head[1] == '2' || head[1] == '5')) {
+    in.seekg(0);
+    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return readPgm(path, data);
+  }
+  if (head.size() == 8 && static_cast<unsigned char>(head[0]) == 0x89 && head.substr(1, 3) == "PNG") return readPng(path);
+  throw std::runtime_error("not a PGM (P2/P5) or PNG image");
+}
+
+}  // namespace swarmform::collision::build

@@ -1,0 +1,93 @@
+#include "collision/occupancy_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "collision/geometry2d.h"
+#include "collision/world.h"
+
+namespace swarmform::collision {
+
+GridCell OccupancyGrid::cellOf(Vec2 p) const {
+  const double fx = std::floor((p.x - origin.x) / resolution);
+  const double fy = std::floor((p.y - origin.y) / resolution);
+  // Clamp before the cast so a far point cannot overflow int.
+  constexpr double lim = static_cast<double>(std::numeric_limits<int>::max() / 2);
+  return {static_cast<int>(std::clamp(fx, -lim, lim)), static_cast<int>(std::clamp(fy, -lim, lim))};
+}
+
+OccupancyGrid rasterize(const ObstacleWorld& world, const Bounds& bounds, double resolution, double inflation) {
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    throw std::invalid_argument("rasterize: resolution must be a finite number > 0");
+  if (!(inflation >= 0.0) || !std::isfinite(inflation))
+    throw std::invalid_argument("rasterize: inflation must be a finite number >= 0");
+  if (!(bounds.width() > 0.0) || !(bounds.height() > 0.0) || !std::isfinite(bounds.width()) ||
+      !std::isfinite(bounds.height()))
+    throw std::invalid_argument("rasterize: bounds must have a positive finite width and height");
+  const double wc = std::ceil(bounds.width() / resolution - 1e-9);
+  const double hc = std::ceil(bounds.height() / resolution - 1e-9);
+  if (wc * hc > 1e9) throw std::invalid_argument("rasterize: grid would exceed 1e9 cells");
+  OccupancyGrid grid;
+  grid.width = std::max(1, static_cast<int>(wc));
+  grid.height = std::max(1, static_cast<int>(hc));
+  grid.resolution = resolution;
+  grid.origin = {bounds.min_x, bounds.min_y};
+  grid.blocked.assign(static_cast<std::size_t>(grid.width) * grid.height, 0);
+
+  // Piece by piece over the cells its inflated box reaches: far cells are never looked at.
+  // Slightly generous so rounding never skips a cell the exact test would block.
+  const double half_diag = 0.5 * std::sqrt(2.0) * resolution * (1.0 + 1e-9);
+  for (const Obstacle& ob : world.obstacles()) {
+    auto visit = [&](const Bounds& box, auto&& centreSigned, auto&& squareTest) {
+      // One extra cell each side: a cell that only touches the box's edge can still count (a point
+      // obstacle on a grid line at zero inflation).
+      auto lo = [&](double v, double o) {
+        return static_cast<int>(std::clamp(std::floor((v - inflation - o) / resolution) - 1.0, -1.0, 1e9));
+      };
+      auto hi = [&](double v, double o) {
+        return static_cast<int>(std::clamp(std::floor((v + inflation - o) / resolution) + 1.0, -1.0, 1e9));
+      };
+      const int cx0 = std::max(0, lo(box.min_x, grid.origin.x)), cy0 = std::max(0, lo(box.min_y, grid.origin.y));
+      const int cx1 = std::min(grid.width - 1, hi(box.max_x, grid.origin.x));
+      const int cy1 = std::min(grid.height - 1, hi(box.max_y, grid.origin.y));
+      for (int y = cy0; y <= cy1; ++y) {
+        for (int x = cx0; x <= cx1; ++x) {
+          std::uint8_t& cell = grid.blocked[static_cast<std::size_t>(y) * grid.width + x];
+          if (cell) continue;
+          const double x0 = grid.origin.x + x * resolution, y0 = grid.origin.y + y * resolution;
+          const double d = centreSigned(Vec2{x0 + 0.5 * resolution, y0 + 0.5 * resolution});
+          if (d < inflation) {
+            cell = 1;
+          } else if (d <= inflation + half_diag) {
+            cell = squareTest(x0, y0, x0 + resolution, y0 + resolution) ? 1 : 0;
+          }
+        }
+      }
+    };
+    for (const Circle& c : ob.circles) {
+      const Bounds box{c.center.x - c.radius, c.center.y - c.radius, c.center.x + c.radius, c.center.y + c.radius};
+      visit(
+          box, [&](Vec2 p) { return geom::pointSigned(p, c).distance; },
+          [&](double x0, double y0, double x1, double y1) { return geom::squareWithin(x0, y0, x1, y1, c, inflation); });
+    }
+    for (const ConvexPolygon& poly : ob.convex_pieces) {
+      Bounds box{poly.vertices[0].x, poly.vertices[0].y, poly.vertices[0].x, poly.vertices[0].y};
+      for (const Vec2& v : poly.vertices) {
+        box.min_x = std::min(box.min_x, v.x);
+        box.min_y = std::min(box.min_y, v.y);
+        box.max_x = std::max(box.max_x, v.x);
+        box.max_y = std::max(box.max_y, v.y);
+      }
+      visit(
+          box, [&](Vec2 p) { return geom::pointSigned(p, poly.vertices).distance; },
+          [&](double x0, double y0, double x1, double y1) {
+            return geom::squareWithin(x0, y0, x1, y1, poly.vertices, inflation);
+          });
+    }
+  }
+  return grid;
+}
+
+}  // namespace swarmform::collision

@@ -1,0 +1,363 @@
+#include "collision/world.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "collision/geometry2d.h"
+
+namespace swarmform::collision {
+
+namespace {
+
+// One convex piece of an obstacle: what the broad phase stores as one FCL object.
+struct Piece {
+  std::size_t obstacle = 0;
+  bool is_circle = false;
+  Circle circle;
+  std::vector<Vec2> poly;  // CCW convex
+  Bounds box;
+};
+
+geom::SignedResult pieceSigned(const Piece& pc, Vec2 p) {
+  return pc.is_circle ? geom::pointSigned(p, pc.circle) : geom::pointSigned(p, pc.poly);
+}
+
+double pieceSegmentSigned(const Piece& pc, Vec2 a, Vec2 b) {
+  return pc.is_circle ? geom::segmentSigned(a, b, pc.circle) : geom::segmentSigned(a, b, pc.poly);
+}
+
+// The query "shape" of a broad-phase traversal: only its AABB is read by FCL's dynamic AABB tree, so
+// we set the box directly. One per thread (the constructor touches its geometry).
+class QueryObject : public fcl::CollisionObjectd {
+ public:
+  QueryObject() : fcl::CollisionObjectd(std::make_shared<fcl::Sphered>(0.0)) {}
+  void setBox(double x0, double y0, double x1, double y1) {
+    aabb.min_ = fcl::Vector3d(x0, y0, 0.0);
+    aabb.max_ = fcl::Vector3d(x1, y1, 0.0);
+  }
+};
+
+QueryObject& queryObject() {
+  thread_local QueryObject q;
+  return q;
+}
+
+std::size_t pieceIndex(const fcl::CollisionObjectd* o) {
+  return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(o->getUserData()));
+}
+
+void checkPoint(Vec2 p, const char* what) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y))
+    throw std::invalid_argument(std::string(what) + ": query point is not finite");
+}
+
+void checkRadius(double r, const char* what) {
+  if (std::isnan(r)) throw std::invalid_argument(std::string(what) + ": radius is NaN");
+}
+
+// A tall prism so that FCL's penetration depth is the in-plane one (a flat shape would let the
+// vertical direction win).
+double prismHeight(const Bounds& b) { return std::max(100.0, 20.0 * std::hypot(b.width(), b.height())); }
+
+std::shared_ptr<fcl::Convexd> makePrism(const std::vector<Vec2>& poly, double h) {
+  const int n = static_cast<int>(poly.size());
+  auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
+  verts->reserve(2 * n);
+  for (const Vec2& v : poly) verts->emplace_back(v.x, v.y, -0.5 * h);
+  for (const Vec2& v : poly) verts->emplace_back(v.x, v.y, 0.5 * h);
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);  // top, CCW seen from above
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);
+  faces->push_back(n);  // bottom, reversed
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  for (int i = 0; i < n; ++i) {  // sides, outward normals
+    const int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convexd>(verts, n + 2, faces);
+}
+
+}  // namespace
+
+struct ObstacleWorld::Impl {
+  std::vector<Obstacle> obstacles;
+  std::vector<Piece> pieces;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  Bounds bbox;
+  bool any = false;
+
+  void addPiece(Piece pc) {
+    const std::size_t index = pieces.size();
+    const double h = prismHeight(pc.box);
+    std::unique_ptr<fcl::CollisionObjectd> obj;
+    if (pc.is_circle) {
+      // FCL needs a positive radius; a point's object is a hair wide, only its AABB is used by queries.
+      auto cyl = std::make_shared<fcl::Cylinderd>(std::max(pc.circle.radius, 1e-9), h);
+      obj = std::make_unique<fcl::CollisionObjectd>(
+          cyl, fcl::Transform3d(fcl::Translation3d(fcl::Vector3d(pc.circle.center.x, pc.circle.center.y, 0.0))));
+    } else {
+      obj = std::make_unique<fcl::CollisionObjectd>(makePrism(pc.poly, h));
+    }
+    obj->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(index)));
+    obj->computeAABB();
+    manager.registerObject(obj.get());
+    objects.push_back(std::move(obj));
+    if (!any) {
+      bbox = pc.box;
+      any = true;
+    } else {
+      bbox.min_x = std::min(bbox.min_x, pc.box.min_x);
+      bbox.min_y = std::min(bbox.min_y, pc.box.min_y);
+      bbox.max_x = std::max(bbox.max_x, pc.box.max_x);
+      bbox.max_y = std::max(bbox.max_y, pc.box.max_y);
+    }
+    pieces.push_back(std::move(pc));
+  }
+
+  // Calls f(piece) for every piece whose AABB overlaps [x0,x1]x[y0,y1]; f returns true to stop.
+  template <typename F>
+  void forEachCandidate(double x0, double y0, double x1, double y1, F&& f) const {
+    if (pieces.empty()) return;
+    QueryObject& q = queryObject();
+    q.setBox(x0, y0, x1, y1);
+    struct Data {
+      const Impl* self;
+      F* f;
+    } data{this, &f};
+    manager.collide(&q, &data, [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd*, void* cdata) -> bool {
+      auto* d = static_cast<Data*>(cdata);
+      return (*d->f)(d->self->pieces[pieceIndex(o1)]);
+    });
+  }
+};
+
+ObstacleWorld::ObstacleWorld() : impl_(std::make_unique<Impl>()) {}
+ObstacleWorld::~ObstacleWorld() = default;
+ObstacleWorld::ObstacleWorld(ObstacleWorld&&) noexcept = default;
+ObstacleWorld& ObstacleWorld::operator=(ObstacleWorld&&) noexcept = default;
+
+std::size_t ObstacleWorld::add(Obstacle obstacle) {
+  const std::string label = obstacle.name.empty() ? std::string("obstacle") : "obstacle '" + obstacle.name + "'";
+  if (obstacle.circles.empty() && obstacle.convex_pieces.empty())
+    throw std::invalid_argument(label + " has no circle and no convex piece");
+  for (const Circle& c : obstacle.circles) {
+    if (!std::isfinite(c.center.x) || !std::isfinite(c.center.y))
+      throw std::invalid_argument(label + ": circle centre is not a finite number");
+    if (!std::isfinite(c.radius) || c.radius < 0.0)
+      throw std::invalid_argument(label + ": circle radius " + std::to_string(c.radius) +
+                                  " is not a finite number >= 0");
+  }
+  for (ConvexPolygon& poly : obstacle.convex_pieces) {
+    try {
+      geom::normalizeConvex(poly.vertices);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(label + ": " + e.what());
+    }
+  }
+  auto& im = *impl_;
+  const std::size_t index = im.obstacles.size();
+  for (const Circle& c : obstacle.circles) {
+    Piece pc;
+    pc.obstacle = index;
+    pc.is_circle = true;
+    pc.circle = c;
+    pc.box = {c.center.x - c.radius, c.center.y - c.radius, c.center.x + c.radius, c.center.y + c.radius};
+    im.addPiece(std::move(pc));
+  }
+  for (const ConvexPolygon& poly : obstacle.convex_pieces) {
+    Piece pc;
+    pc.obstacle = index;
+    pc.poly = poly.vertices;
+    pc.box = {pc.poly[0].x, pc.poly[0].y, pc.poly[0].x, pc.poly[0].y};
+    for (const Vec2& v : pc.poly) {
+      pc.box.min_x = std::min(pc.box.min_x, v.x);
+      pc.box.min_y = std::min(pc.box.min_y, v.y);
+      pc.box.max_x = std::max(pc.box.max_x, v.x);
+      pc.box.max_y = std::max(pc.box.max_y, v.y);
+    }
+    im.addPiece(std::move(pc));
+  }
+  im.manager.setup();
+  im.obstacles.push_back(std::move(obstacle));
+  return index;
+}
+
+const std::vector<Obstacle>& ObstacleWorld::obstacles() const { return impl_->obstacles; }
+std::size_t ObstacleWorld::size() const { return impl_->obstacles.size(); }
+
+namespace {
+// Deterministic order: smaller signed distance first, then smaller obstacle index.
+bool better(double d, std::size_t obstacle, const NearestPoint& best) {
+  return d < best.distance || (d == best.distance && obstacle < best.obstacle);
+}
+}  // namespace
+
+NearestPoint ObstacleWorld::nearest(Vec2 p) const {
+  checkPoint(p, "nearest");
+  NearestPoint best;
+  const auto& im = *impl_;
+  if (im.pieces.empty()) return best;
+  QueryObject& q = queryObject();
+  q.setBox(p.x, p.y, p.x, p.y);
+  struct Data {
+    const Impl* self;
+    Vec2 p;
+    NearestPoint* best;
+  } data{&im, p, &best};
+  im.manager.distance(&q, &data,
+                      [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd*, void* cdata, double& dist) -> bool {
+                        auto* d = static_cast<Data*>(cdata);
+                        const Piece& pc = d->self->pieces[pieceIndex(o1)];
+                        const geom::SignedResult r = pieceSigned(pc, d->p);
+                        if (better(r.distance, pc.obstacle, *d->best)) *d->best = {r.point, r.distance, pc.obstacle};
+                        // FCL prunes boxes whose distance is not below `dist`. Inside an obstacle, keep
+                        // visiting the boxes that contain p (distance 0): a deeper piece may be there.
+                        dist = d->best->distance > 0.0 ? d->best->distance : std::numeric_limits<double>::min();
+                        return false;
+                      });
+  return best;
+}
+
+namespace {
+// Sorts candidates by (obstacle, distance) and keeps the first per obstacle.
+void keepNearestPerObstacle(std::vector<NearestPoint>& out) {
+  std::sort(out.begin(), out.end(), [](const NearestPoint& a, const NearestPoint& b) {
+    return a.obstacle != b.obstacle ? a.obstacle < b.obstacle : a.distance < b.distance;
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const NearestPoint& a, const NearestPoint& b) { return a.obstacle == b.obstacle; }),
+            out.end());
+}
+}  // namespace
+
+void ObstacleWorld::nearestWithin(Vec2 p, double radius, std::vector<NearestPoint>& out) const {
+  checkPoint(p, "nearestWithin");
+  checkRadius(radius, "nearestWithin");
+  out.clear();
+  const double h = std::max(radius, 0.0);
+  impl_->forEachCandidate(p.x - h, p.y - h, p.x + h, p.y + h, [&](const Piece& pc) {
+    const geom::SignedResult r = pieceSigned(pc, p);
+    if (r.distance < radius) out.push_back({r.point, r.distance, pc.obstacle});
+    return false;
+  });
+  keepNearestPerObstacle(out);
+}
+
+bool ObstacleWorld::discFree(Vec2 p, double r) const {
+  checkPoint(p, "discFree");
+  checkRadius(r, "discFree");
+  bool hit = false;
+  const double h = std::max(r, 0.0);
+  impl_->forEachCandidate(p.x - h, p.y - h, p.x + h, p.y + h, [&](const Piece& pc) {
+    hit = pieceSigned(pc, p).distance < r;
+    return hit;
+  });
+  return !hit;
+}
+
+bool ObstacleWorld::segmentFree(Vec2 a, Vec2 b, double r) const {
+  checkPoint(a, "segmentFree");
+  checkPoint(b, "segmentFree");
+  checkRadius(r, "segmentFree");
+  bool hit = false;
+  const double h = std::max(r, 0.0);
+  impl_->forEachCandidate(std::min(a.x, b.x) - h, std::min(a.y, b.y) - h, std::max(a.x, b.x) + h,
+                          std::max(a.y, b.y) + h, [&](const Piece& pc) {
+                            hit = pieceSegmentSigned(pc, a, b) < r;
+                            return hit;
+                          });
+  return !hit;
+}
+
+std::size_t ObstacleWorld::countOverlaps(Vec2 p, double r) const {
+  thread_local std::vector<NearestPoint> scratch;
+  nearestWithin(p, r, scratch);
+  return scratch.size();
+}
+
+Bounds ObstacleWorld::boundingBox() const { return impl_->any ? impl_->bbox : Bounds{}; }
+
+NearestPoint ObstacleWorld::nearestTo(std::size_t obstacle, Vec2 p) const {
+  if (obstacle >= size()) throw std::out_of_range("nearestTo: obstacle index out of range");
+  NearestPoint best;
+  for (const Piece& pc : impl_->pieces) {
+    if (pc.obstacle != obstacle) continue;
+    const geom::SignedResult r = pieceSigned(pc, p);
+    if (better(r.distance, pc.obstacle, best)) best = {r.point, r.distance, pc.obstacle};
+  }
+  return best;
+}
+
+NearestPoint ObstacleWorld::nearestBruteForce(Vec2 p) const {
+  NearestPoint best;
+  for (const Piece& pc : impl_->pieces) {
+    const geom::SignedResult r = pieceSigned(pc, p);
+    if (better(r.distance, pc.obstacle, best)) best = {r.point, r.distance, pc.obstacle};
+  }
+  return best;
+}
+
+void ObstacleWorld::nearestWithinBruteForce(Vec2 p, double radius, std::vector<NearestPoint>& out) const {
+  out.clear();
+  for (const Piece& pc : impl_->pieces) {
+    const geom::SignedResult r = pieceSigned(pc, p);
+    if (r.distance < radius) out.push_back({r.point, r.distance, pc.obstacle});
+  }
+  keepNearestPerObstacle(out);
+}
+
+NearestPoint ObstacleWorld::nearestFcl(Vec2 p) const {
+  NearestPoint best;
+  fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(0.0),
+                              fcl::Transform3d(fcl::Translation3d(fcl::Vector3d(p.x, p.y, 0.0))));
+  for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
+    const Piece& pc = impl_->pieces[i];
+    fcl::DistanceRequestd request(true, true);  // nearest points, signed distance
+    request.distance_tolerance = 1e-10;          // GJK on a cylinder converges slowly at the 1e-6 default
+    fcl::DistanceResultd result;
+    fcl::distance(impl_->objects[i].get(), &query, request, result);
+    double d = result.min_distance;
+    Vec2 point{result.nearest_points[0].x(), result.nearest_points[0].y()};
+    if (pc.is_circle && pc.circle.radius == 0.0) {  // the FCL object of a point is a hair wide
+      d = distance(p, pc.circle.center);
+      point = pc.circle.center;
+    }
+    if (better(d, pc.obstacle, best)) best = {point, d, pc.obstacle};
+  }
+  return best;
+}
+
+bool ObstacleWorld::segmentFreeFcl(Vec2 a, Vec2 b, double r) const {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  const Vec2 mid = (a + b) * 0.5;
+  std::shared_ptr<fcl::CollisionGeometryd> shape;
+  if (len > 0.0)
+    shape = std::make_shared<fcl::Capsuled>(std::max(r, 1e-12), len);
+  else
+    shape = std::make_shared<fcl::Sphered>(std::max(r, 1e-12));
+  // A capsule's axis is its local z: turn z onto the in-plane direction a->b.
+  fcl::Matrix3d rot = fcl::Matrix3d::Identity();
+  if (len > 0.0) {
+    const fcl::Vector3d axis(d.x / len, d.y / len, 0.0);
+    rot = Eigen::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), axis).toRotationMatrix();
+  }
+  fcl::CollisionObjectd query(shape, rot, fcl::Vector3d(mid.x, mid.y, 0.0));
+  for (const auto& obj : impl_->objects) {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(obj.get(), &query, request, result);
+    if (result.isCollision()) return false;
+  }
+  return true;
+}
+
+}  // namespace swarmform::collision

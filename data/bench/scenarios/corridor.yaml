@@ -1,0 +1,31 @@
+# Narrow corridor (bench suite): two blocks leave a 4 m wide, 20 m long passage on the line from the
+# start to the goal: 1 m of free width for a path that keeps 1.5 m clearance (the narrow-passage case
+# of sampling planners), and the swarm has to stream through it. Schema: docs/scenario.md.
+name: corridor
+map:
+  bounds: [0, 0, 50, 30]
+obstacles:
+  - {type: box, center: [25, 6.5], size: [20, 13]}
+  - {type: box, center: [25, 23.5], size: [20, 13]}
+start: [6, 15]
+goal: [44, 15]
+duration: 22
+swarm:
+  n: 20
+  placement: {type: disc}
+  body_radius: 0.2
+  r_avoid: 1.5
+  r_sense: 2.5
+  v_max: 5.0
+dt: 0.01
+record_every: 10
+shape:
+  file: ../../shapes/snowflake.pgm
+controller:
+  name: paper
+reference:
+  speed: 3.5
+  lookahead_steps: 100
+planner:
+  id: astar
+  clearance: 1.5

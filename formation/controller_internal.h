@@ -1,0 +1,154 @@
+#pragma once
+// Private helpers shared by the controllers (not part of the public contract).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "collision/vec2.h"
+#include "formation/controller.h"
+#include "formation/shape_layers.h"
+
+namespace swarmform::formation::detail {
+
+// Checks the snapshot once per computeCommands call (cheap; catches wiring mistakes early).
+inline void checkView(const SwarmView& v, std::size_t begin, std::size_t end, std::span<Vec2> out, bool need_target,
+                      bool need_ref_velocity) {
+  const std::size_t n = v.position.size();
+  auto bad = [](const std::string& what) { throw std::invalid_argument("computeCommands: " + what); };
+  if (begin > end || end > n) bad("range [" + std::to_string(begin) + ", " + std::to_string(end) + ") outside 0.." +
+                                  std::to_string(n));
+  if (out.size() < end) bad("out has " + std::to_string(out.size()) + " entries, need >= " + std::to_string(end));
+  if (v.velocity.size() != n) bad("velocity size differs from position size");
+  if (v.layer_pose.size() != n) bad("layer_pose size differs from position size");
+  if (need_target && v.target.size() != n) bad("target size differs from position size");
+  if (need_ref_velocity && v.reference_velocity.size() != n) bad("reference_velocity size differs from position size");
+  if (v.sensed && v.sensed->agents() != n) bad("sensed neighbour list size differs from position size");
+}
+
+inline void checkAgents(const AgentParams& a) {
+  auto ok = [](double x) { return std::isfinite(x) && x > 0.0; };
+  if (!ok(a.r_avoid) || !ok(a.r_sense) || !ok(a.v_max) || !ok(a.dt) || !(a.body_radius >= 0.0))
+    throw std::invalid_argument("controller: agent parameters must be > 0 (r_avoid, r_sense, v_max, dt) and body_radius >= 0");
+}
+
+// The cells of a bounded disc window around an agent, sampled every `stride` layer cells. Entry k is
+// the cell offset (dc, dr) = stride * (a, b) from the agent's own cell; its centre sits at
+// (dx, dy) = (dc l, -dr l) from the own cell's centre in the layer frame (rows grow downward).
+struct Window {
+  int stride = 1;
+  int half = 0;        // box of (2 half + 1)^2 entries, a, b in [-half, half]
+  double step = 1.0;   // stride * l
+  double radius = 0;   // metres: cells whose centre lies within this distance of the agent
+  struct Cell {
+    int dc, dr;        // layer-cell offset
+    int box;           // index into the (2 half + 1)^2 scratch box
+    int lin;           // dr * W + dc: offset in the row-major delta array
+    float dx, dy;      // centre offset from the own cell's centre (layer frame, metres)
+    float len;         // |(dx, dy)|
+  };
+  std::vector<Cell> cells;
+  // The same cells as structure-of-arrays (branch-free float loops), padded to a multiple of
+  // kLanes with dummy cells far outside the disc (weight 0).
+  static constexpr std::size_t kLanes = 8;
+  std::vector<int> lin, box, dc, dr;
+  std::vector<float> dx, dy, len;
+
+  Window() = default;
+  Window(double radius_m, double cell_side, int max_cells, int layer_width) : radius(radius_m) {
+    stride = std::max(1, static_cast<int>(std::ceil(radius_m / cell_side / std::max(1, max_cells))));
+    step = stride * cell_side;
+    // The agent is at most l sqrt(2)/2 from its own cell's centre.
+    const double reach = radius_m + cell_side * 0.7071067811865476;
+    half = static_cast<int>(std::ceil(reach / step));
+    for (int b = -half; b <= half; ++b)
+      for (int a = -half; a <= half; ++a) {
+        const double dx = a * step, dy = -b * step;
+        if (dx * dx + dy * dy > reach * reach) continue;
+        cells.push_back({a * stride, b * stride, (b + half) * side() + (a + half), b * stride * layer_width + a * stride,
+                         static_cast<float>(dx), static_cast<float>(dy),
+                         static_cast<float>(std::sqrt(dx * dx + dy * dy))});
+      }
+    for (const Cell& c : cells) {
+      lin.push_back(c.lin), box.push_back(c.box), dc.push_back(c.dc), dr.push_back(c.dr);
+      dx.push_back(c.dx), dy.push_back(c.dy), len.push_back(c.len);
+    }
+    while (lin.size() % kLanes) {
+      lin.push_back(0), box.push_back(0), dc.push_back(0), dr.push_back(0);
+      dx.push_back(1e18f), dy.push_back(0.0f), len.push_back(0.0f);
+    }
+  }
+  std::size_t size() const { return cells.size(); }
+  std::size_t paddedSize() const { return lin.size(); }
+  int side() const { return 2 * half + 1; }
+  std::size_t boxSize() const { return static_cast<std::size_t>(side()) * side(); }
+  // True when every window cell around (col, row) lies inside a W x H raster (unchecked lookups).
+  bool interior(int col, int row, int W, int H) const {
+    const int m = half * stride;
+    return col - m >= 0 && row - m >= 0 && col + m < W && row + m < H;
+  }
+};
+
+// Caches the cosine and sine of the last pose seen (agents usually share one pose estimate, or
+// nearly: consensus), so the trigonometry runs once per distinct pose, not once per agent.
+class FrameCache {
+ public:
+  const LayerFrame& get(const Pose& p) {
+    if (!valid_ || p.heading != heading_) {
+      frame_ = LayerFrame(p);
+      heading_ = p.heading;
+      valid_ = true;
+    }
+    frame_.center = p.center;
+    return frame_;
+  }
+
+ private:
+  LayerFrame frame_;
+  double heading_ = 0.0;
+  bool valid_ = false;
+};
+
+// The safety filter (not in either paper; see docs/controllers.md): constraints v . n <= b, with n the
+// unit vector from the agent toward a nearby agent or obstacle point and b >= 0 the closing speed
+// that still leaves a gap after one step (half the gap per step for an agent, which does the same,
+// the whole gap for an obstacle). Cyclic projection keeps the sideways motion; a final uniform
+// scaling guarantees every constraint (v = 0 satisfies all of them since b >= 0). |v| never grows.
+struct SafetyConstraint {
+  Vec2 n;
+  double b;
+};
+
+inline Vec2 safetyFilter(Vec2 v, std::span<const SafetyConstraint> cs) {
+  if (cs.empty()) return v;
+  for (int pass = 0; pass < 3; ++pass) {
+    bool ok = true;
+    for (const SafetyConstraint& c : cs) {
+      const double s = v.dot(c.n) - c.b;
+      if (s > 0.0) v -= c.n * s, ok = false;
+    }
+    if (ok) return v;
+  }
+  double scale = 1.0;
+  for (const SafetyConstraint& c : cs) {
+    const double vn = v.dot(c.n);
+    if (vn > c.b) scale = std::min(scale, c.b / vn);
+  }
+  return v * scale;
+}
+
+// Deterministic push-apart direction for two coincident points (i < j pushes i to -x, j to +x).
+inline Vec2 tieDirection(std::size_t i, std::size_t j) { return i < j ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0}; }
+
+std::unique_ptr<Controller> makePaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a);
+std::unique_ptr<Controller> makeShapeAssemblyController(const Gains& g, const ShapeLayers& layers,
+                                                        const AgentParams& a);
+const std::vector<GainSpec>& paperGainSpecs();
+const std::vector<GainSpec>& shapeAssemblyGainSpecs();
+
+}  // namespace swarmform::formation::detail

@@ -1,0 +1,226 @@
+// The paper's motion law (eqs. 14-18) read as DESIGN §4.4 says. See docs/controllers.md.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "collision/world.h"
+#include "formation/controller_internal.h"
+
+namespace swarmform::formation::detail {
+
+const std::vector<GainSpec>& paperGainSpecs() {
+  static const std::vector<GainSpec> specs = {
+      {"c1", 25.0,
+       "entering gain (m/s at delta = 1; eq. 14, times the cell's delta, then saturated at v_max): high so the pull "
+       "stays strong in the last gray rings; keep c3 (r_avoid - 2 r_body) > c1 + c2"},
+      {"c2", 1.0, "exploration speed (m/s) inside the gray band (eq. 16, times 1 - delta): filling vs jitter"},
+      {"c3", 25.0, "avoidance gain (1/s) (eq. 17): speed per metre of intrusion into r_avoid; larger = safer, stiffer"},
+      {"lambda", 0.8, "pheromone strength (eq. 15): how much a neighbour lightens the cells around it (0 = none)"},
+      {"window", 0.0, "exploration window radius M_op (m); 0 = r_sense. Larger = sees farther free cells, costs more"},
+      {"exp_soft", 0.2,
+       "exploration soft normalisation: below this weighted imbalance |sum w (q-p)| / sum w |q-p| the unit vector of "
+       "eq. 16 shrinks linearly (0 = the printed unit vector; avoids jitter in symmetric surroundings)"},
+      {"max_window_cells", 16.0, "window radius cap in cells; larger windows are sampled every k cells (bounds cost)"},
+      {"safety", 1.0,
+       "1 = safety filter on (not in the paper): limits the closing speed toward any agent/obstacle within one "
+       "step of contact so bodies never overlap; 0 = the bare law"},
+      {"safety_gap", 0.02, "gap (m) the safety filter keeps between bodies (and body and obstacle)"},
+  };
+  return specs;
+}
+
+namespace {
+
+class PaperController final : public Controller {
+ public:
+  PaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a)
+      : layers_(layers), agents_(a) {
+    c1_ = g.at("c1"), c2_ = g.at("c2"), c3_ = g.at("c3"), lambda_ = g.at("lambda");
+    exp_soft_ = g.at("exp_soft"), safety_ = g.at("safety") != 0.0, safety_gap_ = g.at("safety_gap");
+    const double window = g.at("window");
+    const double max_cells = g.at("max_window_cells");
+    auto need = [](bool ok, const char* what) {
+      if (!ok) throw std::invalid_argument(std::string("controller 'paper': ") + what);
+    };
+    need(c1_ >= 0 && c2_ >= 0 && c3_ >= 0, "gains c1, c2, c3 must be >= 0");
+    need(lambda_ >= 0, "lambda must be >= 0");
+    need(window >= 0, "window must be >= 0 (0 = r_sense)");
+    need(exp_soft_ >= 0 && exp_soft_ <= 1, "exp_soft must be in [0, 1]");
+    need(max_cells >= 1 && max_cells <= 1000, "max_window_cells must be in [1, 1000]");
+    need(safety_gap_ >= 0, "safety_gap must be >= 0");
+    window_ = Window(window > 0 ? window : a.r_sense, layers.cellSide(), static_cast<int>(max_cells), layers.width());
+  }
+
+  std::string_view name() const override { return "paper"; }
+
+  void computeCommands(const SwarmView& view, std::size_t begin, std::size_t end, std::span<Vec2> out) const override {
+    checkView(view, begin, end, out, /*need_target=*/true, /*need_ref_velocity=*/false);
+    thread_local std::vector<float> pher;
+    thread_local std::vector<collision::NearestPoint> obstacles;
+    thread_local std::vector<SafetyConstraint> constraints;
+    pher.resize(window_.boxSize());
+    const double ra = agents_.r_avoid, ra2 = ra * ra;
+    const double win = window_.radius, win2 = win * win;
+    const double reach = win + ra + layers_.cellSide();  // neighbours farther than this leave no pheromone in view
+    const double step = window_.step;
+    const int half = window_.half, side = window_.side();
+    const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
+    const double contact_obst = agents_.body_radius + safety_gap_;
+    const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
+    // Farther than this, the safety bound exceeds v_max and cannot bind.
+    const double near = std::max(ra, safety_ ? contact_agent + 2.0 * vmax * agents_.dt : 0.0), near2 = near * near;
+    const double obstacle_query = std::max(ra, safety_ ? contact_obst + vmax * agents_.dt : 0.0);
+    const float* deltas = layers_.deltas().data();
+    const int W = layers_.width(), H = layers_.height();
+    const float ra_f = static_cast<float>(ra), ra2_f = ra_f * ra_f, inv_ra_f = 1.0f / ra_f;
+    const float step_f = static_cast<float>(step);
+    FrameCache frames;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec2 p = view.position[i];
+      const LayerFrame& frame = frames.get(view.layer_pose[i]);
+      const Vec2 local = frame.toLocal(p);
+      const CellIndex cell = layers_.cellOfLocal(local);
+      const double delta_i = cell.inside ? layers_.delta(cell.col, cell.row) : 1.0;
+      const auto nb = view.sensed ? view.sensed->of(i) : std::span<const std::uint32_t>{};
+
+      // Eq. 14: entering, toward the predicted centre P_c,i(k+m), magnitude c1 delta_i.
+      Vec2 v = (c1_ * delta_i) * (view.target[i] - p).normalized();
+
+      // Eqs. 15-16 (DESIGN §4.4 reading): weight 1 - delta' with delta' raised by the neighbours'
+      // pheromone; only inside the gray band (the factor 1 - delta_i).
+      if (delta_i < 1.0 && c2_ > 0.0) {
+        const Vec2 e = local - layers_.cellCenterLocal(cell.col, cell.row);  // agent - own cell centre
+        std::fill(pher.begin(), pher.end(), 0.0f);
+        if (lambda_ > 0.0) {
+          for (std::uint32_t j : nb) {
+            const Vec2 dj = view.position[j] - p;
+            if (std::abs(dj.x) > reach || std::abs(dj.y) > reach) continue;
+            // Neighbour relative to the own cell centre, in the layer frame.
+            const Vec2 u = Vec2{frame.cos_h * dj.x + frame.sin_h * dj.y, -frame.sin_h * dj.x + frame.cos_h * dj.y} + e;
+            const int a0 = std::max(-half, static_cast<int>(std::ceil((u.x - ra) / step)));
+            const int a1 = std::min(half, static_cast<int>(std::floor((u.x + ra) / step)));
+            const int b0 = std::max(-half, static_cast<int>(std::ceil((-u.y - ra) / step)));
+            const int b1 = std::min(half, static_cast<int>(std::floor((-u.y + ra) / step)));
+            // Branch-free float inner loop (vectorises): pheromone max(0, 1 - |q - p_j| / r_avoid).
+            const float ux = static_cast<float>(u.x);
+            for (int b = b0; b <= b1; ++b) {
+              const float qy = static_cast<float>(-b * step - u.y), qy2 = qy * qy;
+              if (qy2 >= ra2_f) continue;
+              float* row = pher.data() + static_cast<std::size_t>(b + half) * side + half;
+              for (int a = a0; a <= a1; ++a) {
+                const float qx = static_cast<float>(a) * step_f - ux;
+                row[a] += std::max(0.0f, 1.0f - std::sqrt(qx * qx + qy2) * inv_ra_f);
+              }
+            }
+          }
+        }
+        const bool fast = window_.interior(cell.col, cell.row, W, H);
+        const float* base = deltas + static_cast<std::ptrdiff_t>(cell.row) * W + cell.col;
+        const float lam = static_cast<float>(lambda_), ex = static_cast<float>(e.x), ey = static_cast<float>(e.y);
+        const float win2_f = static_cast<float>(win2);
+        const std::size_t nc = window_.paddedSize();
+        const int* lin = window_.lin.data();
+        const int* box = window_.box.data();
+        const int *wdc = window_.dc.data(), *wdr = window_.dr.data();
+        const float *wdx = window_.dx.data(), *wdy = window_.dy.data(), *wlen = window_.len.data();
+        constexpr std::size_t kL = Window::kLanes;
+        float ax[kL] = {}, ay[kL] = {}, aw[kL] = {};
+        // Two instantiations: unchecked lookups when the whole window lies in the raster. kL
+        // independent accumulators let the compiler vectorise without reassociating sums.
+        auto sweep = [&](auto fast_tag) {
+          using Fast = decltype(fast_tag);
+          for (std::size_t k0 = 0; k0 < nc; k0 += kL) {
+            float dq[kL], ph[kL];
+            for (std::size_t l = 0; l < kL; ++l) {
+              const std::size_t k = k0 + l;
+              dq[l] = Fast::value ? base[lin[k]] : layers_.delta(cell.col + wdc[k], cell.row + wdr[k]);
+              ph[l] = pher[box[k]];
+            }
+            for (std::size_t l = 0; l < kL; ++l) {
+              const std::size_t k = k0 + l;
+              const float qx = wdx[k] - ex, qy = wdy[k] - ey;
+              // weight 1 - delta' (0 on white cells whatever the pheromone, 0 outside the disc)
+              const float w1 = 1.0f - std::min(1.0f, dq[l] + lam * ph[l]);
+              const float w = (qx * qx + qy * qy <= win2_f) ? w1 : 0.0f;
+              ax[l] += w * qx, ay[l] += w * qy, aw[l] += w * wlen[k];
+            }
+          }
+        };
+        if (fast) sweep(std::true_type{});
+        else sweep(std::false_type{});
+        float sxf = 0.0f, syf = 0.0f, wsf = 0.0f;
+        for (std::size_t l = 0; l < kL; ++l) sxf += ax[l], syf += ay[l], wsf += aw[l];
+        const double sx = sxf, sy = syf, wsum = wsf;
+        const double sn = std::sqrt(sx * sx + sy * sy);
+        const double denom = std::max(sn, exp_soft_ * wsum);
+        if (denom > 0.0) v += (c2_ * (1.0 - delta_i) / denom) * frame.rotateToWorld({sx, sy});
+      }
+
+      // Eq. 17: avoidance over collision points within r_avoid (neighbours and obstacle nearest points).
+      // sum_k (p - P_k)(r_avoid - |p - P_k|) / max(|sum_k (p - P_k)|, max_k |p - P_k|): the printed
+      // denominator with a guard so nearly cancelling (symmetric) collision points cannot blow it up;
+      // it equals the printed form whenever |sum| >= the largest single distance (e.g. one point).
+      Vec2 num, dsum;
+      double dmax = 0.0;
+      constraints.clear();
+      auto point = [&](Vec2 diff, double d) {  // diff = p - P_k (unit direction * d), d = |p - P_k|
+        num += diff * (ra - d);
+        dsum += diff;
+        dmax = std::max(dmax, d);
+      };
+      constexpr double kTiny = 1e-9;
+      for (std::uint32_t j : nb) {
+        const Vec2 diff = p - view.position[j];
+        const double d2 = diff.squaredNorm();
+        if (d2 >= near2) continue;
+        const double d = std::sqrt(d2);
+        const Vec2 dir = d > kTiny ? diff / d : tieDirection(i, j);
+        if (d2 < ra2) point(dir * std::max(d, kTiny), d);
+        if (safety_) {  // both agents filter: each may close half the gap per step
+          const double b = 0.5 * std::max(0.0, d - contact_agent) * inv_dt;
+          if (b < vmax) constraints.push_back({-dir, b});
+        }
+      }
+      if (view.world) {
+        view.world->nearestWithin(p, obstacle_query, obstacles);
+        for (const collision::NearestPoint& o : obstacles) {
+          const Vec2 diff = p - o.point;
+          const double dn = diff.norm();
+          // Inside an obstacle (signed distance < 0) the boundary point lies ahead: push toward it.
+          Vec2 dir = dn > kTiny ? diff / dn : Vec2{1.0, 0.0};
+          if (o.distance < 0.0) dir = -dir;
+          const double d = o.distance;  // signed; r_avoid - d > r_avoid inside
+          if (d < ra) point(dir * std::max(std::abs(d), kTiny), d);
+          if (safety_) {  // a convex obstacle lies beyond the tangent at its nearest point
+            const double b = std::max(0.0, d - contact_obst) * inv_dt;
+            if (b < vmax) constraints.push_back({-dir, b});
+          }
+        }
+      }
+      const double den = std::max(dsum.norm(), dmax);
+      if (den > 0.0) v += num * (c3_ / den);
+
+      // Eq. 18: the sum, saturated at v_max; then the safety filter (shrinks v only).
+      out[i] = safetyFilter(saturate(v, vmax), constraints);
+    }
+  }
+
+ private:
+  ShapeLayers layers_;
+  AgentParams agents_;
+  double c1_, c2_, c3_, lambda_, exp_soft_, safety_gap_;
+  bool safety_ = true;
+  Window window_;
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> makePaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a) {
+  return std::make_unique<PaperController>(g, layers, a);
+}
+
+}  // namespace swarmform::formation::detail

@@ -1,0 +1,320 @@
+// The published shape-assembly controller (Sun et al., Nat. Commun. 14:3476, 2023) as DESIGN §4.3
+// describes it. See docs/controllers.md.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "collision/world.h"
+#include "formation/controller_internal.h"
+
+namespace swarmform::formation::detail {
+
+const std::vector<GainSpec>& shapeAssemblyGainSpecs() {
+  static const std::vector<GainSpec> specs = {
+      {"c_e", 10.0, "entering gain (m/s at delta = 1) toward the nearest darker cell; faster entry vs overshoot"},
+      {"c_ref", 1.0, "weight of the reference-velocity feed-forward cdot_i in the entering term (1 = published)"},
+      {"c_all", 5.0, "exploration gain (1/s) toward the weighted mean of all black cells in view (cohesion)"},
+      {"c_free", 15.0, "exploration gain (1/s) toward the weighted mean of unoccupied black cells (spreading)"},
+      {"c_rep", 25.0, "repulsion gain (m/s) of (r_avoid/d - 1) per neighbour or obstacle point within r_avoid"},
+      {"c_align", 1.0, "velocity alignment gain on mean_j(v_j - v_i) over the sensed neighbours"},
+      {"lag", 0.1, "first-order lag weight per 0.01 s: v <- a u + (1 - a) v, a = lag dt / 0.01 (clipped to 1)"},
+      {"window", 0.0, "exploration radius r_w (m) of the cosine weight; 0 = r_sense"},
+      {"safety", 1.0,
+       "1 = safety filter on (not in the published law): limits the closing speed toward any agent/obstacle within "
+       "one step of contact so bodies never overlap; 0 = the bare law"},
+      {"safety_gap", 0.02, "gap (m) the safety filter keeps between bodies (and body and obstacle)"},
+      {"max_window_cells", 16.0, "window radius cap in cells; larger windows are sampled every k cells (bounds cost)"},
+  };
+  return specs;
+}
+
+namespace {
+
+// Exact Euclidean nearest-feature transform (Felzenszwalb-Huttenlocher, with arg tracking): for
+// every cell the index of the nearest cell with feature[i] != 0 (squared distance in cells).
+std::vector<int> nearestFeature(const std::vector<std::uint8_t>& feature, int W, int H) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<int> col_row(static_cast<std::size_t>(W) * H, -1);  // nearest feature row in the same column
+  for (int c = 0; c < W; ++c) {
+    int last = -1;
+    for (int r = 0; r < H; ++r) {
+      if (feature[static_cast<std::size_t>(r) * W + c]) last = r;
+      col_row[static_cast<std::size_t>(r) * W + c] = last;
+    }
+    last = -1;
+    for (int r = H - 1; r >= 0; --r) {
+      const std::size_t i = static_cast<std::size_t>(r) * W + c;
+      if (feature[i]) last = r;
+      if (last >= 0 && (col_row[i] < 0 || last - r < r - col_row[i])) col_row[i] = last;
+    }
+  }
+  std::vector<int> out(static_cast<std::size_t>(W) * H, -1);
+  std::vector<int> v(W);
+  std::vector<double> z(W + 1), f(W);
+  for (int r = 0; r < H; ++r) {
+    int k = -1;
+    for (int q = 0; q < W; ++q) {
+      const int fr = col_row[static_cast<std::size_t>(r) * W + q];
+      f[q] = fr < 0 ? inf : static_cast<double>(fr - r) * (fr - r);
+      if (fr < 0) continue;
+      if (k < 0) {
+        k = 0, v[0] = q, z[0] = -inf, z[1] = inf;
+        continue;
+      }
+      double s;
+      for (;;) {
+        s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * q - 2.0 * v[k]);
+        if (s <= z[k] && k > 0) {
+          --k;
+          continue;
+        }
+        break;
+      }
+      ++k, v[k] = q, z[k] = s, z[k + 1] = inf;
+    }
+    if (k < 0) continue;
+    int j = 0;
+    for (int c = 0; c < W; ++c) {
+      while (z[j + 1] < c) ++j;
+      const int q = v[j];
+      out[static_cast<std::size_t>(r) * W + c] = col_row[static_cast<std::size_t>(r) * W + q] * W + q;
+    }
+  }
+  return out;
+}
+
+class ShapeAssemblyController final : public Controller {
+ public:
+  ShapeAssemblyController(const Gains& g, const ShapeLayers& layers, const AgentParams& a)
+      : layers_(layers), agents_(a) {
+    c_e_ = g.at("c_e"), c_ref_ = g.at("c_ref"), c_all_ = g.at("c_all"), c_free_ = g.at("c_free");
+    c_rep_ = g.at("c_rep"), c_align_ = g.at("c_align");
+    safety_ = g.at("safety") != 0.0, safety_gap_ = g.at("safety_gap");
+    if (!(safety_gap_ >= 0)) throw std::invalid_argument("controller 'shape_assembly': safety_gap must be >= 0");
+    const double lag = g.at("lag"), window = g.at("window"), max_cells = g.at("max_window_cells");
+    auto need = [](bool ok, const char* what) {
+      if (!ok) throw std::invalid_argument(std::string("controller 'shape_assembly': ") + what);
+    };
+    need(c_e_ >= 0 && c_all_ >= 0 && c_free_ >= 0 && c_rep_ >= 0 && c_align_ >= 0 && c_ref_ >= 0,
+         "gains must be >= 0");
+    need(lag > 0 && lag <= 1, "lag must be in (0, 1]");
+    need(window >= 0, "window must be >= 0 (0 = r_sense)");
+    need(max_cells >= 1 && max_cells <= 1000, "max_window_cells must be in [1, 1000]");
+    alpha_ = std::min(1.0, lag * a.dt / 0.01);
+    const double l = layers.cellSide();
+    window_ = Window(window > 0 ? window : a.r_sense, l, static_cast<int>(max_cells), layers.width());
+    occupy_ = std::max(1, static_cast<int>(std::floor(std::max(a.r_avoid / 2.0, 2.0 * a.body_radius) / l)));
+    for (int k = 0; k <= kPhiN; ++k) phi_tab_[k] = static_cast<float>(phi(static_cast<double>(k) / kPhiN));
+    buildTargets();
+  }
+
+  std::string_view name() const override { return "shape_assembly"; }
+
+  // eta for each cell: gray cells -> the nearest darker of the 8 neighbours (orthogonal first: a
+  // darker one always exists since delta is a capped chessboard distance); white cells -> the
+  // nearest cell with delta < 1 (exact Euclidean); black cells -> none (xi = 0 switches it off).
+  void buildTargets() {
+    const int W = layers_.width(), H = layers_.height();
+    const auto& d = layers_.deltas();
+    std::vector<std::uint8_t> gray(d.size());
+    for (std::size_t i = 0; i < d.size(); ++i) gray[i] = d[i] < 1.0f;
+    const std::vector<int> near = nearestFeature(gray, W, H);
+    target_.assign(d.size(), -1);
+    static const int kOff[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * W + c;
+        if (d[i] == 0.0f) continue;
+        if (d[i] >= 1.0f) {
+          target_[i] = near[i];
+          continue;
+        }
+        float best = d[i];
+        for (const auto& o : kOff) {
+          const float v = layers_.delta(c + o[0], r + o[1]);
+          if (v < best) best = v, target_[i] = (r + o[1]) * W + (c + o[0]);
+        }
+      }
+  }
+
+  void computeCommands(const SwarmView& view, std::size_t begin, std::size_t end, std::span<Vec2> out) const override {
+    checkView(view, begin, end, out, /*need_target=*/false, /*need_ref_velocity=*/true);
+    thread_local std::vector<std::uint8_t> occ;
+    thread_local std::vector<collision::NearestPoint> obstacles;
+    thread_local std::vector<SafetyConstraint> constraints;
+    occ.resize(window_.boxSize());
+    const int W = layers_.width(), H = layers_.height(), K = layers_.levels();
+    const double l = layers_.cellSide(), ra = agents_.r_avoid, ra2 = ra * ra;
+    const double rw = window_.radius, rw2 = rw * rw;
+    const int half = window_.half, side = window_.side(), stride = window_.stride;
+    const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
+    const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
+    const double contact_obst = agents_.body_radius + safety_gap_;
+    const double near = std::max(ra, safety_ ? contact_agent + 2.0 * vmax * agents_.dt : 0.0), near2 = near * near;
+    const double obstacle_query = std::max(ra, safety_ ? contact_obst + vmax * agents_.dt : 0.0);
+    const double inv_rw2 = 1.0 / rw2;
+    const float* deltas = layers_.deltas().data();
+    FrameCache frames;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec2 p = view.position[i], vi = view.velocity[i];
+      const LayerFrame& frame = frames.get(view.layer_pose[i]);
+      const Vec2 local = frame.toLocal(p);
+      const CellIndex cell = layers_.cellOfLocal(local);
+      const double xi = cell.inside ? layers_.delta(cell.col, cell.row) : 1.0;
+      const auto nb = view.sensed ? view.sensed->of(i) : std::span<const std::uint32_t>{};
+
+      // Entering: c_e xi unit(eta - p) + cdot_i.
+      Vec2 u = c_ref_ * view.reference_velocity[i];
+      if (xi > 0.0) {
+        const int cc = std::clamp(cell.col, 0, W - 1), rr = std::clamp(cell.row, 0, H - 1);
+        const int t = target_[static_cast<std::size_t>(rr) * W + cc];
+        const Vec2 eta = t >= 0 ? layers_.cellCenter(frame, t % W, t / W) : frame.center;
+        u += (c_e_ * xi) * (eta - p).normalized();
+      }
+
+      // Exploration: only when some black cell can lie within r_w (the chessboard distance bounds it).
+      if (cell.inside && (xi * K - 1.0) * l <= rw + l && (c_all_ > 0.0 || c_free_ > 0.0)) {
+        const Vec2 e = local - layers_.cellCenterLocal(cell.col, cell.row);
+        std::fill(occ.begin(), occ.end(), std::uint8_t{0});
+        for (std::uint32_t j : nb) {
+          const CellIndex cj = layers_.cellOf(frame, view.position[j]);
+          const int oc = cj.col - cell.col, orow = cj.row - cell.row;
+          const int a0 = std::max(-half, ceilDiv(oc - occupy_, stride)), a1 = std::min(half, floorDiv(oc + occupy_, stride));
+          const int b0 = std::max(-half, ceilDiv(orow - occupy_, stride)),
+                    b1 = std::min(half, floorDiv(orow + occupy_, stride));
+          for (int b = b0; b <= b1; ++b)
+            for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * side + (a + half)] = 1;
+        }
+        const bool fast = window_.interior(cell.col, cell.row, W, H);
+        const float* base = deltas + static_cast<std::ptrdiff_t>(cell.row) * W + cell.col;
+        const float exf = static_cast<float>(e.x), eyf = static_cast<float>(e.y);
+        const float inv_rw2f = static_cast<float>(inv_rw2);
+        const std::size_t nc = window_.paddedSize();
+        const int* lin = window_.lin.data();
+        const int* box = window_.box.data();
+        const int *wdc = window_.dc.data(), *wdr = window_.dr.data();
+        const float *wdx = window_.dx.data(), *wdy = window_.dy.data();
+        constexpr std::size_t kL = Window::kLanes;
+        float aax[kL] = {}, aay[kL] = {}, aaw[kL] = {}, afx[kL] = {}, afy[kL] = {}, afw[kL] = {};
+        // Two instantiations: unchecked lookups when the whole window lies in the raster.
+        auto sweep = [&](auto fast_tag) {
+          using Fast = decltype(fast_tag);
+          for (std::size_t k0 = 0; k0 < nc; k0 += kL) {
+            float dq[kL], free[kL];
+            for (std::size_t l = 0; l < kL; ++l) {
+              const std::size_t k = k0 + l;
+              dq[l] = Fast::value ? base[lin[k]] : layers_.delta(cell.col + wdc[k], cell.row + wdr[k]);
+              free[l] = occ[box[k]] ? 0.0f : 1.0f;
+            }
+            for (std::size_t l = 0; l < kL; ++l) {
+              const std::size_t k = k0 + l;
+              const float qx = wdx[k] - exf, qy = wdy[k] - eyf, s = (qx * qx + qy * qy) * inv_rw2f;
+              // black cells within r_w only; phi from the table
+              const float w = (dq[l] == 0.0f && s <= 1.0f) ? phiTable(std::min(s, 1.0f)) : 0.0f;
+              const float wf = w * free[l];
+              aax[l] += w * qx, aay[l] += w * qy, aaw[l] += w;
+              afx[l] += wf * qx, afy[l] += wf * qy, afw[l] += wf;
+            }
+          }
+        };
+        if (fast) sweep(std::true_type{});
+        else sweep(std::false_type{});
+        float axf = 0, ayf = 0, awf = 0, fxf = 0, fyf = 0, fwf = 0;
+        for (std::size_t l = 0; l < kL; ++l)
+          axf += aax[l], ayf += aay[l], awf += aaw[l], fxf += afx[l], fyf += afy[l], fwf += afw[l];
+        const double ax = axf, ay = ayf, aw = awf, fx = fxf, fy = fyf, fw = fwf;
+        Vec2 ex;  // layer frame; (rho - p) = sum w (q - p) / sum w
+        if (aw > 0.0) ex += Vec2{ax, ay} * (c_all_ / aw);
+        if (fw > 0.0) ex += Vec2{fx, fy} * (c_free_ / fw);
+        u += frame.rotateToWorld(ex);
+      }
+
+      // Interaction: repulsion from neighbours (and obstacle nearest points) within r_avoid, and
+      // velocity alignment with all sensed neighbours.
+      constexpr double kMinD = 1e-6;
+      Vec2 rep, align;
+      constraints.clear();
+      for (std::uint32_t j : nb) {
+        const Vec2 diff = p - view.position[j];
+        align += view.velocity[j] - vi;
+        const double d2 = diff.squaredNorm();
+        if (d2 >= near2) continue;
+        const double d = std::sqrt(d2);
+        const Vec2 dir = d > 1e-9 ? diff / d : tieDirection(i, j);
+        if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);
+        if (safety_) {
+          const double b = 0.5 * std::max(0.0, d - contact_agent) * inv_dt;
+          if (b < vmax) constraints.push_back({-dir, b});
+        }
+      }
+      if (view.world) {
+        view.world->nearestWithin(p, obstacle_query, obstacles);
+        for (const collision::NearestPoint& o : obstacles) {
+          const Vec2 diff = p - o.point;
+          const double dn = diff.norm();
+          Vec2 dir = dn > 1e-9 ? diff / dn : Vec2{1.0, 0.0};
+          if (o.distance < 0.0) dir = -dir;  // inside: the boundary point is the way out
+          if (o.distance < ra) rep += dir * (ra / std::max(o.distance, kMinD) - 1.0);
+          if (safety_) {
+            const double b = std::max(0.0, o.distance - contact_obst) * inv_dt;
+            if (b < vmax) constraints.push_back({-dir, b});
+          }
+        }
+      }
+      u += c_rep_ * rep;
+      if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;
+
+      // Saturation, then the first-order lag (a convex combination keeps |v| <= v_max).
+      u = saturate(u, agents_.v_max);
+      out[i] = safetyFilter(saturate(alpha_ * u + (1.0 - alpha_) * vi, vmax), constraints);
+    }
+  }
+
+ private:
+  static int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+  static int ceilDiv(int a, int b) { return -floorDiv(-a, b); }
+  // phi by linear interpolation in a table over s = d^2 / r_w^2 in [0, 1] (filled from phi()).
+  float phiTable(float s) const {
+    const float x = s * static_cast<float>(kPhiN);
+    const int k = std::min(static_cast<int>(x), kPhiN - 1);
+    return phi_tab_[k] + (x - static_cast<float>(k)) * (phi_tab_[k + 1] - phi_tab_[k]);
+  }
+  static constexpr int kPhiN = 1024;
+  std::array<float, kPhiN + 1> phi_tab_{};
+
+  // phi(d) = (1 + cos(pi d / r_w)) / 2 as a polynomial in s = d^2 / r_w^2 in [0, 1]: the cosine's
+  // Taylor series in x^2 = pi^2 s, truncated after the s^10 term (error < 1e-8 on [0, 1]).
+  static double phi(double s) {
+    static constexpr auto kC = [] {  // pi^2 / ((2k - 1) 2k), k = 1..10
+      std::array<double, 11> c{};
+      for (int k = 1; k <= 10; ++k) c[k] = std::numbers::pi * std::numbers::pi / ((2.0 * k - 1.0) * (2.0 * k));
+      return c;
+    }();
+    double t = 1.0;  // Horner on 1 - x^2/2! + x^4/4! - ... with x^2 = pi^2 s
+    for (int k = 10; k >= 1; --k) t = 1.0 - t * s * kC[k];
+    return 0.5 * (1.0 + t);
+  }
+
+  ShapeLayers layers_;
+  AgentParams agents_;
+  double c_e_, c_ref_, c_all_, c_free_, c_rep_, c_align_, alpha_ = 0.1, safety_gap_ = 0.02;
+  bool safety_ = true;
+  Window window_;
+  int occupy_ = 1;
+  std::vector<int> target_;
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> makeShapeAssemblyController(const Gains& g, const ShapeLayers& layers,
+                                                        const AgentParams& a) {
+  return std::make_unique<ShapeAssemblyController>(g, layers, a);
+}
+
+}  // namespace swarmform::formation::detail

@@ -1,0 +1,12 @@
+#include "planners/grid_astar_planner.h"
+#include "planners/registry.h"
+
+namespace swarmform::planners {
+
+void registerBuiltinPlanners(PlannerRegistry& registry) {
+  registerGridAStarPlanner(registry);
+  registerStraightPlanner(registry);
+  registerOmplPlanners(registry);
+}
+
+}  // namespace swarmform::planners

@@ -1,0 +1,74 @@
+#pragma once
+// The grid A* core (paper eqs. 19-21), Nav2-smac style: it knows only an OccupancyGrid and a cost
+// rule, nothing of worlds or metres. g is the sum of Euclidean step lengths (1 or sqrt(2) cells),
+// h the Euclidean distance to the goal cell (consistent, so a closed cell is never reopened).
+// Memory is flat arrays sized to the grid, reused across calls; nothing is allocated per node.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "collision/occupancy_grid.h"
+
+namespace swarmform::planners {
+
+using collision::GridCell;
+using collision::OccupancyGrid;
+
+// The cost rule: which moves exist. Step costs are Euclidean in cell units.
+struct GridCostRule {
+  int connectivity = 8;         // 4 or 8
+  // false (MovingAI rule): a diagonal move needs both orthogonal neighbours free, so the path never
+  // squeezes past a blocked corner. true: a diagonal move needs only its target cell free.
+  bool corner_cutting = false;
+};
+
+enum class GridSearchStatus { kFound, kNoPath, kTimeout, kCancelled, kStartBlocked, kGoalBlocked };
+
+struct GridSearchLimits {
+  double time_budget_s = 0.0;                 // <= 0: unlimited
+  const std::atomic<bool>* cancel = nullptr;  // checked every kCheckInterval expansions
+  std::size_t max_expansions = 0;             // 0: unlimited (tests)
+};
+
+struct GridSearchResult {
+  GridSearchStatus status = GridSearchStatus::kNoPath;
+  std::vector<GridCell> cells;  // start ... goal (empty unless kFound)
+  double cost = 0.0;            // cell units
+  std::size_t expansions = 0;
+};
+
+class GridAStar {
+ public:
+  static constexpr std::size_t kCheckInterval = 1024;
+
+  explicit GridAStar(GridCostRule rule = {}) : rule_(rule) {}
+  const GridCostRule& rule() const { return rule_; }
+  void setRule(GridCostRule rule) { rule_ = rule; }
+
+  // Shortest path from start to goal cell. Ties on f go to the larger g (deeper node), then the
+  // lower cell index, so the result is fully deterministic. Throws std::invalid_argument on an empty
+  // or inconsistent grid.
+  GridSearchResult search(const OccupancyGrid& grid, GridCell start, GridCell goal, const GridSearchLimits& limits = {});
+
+  // Drops the reusable buffers (memory back to the system).
+  void release();
+
+ private:
+  struct Node {
+    double g;
+    std::uint32_t parent;
+    std::uint32_t stamp;  // == gen_: open (g valid); == gen_ + 1: closed; anything else: unseen
+  };
+  struct HeapEntry {  // 16 bytes: four children of the 4-ary heap share a cache line or two
+    double f;
+    std::uint64_t tie;  // float bits of g << 32 | ~index (see grid_astar.cpp)
+  };
+
+  GridCostRule rule_;
+  std::vector<Node> nodes_;
+  std::vector<HeapEntry> heap_;
+  std::uint32_t gen_ = 0;
+};
+
+}  // namespace swarmform::planners

@@ -1,0 +1,50 @@
+#pragma once
+// The "grid_astar" planner type: a thin adapter from a PlanningSpace to the GridAStar core.
+// With a world it rasterises (per clearance, cached) so that moves between free centres keep the
+// clearance, then plans start -> cell centres -> goal and shortcuts with the world's exact swept-disc
+// test. With a given grid (e.g. a MovingAI map) it plans on that grid as is, in the grid's units.
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "planners/grid_astar.h"
+#include "planners/planner.h"
+#include "planners/registry.h"
+
+namespace swarmform::planners {
+
+struct GridAStarPlannerOptions {
+  double resolution = 0.5;  // m, world mode only: finer = shorter paths through gaps, more cells
+  int connectivity = 8;     // 4 or 8
+  bool corner_cutting = false;
+  bool smooth = true;                    // line-of-sight shortcutting after the search
+  long max_cells = 16L * 1024L * 1024L;  // refuse rasters larger than this (memory ~ 17 bytes/cell)
+};
+
+class GridAStarPlanner : public Planner {
+ public:
+  // Throws std::invalid_argument when the space is unusable (no world/grid, empty bounds, raster
+  // larger than max_cells).
+  GridAStarPlanner(const PlanningSpace& space, GridAStarPlannerOptions options);
+  PlanResult plan(const PlanRequest& request) override;
+  void clear() override;
+
+  // The cell path of the last successful plan() (before smoothing), for tests and the CLI.
+  const std::vector<GridCell>& lastCells() const { return last_cells_; }
+  // The grid searched for the given clearance (the given grid, or the cached raster); builds it.
+  const OccupancyGrid& gridFor(double clearance);
+
+ private:
+  PlanningSpace space_;
+  GridAStarPlannerOptions options_;
+  GridAStar astar_;
+  std::map<double, OccupancyGrid> rasters_;  // by clearance
+  std::vector<GridCell> last_cells_;
+};
+
+// Registers "grid_astar" (resolution, connectivity, corner_cutting, smooth, max_cells).
+void registerGridAStarPlanner(PlannerRegistry& registry);
+// Registers "straight": the segment start -> goal with no obstacle knowledge (baseline).
+void registerStraightPlanner(PlannerRegistry& registry);
+
+}  // namespace swarmform::planners

@@ -1,0 +1,100 @@
+// Run-time planner plugins (issue 3): dlopen a shared library and call its entry point
+//   extern "C" int swarmform_register_planners(swarmform::planners::PlannerRegistry* registry);
+// The plugin calls registry->add(...) (and may use any other swarmform symbol the host executable
+// exports: swarmform and test_planners are linked with ENABLE_EXPORTS). See docs/plugins.md.
+//
+// Registration is transactional: the entry point fills a scratch registry, and its types are copied
+// into the real one only when the entry point succeeded and no type id collides. A failed plugin thus
+// leaves the registry untouched and is unloaded again. A loaded plugin is never unloaded: its
+// factories live in its code.
+#include <dlfcn.h>
+
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "planners/registry.h"
+
+namespace swarmform::planners {
+
+namespace {
+
+using EntryPoint = int (*)(PlannerRegistry*);
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error(oneLine("plugin " + path + ": " + what));
+}
+
+std::string dlErrorText() {
+  const char* e = dlerror();
+  return e != nullptr ? e : "unknown dlopen error";
+}
+
+}  // namespace
+
+void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry) {
+  if (path.empty()) fail(path, "empty plugin path (expected PATH.so)");
+  dlerror();  // clear any stale error
+  // RTLD_NOW: an unresolved symbol fails here, with dlerror naming it, instead of crashing later.
+  // RTLD_LOCAL: two plugins may define the same internal names.
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) fail(path, "cannot load: " + dlErrorText());
+
+  dlerror();
+  void* symbol = dlsym(handle, SWARMFORM_PLUGIN_ENTRY_POINT);
+  if (symbol == nullptr) {
+    const std::string err = dlErrorText();
+    dlclose(handle);
+    fail(path, std::string("no entry point ") + SWARMFORM_PLUGIN_ENTRY_POINT +
+                   " (expected extern \"C\" int " SWARMFORM_PLUGIN_ENTRY_POINT
+                   "(swarmform::planners::PlannerRegistry*)): " +
+                   err);
+  }
+  const auto entry = reinterpret_cast<EntryPoint>(symbol);
+
+  std::string error;
+  {
+    PlannerRegistry scratch;
+    int rc = 0;
+    try {
+      rc = entry(&scratch);
+    } catch (const std::exception& e) {
+      error = std::string("entry point ") + SWARMFORM_PLUGIN_ENTRY_POINT + " threw: " + e.what();
+    } catch (...) {
+      error = std::string("entry point ") + SWARMFORM_PLUGIN_ENTRY_POINT + " threw a non-standard exception";
+    }
+    if (error.empty() && rc != 0)
+      error = std::string("entry point ") + SWARMFORM_PLUGIN_ENTRY_POINT + " returned " + std::to_string(rc) +
+              " (expected 0)";
+    if (error.empty() && scratch.all().empty()) error = "registered no planner type";
+    if (error.empty()) {
+      for (const auto& [id, type] : scratch.all())
+        if (registry.find(id) != nullptr) {
+          error = "planner type '" + id + "' is already registered";
+          break;
+        }
+    }
+    if (error.empty()) {
+      for (const auto& [id, type] : scratch.all()) {
+        if (!type.factory) {
+          error = "planner type '" + id + "' has no factory";
+          break;
+        }
+      }
+    }
+    if (error.empty()) {
+      for (const auto& [id, type] : scratch.all()) registry.add(type);
+      return;  // keep the library loaded for the registry's lifetime (the process)
+    }
+  }  // the scratch registry (and any plugin-made std::function in it) is gone before dlclose
+  dlclose(handle);
+  fail(path, error);
+}
+
+}  // namespace swarmform::planners

@@ -1,0 +1,190 @@
+#include "planners/registry.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarmform::planners {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& items, const char* sep = ", ") {
+  std::string s;
+  for (const auto& item : items) {
+    if (!s.empty()) s += sep;
+    s += item;
+  }
+  return s;
+}
+
+// Full-string numeric parses: "1.5x" or "" are errors, not 1.5 / 0.
+bool parseReal(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parseInt(const std::string& text, long& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end != text.c_str() + text.size() || errno == ERANGE) return false;
+  out = v;
+  return true;
+}
+
+bool parseBool(const std::string& text, bool& out) {
+  if (text == "true" || text == "1" || text == "yes" || text == "on") {
+    out = true;
+    return true;
+  }
+  if (text == "false" || text == "0" || text == "no" || text == "off") {
+    out = false;
+    return true;
+  }
+  return false;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+// --- Params -------------------------------------------------------------------------------------
+
+const std::string& Params::text(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) throw std::invalid_argument("planner parameter '" + name + "' is not set");
+  return it->second;
+}
+
+double Params::real(const std::string& name) const {
+  double v = 0.0;
+  if (!parseReal(text(name), v))
+    throw std::invalid_argument("planner parameter '" + name + "' = '" + text(name) + "' is not a real number");
+  return v;
+}
+
+long Params::integer(const std::string& name) const {
+  long v = 0;
+  if (!parseInt(text(name), v))
+    throw std::invalid_argument("planner parameter '" + name + "' = '" + text(name) + "' is not an integer");
+  return v;
+}
+
+bool Params::boolean(const std::string& name) const {
+  bool v = false;
+  if (!parseBool(text(name), v))
+    throw std::invalid_argument("planner parameter '" + name + "' = '" + text(name) + "' is not a boolean");
+  return v;
+}
+
+// --- PlannerRegistry ----------------------------------------------------------------------------
+
+PlannerRegistry& PlannerRegistry::instance() {
+  // Never destroyed: plugin factories may live in libraries unloaded at exit.
+  static PlannerRegistry* registry = [] {
+    auto* r = new PlannerRegistry;
+    registerBuiltinPlanners(*r);
+    return r;
+  }();
+  return *registry;
+}
+
+void PlannerRegistry::add(PlannerType type) {
+  if (type.type.empty()) throw std::logic_error("planner registry: empty planner type id");
+  if (types_.count(type.type) != 0) throw std::logic_error("planner registry: duplicate planner type '" + type.type + "'");
+  std::string name = type.type;
+  types_.emplace(std::move(name), std::move(type));
+}
+
+const PlannerType* PlannerRegistry::find(const std::string& type) const {
+  const auto it = types_.find(type);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> PlannerRegistry::typeIds() const {
+  std::vector<std::string> ids;
+  ids.reserve(types_.size());
+  for (const auto& [id, type] : types_) ids.push_back(id);
+  return ids;
+}
+
+Params PlannerRegistry::validate(const std::string& type, const ParamValues& values) const {
+  const PlannerType* t = find(type);
+  if (t == nullptr)
+    throw std::invalid_argument("unknown planner type '" + type + "' (valid: " + joined(typeIds()) + ")");
+  const std::string where = "planner type '" + type + "': ";
+
+  for (const auto& [name, value] : values) {
+    bool declared = false;
+    for (const auto& spec : t->params) declared = declared || spec.name == name;
+    if (!declared) {
+      std::vector<std::string> names;
+      for (const auto& spec : t->params) names.push_back(spec.name);
+      throw std::invalid_argument(where + "unknown parameter '" + name + "' (declared: " +
+                                  (names.empty() ? std::string("none") : joined(names)) + ")");
+    }
+  }
+
+  ParamValues out;
+  for (const auto& spec : t->params) {
+    const auto it = values.find(spec.name);
+    std::string value = it == values.end() ? spec.default_value : it->second;
+    const std::string head = where + "parameter '" + spec.name + "' = '" + value + "' ";
+    switch (spec.kind) {
+      case ParamKind::kReal: {
+        double v = 0.0;
+        if (!parseReal(value, v)) throw std::invalid_argument(head + "is not a real number");
+        if (v < spec.min || v > spec.max)
+          throw std::invalid_argument(head + "is out of range [" + formatNumber(spec.min) + ", " +
+                                      formatNumber(spec.max) + "]");
+        break;
+      }
+      case ParamKind::kInt: {
+        long v = 0;
+        if (!parseInt(value, v)) throw std::invalid_argument(head + "is not an integer");
+        if (static_cast<double>(v) < spec.min || static_cast<double>(v) > spec.max)
+          throw std::invalid_argument(head + "is out of range [" + formatNumber(spec.min) + ", " +
+                                      formatNumber(spec.max) + "]");
+        break;
+      }
+      case ParamKind::kBool: {
+        bool v = false;
+        if (!parseBool(value, v)) throw std::invalid_argument(head + "is not a boolean (expected true or false)");
+        value = v ? "true" : "false";
+        break;
+      }
+      case ParamKind::kEnum: {
+        bool ok = false;
+        for (const auto& c : spec.choices) ok = ok || c == value;
+        if (!ok) throw std::invalid_argument(head + "is not one of " + joined(spec.choices, "|"));
+        break;
+      }
+    }
+    out.emplace(spec.name, std::move(value));
+  }
+  return Params(std::move(out));
+}
+
+std::unique_ptr<Planner> PlannerRegistry::create(const std::string& type, const ParamValues& values,
+                                                 const PlanningSpace& space) const {
+  Params params = validate(type, values);
+  const PlannerType* t = find(type);
+  if (!t->factory) throw std::logic_error("planner type '" + type + "' has no factory");
+  if (space.world == nullptr && space.grid == nullptr)
+    throw std::invalid_argument("planner type '" + type + "': the planning space has neither a world nor a grid");
+  return t->factory(space, params);
+}
+
+}  // namespace swarmform::planners

@@ -1,0 +1,699 @@
+#include "sim/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "collision/error.h"
+#include "collision/geometry_registry.h"
+#include "collision/world.h"
+
+namespace swarmform::sim {
+
+using collision::InputError;
+
+std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llround(duration / dt)); }
+
+namespace {
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& item : items) s += (s.empty() ? "" : ", ") + item;
+  return s;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// Reads the YAML tree with the dotted key path of every node, for "file:line: key ..." messages.
+class Reader {
+ public:
+  Reader(std::string file, std::vector<std::pair<std::string, std::string>> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& problem,
+                         const std::string& expected = "") const {
+    for (const auto& [key, value] : overrides_) {
+      if (path == key || path.rfind(key + ".", 0) == 0) {
+        throw InputError("--set " + key + "=" + value, 0, problem, expected);
+      }
+    }
+    throw InputError(file_, line(node), problem, expected);
+  }
+  int line(const YAML::Node& node) const {
+    if (!node.IsDefined()) return 0;
+    const YAML::Mark m = node.Mark();
+    return m.line >= 0 ? m.line + 1 : 0;
+  }
+
+  void requireMap(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsMap()) fail(node, path, path + " is not a mapping", "key: value pairs");
+  }
+  // Unknown keys are errors (a typo must not silently fall back to a default).
+  void checkKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) const {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      bool ok = false;
+      for (const std::string& a : allowed) ok = ok || a == key;
+      if (!ok) {
+        const std::string full = path.empty() ? key : path + "." + key;
+        fail(it->first, full, "unknown key '" + full + "'", "one of: " + joined(allowed));
+      }
+    }
+  }
+  static std::string child(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  double real(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, path, path + " is not a number", "a real number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, path, path + " = '" + n.Scalar() + "' is not a number", "a real number");
+    }
+    if (!std::isfinite(v)) fail(n, path, path + " = '" + n.Scalar() + "' is not finite", "a finite real number");
+    return v;
+  }
+  long long integer(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, path, path + " is not an integer", "a whole number");
+    long long v = 0;
+    try {
+      v = n.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail(n, path, path + " = '" + n.Scalar() + "' is not an integer", "a whole number");
+    }
+    return v;
+  }
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, path, path + " is not a string", "a text value");
+    return n.Scalar();
+  }
+  Vec2 vec2(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, path, path + " is not a point", "[x, y]");
+    return {real(n[0], path + "[0]"), real(n[1], path + "[1]")};
+  }
+
+  // Optional getters: the default when absent.
+  double real(const YAML::Node& map, const std::string& path, const char* key, double def) const {
+    const YAML::Node n = map[key];
+    return n.IsDefined() && !n.IsNull() ? real(n, child(path, key)) : def;
+  }
+  double positive(const YAML::Node& map, const std::string& path, const char* key, double def) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) return def;
+    const double v = real(n, child(path, key));
+    if (!(v > 0.0)) fail(n, child(path, key), child(path, key) + " = " + formatNumber(v) + " is not positive", "> 0");
+    return v;
+  }
+  double nonNegative(const YAML::Node& map, const std::string& path, const char* key, double def) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) return def;
+    const double v = real(n, child(path, key));
+    if (v < 0.0) fail(n, child(path, key), child(path, key) + " = " + formatNumber(v) + " is negative", ">= 0");
+    return v;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::vector<std::pair<std::string, std::string>> overrides_;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(cur);
+  return parts;
+}
+
+bool isIndex(const std::string& s) {
+  if (s.empty() || s.size() > 9) return false;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+  }
+  return true;
+}
+
+// --set key.path=value: the value is parsed as YAML and put into the tree (maps are created).
+std::pair<std::string, std::string> applyOverride(YAML::Node& root, const std::string& kv) {
+  const std::size_t eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set " + kv, 0, "override '" + kv + "' has no key", "key.path=value, e.g. swarm.n=50");
+  }
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + kv, 0, "value '" + value + "' is not valid YAML: " + e.msg, "a YAML scalar or list");
+  }
+  const std::vector<std::string> parts = split(key, '.');
+  for (const std::string& p : parts) {
+    if (p.empty()) throw InputError("--set " + kv, 0, "key '" + key + "' has an empty part", "key.path=value");
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  YAML::Node node;
+  node.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next;
+    if (node.IsSequence()) {
+      if (!isIndex(parts[i]) || std::stoul(parts[i]) >= node.size()) {
+        throw InputError("--set " + kv, 0, "'" + parts[i] + "' is not an index of the list " + parts[i],
+                         "an index below " + std::to_string(node.size()));
+      }
+      next.reset(node[std::stoul(parts[i])]);
+    } else {
+      if (!node[parts[i]].IsDefined() || node[parts[i]].IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(node[parts[i]]);
+    }
+    node.reset(next);
+  }
+  const std::string& last = parts.back();
+  if (node.IsSequence()) {
+    if (!isIndex(last) || std::stoul(last) >= node.size()) {
+      throw InputError("--set " + kv, 0, "'" + last + "' is not an index of the list",
+                       "an index below " + std::to_string(node.size()));
+    }
+    node[std::stoul(last)] = parsed;
+  } else if (node.IsMap()) {
+    node[last] = parsed;
+  } else {
+    throw InputError("--set " + kv, 0, "'" + key + "' goes through a value that is not a mapping", "a key path");
+  }
+  return {key, value};
+}
+
+std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  namespace fs = std::filesystem;
+  const fs::path path(p);
+  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+// Each plugin library is loaded once per process.
+void loadPluginOnce(const std::string& path) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::error_code ec;
+  const std::string key = std::filesystem::weakly_canonical(path, ec).string();
+  if (loaded.count(key)) return;
+  planners::loadPlannerPlugin(path, planners::PlannerRegistry::instance());
+  loaded.insert(key);
+}
+
+void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
+  const YAML::Node sw = root["swarm"];
+  if (!sw.IsDefined() || sw.IsNull()) r.fail(root, "swarm", "missing key 'swarm'", "swarm: {n: ...}");
+  r.requireMap(sw, "swarm");
+  r.checkKeys(sw, "swarm", {"n", "placement", "body_radius", "r_avoid", "r_sense", "v_max", "informed_fraction"});
+  const YAML::Node nn = sw["n"];
+  if (!nn.IsDefined()) r.fail(sw, "swarm.n", "missing key 'swarm.n'", "the number of agents, >= 1");
+  const long long n = r.integer(nn, "swarm.n");
+  if (n < 1) r.fail(nn, "swarm.n", "swarm.n = " + std::to_string(n) + " is too small", "N >= 1");
+  if (static_cast<unsigned long long>(n) > kMaxAgents) {
+    r.fail(nn, "swarm.n", "swarm.n = " + std::to_string(n) + " is absurdly large",
+           "N <= " + std::to_string(kMaxAgents));
+  }
+  s.n = static_cast<std::size_t>(n);
+  s.agents.body_radius = r.positive(sw, "swarm", "body_radius", s.agents.body_radius);
+  s.agents.r_avoid = r.positive(sw, "swarm", "r_avoid", s.agents.r_avoid);
+  s.agents.r_sense = r.positive(sw, "swarm", "r_sense", s.agents.r_sense);
+  s.agents.v_max = r.positive(sw, "swarm", "v_max", s.agents.v_max);
+  if (!(s.agents.r_avoid > 2.0 * s.agents.body_radius)) {
+    r.fail(sw["r_avoid"].IsDefined() ? sw["r_avoid"] : sw, "swarm.r_avoid",
+           "swarm.r_avoid = " + formatNumber(s.agents.r_avoid) + " does not exceed the body diameter " +
+               formatNumber(2.0 * s.agents.body_radius),
+           "r_avoid > 2 * body_radius, or the avoidance cannot keep bodies apart");
+  }
+  if (!(s.agents.r_sense >= s.agents.r_avoid)) {
+    r.fail(sw["r_sense"].IsDefined() ? sw["r_sense"] : sw, "swarm.r_sense",
+           "swarm.r_sense = " + formatNumber(s.agents.r_sense) + " is smaller than r_avoid " +
+               formatNumber(s.agents.r_avoid),
+           "r_sense >= r_avoid: agents must sense what they avoid");
+  }
+  const YAML::Node inf = sw["informed_fraction"];
+  if (inf.IsDefined() && !inf.IsNull()) {
+    s.informed_fraction = r.real(inf, "swarm.informed_fraction");
+    if (!(s.informed_fraction > 0.0 && s.informed_fraction <= 1.0)) {
+      r.fail(inf, "swarm.informed_fraction",
+             "swarm.informed_fraction = " + formatNumber(s.informed_fraction) + " is out of range",
+             "0 < fraction <= 1");
+    }
+  }
+  PlacementSpec& pl = s.placement;
+  pl.center = s.start;
+  pl.min_distance = 2.0 * s.agents.body_radius + 0.4;
+  const YAML::Node p = sw["placement"];
+  if (p.IsDefined() && !p.IsNull()) {
+    r.requireMap(p, "swarm.placement");
+    r.checkKeys(p, "swarm.placement", {"type", "center", "radius", "spacing", "size", "min_distance"});
+    if (p["type"].IsDefined()) pl.type = r.text(p["type"], "swarm.placement.type");
+    if (pl.type != "disc" && pl.type != "grid" && pl.type != "random_box") {
+      r.fail(p["type"], "swarm.placement.type", "unknown placement type '" + pl.type + "'", "disc, grid or random_box");
+    }
+    if (p["center"].IsDefined()) pl.center = r.vec2(p["center"], "swarm.placement.center");
+    pl.radius = r.nonNegative(p, "swarm.placement", "radius", 0.0);
+    pl.spacing = r.positive(p, "swarm.placement", "spacing", pl.spacing);
+    if (p["size"].IsDefined()) {
+      pl.size = r.vec2(p["size"], "swarm.placement.size");
+      if (!(pl.size.x > 0.0 && pl.size.y > 0.0)) {
+        r.fail(p["size"], "swarm.placement.size", "swarm.placement.size is not positive", "[width > 0, height > 0]");
+      }
+    }
+    pl.min_distance = r.positive(p, "swarm.placement", "min_distance", pl.min_distance);
+  }
+  if (!(pl.min_distance > 2.0 * s.agents.body_radius)) {
+    r.fail(p.IsDefined() ? p : sw, "swarm.placement.min_distance",
+           "swarm.placement.min_distance = " + formatNumber(pl.min_distance) + " lets bodies overlap at t = 0",
+           "min_distance > 2 * body_radius");
+  }
+  if (pl.type == "grid" && !(pl.spacing > 2.0 * s.agents.body_radius)) {
+    r.fail(p, "swarm.placement.spacing", "grid spacing " + formatNumber(pl.spacing) + " lets bodies overlap",
+           "spacing > 2 * body_radius");
+  }
+}
+
+void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
+  const YAML::Node sh = root["shape"];
+  if (!sh.IsDefined() || sh.IsNull())
+    r.fail(root, "shape", "missing key 'shape'", "shape: {file: IMAGE} or {polygon: ...}");
+  r.requireMap(sh, "shape");
+  r.checkKeys(sh, "shape", {"file", "polygon", "resolution", "K", "heading", "placement"});
+  ShapeSpec& spec = s.shape;
+  if (sh["K"].IsDefined()) {
+    const long long k = r.integer(sh["K"], "shape.K");
+    if (k < 1 || k > 1000)
+      r.fail(sh["K"], "shape.K", "shape.K = " + std::to_string(k) + " is out of range", "1 <= K <= 1000");
+    spec.K = static_cast<int>(k);
+  }
+  spec.heading = r.real(sh, "shape", "heading", 0.0);
+  if (sh["placement"].IsDefined()) {
+    spec.placement = r.text(sh["placement"], "shape.placement");
+    if (spec.placement != "goal" && spec.placement != "travel" && spec.placement != "auto") {
+      r.fail(sh["placement"], "shape.placement", "unknown shape placement '" + spec.placement + "'",
+             "goal, travel or auto");
+    }
+  }
+  const YAML::Node file = sh["file"], poly = sh["polygon"];
+  if (file.IsDefined() == poly.IsDefined()) {
+    r.fail(sh, "shape", "shape needs exactly one of 'file' and 'polygon'", "shape.file: IMAGE or shape.polygon: rings");
+  }
+  if (file.IsDefined()) {
+    spec.file = resolvePath(s.base_dir, r.text(file, "shape.file"));
+    try {
+      spec.raster = formation::loadShapeFile(spec.file);
+    } catch (const InputError& e) {
+      r.fail(file, "shape.file", std::string("shape.file: ") + e.what());
+    } catch (const std::exception& e) {
+      r.fail(file, "shape.file", std::string("shape.file: cannot read '") + spec.file + "': " + e.what(),
+             "a P2/P5 PGM or PNG image");
+    }
+  } else {
+    if (!poly.IsSequence() || poly.size() == 0)
+      r.fail(poly, "shape.polygon", "shape.polygon is not a list", "[[x, y], ...] or a list of rings");
+    const bool one_ring = poly[0].IsSequence() && poly[0].size() == 2 && poly[0][0].IsScalar();
+    std::vector<YAML::Node> rings;
+    if (one_ring) {
+      rings.push_back(poly);
+    } else {
+      for (std::size_t i = 0; i < poly.size(); ++i) rings.push_back(poly[i]);
+    }
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      const std::string path = "shape.polygon" + (one_ring ? std::string() : "[" + std::to_string(k) + "]");
+      if (!rings[k].IsSequence() || rings[k].size() < 3)
+        r.fail(rings[k], path, path + " has fewer than 3 vertices", "a ring of >= 3 [x, y] points");
+      std::vector<Vec2> ring;
+      for (std::size_t i = 0; i < rings[k].size(); ++i)
+        ring.push_back(r.vec2(rings[k][i], path + "[" + std::to_string(i) + "]"));
+      spec.polygon.push_back(std::move(ring));
+    }
+    double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300;
+    for (const Vec2& v : spec.polygon[0]) {
+      min_x = std::min(min_x, v.x);
+      max_x = std::max(max_x, v.x);
+      min_y = std::min(min_y, v.y);
+      max_y = std::max(max_y, v.y);
+    }
+    const double extent = std::max(max_x - min_x, max_y - min_y);
+    spec.polygon_resolution = r.positive(sh, "shape", "resolution", extent > 0.0 ? extent / 100.0 : 1.0);
+    if (extent / spec.polygon_resolution > 4000.0) {
+      r.fail(sh["resolution"], "shape.resolution", "shape.resolution makes a raster over 4000 cells wide",
+             "resolution >= extent / 4000");
+    }
+    try {
+      spec.raster = formation::rasterizePolygon(spec.polygon, spec.polygon_resolution, r.file() + ": shape.polygon");
+    } catch (const InputError& e) {
+      r.fail(poly, "shape.polygon", std::string("shape.polygon: ") + e.what());
+    }
+  }
+  if (spec.raster.blackCount() == 0) {
+    r.fail(file.IsDefined() ? file : poly, "shape", "the shape has no black pixels", "at least one black cell");
+  }
+}
+
+// controller: {name, gains: {...} (for the selected controller), <controller name>: {...} (a gain set
+// per controller, used when that controller is selected, so --controller can switch between tuned sets)}.
+void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
+  const YAML::Node c = root["controller"];
+  if (!c.IsDefined() || c.IsNull()) return;
+  r.requireMap(c, "controller");
+  std::vector<std::string> keys{"name", "gains"}, names;
+  for (const formation::ControllerType& t : formation::controllerTypes()) {
+    keys.push_back(t.name);
+    names.push_back(t.name);
+  }
+  r.checkKeys(c, "controller", keys);
+  if (c["name"].IsDefined()) s.controller = r.text(c["name"], "controller.name");
+  const formation::ControllerType* type = nullptr;
+  for (const formation::ControllerType& t : formation::controllerTypes()) {
+    if (t.name == s.controller) type = &t;
+  }
+  if (!type) r.fail(c["name"], "controller.name", "unknown controller '" + s.controller + "'", "one of: " + joined(names));
+  auto readGains = [&](const YAML::Node& g, const std::string& path, const formation::ControllerType& t,
+                       formation::Gains* into) {
+    if (!g.IsDefined() || g.IsNull()) return;
+    r.requireMap(g, path);
+    std::vector<std::string> gain_names;
+    for (const formation::GainSpec& spec : t.gains) gain_names.push_back(spec.name);
+    r.checkKeys(g, path, gain_names);
+    for (auto it = g.begin(); it != g.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      const double v = r.real(it->second, path + "." + key);
+      if (into) (*into)[key] = v;
+    }
+  };
+  // Every per-controller set is validated (a typo in an unused set is still an error).
+  for (const formation::ControllerType& t : formation::controllerTypes()) {
+    readGains(c[t.name], "controller." + t.name, t, t.name == s.controller ? &s.gains : nullptr);
+  }
+  readGains(c["gains"], "controller.gains", *type, &s.gains);
+}
+
+// False (with the message parts) when `id` is neither a declared instance nor a registered type.
+bool plannerIdProblem(const Scenario& s, const std::string& id, std::string& problem, std::string& expected) {
+  const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
+  std::vector<std::string> valid;
+  for (const planners::PlannerInstance& inst : s.planner.instances) {
+    if (inst.id == id) return true;
+    valid.push_back(inst.id);
+  }
+  if (reg.find(id)) return true;
+  for (const std::string& t : reg.typeIds()) valid.push_back(t);
+  problem = "unknown planner '" + id + "'";
+  expected = "one of: " + joined(valid);
+  return false;
+}
+
+void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
+  PlannerSpec& ps = s.planner;
+  const YAML::Node p = root["planner"];
+  YAML::Node id_node;
+  // Built-in instance: `astar` is the paper's grid A* with its defaults.
+  ps.instances.push_back({"astar", "grid_astar", {}});
+  if (p.IsDefined() && !p.IsNull()) {
+    r.requireMap(p, "planner");
+    r.checkKeys(p, "planner", {"id", "clearance", "time_budget_s", "instances"});
+    if (p["id"].IsDefined()) {
+      id_node.reset(p["id"]);
+      ps.id = r.text(p["id"], "planner.id");
+    }
+    ps.clearance = r.nonNegative(p, "planner", "clearance", -1.0);
+    ps.time_budget_s = r.positive(p, "planner", "time_budget_s", ps.time_budget_s);
+    const YAML::Node inst = p["instances"];
+    if (inst.IsDefined() && !inst.IsNull()) {
+      r.requireMap(inst, "planner.instances");
+      for (auto it = inst.begin(); it != inst.end(); ++it) {
+        const std::string id = it->first.Scalar();
+        const std::string path = "planner.instances." + id;
+        const YAML::Node body = it->second;
+        r.requireMap(body, path);
+        if (!body["type"].IsDefined())
+          r.fail(body, path + ".type", "missing key '" + path + ".type'", "a planner type id");
+        planners::PlannerInstance pi{id, r.text(body["type"], path + ".type"), {}};
+        for (auto kv = body.begin(); kv != body.end(); ++kv) {
+          const std::string key = kv->first.Scalar();
+          if (key == "type") continue;
+          pi.params[key] = r.text(kv->second, path + "." + key);
+        }
+        const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
+        if (!reg.find(pi.type)) {
+          r.fail(body["type"], path + ".type", "unknown planner type '" + pi.type + "'",
+                 "one of: " + joined(reg.typeIds()));
+        }
+        try {
+          reg.validate(pi.type, pi.params);
+        } catch (const std::invalid_argument& e) {
+          r.fail(body, path, path + ": " + e.what());
+        }
+        bool replaced = false;
+        for (planners::PlannerInstance& existing : ps.instances) {
+          if (existing.id == id) {
+            existing = pi;
+            replaced = true;
+          }
+        }
+        if (!replaced) ps.instances.push_back(std::move(pi));
+      }
+    }
+  }
+  std::string problem, expected;
+  if (!plannerIdProblem(s, ps.id, problem, expected)) {
+    r.fail(id_node.IsDefined() ? id_node : (p.IsDefined() ? p : root), "planner.id", problem, expected);
+  }
+  selectPlanner(s, ps.id);
+}
+
+Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
+  if (!root.IsDefined() || root.IsNull()) throw InputError(r.file(), 0, "the scenario is empty", "a YAML mapping");
+  r.requireMap(root, "");
+  r.checkKeys(root, "",
+              {"name", "seed", "map", "obstacles", "start", "goal", "swarm", "dt", "duration", "record_every", "shape",
+               "controller", "reference", "planner", "plugins", "success"});
+  if (root["name"].IsDefined()) s.name = r.text(root["name"], "name");
+  if (root["seed"].IsDefined()) {
+    const long long seed = r.integer(root["seed"], "seed");
+    if (seed < 0) r.fail(root["seed"], "seed", "seed = " + std::to_string(seed) + " is negative", "an integer >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  // map
+  const YAML::Node map = root["map"];
+  if (!map.IsDefined() || map.IsNull())
+    r.fail(root, "map", "missing key 'map'", "map: {bounds: [min_x, min_y, max_x, max_y]}");
+  r.requireMap(map, "map");
+  r.checkKeys(map, "map", {"bounds"});
+  const YAML::Node b = map["bounds"];
+  if (!b.IsDefined()) r.fail(map, "map.bounds", "missing key 'map.bounds'", "[min_x, min_y, max_x, max_y]");
+  if (!b.IsSequence() || b.size() != 4)
+    r.fail(b, "map.bounds", "map.bounds is not a list of 4 numbers", "[min_x, min_y, max_x, max_y]");
+  s.bounds = {r.real(b[0], "map.bounds[0]"), r.real(b[1], "map.bounds[1]"), r.real(b[2], "map.bounds[2]"),
+              r.real(b[3], "map.bounds[3]")};
+  if (!(s.bounds.max_x > s.bounds.min_x && s.bounds.max_y > s.bounds.min_y)) {
+    r.fail(b, "map.bounds", "map.bounds is empty", "min_x < max_x and min_y < max_y");
+  }
+  // start, goal
+  for (const char* key : {"start", "goal"}) {
+    const YAML::Node n = root[key];
+    if (!n.IsDefined()) r.fail(root, key, std::string("missing key '") + key + "'", "[x, y] in metres");
+    (std::string(key) == "start" ? s.start : s.goal) = r.vec2(n, key);
+  }
+  // time
+  s.dt = r.real(root, "", "dt", s.dt);
+  if (!(s.dt > 0.0)) r.fail(root["dt"], "dt", "dt = " + formatNumber(s.dt) + " is not positive", "dt > 0 seconds");
+  s.duration = r.real(root, "", "duration", s.duration);
+  if (!(s.duration > 0.0)) {
+    r.fail(root["duration"], "duration", "duration = " + formatNumber(s.duration) + " is not positive",
+           "duration > 0 seconds");
+  }
+  if (s.duration / s.dt > static_cast<double>(kMaxSteps)) {
+    r.fail(root["duration"], "duration", "duration / dt = " + formatNumber(s.duration / s.dt) + " steps is too many",
+           "at most " + std::to_string(kMaxSteps) + " steps");
+  }
+  if (s.steps() < 1) r.fail(root["duration"], "duration", "duration is shorter than one step dt", "duration >= dt");
+  if (root["record_every"].IsDefined()) {
+    const long long re = r.integer(root["record_every"], "record_every");
+    if (re < 1)
+      r.fail(root["record_every"], "record_every", "record_every = " + std::to_string(re) + " is too small",
+             ">= 1 step");
+    s.record_every = static_cast<int>(std::min<long long>(re, 1'000'000'000));
+  }
+  s.agents.dt = s.dt;
+
+  // plugins first: they may add planner types the planner section names.
+  const YAML::Node plugins = root["plugins"];
+  if (plugins.IsDefined() && !plugins.IsNull()) {
+    if (!plugins.IsSequence()) r.fail(plugins, "plugins", "plugins is not a list", "[path/to/plugin.so, ...]");
+    for (std::size_t i = 0; i < plugins.size(); ++i) {
+      const std::string path = resolvePath(s.base_dir, r.text(plugins[i], "plugins[" + std::to_string(i) + "]"));
+      try {
+        loadPluginOnce(path);
+      } catch (const std::exception& e) {
+        r.fail(plugins[i], "plugins", e.what(), "a swarmform planner plugin library");
+      }
+      s.plugins.push_back(path);
+    }
+  }
+
+  parseSwarm(r, root, s);
+  parseShape(r, root, s);
+  parseController(r, root, s);
+  parsePlanner(r, root, s);
+
+  // reference
+  const YAML::Node ref = root["reference"];
+  if (ref.IsDefined() && !ref.IsNull()) {
+    r.requireMap(ref, "reference");
+    r.checkKeys(ref, "reference", {"speed", "lookahead_steps", "informed_gain", "consensus_fraction"});
+    s.reference.speed = r.positive(ref, "reference", "speed", s.reference.speed);
+    if (ref["lookahead_steps"].IsDefined()) {
+      const long long m = r.integer(ref["lookahead_steps"], "reference.lookahead_steps");
+      if (m < 0 || m > 100'000'000)
+        r.fail(ref["lookahead_steps"], "reference.lookahead_steps", "reference.lookahead_steps is out of range",
+               "0 <= m <= 1e8");
+      s.reference.lookahead_steps = static_cast<int>(m);
+    }
+    s.reference.informed_gain = r.real(ref, "reference", "informed_gain", s.reference.informed_gain);
+    if (!(s.reference.informed_gain >= 0.0 && s.reference.informed_gain <= 1.0)) {
+      r.fail(ref["informed_gain"], "reference.informed_gain", "reference.informed_gain is out of range",
+             "0 <= gain <= 1");
+    }
+    s.reference.consensus_fraction = r.real(ref, "reference", "consensus_fraction", s.reference.consensus_fraction);
+    if (!(s.reference.consensus_fraction > 0.0 && s.reference.consensus_fraction <= 1.0)) {
+      r.fail(ref["consensus_fraction"], "reference.consensus_fraction", "reference.consensus_fraction is out of range",
+             "0 < fraction <= 1 (eps < 1 / d_max)");
+    }
+  }
+  // success
+  const YAML::Node suc = root["success"];
+  if (suc.IsDefined() && !suc.IsNull()) {
+    r.requireMap(suc, "success");
+    r.checkKeys(suc, "success", {"entering", "coverage", "within_s"});
+    s.success.entering = r.real(suc, "success", "entering", s.success.entering);
+    s.success.coverage = r.real(suc, "success", "coverage", s.success.coverage);
+    s.success.within_s = r.real(suc, "success", "within_s", s.success.within_s);
+  }
+
+  // obstacles (each entry through the geometry registry)
+  const YAML::Node obs = root["obstacles"];
+  if (obs.IsDefined() && !obs.IsNull()) {
+    if (!obs.IsSequence()) r.fail(obs, "obstacles", "obstacles is not a list", "a list of {type: ..., ...} entries");
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const std::string label = "obstacles[" + std::to_string(i) + "]";
+      if (!obs[i].IsMap()) r.fail(obs[i], label, label + " is not a mapping", "{type: point, position: [x, y]}");
+      try {
+        collision::buildObstacles(obs[i], collision::GeometrySource{r.file(), s.base_dir, label}, s.obstacles);
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& e) {
+        r.fail(obs[i], label, label + ": " + e.what());
+      }
+    }
+  }
+  collision::ObstacleWorld world;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    try {
+      world.add(s.obstacles[i]);
+    } catch (const std::exception& e) {
+      r.fail(obs, "obstacles", "obstacle '" + s.obstacles[i].name + "': " + e.what(), "a valid obstacle");
+    }
+  }
+  for (const char* key : {"start", "goal"}) {
+    const Vec2 p = std::string(key) == "start" ? s.start : s.goal;
+    const std::string where = std::string(key) + " (" + formatNumber(p.x) + ", " + formatNumber(p.y) + ")";
+    if (!s.bounds.contains(p)) r.fail(root[key], key, where + " is outside the map", "a point inside map.bounds");
+    if (!world.empty()) {
+      const collision::NearestPoint np = world.nearest(p);
+      if (np.distance <= s.agents.body_radius) {
+        const std::string name = np.obstacle < s.obstacles.size() ? s.obstacles[np.obstacle].name : "an obstacle";
+        r.fail(root[key], key,
+               where + " is inside obstacle " + name + " (distance " + formatNumber(np.distance) + " m)",
+               "a point farther than body_radius " + formatNumber(s.agents.body_radius) + " m from every obstacle");
+      }
+    }
+  }
+  if (!root["swarm"]["placement"]["center"].IsDefined()) s.placement.center = s.start;
+  return s;
+}
+
+Scenario loadFromNode(YAML::Node root, const std::string& file, const std::string& base_dir,
+                      const std::vector<std::string>& overrides) {
+  std::vector<std::pair<std::string, std::string>> applied;
+  for (const std::string& kv : overrides) applied.push_back(applyOverride(root, kv));
+  Reader reader(file, applied);
+  Scenario s;
+  s.file = file;
+  s.base_dir = base_dir;
+  try {
+    return parseRoot(root, reader, std::move(s));
+  } catch (const InputError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + e.msg);
+  }
+}
+
+}  // namespace
+
+void selectPlanner(Scenario& s, const std::string& id) {
+  PlannerSpec& ps = s.planner;
+  for (const planners::PlannerInstance& inst : ps.instances) {
+    if (inst.id == id) {
+      ps.id = id;
+      ps.type = inst.type;
+      ps.params = inst.params;
+      return;
+    }
+  }
+  const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
+  if (reg.find(id)) {
+    ps.id = id;
+    ps.type = id;
+    ps.params.clear();
+    return;
+  }
+  std::string problem, expected;
+  plannerIdProblem(s, id, problem, expected);
+  throw InputError(s.file, 0, problem, expected);
+}
+
+Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
+                                const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + e.msg, "a YAML mapping");
+  }
+  return loadFromNode(root, file, base_dir, overrides);
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the scenario file", "a readable YAML file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "cannot read the scenario file", "a readable YAML file");
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return loadScenarioFromString(text.str(), path, base, overrides);
+}
+
+}  // namespace swarmform::sim

@@ -1,0 +1,117 @@
+#pragma once
+// A scenario: everything one run needs, read from YAML (schema and defaults: docs/scenario.md).
+// loadScenario() validates everything it can before anything big is allocated, so bad input is one
+// line "file:line: what is wrong (expected ...)" (collision::InputError) and never a crash later.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "collision/obstacle.h"
+#include "collision/vec2.h"
+#include "formation/controller.h"
+#include "formation/shape_raster.h"
+#include "planners/registry.h"
+
+namespace swarmform::sim {
+
+using collision::Vec2;
+
+// Initial placement of the agents around `center` (default: the scenario's start).
+struct PlacementSpec {
+  std::string type = "disc";  // disc | grid | random_box
+  Vec2 center;                // filled with `start` when the key is absent
+  // disc: uniform in a disc of this radius (m); <= 0 (default): chosen from N and min_distance so the
+  // agents fill about a third of the disc (0.9 * min_distance * sqrt(N)).
+  double radius = 0.0;
+  double spacing = 1.0;  // grid: distance between grid points (m), rows of ceil(sqrt(N))
+  Vec2 size{0.0, 0.0};   // random_box: width, height (m); 0: square of side 1.6 * min_distance * sqrt(N)
+  // Minimum centre distance between two agents at t = 0 (m); default 2 * body_radius + 0.4. Random
+  // placements resample (deterministically) until every agent keeps it and keeps
+  // max(body_radius, min_distance / 2) from every obstacle and stays inside the map.
+  double min_distance = 0.0;
+};
+
+struct ShapeSpec {
+  std::string file;                        // image (PGM/PNG), resolved against the scenario's folder
+  std::vector<std::vector<Vec2>> polygon;  // or inline rings (outer, then holes), any unit
+  double polygon_resolution = 0.0;         // cell side for the polygon, same unit; <= 0: extent / 100
+  int K = 30;                              // gray levels (eq. 1)
+  double heading = 0.0;                    // rad, layer orientation (reference value)
+  // goal: the layer waits at the goal (end of the path); travel: it rides on each agent's reference
+  // estimate (and the heading is negotiated); auto: goal for the paper law, travel for shape_assembly.
+  std::string placement = "auto";
+  formation::ShapeRaster raster;  // loaded/rasterised by loadScenario
+};
+
+// The formation reference moving along the planned path (DESIGN §4.4).
+struct ReferenceSpec {
+  double speed = 3.5;               // m/s along the path (arc length per second)
+  int lookahead_steps = 100;        // m of eq. 14: the carrot is speed * dt * m metres ahead on the path
+  double informed_gain = 0.1;       // per step: an informed agent's estimate x += gain * (ref - x)
+  double consensus_fraction = 0.9;  // eps = fraction / (d_max + 1) (< 1 / d_max, eq. 10)
+};
+
+struct PlannerSpec {
+  std::string id = "astar";      // an instance id from `instances`, or a planner type id with defaults
+  std::string type;              // resolved type
+  planners::ParamValues params;  // resolved instance parameters (defaults come from the type)
+  double clearance = -1.0;       // m, every path point keeps it from obstacles; < 0: r_avoid
+  double time_budget_s = 5.0;
+  // All instances declared by the scenario (id -> type + params), for the benchmark.
+  std::vector<planners::PlannerInstance> instances;
+};
+
+struct SuccessSpec {
+  double entering = 0.95;  // thresholds both rates must reach ...
+  double coverage = 0.95;
+  double within_s = -1.0;  // ... by this time (s); < 0: by the end of the run
+};
+
+struct Scenario {
+  std::string file;      // the scenario file as given ("" for an in-memory scenario)
+  std::string base_dir;  // relative paths resolve against this folder
+  std::string name = "scenario";
+  std::uint64_t seed = 1;  // master seed; every random stream derives from it (see sim/rng.h)
+
+  collision::Bounds bounds{0.0, 0.0, 50.0, 50.0};  // map: {bounds: [min_x, min_y, max_x, max_y]} (m)
+  std::vector<collision::Obstacle> obstacles;
+  Vec2 start{10.0, 10.0};
+  Vec2 goal{40.0, 40.0};
+
+  std::size_t n = 30;  // swarm.n
+  PlacementSpec placement;
+  formation::AgentParams agents;   // body_radius, r_avoid, r_sense, v_max; agents.dt = dt
+  double informed_fraction = 0.2;  // ceil(N * fraction) informed agents
+
+  double dt = 0.01;        // s
+  double duration = 20.0;  // s
+  int record_every = 10;   // steps between recorded rows (metrics.csv, trajectories.csv)
+
+  ShapeSpec shape;
+  std::string controller = "paper";
+  formation::Gains gains;  // only the ones given; the controller fills defaults
+  ReferenceSpec reference;
+  PlannerSpec planner;
+  std::vector<std::string> plugins;  // resolved paths of planner plugins (loaded by loadScenario)
+  SuccessSpec success;
+
+  std::size_t steps() const;  // round(duration / dt)
+};
+
+// Refused before allocating anything (DESIGN §6: "N absurdly large").
+inline constexpr std::size_t kMaxAgents = 10'000'000;
+inline constexpr std::size_t kMaxSteps = 100'000'000;
+
+// Reads and validates a scenario file. `overrides` are "dotted.key=value" strings (--set), applied to
+// the YAML tree before validation; value is parsed as YAML ("[1, 2]" is a list). Throws
+// collision::InputError (one line, file:line) on any bad input.
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from YAML text (`file` is used for messages and `base_dir` for relative paths).
+Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
+                                const std::vector<std::string>& overrides = {});
+
+// Applies the (already validated) planner id: instance or type. Throws InputError listing valid ids.
+void selectPlanner(Scenario& scenario, const std::string& id);
+
+}  // namespace swarmform::sim

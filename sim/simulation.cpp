@@ -1,0 +1,518 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "collision/error.h"
+#include "collision/world.h"
+#include "formation/negotiation.h"
+#include "planners/registry.h"
+#include "sim/rng.h"
+
+namespace swarmform::sim {
+
+using collision::InputError;
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// Rejection sampler with a dense grid of cells of side d / sqrt(2): two points in one cell would be
+// closer than d, so each cell holds at most one point and a check looks at 5 x 5 cells.
+class PoissonGrid {
+ public:
+  PoissonGrid(collision::Bounds region, double d) : region_(region), d_(d) {
+    cell_ = d / std::numbers::sqrt2;
+    w_ = static_cast<std::size_t>(std::floor(region.width() / cell_)) + 1;
+    h_ = static_cast<std::size_t>(std::floor(region.height() / cell_)) + 1;
+    cells_.assign(w_ * h_, -1);
+  }
+  bool fits(Vec2 p, const std::vector<Vec2>& pts) const {
+    const long cx = cellX(p), cy = cellY(p);
+    for (long y = cy - 2; y <= cy + 2; ++y) {
+      if (y < 0 || y >= static_cast<long>(h_)) continue;
+      for (long x = cx - 2; x <= cx + 2; ++x) {
+        if (x < 0 || x >= static_cast<long>(w_)) continue;
+        const int k = cells_[static_cast<std::size_t>(y) * w_ + x];
+        if (k >= 0 && (pts[static_cast<std::size_t>(k)] - p).squaredNorm() < d_ * d_) return false;
+      }
+    }
+    return true;
+  }
+  void insert(Vec2 p, int k) { cells_[static_cast<std::size_t>(cellY(p)) * w_ + cellX(p)] = k; }
+
+ private:
+  long cellX(Vec2 p) const {
+    return std::clamp(static_cast<long>((p.x - region_.min_x) / cell_), 0L, static_cast<long>(w_) - 1);
+  }
+  long cellY(Vec2 p) const {
+    return std::clamp(static_cast<long>((p.y - region_.min_y) / cell_), 0L, static_cast<long>(h_) - 1);
+  }
+  collision::Bounds region_;
+  double d_, cell_;
+  std::size_t w_, h_;
+  std::vector<int> cells_;
+};
+
+int placementLine(const Scenario&) { return 0; }
+
+}  // namespace
+
+std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld& world, std::size_t* resamples) {
+  const PlacementSpec& pl = s.placement;
+  const std::size_t n = s.n;
+  const double d = pl.min_distance;
+  const double body = s.agents.body_radius;
+  const double obstacle_gap = std::max(body, d / 2.0);
+  const std::string where = "swarm.placement (" + pl.type + ")";
+  auto inMap = [&](Vec2 p) {
+    return p.x - body >= s.bounds.min_x && p.x + body <= s.bounds.max_x && p.y - body >= s.bounds.min_y &&
+           p.y + body <= s.bounds.max_y;
+  };
+  auto clearOfObstacles = [&](Vec2 p) { return world.empty() || world.nearest(p).distance >= obstacle_gap; };
+  std::vector<Vec2> pts;
+  pts.reserve(n);
+  std::size_t rejected = 0;
+
+  if (pl.type == "grid") {
+    const auto cols = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+    const std::size_t rows = (n + cols - 1) / cols;
+    const Vec2 origin = pl.center - Vec2{(static_cast<double>(cols) - 1.0) * pl.spacing / 2.0,
+                                         (static_cast<double>(rows) - 1.0) * pl.spacing / 2.0};
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 p =
+          origin + Vec2{static_cast<double>(k % cols) * pl.spacing, static_cast<double>(k / cols) * pl.spacing};
+      if (!inMap(p)) {
+        throw InputError(
+            s.file, placementLine(s),
+            where + ": agent " + std::to_string(k) + " at (" + fmt(p.x) + ", " + fmt(p.y) + ") is outside the map",
+            "a grid that fits inside map.bounds");
+      }
+      if (!clearOfObstacles(p)) {
+        throw InputError(s.file, placementLine(s),
+                         where + ": agent " + std::to_string(k) + " at (" + fmt(p.x) + ", " + fmt(p.y) +
+                             ") is closer than " + fmt(obstacle_gap) + " m to an obstacle",
+                         "a grid clear of obstacles (move swarm.placement.center or use a random placement)");
+      }
+      pts.push_back(p);
+    }
+    if (resamples) *resamples = 0;
+    return pts;
+  }
+
+  // disc / random_box: uniform draws from the placement stream, rejected and redrawn until they fit.
+  const double sq = std::sqrt(static_cast<double>(n));
+  const double radius = pl.radius > 0.0 ? pl.radius : std::max(d, 0.9 * d * sq);
+  Vec2 size = pl.size;
+  if (!(size.x > 0.0 && size.y > 0.0)) size = Vec2{1.6 * d * sq, 1.6 * d * sq};
+  const bool disc = pl.type == "disc";
+  const collision::Bounds region =
+      disc ? collision::Bounds{pl.center.x - radius, pl.center.y - radius, pl.center.x + radius, pl.center.y + radius}
+           : collision::Bounds{pl.center.x - size.x / 2, pl.center.y - size.y / 2, pl.center.x + size.x / 2,
+                               pl.center.y + size.y / 2};
+  // Refuse regions absurdly larger than needed before allocating the grid.
+  if (region.width() / d * region.height() / d > 64.0 * static_cast<double>(n) + 1e6) {
+    throw InputError(s.file, placementLine(s),
+                     where + ": the placement region is too large for min_distance " + fmt(d) + " m",
+                     "a region at most a few times the area the agents need");
+  }
+  PoissonGrid grid(region, d);
+  std::mt19937_64 rng(streamSeed(s.seed, Stream::kPlacement));
+  const std::size_t max_draws = 1000 + 200 * n;
+  std::size_t draws = 0;
+  while (pts.size() < n) {
+    if (++draws > max_draws) {
+      throw InputError(s.file, placementLine(s),
+                       where + ": cannot place " + std::to_string(n) + " agents " + fmt(d) + " m apart (placed " +
+                           std::to_string(pts.size()) + " in " + std::to_string(max_draws) + " draws)",
+                       disc ? "a larger swarm.placement.radius or a smaller min_distance"
+                            : "a larger swarm.placement.size or a smaller min_distance");
+    }
+    Vec2 p;
+    if (disc) {
+      const double r = radius * std::sqrt(uniform01(rng));
+      const double a = 2.0 * std::numbers::pi * uniform01(rng);
+      p = pl.center + Vec2{r * std::cos(a), r * std::sin(a)};
+    } else {
+      p = Vec2{uniform(rng, region.min_x, region.max_x), uniform(rng, region.min_y, region.max_y)};
+    }
+    if (!inMap(p) || !grid.fits(p, pts) || !clearOfObstacles(p)) {
+      ++rejected;
+      continue;
+    }
+    grid.insert(p, static_cast<int>(pts.size()));
+    pts.push_back(p);
+  }
+  if (resamples) *resamples = rejected;
+  return pts;
+}
+
+std::string resolvedPlacement(const Scenario& s) {
+  if (s.shape.placement != "auto") return s.shape.placement;
+  return s.controller == "shape_assembly" ? "travel" : "goal";
+}
+
+// A fixed set of worker threads; run() splits [0, n) into T contiguous ranges and blocks until done.
+struct Simulation::Pool {
+  explicit Pool(int threads) : count(std::max(1, threads)) {
+    for (int k = 1; k < count; ++k) workers.emplace_back([this, k] { loop(k); });
+  }
+  ~Pool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stop = true;
+      ++generation;
+    }
+    wake.notify_all();
+    for (std::thread& t : workers) t.join();
+  }
+  void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& f) {
+    if (count == 1 || n < 2) {
+      f(0, n);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      job = &f;
+      total = n;
+      pending = count - 1;
+      error = nullptr;
+      ++generation;
+    }
+    wake.notify_all();
+    std::exception_ptr mine;
+    try {
+      f(0, chunkEnd(0));
+    } catch (...) {
+      mine = std::current_exception();
+    }
+    std::unique_lock<std::mutex> lock(mutex);
+    done.wait(lock, [this] { return pending == 0; });
+    job = nullptr;
+    if (mine) std::rethrow_exception(mine);
+    if (error) std::rethrow_exception(error);
+  }
+  std::size_t chunkBegin(int k) const { return total * static_cast<std::size_t>(k) / static_cast<std::size_t>(count); }
+  std::size_t chunkEnd(int k) const { return chunkBegin(k + 1); }
+  void loop(int k) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      const std::function<void(std::size_t, std::size_t)>* f = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        wake.wait(lock, [&] { return generation != seen; });
+        seen = generation;
+        if (stop) return;
+        f = job;
+      }
+      std::exception_ptr err;
+      try {
+        (*f)(chunkBegin(k), chunkEnd(k));
+      } catch (...) {
+        err = std::current_exception();
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (err && !error) error = err;
+        if (--pending == 0) done.notify_one();
+      }
+    }
+  }
+
+  int count;
+  std::vector<std::thread> workers;
+  std::mutex mutex;
+  std::condition_variable wake, done;
+  const std::function<void(std::size_t, std::size_t)>* job = nullptr;
+  std::size_t total = 0;
+  int pending = 0;
+  std::uint64_t generation = 0;
+  bool stop = false;
+  std::exception_ptr error;
+};
+
+Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
+                       int threads)
+    : scenario_(&s), world_(&world), path_(path), dt_(s.dt), safety_(&world, s.agents.body_radius) {
+  motion_.speed = s.reference.speed;
+  lookahead_ = s.reference.speed * s.dt * s.reference.lookahead_steps;
+  mode_ = resolvedPlacement(s);
+  travel_ = mode_ == "travel";
+  try {
+    layers_ = formation::ShapeLayers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+  } catch (const InputError&) {
+    throw;
+  }
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  try {
+    controller_ = formation::makeController(s.controller, s.gains, layers_, agents);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, std::string("controller: ") + e.what());
+  }
+  scorer_ = std::make_unique<ShapeScorer>(layers_, s.agents.r_avoid);
+
+  pos_ = placeAgents(s, world, &resamples_);
+  const std::size_t n = pos_.size();
+  vel_.assign(n, Vec2{});
+  cmd_.assign(n, Vec2{});
+  est_ = pos_;  // each agent starts from its own position as its estimate of the reference
+  est_next_.assign(n, Vec2{});
+  west_.assign(n, Vec2{});
+  west_next_.assign(n, Vec2{});
+  head_.assign(n, travel_ ? 0.0 : s.shape.heading);
+  head_next_.assign(n, 0.0);
+  target_.assign(n, Vec2{});
+  ref_vel_.assign(n, Vec2{});
+  pose_.assign(n, formation::Pose{});
+
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::mt19937_64 rng(streamSeed(s.seed, Stream::kInformed));
+  shuffle(std::span<std::uint32_t>(order), rng);
+  informed_ = formation::chooseInformed(n, s.informed_fraction, order);
+
+  pool_ = std::make_unique<Pool>(threads);
+  refreshLayerPoses();
+  for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
+  rebuildNeighbours();
+}
+
+Simulation::~Simulation() = default;
+
+Vec2 Simulation::referencePosition() const { return path_.pointAt(motion_.arcAt(time(), path_.length())); }
+Vec2 Simulation::referenceVelocity() const {
+  const double s = motion_.arcAt(time(), path_.length());
+  return s < path_.length() ? path_.tangentAt(s) * motion_.speed : Vec2{};
+}
+bool Simulation::referenceArrived() const { return motion_.arcAt(time(), path_.length()) >= path_.length(); }
+
+Vec2 Simulation::centroid() const {
+  Vec2 c;
+  for (const Vec2& p : pos_) c += p;
+  return pos_.empty() ? c : c / static_cast<double>(pos_.size());
+}
+
+void Simulation::refreshLayerPoses() {
+  const std::size_t n = pos_.size();
+  if (travel_) {
+    for (std::size_t i = 0; i < n; ++i) pose_[i] = {est_[i], head_[i]};
+    ref_vel_ = west_;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) pose_[i] = {scenario_->goal, scenario_->shape.heading};
+    // The layer is still: its velocity is zero for every agent.
+  }
+}
+
+void Simulation::rebuildNeighbours() {
+  index_.build(pos_, scenario_->agents.r_sense, nb_);
+  safety_.update(pos_, nb_, scenario_->agents.r_sense);
+}
+
+void Simulation::computeAll() {
+  formation::SwarmView view;
+  view.position = pos_;
+  view.velocity = vel_;
+  view.target = target_;
+  view.layer_pose = pose_;
+  view.reference_velocity = ref_vel_;
+  view.sensed = &nb_;
+  view.world = world_->empty() ? nullptr : world_;
+  const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
+    controller_->computeCommands(view, b, e, cmd_);
+  };
+  pool_->run(pos_.size(), job);
+}
+
+void Simulation::advance() {
+  const std::size_t n = pos_.size();
+  const Scenario& s = *scenario_;
+  // Negotiation (eqs. 10-13 with informed agents): everyone runs consensus on the reference
+  // position and velocity estimates; informed agents also pull toward the true reference. Each
+  // position estimate then advances by its velocity estimate (dynamic consensus: without this, an
+  // uninformed agent that loses its neighbours would keep a frozen estimate).
+  const double eps = formation::consensusStepSize(nb_, s.reference.consensus_fraction);
+  const double gain = s.reference.informed_gain;
+  formation::negotiationStep(est_, nb_, eps, informed_, referencePosition(), gain, est_next_);
+  formation::negotiationStep(west_, nb_, eps, informed_, referenceVelocity(), gain, west_next_);
+  for (std::size_t i = 0; i < n; ++i) est_next_[i] += west_[i] * dt_;
+  est_.swap(est_next_);
+  west_.swap(west_next_);
+  if (travel_) {
+    formation::negotiationStepAngle(head_, nb_, eps, informed_, s.shape.heading, gain, head_next_);
+    head_.swap(head_next_);
+  }
+  refreshLayerPoses();
+  for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
+
+  // Phase 1: every command from this snapshot. Phase 2: integrate.
+  computeAll();
+  for (std::size_t i = 0; i < n; ++i) {
+    vel_[i] = cmd_[i];
+    pos_[i] += vel_[i] * dt_;
+  }
+  ++step_;
+  rebuildNeighbours();
+}
+
+StateMetrics Simulation::evaluate() {
+  StateMetrics m;
+  const formation::Pose pose = formationPose();
+  m.coverage = scorer_->coverage(pose, pos_);
+  m.entering = scorer_->entering(pose, pos_);
+  m.uniformity = uniformity(pos_, nb_, scenario_->agents.r_sense);
+  m.polarisation = polarisation(vel_);
+  m.min_separation = safety_.lastMinSeparation();
+  return m;
+}
+
+RunResult runScenario(const Scenario& s, const RunOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunResult result;
+  result.seed = s.seed;
+  result.scenario = s.name;
+  result.planner_id = s.planner.id;
+  result.planner_type = s.planner.type;
+  result.controller = s.controller;
+  result.n = s.n;
+
+  collision::ObstacleWorld world;
+  for (const collision::Obstacle& o : s.obstacles) world.add(o);
+
+  // Plan.
+  planners::PlanningSpace space;
+  space.world = &world;
+  space.bounds = s.bounds;
+  {
+    planners::PlanRequest req;
+    req.start = s.start;
+    req.goal = s.goal;
+    req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : s.agents.r_avoid;
+    req.time_budget_s = s.planner.time_budget_s;
+    req.cancel = options.cancel;
+    req.seed = streamSeed(s.seed, Stream::kPlanner);
+    std::unique_ptr<planners::Planner> planner;
+    try {
+      planner = planners::PlannerRegistry::instance().create(s.planner.type, s.planner.params, space);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.file, 0, std::string("planner '") + s.planner.id + "': " + e.what());
+    }
+    result.plan = planner->plan(req);
+  }
+  const bool planned = planners::solved(result.plan.status) && !result.plan.path.empty();
+  // Without a path the swarm has no reference: the initial state is recorded and nothing moves.
+  const std::vector<Vec2> path = planned ? result.plan.path : std::vector<Vec2>{s.start};
+
+  Simulation sim(s, world, path, options.threads);
+  const std::size_t n = sim.size();
+  const std::size_t steps = planned ? s.steps() : 0;
+  RunSummary& sum = result.summary;
+  sum.placement_resamples = sim.placementResamples();
+  sum.placement_mode = sim.placementMode();
+  sum.cell_side_m = sim.layers().cellSide();
+  std::size_t informed = 0;
+  for (std::uint8_t f : sim.informed()) informed += f;
+  sum.informed = informed;
+  result.informed = sim.informed();
+
+  const std::size_t records = steps / static_cast<std::size_t>(s.record_every) + 2;
+  if (options.record_metrics) result.metrics.reserve(records);
+  if (options.record_trajectories) {
+    result.record_t.reserve(records);
+    result.record_pos.reserve(records * n);
+    result.record_vel.reserve(records * n);
+  }
+  double track_sum = 0.0;
+  std::size_t track_count = 0;
+  StateMetrics last;
+  auto observe = [&](std::size_t k, bool force_record) {
+    const bool record = force_record || k % static_cast<std::size_t>(s.record_every) == 0;
+    if (options.metrics_every_step || record) {
+      last = sim.evaluate();
+      const double t = static_cast<double>(k) * s.dt;
+      if (!sum.t_enter95_s && last.entering >= 0.95) sum.t_enter95_s = t;
+      if (!sum.t_cover95_s && last.coverage >= 0.95) sum.t_cover95_s = t;
+    }
+    if (planned && !sim.referenceArrived()) {
+      const double e = sim.path().distanceTo(sim.centroid());
+      track_sum += e;
+      ++track_count;
+      sum.path_tracking_max_m = std::max(sum.path_tracking_max_m, e);
+    }
+    if (!record) return;
+    const double t = static_cast<double>(k) * s.dt;
+    if (options.record_metrics) {
+      result.metrics.push_back(
+          {t, last.coverage, last.entering, last.uniformity, last.polarisation, last.min_separation});
+    }
+    if (options.record_trajectories) {
+      result.record_t.push_back(t);
+      result.record_pos.insert(result.record_pos.end(), sim.positions().begin(), sim.positions().end());
+      result.record_vel.insert(result.record_vel.end(), sim.velocities().begin(), sim.velocities().end());
+    }
+  };
+
+  const auto sim0 = std::chrono::steady_clock::now();
+  observe(0, steps == 0);
+  for (std::size_t k = 1; k <= steps; ++k) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+      sum.cancelled = true;
+      observe(sim.stepIndex(), true);
+      break;
+    }
+    sim.advance();
+    observe(k, k == steps);
+  }
+  const auto sim1 = std::chrono::steady_clock::now();
+
+  sum.steps = sim.stepIndex();
+  sum.final_coverage = last.coverage;
+  sum.final_entering = last.entering;
+  sum.final_uniformity = last.uniformity;
+  sum.final_polarisation = last.polarisation;
+  const SafetyMonitor& safety = sim.safety();
+  sum.collisions = safety.collisions();
+  sum.agent_collisions = safety.agentCollisions();
+  sum.obstacle_collisions = safety.obstacleCollisions();
+  sum.max_simultaneous_contacts = safety.maxSimultaneous();
+  sum.min_separation_m = safety.minSeparation();
+  sum.min_obstacle_clearance_m = safety.minObstacleClearance();
+  sum.path_tracking_error_m = track_count ? track_sum / static_cast<double>(track_count) : 0.0;
+  const double within = s.success.within_s >= 0.0 ? s.success.within_s : s.duration;
+  // success uses the scenario's thresholds (t_*95 use 0.95 by definition), so re-derive from rows
+  // only when they differ; with the defaults the t_*95 times decide.
+  if (s.success.entering == 0.95 && s.success.coverage == 0.95) {
+    sum.success = planned && sum.t_enter95_s && sum.t_cover95_s && *sum.t_enter95_s <= within + 1e-9 &&
+                  *sum.t_cover95_s <= within + 1e-9;
+  } else {
+    bool e = false, c = false;
+    for (const MetricsRow& row : result.metrics) {
+      if (row.t > within + 1e-9) break;
+      e = e || row.entering >= s.success.entering;
+      c = c || row.coverage >= s.success.coverage;
+    }
+    sum.success = planned && e && c;
+  }
+  result.final_positions = sim.positions();
+  result.final_pose = sim.formationPose();
+  const auto wall1 = std::chrono::steady_clock::now();
+  sum.sim_time_s = std::chrono::duration<double>(sim1 - sim0).count();
+  sum.wall_time_s = std::chrono::duration<double>(wall1 - wall0).count();
+  return result;
+}
+
+}  // namespace swarmform::sim

@@ -1,0 +1,163 @@
+#pragma once
+// The step loop (DESIGN §3, two phases like RVO2): from one snapshot, (1) neighbours through the
+// spatial index, the negotiation step, carrots, every agent's command (optionally on T threads over
+// disjoint ranges, identical results for any T); then (2) p += v dt for every agent.
+// runScenario() assembles a whole run: world, plan, placement, steps, metrics, recording, summary.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collision/vec2.h"
+#include "formation/controller.h"
+#include "formation/neighbours.h"
+#include "formation/shape_layers.h"
+#include "planners/planner.h"
+#include "sim/metrics.h"
+#include "sim/reference.h"
+#include "sim/scenario.h"
+#include "sim/spatial_index.h"
+
+namespace swarmform::collision {
+class ObstacleWorld;
+}
+
+namespace swarmform::sim {
+
+// Initial positions (DESIGN §6: seeded by the placement stream). Every agent keeps
+// placement.min_distance from the others, max(body_radius, min_distance / 2) from obstacles and stays
+// inside the map; random placements resample a rejected point (deterministically), and `resamples`
+// (if given) receives how many draws were rejected. Throws InputError (scenario file, swarm.placement)
+// when the agents do not fit.
+std::vector<Vec2> placeAgents(const Scenario& scenario, const collision::ObstacleWorld& world,
+                              std::size_t* resamples = nullptr);
+
+// "goal" or "travel": the scenario's shape.placement with "auto" resolved for its controller (the
+// paper law steers by the carrot, so its layer waits at the goal; the shape-assembly law has no
+// carrot input, so its layer rides on the reference).
+std::string resolvedPlacement(const Scenario& scenario);
+
+// Shape metrics of one state (DESIGN §4.2).
+struct StateMetrics {
+  double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
+};
+
+class Simulation {
+ public:
+  // `world` and `path` (at least one point) must outlive the simulation. threads >= 1.
+  Simulation(const Scenario& scenario, const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
+             int threads = 1);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // One step: negotiation, commands, integration, then neighbours and safety for the new state.
+  void advance();
+  // Shape metrics of the current state (coverage, entering, uniformity, polarisation, min separation).
+  StateMetrics evaluate();
+
+  std::size_t stepIndex() const { return step_; }
+  double time() const { return static_cast<double>(step_) * dt_; }
+  std::size_t size() const { return pos_.size(); }
+  const std::vector<Vec2>& positions() const { return pos_; }
+  const std::vector<Vec2>& velocities() const { return vel_; }
+  const std::vector<Vec2>& estimates() const { return est_; }  // reference-position estimates
+  const std::vector<formation::Pose>& layerPoses() const { return pose_; }
+  const std::vector<Vec2>& targets() const { return target_; }
+  const std::vector<std::uint8_t>& informed() const { return informed_; }
+  const formation::Neighbours& neighbours() const { return nb_; }
+  const formation::ShapeLayers& layers() const { return layers_; }
+  const PathReference& path() const { return path_; }
+  const SafetyMonitor& safety() const { return safety_; }
+  formation::Pose formationPose() const { return meanPose(pose_); }
+  // The true reference at the current time.
+  Vec2 referencePosition() const;
+  Vec2 referenceVelocity() const;
+  bool referenceArrived() const;
+  Vec2 centroid() const;
+  std::size_t placementResamples() const { return resamples_; }
+  const std::string& placementMode() const { return mode_; }
+
+ private:
+  void refreshLayerPoses();
+  void rebuildNeighbours();
+  void computeAll();
+
+  const Scenario* scenario_;
+  const collision::ObstacleWorld* world_;
+  PathReference path_;
+  ReferenceMotion motion_;
+  double dt_, lookahead_;
+  bool travel_ = false;
+  std::string mode_;
+  std::size_t step_ = 0, resamples_ = 0;
+  formation::ShapeLayers layers_;
+  std::unique_ptr<formation::Controller> controller_;
+  std::vector<Vec2> pos_, vel_, cmd_, est_, est_next_, west_, west_next_, target_, ref_vel_;
+  std::vector<double> head_, head_next_;
+  std::vector<formation::Pose> pose_;
+  std::vector<std::uint8_t> informed_;
+  formation::Neighbours nb_;
+  SpatialIndex index_;
+  SafetyMonitor safety_;
+  std::unique_ptr<ShapeScorer> scorer_;
+  struct Pool;
+  std::unique_ptr<Pool> pool_;
+};
+
+struct RunOptions {
+  int threads = 1;
+  bool record_trajectories = true;
+  bool record_metrics = true;
+  // Shape metrics every step (exact t_enter95 / t_cover95); false: only on recorded steps.
+  bool metrics_every_step = true;
+  const std::atomic<bool>* cancel = nullptr;  // stops the run early (summary.cancelled)
+};
+
+struct MetricsRow {
+  double t = 0.0;
+  double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
+};
+
+struct RunSummary {
+  std::optional<double> t_enter95_s, t_cover95_s;  // first time the rate reaches 0.95
+  double final_coverage = 0.0, final_entering = 0.0, final_uniformity = 0.0, final_polarisation = 0.0;
+  std::size_t collisions = 0, agent_collisions = 0, obstacle_collisions = 0, max_simultaneous_contacts = 0;
+  double min_separation_m = 0.0;          // min centre distance of two agents (capped at r_sense)
+  double min_obstacle_clearance_m = 0.0;  // min centre-to-obstacle-surface distance (inf: no obstacle)
+  // Mean / max distance of the swarm centroid to the path while the reference is still moving.
+  double path_tracking_error_m = 0.0, path_tracking_max_m = 0.0;
+  bool success = false;  // both success thresholds reached by success.within_s
+  bool cancelled = false;
+  std::size_t steps = 0;
+  std::size_t informed = 0;
+  std::size_t placement_resamples = 0;
+  std::string placement_mode;  // goal | travel
+  double cell_side_m = 0.0;
+  double wall_time_s = 0.0, sim_time_s = 0.0;
+};
+
+struct RunResult {
+  std::uint64_t seed = 0;
+  std::string scenario, planner_id, planner_type, controller;
+  planners::PlanResult plan;
+  std::size_t n = 0;
+  std::vector<MetricsRow> metrics;  // one per recorded state
+  // Recorded states: record_t[k], and agent i at record_pos[k * n + i] / record_vel[k * n + i].
+  std::vector<double> record_t;
+  std::vector<Vec2> record_pos, record_vel;
+  std::vector<Vec2> final_positions;
+  formation::Pose final_pose;  // formation pose (mean of estimates) at the end
+  std::vector<std::uint8_t> informed;
+  RunSummary summary;
+};
+
+// Builds the world, plans (the scenario's planner, seeded by the planner stream), places the agents
+// and runs the steps. A failed plan is not an exception: plan.status says why, no step is run and
+// the initial state is recorded. Throws InputError for bad input found late (placement).
+RunResult runScenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace swarmform::sim

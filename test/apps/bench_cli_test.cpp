@@ -1,0 +1,186 @@
+// `swarmform bench` end to end through the built executable: config errors stop before any run with
+// exit code 2 and one line; a sweep writes every output; shards merged equal the unsharded sweep;
+// --resume skips what is done; progress lines on a non-terminal stderr, none with --quiet.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kExe = std::string(SWARMFORM_BINARY_DIR) + "/apps/swarmform";
+const std::string kFixtures = std::string(SWARMFORM_TEST_DATA) + "/bench";
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("swarmform_benchcli_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Single-quoted for the shell (built by appending: GCC 12 warns falsely on "literal" + std::string).
+std::string q(const std::string& s) {
+  std::string out(1, '\'');
+  out += s;
+  out += '\'';
+  return out;
+}
+
+Result run(const std::string& args, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  std::string cmd = q(kExe);
+  cmd += ' ';
+  cmd += args;
+  cmd += " >" + q(out.string()) + " 2>" + q(err.string()) + " </dev/null";
+  const int rc = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = readFile(out);
+  r.err = readFile(err);
+  return r;
+}
+
+// runs.csv without the wall-clock columns (plan_time_s, sim_wall_s); the fixture has no quoted fields.
+std::string withoutTiming(const fs::path& csv) {
+  std::istringstream in(readFile(csv));
+  std::string line, out;
+  std::vector<bool> keep;
+  bool header = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string field;
+    while (std::getline(ss, field, ',')) f.push_back(field);
+    if (!line.empty() && line.back() == ',') f.push_back("");
+    if (header) {
+      for (const auto& name : f) keep.push_back(name != "plan_time_s" && name != "sim_wall_s");
+      header = false;
+    }
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (i >= keep.size() || keep[i]) out += f[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+std::size_t lineCount(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
+  const fs::path dir = tempDir("errors");
+  fs::copy_file(kFixtures + "/tiny.yaml", dir / "tiny.yaml");
+  writeFile(dir / "unknown_planner.yaml",
+            "seeds: [1]\nplanners:\n  a: {type: straight}\n  b: {type: warp_drive}\nscenarios: [tiny.yaml]\n");
+  writeFile(dir / "missing_scenario.yaml", "seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios:\n  - file: nope.yaml\n");
+  writeFile(dir / "bad_seeds.yaml", "seeds: [1, -2]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n");
+  writeFile(dir / "a_file", "not a folder");
+  const std::string tiny = kFixtures + "/tiny_bench.yaml";
+  struct Case {
+    std::string args, needle;
+  };
+  const std::vector<Case> cases = {
+      {q((dir / "unknown_planner.yaml").string()), "unknown_planner.yaml:4: planner 'b': unknown planner type 'warp_drive'"},
+      {q((dir / "missing_scenario.yaml").string()), "missing_scenario.yaml:5: scenario file 'nope.yaml' does not exist"},
+      {q((dir / "bad_seeds.yaml").string()), "bad_seeds.yaml:1: seed '-2' is not a positive integer"},
+      {q((dir / "no_such_config.yaml").string()), "no_such_config.yaml: cannot read the bench config"},
+      {q(tiny) + " --seeds 5-1", "--seeds: seed range '5-1' is reversed"},
+      {q(tiny) + " --shard 3/2", "--shard: '3/2' is out of range"},
+      {q(tiny) + " --out " + q((dir / "a_file" / "sub").string()), "cannot create the output folder"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir / "out";
+    fs::remove_all(out);
+    // Point every sweep at a fresh folder so "nothing ran" is visible as "no runs.csv".
+    std::string args = "bench ";
+    args += c.args;
+    if (c.args.find("--out") == std::string::npos) args += " --out " + q(out.string());
+    const Result r = run(args, dir);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "runs.csv")) << args;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(BenchCli, SweepShardsMergeAndResume) {
+  const fs::path dir = tempDir("sweep");
+  const std::string tiny = q(kFixtures + "/tiny_bench.yaml");
+  const fs::path full = dir / "full", s1 = dir / "s1", s2 = dir / "s2", merged = dir / "merged";
+
+  Result r = run("bench " + tiny + " --jobs 2 --out " + q(full.string()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Not a terminal: plain progress lines, one per run, then the totals.
+  EXPECT_NE(r.err.find("bench: 6 runs to do"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bench: [6/6] "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bench: 6 runs (6 executed, 0 resumed, 0 failed)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, (full / "summary.md").string() + "\n");
+  for (const char* f : {"runs.csv", "progress.csv", "summary.md", "summary.csv", "summary.json", "bench.json",
+                        "results.log", "ompl/tiny.log", "plots/tiny_success_rate.png", "plots/tiny_plan_time.png",
+                        "plots/tiny_path_length.png", "plots/tiny_t_enter95.png"})
+    EXPECT_TRUE(fs::exists(full / f)) << f;
+  EXPECT_EQ(lineCount(readFile(full / "runs.csv")), 7u);  // header + 6 runs
+
+  r = run("bench " + tiny + " --quiet --jobs 1 --shard 1/2 --out " + q(s1.string()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // --quiet
+  r = run("bench " + tiny + " --quiet --jobs 2 --shard 2/2 --out " + q(s2.string()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lineCount(readFile(s1 / "runs.csv")), 4u);
+  r = run("bench merge " + q(s2.string()) + " " + q(s1.string()) + " --out " + q(merged.string()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(withoutTiming(merged / "runs.csv"), withoutTiming(full / "runs.csv"));
+  EXPECT_TRUE(fs::exists(merged / "summary.md"));
+  EXPECT_TRUE(fs::exists(merged / "results.log"));
+  // A single shard merged alone is incomplete: exit code 1 and a warning.
+  r = run("bench merge " + q(s1.string()) + " --out " + q((dir / "partial").string()), dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("3 runs of the sweep are in none of the folders"), std::string::npos) << r.err;
+
+  // Resume into the shard-1 folder: only shard 2's runs execute, and the result equals the full sweep.
+  r = run("bench " + tiny + " --resume --jobs 2 --out " + q(s1.string()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("bench: 6 runs (3 executed, 3 resumed, 0 failed)"), std::string::npos) << r.err;
+  EXPECT_EQ(withoutTiming(s1 / "runs.csv"), withoutTiming(full / "runs.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(BenchCli, HelpNamesEveryOption) {
+  const fs::path dir = tempDir("help");
+  const Result r = run("bench --help", dir);
+  EXPECT_EQ(r.status, 0);
+  for (const char* opt : {"--jobs", "--out", "--shard", "--resume", "--quiet", "--seeds", "merge"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  fs::remove_all(dir);
+}
+
+}  // namespace

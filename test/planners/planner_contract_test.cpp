@@ -1,0 +1,241 @@
+// The planner contract (issue 3, item 5), run for every type in PlannerRegistry::instance(): the
+// built-ins, the OMPL adapters, and the example plugin when it is built (loaded here). A new planner
+// type is covered without touching this file.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "collision/world.h"
+#include "planners/registry.h"
+
+namespace swarmform::planners {
+namespace {
+
+using collision::Circle;
+using collision::ConvexPolygon;
+using collision::Obstacle;
+using collision::ObstacleWorld;
+
+// Types that by design ignore obstacles, with the reason; they still must honour bounds and status.
+const std::map<std::string, std::string> kObstacleBlind = {
+    {"straight", "the no-global-planner baseline: the straight segment, no obstacle knowledge"},
+};
+
+bool obstacleBlind(const std::string& type) { return kObstacleBlind.count(type) != 0; }
+
+std::vector<std::string> contractTypes() {
+  auto& registry = PlannerRegistry::instance();
+  // The example plugin, when the examples were built: plugins go through the same contract.
+  // gtest evaluates the generator once per TEST_P, so load only once.
+  static bool loaded = false;
+  const std::filesystem::path plugin = SWARMFORM_BINARY_DIR "/examples/libexample_plugin.so";
+  std::error_code ec;
+  if (!loaded && std::filesystem::exists(plugin, ec)) {
+    loaded = true;
+    try {
+      loadPlannerPlugin(plugin.string(), registry);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  return registry.typeIds();
+}
+
+Obstacle box(double x0, double y0, double x1, double y1) {
+  Obstacle o;
+  o.type = "box";
+  o.convex_pieces.push_back(ConvexPolygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
+  return o;
+}
+
+Obstacle circle(double x, double y, double r) {
+  Obstacle o;
+  o.type = "circle";
+  o.circles.push_back(Circle{{x, y}, r});
+  return o;
+}
+
+constexpr collision::Bounds kBounds{0, 0, 20, 20};
+constexpr double kClearance = 0.3;
+constexpr double kSlack = 1.0;  // s beyond the budget a plan may take (generous; not a speed test)
+
+// Three walls in a zig-zag plus round clutter: the straight line is blocked, a path exists.
+void buildCluttered(ObstacleWorld& w) {
+  w.add(box(4, 0, 5, 12));
+  w.add(box(9, 8, 10, 20));
+  w.add(box(14, 0, 15, 12));
+  w.add(circle(7, 15, 1.0));
+  w.add(circle(12, 4, 1.2));
+  w.add(circle(17, 15, 1.0));
+  w.add(circle(2.5, 17, 0.8));
+}
+
+// The goal (15, 15) inside a closed ring of walls.
+void buildRing(ObstacleWorld& w) {
+  w.add(box(12, 12, 18, 12.6));
+  w.add(box(12, 17.4, 18, 18));
+  w.add(box(12, 12, 12.6, 18));
+  w.add(box(17.4, 12, 18, 18));
+  w.add(circle(5, 5, 1.0));
+}
+
+class PlannerContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<Planner> make(const ObstacleWorld& world) {
+    return PlannerRegistry::instance().create(GetParam(), {}, PlanningSpace{&world, nullptr, kBounds});
+  }
+  static PlanRequest request(Vec2 s, Vec2 g, double budget = 5.0, std::uint64_t seed = 1) {
+    PlanRequest r;
+    r.start = s;
+    r.goal = g;
+    r.clearance = kClearance;
+    r.time_budget_s = budget;
+    r.seed = seed;
+    return r;
+  }
+  // plan() with a wall clock around it; checks the time bound every call.
+  PlanResult timedPlan(Planner& p, const PlanRequest& req) {
+    const auto t0 = std::chrono::steady_clock::now();
+    PlanResult r = p.plan(req);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LE(wall, req.time_budget_s + kSlack) << GetParam() << " overran its budget";
+    EXPECT_LE(r.time_s, wall + 1e-3);
+    EXPECT_GE(r.time_s, 0.0);
+    return r;
+  }
+  void expectValidSolution(const PlanResult& r, const PlanRequest& req, const ObstacleWorld& world) {
+    ASSERT_EQ(r.status, PlanStatus::kExact) << GetParam() << ": " << r.message;
+    ASSERT_GE(r.path.size(), 2u);
+    EXPECT_NEAR(r.path.front().x, req.start.x, 1e-9);
+    EXPECT_NEAR(r.path.front().y, req.start.y, 1e-9);
+    EXPECT_NEAR(r.path.back().x, req.goal.x, 1e-9);
+    EXPECT_NEAR(r.path.back().y, req.goal.y, 1e-9);
+    EXPECT_NEAR(r.length, pathLength(r.path), 1e-9);
+    EXPECT_GE(r.length, distance(req.start, req.goal) - 1e-9);
+    for (const Vec2& q : r.path) EXPECT_TRUE(kBounds.contains(q)) << q.x << "," << q.y;
+    if (obstacleBlind(GetParam())) return;
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+      EXPECT_TRUE(world.segmentFree(r.path[i - 1], r.path[i], req.clearance))
+          << GetParam() << " segment " << i << ": (" << r.path[i - 1].x << ", " << r.path[i - 1].y << ") -> ("
+          << r.path[i].x << ", " << r.path[i].y << ")";
+  }
+};
+
+TEST_P(PlannerContract, SolvesOpenMap) {
+  ObstacleWorld world;
+  auto p = make(world);
+  const PlanRequest req = request({2, 2}, {18, 17});
+  const PlanResult r = timedPlan(*p, req);
+  expectValidSolution(r, req, world);
+}
+
+TEST_P(PlannerContract, SolvesClutteredMap) {
+  ObstacleWorld world;
+  buildCluttered(world);
+  ASSERT_FALSE(world.segmentFree({1.5, 1.5}, {18.5, 18.5}, kClearance));  // the straight line is blocked
+  auto p = make(world);
+  const PlanRequest req = request({1.5, 1.5}, {18.5, 18.5});
+  const PlanResult r = timedPlan(*p, req);
+  expectValidSolution(r, req, world);
+  // Around three staggered walls: the detour is long (the straight line is 24.0 m).
+  if (!obstacleBlind(GetParam())) EXPECT_GT(r.length, 30.0);
+}
+
+TEST_P(PlannerContract, RespectsATightBudget) {
+  ObstacleWorld world;
+  buildCluttered(world);
+  auto p = make(world);
+  const PlanResult r = timedPlan(*p, request({1.5, 1.5}, {18.5, 18.5}, 0.05));
+  if (solved(r.status)) {
+    EXPECT_FALSE(r.path.empty());
+  } else {
+    EXPECT_TRUE(r.path.empty());
+  }
+}
+
+TEST_P(PlannerContract, InvalidStartAndGoal) {
+  ObstacleWorld world;
+  buildRing(world);
+  auto p = make(world);
+  EXPECT_EQ(timedPlan(*p, request({-1, 2}, {2, 18})).status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(timedPlan(*p, request({2, 2}, {2, 20.5})).status, PlanStatus::kInvalidGoal);
+  if (obstacleBlind(GetParam())) GTEST_SKIP() << kObstacleBlind.at(GetParam());
+  PlanResult r = timedPlan(*p, request({5, 5.5}, {2, 18}));  // inside the circle
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart) << r.message;
+  EXPECT_TRUE(r.path.empty());
+  r = timedPlan(*p, request({5, 6.2}, {2, 18}));  // outside the circle but within the clearance
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart) << r.message;
+  r = timedPlan(*p, request({2, 2}, {15, 12.3}));  // inside a wall
+  EXPECT_EQ(r.status, PlanStatus::kInvalidGoal) << r.message;
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST_P(PlannerContract, NoPathToAnEnclosedGoal) {
+  if (obstacleBlind(GetParam())) GTEST_SKIP() << kObstacleBlind.at(GetParam());
+  ObstacleWorld world;
+  buildRing(world);
+  auto p = make(world);
+  const PlanRequest req = request({2, 2}, {15, 15}, 1.0);
+  const PlanResult r = timedPlan(*p, req);
+  EXPECT_NE(r.status, PlanStatus::kExact) << GetParam();
+  const PlannerType* type = PlannerRegistry::instance().find(GetParam());
+  // A deterministic (complete) planner proves it; a sampling one may time out or end near the goal.
+  if (type->capabilities.deterministic) EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
+  if (r.status == PlanStatus::kApproximate) {
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+      EXPECT_TRUE(world.segmentFree(r.path[i - 1], r.path[i], req.clearance));
+  } else {
+    EXPECT_TRUE(r.path.empty());
+  }
+  // The same planner still solves a reachable query afterwards.
+  const PlanRequest ok = request({2, 2}, {19, 2});
+  expectValidSolution(timedPlan(*p, ok), ok, world);
+}
+
+TEST_P(PlannerContract, SameSeedSameResult) {
+  ObstacleWorld world;
+  buildCluttered(world);
+  const PlanRequest req = request({1.5, 1.5}, {18.5, 18.5}, 10.0, 42);
+  auto a = make(world);
+  auto b = make(world);
+  const PlanResult ra = timedPlan(*a, req), rb = timedPlan(*b, req);
+  ASSERT_EQ(ra.status, PlanStatus::kExact) << ra.message;
+  EXPECT_EQ(ra.status, rb.status);
+  EXPECT_EQ(ra.path, rb.path) << GetParam();
+  EXPECT_EQ(ra.length, rb.length);
+  EXPECT_EQ(ra.expansions, rb.expansions);
+}
+
+TEST_P(PlannerContract, ClearThenPlanAgain) {
+  ObstacleWorld world;
+  buildCluttered(world);
+  const PlanRequest req = request({1.5, 1.5}, {18.5, 18.5}, 10.0, 9);
+  auto p = make(world);
+  const PlanResult first = timedPlan(*p, req);
+  expectValidSolution(first, req, world);
+  p->clear();
+  p->clear();  // idempotent
+  const PlanResult second = timedPlan(*p, req);
+  expectValidSolution(second, req, world);
+  // Cleared = fresh: the same seed reproduces the first plan.
+  EXPECT_EQ(first.path, second.path) << GetParam();
+  // And another query on the cleared planner.
+  const PlanRequest other = request({18.5, 1.5}, {1.5, 18.5}, 10.0, 9);
+  expectValidSolution(timedPlan(*p, other), other, world);
+}
+
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, PlannerContract, ::testing::ValuesIn(contractTypes()), testName);
+
+}  // namespace
+}  // namespace swarmform::planners

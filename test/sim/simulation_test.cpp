@@ -1,0 +1,123 @@
+#include "sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include "collision/error.h"
+#include "collision/world.h"
+#include "sim/outputs.h"
+#include "sim_fixtures.h"
+
+namespace swarmform::sim {
+namespace {
+
+class SimulationTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = test::tempDir("simulation");
+    base = test::minimalScenario(dir);
+  }
+  Scenario load(const std::vector<std::string>& overrides = {}) {
+    return loadScenarioFromString(base, "mini.yaml", dir.string(), overrides);
+  }
+  static collision::ObstacleWorld worldOf(const Scenario& s) {
+    collision::ObstacleWorld w;
+    for (const auto& o : s.obstacles) w.add(o);
+    return w;
+  }
+  std::filesystem::path dir;
+  std::string base;
+};
+
+TEST_F(SimulationTest, PlacementKeepsDistancesAndIsDeterministic) {
+  const Scenario s = load({"swarm.n=40", "swarm.placement.radius=4", "swarm.placement.center=[15, 12]"});
+  const collision::ObstacleWorld world = worldOf(s);
+  std::size_t resamples = 0;
+  const std::vector<Vec2> p = placeAgents(s, world, &resamples);
+  ASSERT_EQ(p.size(), 40u);
+  EXPECT_GT(resamples, 0u);  // the obstacle sits at the disc's centre
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_LE(distance(p[i], {15, 12}), 4.0 + 1e-12);
+    EXPECT_GE(world.nearest(p[i]).distance, s.placement.min_distance / 2);
+    for (std::size_t j = i + 1; j < p.size(); ++j) EXPECT_GE(distance(p[i], p[j]), s.placement.min_distance);
+  }
+  EXPECT_EQ(placeAgents(s, world), p);
+  const Scenario other = load({"swarm.n=40", "swarm.placement.radius=4", "seed=4"});
+  EXPECT_NE(placeAgents(other, world), p);
+  // 40 agents 0.8 m apart do not fit in a 1 m disc.
+  const Scenario tight = load({"swarm.n=40", "swarm.placement.radius=1"});
+  EXPECT_THROW(placeAgents(tight, world), collision::InputError);
+  const Scenario grid = load({"swarm.n=10", "swarm.placement.type=grid", "swarm.placement.spacing=1"});
+  const std::vector<Vec2> g = placeAgents(grid, world);
+  ASSERT_EQ(g.size(), 10u);  // 4 columns x 3 rows centred on the start
+  EXPECT_EQ(g[0], (Vec2{6.5, 7.0}));
+  EXPECT_EQ(g[9], (Vec2{7.5, 9.0}));
+}
+
+TEST_F(SimulationTest, ThreadCountDoesNotChangeResults) {
+  const Scenario s = load({"swarm.n=40", "swarm.placement.radius=4"});
+  const collision::ObstacleWorld world = worldOf(s);
+  const std::vector<Vec2> path{{8, 8}, {14, 8}, {20, 20}};
+  Simulation one(s, world, path, 1), two(s, world, path, 2), three(s, world, path, 3);
+  for (int k = 0; k < 80; ++k) {
+    one.advance();
+    two.advance();
+    three.advance();
+  }
+  EXPECT_EQ(one.positions(), two.positions());
+  EXPECT_EQ(one.positions(), three.positions());
+  EXPECT_EQ(one.velocities(), three.velocities());
+  EXPECT_EQ(one.estimates(), two.estimates());
+}
+
+TEST_F(SimulationTest, SameSeedSameBytes) {
+  const Scenario s = load();
+  const RunResult a = runScenario(s), b = runScenario(s);
+  EXPECT_EQ(a.record_pos, b.record_pos);
+  EXPECT_EQ(a.record_vel, b.record_vel);
+  ASSERT_EQ(a.metrics.size(), 11u);  // t = 0, 0.1, ..., 1.0
+  EXPECT_DOUBLE_EQ(a.metrics.back().t, 1.0);
+  const std::filesystem::path da = dir / "run_a", db = dir / "run_b";
+  OutputOptions no_fig;
+  no_fig.figures = false;
+  writeRunOutputs(da.string(), s, a, no_fig);
+  writeRunOutputs(db.string(), s, b, no_fig);
+  for (const char* f : {"metrics.csv", "trajectories.csv", "path.csv"}) {
+    std::ifstream fa(da / f, std::ios::binary), fb(db / f, std::ios::binary);
+    const std::string ta((std::istreambuf_iterator<char>(fa)), {}), tb((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_FALSE(ta.empty());
+    EXPECT_EQ(ta, tb) << f;
+  }
+  std::ifstream m(da / "metrics.csv");
+  std::string header;
+  std::getline(m, header);
+  EXPECT_EQ(header, "t,coverage,entering,uniformity,polarisation,min_separation");
+}
+
+TEST_F(SimulationTest, NoPathIsAResultNotAnException) {
+  // A wall of circles across the whole map: no path.
+  std::vector<std::string> o;
+  std::string wall = "obstacles=[";
+  for (int k = 0; k <= 30; ++k) wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
+  wall += "]";
+  const Scenario s = load({wall});
+  const RunResult r = runScenario(s);
+  EXPECT_FALSE(planners::solved(r.plan.status));
+  EXPECT_EQ(r.summary.steps, 0u);
+  ASSERT_EQ(r.metrics.size(), 1u);
+  EXPECT_EQ(r.record_t.size(), 1u);
+}
+
+TEST_F(SimulationTest, SwarmFormsTheShapeNearTheGoal) {
+  // Start close to the goal: the reference arrives quickly and the layer at the goal fills.
+  const Scenario s = load({"start=[14, 14]", "duration=8", "obstacles=[]", "swarm.n=20"});
+  const RunResult r = runScenario(s);
+  EXPECT_EQ(r.summary.collisions, 0u);
+  EXPECT_GE(r.summary.final_entering, 0.95);
+  EXPECT_GE(r.summary.final_coverage, 0.8);
+  EXPECT_TRUE(r.summary.t_enter95_s.has_value());
+  EXPECT_EQ(r.summary.placement_mode, "goal");
+  EXPECT_EQ(r.summary.informed, 4u);  // ceil(20 * 0.2)
+}
+
+}  // namespace
+}  // namespace swarmform::sim
