@@ -62,3 +62,7 @@ if(SWARMFORM_BUILD_BENCH)
     add_subdirectory(bench)
   endif()
 endif()
+
+if(SWARMFORM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,7 +1,5 @@
 // `swarmform bench [CONFIG] ...` and `swarmform bench merge DIR... --out DIR` (docs/bench.md).
 #include <CLI/CLI.hpp>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -108,8 +106,9 @@ Command addBenchCommand(CLI::App& app) {
   bench->add_option("--out", args->out, "Output folder (default: bench_<config name>)")->type_name("DIR");
   bench->add_option("--jobs,-j", args->jobs, "Runs in parallel (default 0: all cores); results do not depend on it")
       ->type_name("N");
-  bench->add_option("--shard", args->shard,
-                    "Run only the K-th of N deterministic slices (run index % N == K-1); combine with `bench merge`")
+  bench
+      ->add_option("--shard", args->shard,
+                   "Run only the K-th of N deterministic slices (run index % N == K-1); combine with `bench merge`")
       ->type_name("K/N");
   bench->add_flag("--resume", args->resume, "Skip runs already in DIR/runs.csv (same scenario, planner, seed)");
   bench->add_flag("--quiet,-q", args->quiet, "No progress output");

@@ -11,6 +11,7 @@
 namespace swarmform::collision {
 
 GridCell OccupancyGrid::cellOf(Vec2 p) const {
+  if (std::isnan(p.x) || std::isnan(p.y)) return {-1, -1};  // out of bounds, hence blocked
   const double fx = std::floor((p.x - origin.x) / resolution);
   const double fy = std::floor((p.y - origin.y) / resolution);
   // Clamp before the cast so a far point cannot overflow int.

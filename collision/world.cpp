@@ -84,6 +84,18 @@ std::shared_ptr<fcl::Convexd> makePrism(const std::vector<Vec2>& poly, double h)
   return std::make_shared<fcl::Convexd>(verts, n + 2, faces);
 }
 
+// A CCW quadrilateral with right angles: its centre and side lengths (first side, second side).
+bool isRectangle(const std::vector<Vec2>& q, Vec2& centre, Vec2& size) {
+  if (q.size() != 4) return false;
+  for (int i = 0; i < 4; ++i) {
+    const Vec2 e1 = q[(i + 1) % 4] - q[i], e2 = q[(i + 2) % 4] - q[(i + 1) % 4];
+    if (std::abs(e1.dot(e2)) > 1e-12 * e1.norm() * e2.norm()) return false;
+  }
+  centre = (q[0] + q[1] + q[2] + q[3]) * 0.25;
+  size = {distance(q[0], q[1]), distance(q[1], q[2])};
+  return true;
+}
+
 }  // namespace
 
 struct ObstacleWorld::Impl {
@@ -93,6 +105,7 @@ struct ObstacleWorld::Impl {
   fcl::DynamicAABBTreeCollisionManagerd manager;
   Bounds bbox;
   bool any = false;
+  std::size_t built_count = 0;  // pieces in the tree at its last top-down build
 
   void addPiece(Piece pc) {
     const std::size_t index = pieces.size();
@@ -103,13 +116,31 @@ struct ObstacleWorld::Impl {
       auto cyl = std::make_shared<fcl::Cylinderd>(std::max(pc.circle.radius, 1e-9), h);
       obj = std::make_unique<fcl::CollisionObjectd>(
           cyl, fcl::Transform3d(fcl::Translation3d(fcl::Vector3d(pc.circle.center.x, pc.circle.center.y, 0.0))));
+    } else if (Vec2 centre, size; isRectangle(pc.poly, centre, size)) {
+      // Rectangles (boxes, raster cells) as fcl::Box: cheaper to build than a Convex, same geometry.
+      const Vec2 e = pc.poly[1] - pc.poly[0];
+      const fcl::Matrix3d rot = Eigen::AngleAxisd(std::atan2(e.y, e.x), fcl::Vector3d::UnitZ()).toRotationMatrix();
+      obj = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x, size.y, h), rot,
+                                                    fcl::Vector3d(centre.x, centre.y, 0.0));
     } else {
       obj = std::make_unique<fcl::CollisionObjectd>(makePrism(pc.poly, h));
     }
     obj->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(index)));
     obj->computeAABB();
-    manager.registerObject(obj.get());
     objects.push_back(std::move(obj));
+    // Incremental insertion in scan order (raster maps) builds a lopsided tree; rebuild top-down
+    // whenever the piece count has doubled, so the total cost stays O(M log M).
+    if (objects.size() >= 2 * built_count) {
+      manager.clear();
+      std::vector<fcl::CollisionObjectd*> all;
+      all.reserve(objects.size());
+      for (const auto& o : objects) all.push_back(o.get());
+      manager.registerObjects(all);
+      manager.setup();
+      built_count = objects.size();
+    } else {
+      manager.registerObject(objects.back().get());
+    }
     if (!any) {
       bbox = pc.box;
       any = true;
@@ -185,7 +216,6 @@ std::size_t ObstacleWorld::add(Obstacle obstacle) {
     }
     im.addPiece(std::move(pc));
   }
-  im.manager.setup();
   im.obstacles.push_back(std::move(obstacle));
   return index;
 }
@@ -218,9 +248,11 @@ NearestPoint ObstacleWorld::nearest(Vec2 p) const {
                         const Piece& pc = d->self->pieces[pieceIndex(o1)];
                         const geom::SignedResult r = pieceSigned(pc, d->p);
                         if (better(r.distance, pc.obstacle, *d->best)) *d->best = {r.point, r.distance, pc.obstacle};
-                        // FCL prunes boxes whose distance is not below `dist`. Inside an obstacle, keep
-                        // visiting the boxes that contain p (distance 0): a deeper piece may be there.
-                        dist = d->best->distance > 0.0 ? d->best->distance : std::numeric_limits<double>::min();
+                        // FCL prunes boxes whose distance is not below `dist`. Keep visiting boxes at
+                        // exactly the best distance (ties go to the smaller obstacle index, as in brute
+                        // force) and, inside an obstacle, the boxes that contain p (a deeper piece).
+                        const double b = d->best->distance;
+                        dist = b > 0.0 ? b * (1.0 + 1e-9) : std::numeric_limits<double>::min();
                         return false;
                       });
   return best;

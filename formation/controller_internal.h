@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <span>
 #include <stdexcept>
@@ -42,12 +43,12 @@ inline void checkAgents(const AgentParams& a) {
 // (dx, dy) = (dc l, -dr l) from the own cell's centre in the layer frame (rows grow downward).
 struct Window {
   int stride = 1;
-  int half = 0;        // box of (2 half + 1)^2 entries, a, b in [-half, half]
+  int half = 0;        // box of side() rows x pitch() columns, a, b in [-half, half]
   double step = 1.0;   // stride * l
   double radius = 0;   // metres: cells whose centre lies within this distance of the agent
   struct Cell {
     int dc, dr;        // layer-cell offset
-    int box;           // index into the (2 half + 1)^2 scratch box
+    int box;           // index (b + half) pitch + (a + half) into the scratch box
     int lin;           // dr * W + dc: offset in the row-major delta array
     float dx, dy;      // centre offset from the own cell's centre (layer frame, metres)
     float len;         // |(dx, dy)|
@@ -70,7 +71,7 @@ struct Window {
       for (int a = -half; a <= half; ++a) {
         const double dx = a * step, dy = -b * step;
         if (dx * dx + dy * dy > reach * reach) continue;
-        cells.push_back({a * stride, b * stride, (b + half) * side() + (a + half), b * stride * layer_width + a * stride,
+        cells.push_back({a * stride, b * stride, (b + half) * pitch() + (a + half), b * stride * layer_width + a * stride,
                          static_cast<float>(dx), static_cast<float>(dy),
                          static_cast<float>(std::sqrt(dx * dx + dy * dy))});
       }
@@ -86,13 +87,30 @@ struct Window {
   std::size_t size() const { return cells.size(); }
   std::size_t paddedSize() const { return lin.size(); }
   int side() const { return 2 * half + 1; }
-  std::size_t boxSize() const { return static_cast<std::size_t>(side()) * side(); }
+  int pitch() const { return (side() + 3) & ~3; }  // row stride, a multiple of 4 (vector rows)
+  std::size_t boxSize() const { return static_cast<std::size_t>(side()) * pitch(); }
   // True when every window cell around (col, row) lies inside a W x H raster (unchecked lookups).
   bool interior(int col, int row, int W, int H) const {
     const int m = half * stride;
     return col - m >= 0 && row - m >= 0 && col + m < W && row + m < H;
   }
 };
+
+// 4-float vectors (GCC/Clang vector extension) for the window sweeps.
+using F4 = float __attribute__((vector_size(16)));
+using I4 = int __attribute__((vector_size(16)));
+inline F4 load4(const float* q) {
+  F4 v;
+  std::memcpy(&v, q, sizeof v);
+  return v;
+}
+inline void store4(float* q, F4 v) { std::memcpy(q, &v, sizeof v); }
+inline F4 splat4(float x) { return F4{x, x, x, x}; }
+inline F4 mask4(I4 m) { return __builtin_convertvector(-m, F4); }  // -1/0 lanes -> 1.0f/0.0f
+inline F4 sqrt4(F4 v) {  // per lane; becomes one sqrtps with -fno-math-errno
+  return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+}
+inline float sum4(F4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
 // Caches the cosine and sine of the last pose seen (agents usually share one pose estimate, or
 // nearly: consensus), so the trigonometry runs once per distinct pose, not once per agent.

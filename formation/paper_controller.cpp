@@ -1,6 +1,7 @@
 // The paper's motion law (eqs. 14-18) read as DESIGN §4.4 says. See docs/controllers.md.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -62,12 +63,14 @@ class PaperController final : public Controller {
     thread_local std::vector<float> pher;
     thread_local std::vector<collision::NearestPoint> obstacles;
     thread_local std::vector<SafetyConstraint> constraints;
+    thread_local std::vector<float> gather;
     pher.resize(window_.boxSize());
     const double ra = agents_.r_avoid, ra2 = ra * ra;
     const double win = window_.radius, win2 = win * win;
     const double reach = win + ra + layers_.cellSide();  // neighbours farther than this leave no pheromone in view
     const double step = window_.step;
-    const int half = window_.half, side = window_.side();
+    const int half = window_.half, pitch = window_.pitch();
+    const F4 lane = {0.0f, 1.0f, 2.0f, 3.0f}, step_v = splat4(static_cast<float>(step));
     const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
     const double contact_obst = agents_.body_radius + safety_gap_;
     const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
@@ -77,7 +80,6 @@ class PaperController final : public Controller {
     const float* deltas = layers_.deltas().data();
     const int W = layers_.width(), H = layers_.height();
     const float ra_f = static_cast<float>(ra), ra2_f = ra_f * ra_f, inv_ra_f = 1.0f / ra_f;
-    const float step_f = static_cast<float>(step);
     FrameCache frames;
     for (std::size_t i = begin; i < end; ++i) {
       const Vec2 p = view.position[i];
@@ -101,19 +103,21 @@ class PaperController final : public Controller {
             if (std::abs(dj.x) > reach || std::abs(dj.y) > reach) continue;
             // Neighbour relative to the own cell centre, in the layer frame.
             const Vec2 u = Vec2{frame.cos_h * dj.x + frame.sin_h * dj.y, -frame.sin_h * dj.x + frame.cos_h * dj.y} + e;
-            const int a0 = std::max(-half, static_cast<int>(std::ceil((u.x - ra) / step)));
-            const int a1 = std::min(half, static_cast<int>(std::floor((u.x + ra) / step)));
             const int b0 = std::max(-half, static_cast<int>(std::ceil((-u.y - ra) / step)));
             const int b1 = std::min(half, static_cast<int>(std::floor((-u.y + ra) / step)));
-            // Branch-free float inner loop (vectorises): pheromone max(0, 1 - |q - p_j| / r_avoid).
-            const float ux = static_cast<float>(u.x);
+            // Whole box rows (pitch is a multiple of 4) in 4-float vectors: the pheromone
+            // max(0, 1 - |q - p_j| / r_avoid) is 0 wherever a cell is farther than r_avoid.
+            const F4 ux = splat4(static_cast<float>(u.x)), inv = splat4(inv_ra_f), one = splat4(1.0f);
+            const F4 zero = splat4(0.0f);
             for (int b = b0; b <= b1; ++b) {
               const float qy = static_cast<float>(-b * step - u.y), qy2 = qy * qy;
               if (qy2 >= ra2_f) continue;
-              float* row = pher.data() + static_cast<std::size_t>(b + half) * side + half;
-              for (int a = a0; a <= a1; ++a) {
-                const float qx = static_cast<float>(a) * step_f - ux;
-                row[a] += std::max(0.0f, 1.0f - std::sqrt(qx * qx + qy2) * inv_ra_f);
+              float* row = pher.data() + static_cast<std::size_t>(b + half) * pitch;
+              const F4 qy2v = splat4(qy2);
+              for (int a = 0; a < pitch; a += 4) {
+                const F4 qx = (splat4(static_cast<float>(a - half)) + lane) * step_v - ux;
+                const F4 v = one - sqrt4(qx * qx + qy2v) * inv;
+                store4(row + a, load4(row + a) + v * mask4(v > zero));
               }
             }
           }
@@ -128,32 +132,26 @@ class PaperController final : public Controller {
         const int *wdc = window_.dc.data(), *wdr = window_.dr.data();
         const float *wdx = window_.dx.data(), *wdy = window_.dy.data(), *wlen = window_.len.data();
         constexpr std::size_t kL = Window::kLanes;
-        float ax[kL] = {}, ay[kL] = {}, aw[kL] = {};
-        // Two instantiations: unchecked lookups when the whole window lies in the raster. kL
-        // independent accumulators let the compiler vectorise without reassociating sums.
-        auto sweep = [&](auto fast_tag) {
-          using Fast = decltype(fast_tag);
-          for (std::size_t k0 = 0; k0 < nc; k0 += kL) {
-            float dq[kL], ph[kL];
-            for (std::size_t l = 0; l < kL; ++l) {
-              const std::size_t k = k0 + l;
-              dq[l] = Fast::value ? base[lin[k]] : layers_.delta(cell.col + wdc[k], cell.row + wdr[k]);
-              ph[l] = pher[box[k]];
-            }
-            for (std::size_t l = 0; l < kL; ++l) {
-              const std::size_t k = k0 + l;
-              const float qx = wdx[k] - ex, qy = wdy[k] - ey;
-              // weight 1 - delta' (0 on white cells whatever the pheromone, 0 outside the disc)
-              const float w1 = 1.0f - std::min(1.0f, dq[l] + lam * ph[l]);
-              const float w = (qx * qx + qy * qy <= win2_f) ? w1 : 0.0f;
-              ax[l] += w * qx, ay[l] += w * qy, aw[l] += w * wlen[k];
-            }
-          }
-        };
-        if (fast) sweep(std::true_type{});
-        else sweep(std::false_type{});
-        float sxf = 0.0f, syf = 0.0f, wsf = 0.0f;
-        for (std::size_t l = 0; l < kL; ++l) sxf += ax[l], syf += ay[l], wsf += aw[l];
+        // Gather delta' (scalar loads; unchecked when the whole window lies in the raster), then a
+        // branch-free pass in 4-float vectors (padding cells lie far outside the disc: weight 0).
+        gather.resize(nc);
+        float* dp = gather.data();
+        if (fast) {
+          for (std::size_t k = 0; k < nc; ++k) dp[k] = std::min(1.0f, base[lin[k]] + lam * pher[box[k]]);
+        } else {
+          for (std::size_t k = 0; k < nc; ++k)
+            dp[k] = std::min(1.0f, layers_.delta(cell.col + wdc[k], cell.row + wdr[k]) + lam * pher[box[k]]);
+        }
+        static_assert(kL % 4 == 0);
+        const F4 exv = splat4(ex), eyv = splat4(ey), r2v = splat4(win2_f), one = splat4(1.0f);
+        F4 axv = {}, ayv = {}, awv = {};
+        for (std::size_t k = 0; k < nc; k += 4) {
+          const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
+          // weight 1 - delta' (0 on white cells whatever the pheromone, 0 outside the disc)
+          const F4 w = (one - load4(dp + k)) * mask4(qx * qx + qy * qy <= r2v);
+          axv += w * qx, ayv += w * qy, awv += w * load4(wlen + k);
+        }
+        const float sxf = sum4(axv), syf = sum4(ayv), wsf = sum4(awv);
         const double sx = sxf, sy = syf, wsum = wsf;
         const double sn = std::sqrt(sx * sx + sy * sy);
         const double denom = std::max(sn, exp_soft_ * wsum);

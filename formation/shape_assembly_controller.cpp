@@ -110,7 +110,6 @@ class ShapeAssemblyController final : public Controller {
     const double l = layers.cellSide();
     window_ = Window(window > 0 ? window : a.r_sense, l, static_cast<int>(max_cells), layers.width());
     occupy_ = std::max(1, static_cast<int>(std::floor(std::max(a.r_avoid / 2.0, 2.0 * a.body_radius) / l)));
-    for (int k = 0; k <= kPhiN; ++k) phi_tab_[k] = static_cast<float>(phi(static_cast<double>(k) / kPhiN));
     buildTargets();
   }
 
@@ -148,11 +147,12 @@ class ShapeAssemblyController final : public Controller {
     thread_local std::vector<std::uint8_t> occ;
     thread_local std::vector<collision::NearestPoint> obstacles;
     thread_local std::vector<SafetyConstraint> constraints;
+    thread_local std::vector<float> gather;
     occ.resize(window_.boxSize());
     const int W = layers_.width(), H = layers_.height(), K = layers_.levels();
     const double l = layers_.cellSide(), ra = agents_.r_avoid, ra2 = ra * ra;
     const double rw = window_.radius, rw2 = rw * rw;
-    const int half = window_.half, side = window_.side(), stride = window_.stride;
+    const int half = window_.half, pitch = window_.pitch(), stride = window_.stride;
     const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
     const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
     const double contact_obst = agents_.body_radius + safety_gap_;
@@ -189,7 +189,7 @@ class ShapeAssemblyController final : public Controller {
           const int b0 = std::max(-half, ceilDiv(orow - occupy_, stride)),
                     b1 = std::min(half, floorDiv(orow + occupy_, stride));
           for (int b = b0; b <= b1; ++b)
-            for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * side + (a + half)] = 1;
+            for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = 1;
         }
         const bool fast = window_.interior(cell.col, cell.row, W, H);
         const float* base = deltas + static_cast<std::ptrdiff_t>(cell.row) * W + cell.col;
@@ -200,34 +200,31 @@ class ShapeAssemblyController final : public Controller {
         const int* box = window_.box.data();
         const int *wdc = window_.dc.data(), *wdr = window_.dr.data();
         const float *wdx = window_.dx.data(), *wdy = window_.dy.data();
-        constexpr std::size_t kL = Window::kLanes;
-        float aax[kL] = {}, aay[kL] = {}, aaw[kL] = {}, afx[kL] = {}, afy[kL] = {}, afw[kL] = {};
-        // Two instantiations: unchecked lookups when the whole window lies in the raster.
-        auto sweep = [&](auto fast_tag) {
-          using Fast = decltype(fast_tag);
-          for (std::size_t k0 = 0; k0 < nc; k0 += kL) {
-            float dq[kL], free[kL];
-            for (std::size_t l = 0; l < kL; ++l) {
-              const std::size_t k = k0 + l;
-              dq[l] = Fast::value ? base[lin[k]] : layers_.delta(cell.col + wdc[k], cell.row + wdr[k]);
-              free[l] = occ[box[k]] ? 0.0f : 1.0f;
-            }
-            for (std::size_t l = 0; l < kL; ++l) {
-              const std::size_t k = k0 + l;
-              const float qx = wdx[k] - exf, qy = wdy[k] - eyf, s = (qx * qx + qy * qy) * inv_rw2f;
-              // black cells within r_w only; phi from the table
-              const float w = (dq[l] == 0.0f && s <= 1.0f) ? phiTable(std::min(s, 1.0f)) : 0.0f;
-              const float wf = w * free[l];
-              aax[l] += w * qx, aay[l] += w * qy, aaw[l] += w;
-              afx[l] += wf * qx, afy[l] += wf * qy, afw[l] += wf;
-            }
-          }
-        };
-        if (fast) sweep(std::true_type{});
-        else sweep(std::false_type{});
-        float axf = 0, ayf = 0, awf = 0, fxf = 0, fyf = 0, fwf = 0;
-        for (std::size_t l = 0; l < kL; ++l)
-          axf += aax[l], ayf += aay[l], awf += aaw[l], fxf += afx[l], fyf += afy[l], fwf += afw[l];
+        // Gather black and free flags (scalar loads; unchecked when the whole window lies in the
+        // raster), then a branch-free pass in 4-float vectors; padding cells lie outside r_w.
+        gather.resize(2 * nc);
+        float* blk = gather.data();
+        float* fre = blk + nc;
+        if (fast) {
+          for (std::size_t k = 0; k < nc; ++k) blk[k] = base[lin[k]] == 0.0f ? 1.0f : 0.0f;
+        } else {
+          for (std::size_t k = 0; k < nc; ++k)
+            blk[k] = layers_.delta(cell.col + wdc[k], cell.row + wdr[k]) == 0.0f ? 1.0f : 0.0f;
+        }
+        for (std::size_t k = 0; k < nc; ++k) fre[k] = occ[box[k]] ? 0.0f : blk[k];
+        const F4 exv = splat4(exf), eyv = splat4(eyf), inv = splat4(inv_rw2f), one = splat4(1.0f);
+        F4 aax = {}, aay = {}, aaw = {}, afx = {}, afy = {}, afw = {};
+        for (std::size_t k = 0; k < nc; k += 4) {
+          const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
+          const F4 s = (qx * qx + qy * qy) * inv;  // d^2 / r_w^2
+          const F4 in = mask4(s <= one);
+          const F4 ph = phi4(s * in) * in;  // s * in keeps the polynomial finite outside the disc
+          const F4 w = ph * load4(blk + k), wf = ph * load4(fre + k);
+          aax += w * qx, aay += w * qy, aaw += w;
+          afx += wf * qx, afy += wf * qy, afw += wf;
+        }
+        const float axf = sum4(aax), ayf = sum4(aay), awf = sum4(aaw);
+        const float fxf = sum4(afx), fyf = sum4(afy), fwf = sum4(afw);
         const double ax = axf, ay = ayf, aw = awf, fx = fxf, fy = fyf, fw = fwf;
         Vec2 ex;  // layer frame; (rho - p) = sum w (q - p) / sum w
         if (aw > 0.0) ex += Vec2{ax, ay} * (c_all_ / aw);
@@ -279,26 +276,19 @@ class ShapeAssemblyController final : public Controller {
  private:
   static int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
   static int ceilDiv(int a, int b) { return -floorDiv(-a, b); }
-  // phi by linear interpolation in a table over s = d^2 / r_w^2 in [0, 1] (filled from phi()).
-  float phiTable(float s) const {
-    const float x = s * static_cast<float>(kPhiN);
-    const int k = std::min(static_cast<int>(x), kPhiN - 1);
-    return phi_tab_[k] + (x - static_cast<float>(k)) * (phi_tab_[k + 1] - phi_tab_[k]);
-  }
-  static constexpr int kPhiN = 1024;
-  std::array<float, kPhiN + 1> phi_tab_{};
-
-  // phi(d) = (1 + cos(pi d / r_w)) / 2 as a polynomial in s = d^2 / r_w^2 in [0, 1]: the cosine's
-  // Taylor series in x^2 = pi^2 s, truncated after the s^10 term (error < 1e-8 on [0, 1]).
-  static double phi(double s) {
-    static constexpr auto kC = [] {  // pi^2 / ((2k - 1) 2k), k = 1..10
-      std::array<double, 11> c{};
-      for (int k = 1; k <= 10; ++k) c[k] = std::numbers::pi * std::numbers::pi / ((2.0 * k - 1.0) * (2.0 * k));
+  // phi on 4 lanes: the same truncated series (float, error < 1e-6 on [0, 1]); s > 1 is masked by
+  // the caller.
+  static F4 phi4(F4 s) {
+    static constexpr auto kC = [] {
+      std::array<float, 11> c{};
+      for (int k = 1; k <= 10; ++k)
+        c[k] = static_cast<float>(std::numbers::pi * std::numbers::pi / ((2.0 * k - 1.0) * (2.0 * k)));
       return c;
     }();
-    double t = 1.0;  // Horner on 1 - x^2/2! + x^4/4! - ... with x^2 = pi^2 s
-    for (int k = 10; k >= 1; --k) t = 1.0 - t * s * kC[k];
-    return 0.5 * (1.0 + t);
+    const F4 one = splat4(1.0f);
+    F4 t = one;
+    for (int k = 10; k >= 1; --k) t = one - t * s * splat4(kC[k]);
+    return splat4(0.5f) * (one + t);
   }
 
   ShapeLayers layers_;

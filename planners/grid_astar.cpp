@@ -14,57 +14,68 @@ namespace {
 
 constexpr double kSqrt2 = 1.4142135623730951;
 
-// "a has lower priority than b". Best = smallest f, then largest g, then lowest index: `tie` packs
-// g (as float bits, monotonic for g >= 0) above the complemented index, so one integer compare does both.
-template <typename E>
-inline bool worse(const E& a, const E& b) {
-  if (a.f != b.f) return a.f > b.f;
-  return a.tie < b.tie;
+// Open-list order: smallest f, then largest g, then lowest cell index. All three are packed into one
+// 128-bit key, compared as an unsigned integer (smaller = better): f >= 0, whose IEEE bits order like
+// the values; then the complemented float bits of g; then the cell index. One integer compare makes
+// the heap's child selection branch-free; mispredicted branches, not memory, bound a heap this small.
+inline GridAStar::Key makeKey(double f, double g, std::uint32_t index) {
+  const std::uint64_t fbits = std::bit_cast<std::uint64_t>(f);
+  const std::uint64_t gbits = std::bit_cast<std::uint32_t>(static_cast<float>(g));
+  const std::uint64_t low = ((0xFFFFFFFFull - gbits) << 32) | index;
+  return (static_cast<GridAStar::Key>(fbits) << 64) | low;
 }
+inline std::uint32_t keyIndex(GridAStar::Key k) { return static_cast<std::uint32_t>(k); }
 
-// A 4-ary min-heap over a vector (the best entry at [0]): half the depth of a binary heap and the
-// four children of a node share cache lines, which matters once the open list outgrows the cache.
-template <typename E>
-inline void heapPush(std::vector<E>& h, const E& e) {
+// Binary min-heap: push sifts up (new entries have large f, so it stops early); pop is Floyd's
+// bottom-up: walk the smaller children down to a leaf without comparing against the moved element,
+// then sift it up a level or two.
+inline void heapPush(std::vector<GridAStar::Key>& h, GridAStar::Key k) {
   std::size_t i = h.size();
-  h.push_back(e);
+  h.push_back(k);
   while (i > 0) {
-    const std::size_t parent = (i - 1) >> 2;
-    if (!worse(h[parent], e)) break;
+    const std::size_t parent = (i - 1) >> 1;
+    if (!(k < h[parent])) break;
     h[i] = h[parent];
     i = parent;
   }
-  h[i] = e;
+  h[i] = k;
 }
 
-template <typename E>
-inline E heapPop(std::vector<E>& h) {
-  const E top = h.front();
-  const E last = h.back();
+inline GridAStar::Key heapPop(std::vector<GridAStar::Key>& h) {
+  const GridAStar::Key top = h.front();
+  const GridAStar::Key last = h.back();
   h.pop_back();
   const std::size_t n = h.size();
   if (n == 0) return top;
+  GridAStar::Key* d = h.data();
   std::size_t i = 0;
-  while (true) {
-    const std::size_t first = 4 * i + 1;
-    if (first >= n) break;
-    std::size_t best = first;
-    const std::size_t end = first + 4 < n ? first + 4 : n;
-    for (std::size_t c = first + 1; c < end; ++c)
-      if (worse(h[best], h[c])) best = c;
-    if (!worse(last, h[best])) break;
-    h[i] = h[best];
-    i = best;
+  for (;;) {
+    std::size_t c = 2 * i + 1;
+    if (c + 1 < n) {
+      c += static_cast<std::size_t>(d[c + 1] < d[c]);
+    } else if (c >= n) {
+      break;
+    }
+    d[i] = d[c];
+    i = c;
   }
-  h[i] = last;
+  while (i > 0) {
+    const std::size_t parent = (i - 1) >> 1;
+    if (!(last < d[parent])) break;
+    d[i] = d[parent];
+    i = parent;
+  }
+  d[i] = last;
   return top;
 }
 
 }  // namespace
 
 void GridAStar::release() {
-  std::vector<Node>().swap(nodes_);
-  std::vector<HeapEntry>().swap(heap_);
+  std::vector<std::uint8_t>().swap(stamp_);
+  std::vector<double>().swap(g_);
+  std::vector<std::uint32_t>().swap(parent_);
+  std::vector<Key>().swap(heap_);
   gen_ = 0;
 }
 
@@ -91,26 +102,30 @@ GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, Gr
     return result;
   }
 
-  // Generation counters instead of clearing: a stamp from an earlier search reads as "unseen".
-  if (nodes_.size() != n) {
-    nodes_.assign(n, Node{0.0, 0, 0});
+  // Generation counters instead of clearing: a stamp from an earlier search reads as "unseen". One
+  // byte per cell keeps the array touched for every neighbour small (it stays in cache); it wraps
+  // every 126 searches, when it is cleared once.
+  if (stamp_.size() != n) {
+    stamp_.assign(n, 0);
+    g_.assign(n, 0.0);
+    parent_.assign(n, 0);
     gen_ = 0;
   }
-  if (gen_ >= std::numeric_limits<std::uint32_t>::max() - 4) {
-    for (auto& node : nodes_) node.stamp = 0;
+  if (gen_ + 2 > 253) {
+    std::fill(stamp_.begin(), stamp_.end(), std::uint8_t{0});
     gen_ = 0;
   }
-  gen_ += 2;
-  const std::uint32_t open = gen_;
-  const std::uint32_t closed = gen_ + 1;
+  gen_ = static_cast<std::uint8_t>(gen_ + 2);
+  const std::uint8_t open = gen_;
+  const std::uint8_t closed = static_cast<std::uint8_t>(gen_ + 1);
+  std::uint8_t* stamp = stamp_.data();
+  double* gs = g_.data();
+  std::uint32_t* parent = parent_.data();
 
   const int w = grid.width;
   const int h = grid.height;
   const std::uint8_t* blocked = grid.blocked.data();
-  auto entry = [](double f, double g, std::uint32_t index) {
-    const std::uint64_t gbits = std::bit_cast<std::uint32_t>(static_cast<float>(g));
-    return HeapEntry{f, (gbits << 32) | (0xFFFFFFFFu - index)};
-  };
+  const double inv_w = 1.0 / w;
   const std::uint32_t s = static_cast<std::uint32_t>(start.y * w + start.x);
   const std::uint32_t t = static_cast<std::uint32_t>(goal.y * w + goal.x);
   const double gx = goal.x;
@@ -123,28 +138,28 @@ GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, Gr
 
   const auto t0 = std::chrono::steady_clock::now();
   heap_.clear();
-  nodes_[s] = Node{0.0, s, open};
-  heap_.push_back(entry(heuristic(start.x, start.y), 0.0, s));
+  stamp[s] = open;
+  gs[s] = 0.0;
+  parent[s] = s;
+  heap_.push_back(makeKey(heuristic(start.x, start.y), 0.0, s));
 
   const bool eight = rule_.connectivity == 8;
   const bool cut = rule_.corner_cutting;
   std::size_t expansions = 0;
 
   while (!heap_.empty()) {
-    const HeapEntry e = heapPop(heap_);
-    const std::uint32_t index = 0xFFFFFFFFu - static_cast<std::uint32_t>(e.tie);
-    Node& cur = nodes_[index];
+    const std::uint32_t index = keyIndex(heapPop(heap_));
     // A stale duplicate (lazy deletion). Otherwise this is the node's best entry (a better one has a
-    // lower f and would have been popped first), so cur.g is the entry's g.
-    if (cur.stamp == closed) continue;
-    cur.stamp = closed;
+    // lower f and would have been popped first), so gs[index] is the entry's g.
+    if (stamp[index] == closed) continue;
+    stamp[index] = closed;
     ++expansions;
 
     if (index == t) {
       result.status = GridSearchStatus::kFound;
-      result.cost = cur.g;
+      result.cost = gs[index];
       result.expansions = expansions;
-      for (std::uint32_t i = t;; i = nodes_[i].parent) {
+      for (std::uint32_t i = t;; i = parent[i]) {
         result.cells.push_back(GridCell{static_cast<int>(i % static_cast<std::uint32_t>(w)),
                                         static_cast<int>(i / static_cast<std::uint32_t>(w))});
         if (i == s) break;
@@ -172,19 +187,28 @@ GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, Gr
       return result;
     }
 
-    const int x = static_cast<int>(index % static_cast<std::uint32_t>(w));
-    const int y = static_cast<int>(index / static_cast<std::uint32_t>(w));
-    const double g = cur.g;
+    // index -> (x, y) by a multiply instead of a division (a division is ~10% of an expansion here);
+    // the estimate is off by at most one row, corrected exactly.
+    int y = static_cast<int>(static_cast<double>(index) * inv_w);
+    int x = static_cast<int>(index) - y * w;
+    if (x < 0) {
+      --y;
+      x += w;
+    } else if (x >= w) {
+      ++y;
+      x -= w;
+    }
+    const double g = gs[index];
 
     auto relax = [&](int nx, int ny, std::uint32_t ni, double step) {
-      Node& m = nodes_[ni];
-      if (m.stamp == closed) return;
+      const std::uint8_t st = stamp[ni];
+      if (st == closed) return;
       const double ng = g + step;
-      if (m.stamp != open || ng < m.g) {
-        m.g = ng;
-        m.parent = index;
-        m.stamp = open;
-        heapPush(heap_, entry(ng + heuristic(nx, ny), ng, ni));
+      if (st != open || ng < gs[ni]) {
+        gs[ni] = ng;
+        parent[ni] = index;
+        stamp[ni] = open;
+        heapPush(heap_, makeKey(ng + heuristic(nx, ny), ng, ni));
       }
     };
 

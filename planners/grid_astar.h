@@ -54,21 +54,16 @@ class GridAStar {
   // Drops the reusable buffers (memory back to the system).
   void release();
 
- private:
-  struct Node {
-    double g;
-    std::uint32_t parent;
-    std::uint32_t stamp;  // == gen_: open (g valid); == gen_ + 1: closed; anything else: unseen
-  };
-  struct HeapEntry {  // 16 bytes: four children of the 4-ary heap share a cache line or two
-    double f;
-    std::uint64_t tie;  // float bits of g << 32 | ~index (see grid_astar.cpp)
-  };
+  __extension__ using Key = unsigned __int128;  // packed (f, -g, index) open-list key; see grid_astar.cpp
 
+ private:
   GridCostRule rule_;
-  std::vector<Node> nodes_;
-  std::vector<HeapEntry> heap_;
-  std::uint32_t gen_ = 0;
+  // Per cell, structure of arrays: the stamp is read for every neighbour, g only for open ones.
+  std::vector<std::uint8_t> stamp_;     // == gen_: open (g_ valid); == gen_ + 1: closed; else unseen
+  std::vector<double> g_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<Key> heap_;  // open list: binary heap of packed (f, g, index) keys
+  std::uint8_t gen_ = 0;
 };
 
 }  // namespace swarmform::planners

@@ -186,8 +186,8 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
   std::ostringstream out;
   out << "# Benchmark `" << config.name << "` (swarmform " << SWARMFORM_VERSION << ")\n\n";
   out << present_runs << " of " << expected_runs << " runs: " << config.scenarios.size()
-      << (config.scenarios.size() == 1 ? " scenario x " : " scenarios x ")
-      << config.planners.size() << " planners x " << config.seeds.size() << (config.seeds.size() == 1 ? " seed. " : " seeds. ");
+      << (config.scenarios.size() == 1 ? " scenario x " : " scenarios x ") << config.planners.size() << " planners x "
+      << config.seeds.size() << (config.seeds.size() == 1 ? " seed. " : " seeds. ");
   out << "Cells: median (IQR) over the runs where the figure exists; **bold**: best of the scenario. "
          "Wall-clock columns (plan time, wall) depend on the machine.\n\n";
 

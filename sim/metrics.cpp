@@ -41,9 +41,10 @@ double ShapeScorer::coverage(const formation::Pose& pose, std::span<const Vec2> 
     gen_ = 1;
   }
   const int w = layers_->width(), h = layers_->height();
+  const formation::LayerFrame frame(pose);  // cos/sin once, not per agent
   std::size_t marked = 0;
   for (const Vec2& p : positions) {
-    const formation::CellIndex c = layers_->cellOf(pose, p);
+    const formation::CellIndex c = layers_->cellOf(frame, p);
     if (!c.inside) continue;
     const int r0 = std::max(0, c.row - half_), r1 = std::min(h - 1, c.row + half_);
     const int c0 = std::max(0, c.col - half_), c1 = std::min(w - 1, c.col + half_);
@@ -63,37 +64,43 @@ double ShapeScorer::entering(const formation::Pose& pose, std::span<const Vec2> 
   if (positions.empty()) return 0.0;
   // delta is stored as float; the first gray ring is exactly 1/K up to float rounding.
   const double limit = 1.0 / layers_->levels() + 1e-6;
+  const formation::LayerFrame frame(pose);
   std::size_t in = 0;
   for (const Vec2& p : positions) {
-    if (layers_->deltaAt(pose, p) <= limit) ++in;
+    const formation::CellIndex c = layers_->cellOf(frame, p);
+    if (c.inside && layers_->delta(c.col, c.row) <= limit) ++in;
   }
   return static_cast<double>(in) / static_cast<double>(positions.size());
 }
 
 double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense) {
+  std::vector<double> scratch;
+  return uniformity(positions, sensed, r_sense, scratch);
+}
+
+double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
+                  std::vector<double>& d) {
   const std::size_t n = positions.size();
   if (n == 0) return 0.0;
-  // Two passes over d_i; d_i is recomputed in the second pass to avoid a buffer.
-  auto nearest = [&](std::size_t i) {
-    double best = r_sense * r_sense;
+  d.resize(n);
+  const double r2 = r_sense * r_sense;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double best = r2;
     bool any = false;
     for (const std::uint32_t j : sensed.of(i)) {
       const double d2 = (positions[j] - positions[i]).squaredNorm();
-      if (d2 <= r_sense * r_sense && (!any || d2 < best)) {
+      if (d2 <= r2 && (!any || d2 < best)) {
         best = d2;
         any = true;
       }
     }
-    return any ? std::sqrt(best) : r_sense;
-  };
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) sum += nearest(i);
+    d[i] = any ? std::sqrt(best) : r_sense;
+    sum += d[i];
+  }
   const double mean = sum / static_cast<double>(n);
   double u = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double e = nearest(i) - mean;
-    u += e * e;
-  }
+  for (std::size_t i = 0; i < n; ++i) u += (d[i] - mean) * (d[i] - mean);
   return u;
 }
 

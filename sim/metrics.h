@@ -47,6 +47,9 @@ class ShapeScorer {
 };
 
 double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense);
+// The same with a caller-owned buffer for the d_i (no allocation once it has grown).
+double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
+                  std::vector<double>& scratch);
 double polarisation(std::span<const Vec2> velocities);
 
 // Contacts and clearances over a run. A collision is an overlap EVENT: a pair of agents whose

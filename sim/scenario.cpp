@@ -582,6 +582,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
              "0 < fraction <= 1 (eps < 1 / d_max)");
     }
   }
+  if (s.reference.speed < 0.0) s.reference.speed = s.agents.v_max;
+  if (s.planner.clearance < 0.0) s.planner.clearance = 2.0 * s.agents.r_avoid;
   // success
   const YAML::Node suc = root["success"];
   if (suc.IsDefined() && !suc.IsNull()) {

@@ -374,7 +374,7 @@ StateMetrics Simulation::evaluate() {
   const formation::Pose pose = formationPose();
   m.coverage = scorer_->coverage(pose, pos_);
   m.entering = scorer_->entering(pose, pos_);
-  m.uniformity = uniformity(pos_, nb_, scenario_->agents.r_sense);
+  m.uniformity = uniformity(pos_, nb_, scenario_->agents.r_sense, uniformity_scratch_);
   m.polarisation = polarisation(vel_);
   m.min_separation = safety_.lastMinSeparation();
   return m;
@@ -401,7 +401,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     planners::PlanRequest req;
     req.start = s.start;
     req.goal = s.goal;
-    req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : s.agents.r_avoid;
+    req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : 2.0 * s.agents.r_avoid;
     req.time_budget_s = s.planner.time_budget_s;
     req.cancel = options.cancel;
     req.seed = streamSeed(s.seed, Stream::kPlanner);

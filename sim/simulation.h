@@ -97,7 +97,7 @@ class Simulation {
   formation::ShapeLayers layers_;
   std::unique_ptr<formation::Controller> controller_;
   std::vector<Vec2> pos_, vel_, cmd_, est_, est_next_, west_, west_next_, target_, ref_vel_;
-  std::vector<double> head_, head_next_;
+  std::vector<double> head_, head_next_, uniformity_scratch_;
   std::vector<formation::Pose> pose_;
   std::vector<std::uint8_t> informed_;
   formation::Neighbours nb_;

@@ -1,21 +1,22 @@
 # The bundled benchmark suite: `swarmform bench` with no CONFIG runs this (docs/bench.md).
 # 6 scenarios x every registered planner x 5 seeds, the whole pipeline per run (plan, then the swarm).
-# Budgets are small so the suite finishes in a few minutes on 2 cores: the OMPL planners get 0.5 s
-# (optimising ones stop earlier at their max_iterations, which keeps them reproducible from the seed).
+# Budgets are small so the suite finishes in a few minutes on 2 cores. The OMPL planners stop at
+# their max_iterations (default 5000: ~0.1-0.3 s here) well before the 1 s budget, which keeps every
+# run reproducible from its seed; the budget only binds on a heavily loaded machine.
 name: default
 seeds: "1-5"
 wall_limit_s: 60
 planners:
   straight: {type: straight}                      # no global planner: the straight segment (baseline)
   astar: {type: grid_astar, resolution: 0.5}      # the paper's planner
-  rrtstar: {type: ompl_rrtstar, time_budget_s: 0.5}
-  informed_rrtstar: {type: ompl_informed_rrtstar, time_budget_s: 0.5}
-  rrtconnect: {type: ompl_rrtconnect, time_budget_s: 0.5}
-  prm: {type: ompl_prm, time_budget_s: 0.5}
-  prmstar: {type: ompl_prmstar, time_budget_s: 0.5}
-  lazyprmstar: {type: ompl_lazyprmstar, time_budget_s: 0.5}
-  bitstar: {type: ompl_bitstar, time_budget_s: 0.5}
-  fmt: {type: ompl_fmt, time_budget_s: 0.5}
+  rrtstar: {type: ompl_rrtstar, time_budget_s: 1.0}
+  informed_rrtstar: {type: ompl_informed_rrtstar, time_budget_s: 1.0}
+  rrtconnect: {type: ompl_rrtconnect, time_budget_s: 1.0}
+  prm: {type: ompl_prm, time_budget_s: 1.0}
+  prmstar: {type: ompl_prmstar, time_budget_s: 1.0}
+  lazyprmstar: {type: ompl_lazyprmstar, time_budget_s: 1.0}
+  bitstar: {type: ompl_bitstar, time_budget_s: 1.0}
+  fmt: {type: ompl_fmt, time_budget_s: 1.0}
 scenarios:
   - file: ../scenarios/paper.yaml      # the paper's experiment (30 agents, 10 point obstacles)
     name: paper

@@ -362,7 +362,13 @@ PlanResult OmplPlanner::plan(const PlanRequest& request) {
     return finish(PlanStatus::kExact, "");
   }
   std::lock_guard<std::mutex> lock(omplMutex());
-  result = planLocked(request, model, t0);
+  try {
+    result = planLocked(request, model, t0);
+  } catch (const std::exception& e) {
+    // Parameters were checked when the planner was made; anything OMPL throws now is a failed plan.
+    result = PlanResult{};
+    return finish(PlanStatus::kNoPath, std::string("OMPL error: ") + e.what());
+  }
   result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }
@@ -499,6 +505,35 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
   result.path = std::move(polyline);
   result.length = pathLength(result.path);
   return result;
+}
+
+// Applies the parameters to a throwaway planner (and sets it up) so that a value OMPL refuses, or a
+// combination it throws on, fails when the planner is made, not in the middle of a run.
+void checkOmplParams(const std::string& id, const AdapterConfig& config, const collision::Bounds& b) {
+  std::lock_guard<std::mutex> lock(omplMutex());  // creates OMPL RNGs; every plan() re-seeds anyway
+  silenceOmpl();
+  try {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, b.min_x);
+    bounds.setHigh(0, b.max_x);
+    bounds.setLow(1, b.min_y);
+    bounds.setHigh(1, b.max_y);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State*) { return true; });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+    MadePlanner made = makeOmplPlanner(config.algo, si);
+    for (const auto& [name, value] : config.ompl_params)
+      if (!made.planner->params().setParam(name, value))
+        throw std::invalid_argument("OMPL rejected " + name + " = " + value);
+    made.planner->setProblemDefinition(pdef);
+    made.planner->setup();
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(id + ": " + e.what());
+  }
 }
 
 // --- registration ----------------------------------------------------------------------------------
@@ -689,6 +724,7 @@ void registerOmplPlanners(PlannerRegistry& registry) {
           config.ompl_params.emplace_back(name, std::move(value));
         }
       }
+      checkOmplParams(id, config, space.bounds);
       return std::make_unique<OmplPlanner>(space, std::move(config));
     };
     registry.add(std::move(type));

@@ -99,18 +99,26 @@ TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
   fs::copy_file(kFixtures + "/tiny.yaml", dir / "tiny.yaml");
   writeFile(dir / "unknown_planner.yaml",
             "seeds: [1]\nplanners:\n  a: {type: straight}\n  b: {type: warp_drive}\nscenarios: [tiny.yaml]\n");
-  writeFile(dir / "missing_scenario.yaml", "seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios:\n  - file: nope.yaml\n");
+  writeFile(dir / "missing_scenario.yaml",
+            "seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios:\n  - file: nope.yaml\n");
   writeFile(dir / "bad_seeds.yaml", "seeds: [1, -2]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n");
   writeFile(dir / "a_file", "not a folder");
+  // A scenario file that exists but is invalid is caught when the scenarios are validated, still
+  // before any run.
+  writeFile(dir / "broken.yaml", "name: broken\nmap: {bounds: [0, 0, 10, 10]}\nwarp: 9\n");
+  writeFile(dir / "broken_scenario.yaml", "seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios: [broken.yaml]\n");
   const std::string tiny = kFixtures + "/tiny_bench.yaml";
   struct Case {
     std::string args, needle;
   };
   const std::vector<Case> cases = {
-      {q((dir / "unknown_planner.yaml").string()), "unknown_planner.yaml:4: planner 'b': unknown planner type 'warp_drive'"},
-      {q((dir / "missing_scenario.yaml").string()), "missing_scenario.yaml:5: scenario file 'nope.yaml' does not exist"},
+      {q((dir / "unknown_planner.yaml").string()),
+       "unknown_planner.yaml:4: planner 'b': unknown planner type 'warp_drive'"},
+      {q((dir / "missing_scenario.yaml").string()),
+       "missing_scenario.yaml:5: scenario file 'nope.yaml' does not exist"},
       {q((dir / "bad_seeds.yaml").string()), "bad_seeds.yaml:1: seed '-2' is not a positive integer"},
       {q((dir / "no_such_config.yaml").string()), "no_such_config.yaml: cannot read the bench config"},
+      {q((dir / "broken_scenario.yaml").string()), "broken.yaml:"},
       {q(tiny) + " --seeds 5-1", "--seeds: seed range '5-1' is reversed"},
       {q(tiny) + " --shard 3/2", "--shard: '3/2' is out of range"},
       {q(tiny) + " --out " + q((dir / "a_file" / "sub").string()), "cannot create the output folder"},

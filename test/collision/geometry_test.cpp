@@ -76,7 +76,8 @@ TEST(Circle, DistanceAndErrors) {
   const ObstacleWorld w = world("type: circle\ncenter: [0, 0]\nradius: 2\n");
   EXPECT_DOUBLE_EQ(w.nearest({3, 4}).distance, 3.0);
   EXPECT_DOUBLE_EQ(w.nearest({0, 1}).distance, -1.0);
-  expectError("type: circle\ncenter: [0, 0]\nradius: -1\n", {"scen.yaml:3:", "negative", "expected a number >= 0"});
+  expectError("type: circle\ncenter: [0, 0]\nradius: -1\n",
+              {"scen.yaml:3: obstacles[0] (circle): radius -1 is negative (expected a number >= 0)"});
   expectError("type: circle\ncenter: [.nan, 0]\nradius: 1\n", {"scen.yaml:2:", "finite"});
   expectError("type: circle\ncenter: [0, 0]\nradius: big\n", {"scen.yaml:3:", "'big'", "a number"});
   expectError("type: circle\ncenter: [0, 0]\n", {"scen.yaml:1:", "missing key 'radius'"});

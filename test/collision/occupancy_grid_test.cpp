@@ -34,6 +34,10 @@ TEST(Grid, CellOfAndCentre) {
   EXPECT_EQ(g.cellOf({-1.01, 1.99}), (GridCell{-1, -1}));
   EXPECT_EQ(g.cellCenter({2, 1}), (Vec2{0.25, 2.75}));
   EXPECT_TRUE(g.isBlocked(-1, 0));
+  const GridCell nan = g.cellOf({NAN, 1});
+  EXPECT_FALSE(g.inBounds(nan.x, nan.y));
+  const GridCell far = g.cellOf({1e300, -1e300});
+  EXPECT_FALSE(g.inBounds(far.x, far.y));
 }
 
 TEST(Grid, SizeIsCeil) {

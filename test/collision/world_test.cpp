@@ -315,3 +315,26 @@ TEST(World, ConcurrentQueriesAgree) {
 
 }  // namespace
 }  // namespace swarmform::collision
+
+namespace swarmform::collision {
+namespace {
+
+// Exact ties (common on raster maps) resolve to the smaller obstacle index, broad phase or not.
+TEST(World, TiesGoToTheSmallerIndex) {
+  ObstacleWorld w;
+  for (int i = 0; i < 40; ++i) {
+    Obstacle o;
+    const double x = (i % 8) * 3.0, y = (i / 8) * 3.0;
+    o.convex_pieces.push_back({{{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}}});
+    w.add(std::move(o));
+  }
+  for (double x = -1; x < 25; x += 0.25)
+    for (double y = -1; y < 16; y += 0.25) {
+      const NearestPoint a = w.nearest({x, y}), b = w.nearestBruteForce({x, y});
+      ASSERT_EQ(a.obstacle, b.obstacle) << x << "," << y;
+      ASSERT_EQ(a.distance, b.distance);
+    }
+}
+
+}  // namespace
+}  // namespace swarmform::collision

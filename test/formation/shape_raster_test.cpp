@@ -3,6 +3,7 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -265,4 +266,35 @@ TEST(ShapeFile, YamlPolygonAndErrors) {
   expectInputError([&] { sf::loadShapeFile("shape.bmp"); }, "shape.bmp", "unknown shape file type");
   const auto pgm = writeFile("viaext.pgm", "P2 1 1 1 0");
   EXPECT_EQ(sf::loadShapeFile(pgm).blackCount(), 1u);
+}
+
+TEST(BundledShapes, LoadWithSensibleSizesAndSymmetry) {
+  const std::string dir = std::string(SWARMFORM_SOURCE_DIR) + "/data/shapes/";
+  for (const char* name : {"snowflake.pgm", "star.yaml", "letter_a.yaml", "ring.yaml"}) {
+    const sf::ShapeRaster r = sf::loadShapeFile(dir + name);
+    EXPECT_GE(r.blackCount(), 150u) << name;
+    EXPECT_LE(r.blackCount(), 400u) << name;
+  }
+  // The snowflake (an arm pointing up) is mirror-symmetric about both axes, and six-fold: rotating a
+  // black pixel centre by 60 degrees lands on a black pixel or next to one (pixelation).
+  const sf::ShapeRaster s = sf::loadShapeFile(dir + "snowflake.pgm");
+  ASSERT_EQ(s.width, s.height);
+  const int n = s.width;
+  int mismatched = 0, black = 0;
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      EXPECT_EQ(s.isBlack(c, r), s.isBlack(n - 1 - c, r));
+      EXPECT_EQ(s.isBlack(c, r), s.isBlack(c, n - 1 - r));
+      if (!s.isBlack(c, r)) continue;
+      ++black;
+      const double h = (n - 1) / 2.0, x = c - h, y = h - r;
+      const double a = 3.14159265358979 / 3;
+      const double xr = std::cos(a) * x - std::sin(a) * y, yr = std::sin(a) * x + std::cos(a) * y;
+      const int cr = static_cast<int>(std::lround(xr + h)), rr = static_cast<int>(std::lround(h - yr));
+      bool near = false;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) near = near || s.isBlack(cr + dc, rr + dr);
+      mismatched += !near;
+    }
+  EXPECT_EQ(mismatched, 0) << "of " << black;
 }

@@ -142,7 +142,9 @@ TEST_P(PlannerContract, SolvesClutteredMap) {
   const PlanResult r = timedPlan(*p, req);
   expectValidSolution(r, req, world);
   // Around three staggered walls: the detour is long (the straight line is 24.0 m).
-  if (!obstacleBlind(GetParam())) EXPECT_GT(r.length, 30.0);
+  if (!obstacleBlind(GetParam())) {
+    EXPECT_GT(r.length, 30.0);
+  }
 }
 
 TEST_P(PlannerContract, RespectsATightBudget) {
@@ -184,7 +186,9 @@ TEST_P(PlannerContract, NoPathToAnEnclosedGoal) {
   EXPECT_NE(r.status, PlanStatus::kExact) << GetParam();
   const PlannerType* type = PlannerRegistry::instance().find(GetParam());
   // A deterministic (complete) planner proves it; a sampling one may time out or end near the goal.
-  if (type->capabilities.deterministic) EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
+  if (type->capabilities.deterministic) {
+    EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
+  }
   if (r.status == PlanStatus::kApproximate) {
     for (std::size_t i = 1; i < r.path.size(); ++i)
       EXPECT_TRUE(world.segmentFree(r.path[i - 1], r.path[i], req.clearance));

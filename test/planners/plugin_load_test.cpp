@@ -92,6 +92,10 @@ TEST(PluginLoad, BrokenEntryPoints) {
   EXPECT_NE(loadError(fixture("no_entry"), reg).find("no entry point swarmform_register_planners"), std::string::npos);
   EXPECT_NE(loadError(fixture("failing_entry"), reg).find("returned 3 (expected 0)"), std::string::npos);
   EXPECT_NE(loadError(fixture("throwing"), reg).find("threw: fixture refuses to register"), std::string::npos);
+  // A symbol the host does not export: refused at load time (RTLD_NOW), named in the message.
+  const std::string undefined = loadError(fixture("undefined_symbol"), reg);
+  EXPECT_NE(undefined.find("cannot load"), std::string::npos) << undefined;
+  EXPECT_NE(undefined.find("undefined symbol"), std::string::npos) << undefined;
   EXPECT_TRUE(reg.all().empty());
   // The fixtures did not poison the registry: the example still loads afterwards.
   loadPlannerPlugin(kExample, reg);

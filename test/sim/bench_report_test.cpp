@@ -1,5 +1,7 @@
 // Benchmark tables: quartiles, best-value marking, summary files, and the OMPL log read back by OMPL's
 // own ompl_benchmark_statistics into SQLite.
+#include "sim/bench_report.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,7 +13,6 @@
 #include <sstream>
 
 #include "sim/bench_config.h"
-#include "sim/bench_report.h"
 #include "sim/bench_runner.h"
 #include "sim/ompl_log.h"
 
@@ -154,14 +155,16 @@ TEST(BenchSummary, FilesMarkTheBest) {
   const std::string csv = readFile(dir / "summary.csv");
   EXPECT_EQ(csv.rfind("scenario,planner,planner_type,planner_params,runs,successes,success_rate,", 0), 0u);
   EXPECT_NE(csv.find("\nalpha,astar,grid_astar,resolution=0.5,2,2,1,2,0,0,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",success_rate;plan_time_s;path_clearance_m;final_entering;collisions;sim_wall_s\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",success_rate;plan_time_s;path_clearance_m;final_entering;collisions;sim_wall_s\n"),
+            std::string::npos)
+      << csv;
   const std::string md = readFile(dir / "summary.md");
   EXPECT_NE(md.find("| astar | **100%** | **100%** |"), std::string::npos) << md;
   EXPECT_NE(md.find("**43.5 (0.5)**"), std::string::npos) << md;  // line's shorter path in alpha
   const std::string json = readFile(dir / "summary.json");
   EXPECT_NE(json.find("\"success_rate\": 1.0"), std::string::npos);
-  for (const char* png : {"alpha_plan_time.png", "alpha_path_length.png", "alpha_t_enter95.png", "alpha_success_rate.png",
-                          "beta_success_rate.png"})
+  for (const char* png : {"alpha_plan_time.png", "alpha_path_length.png", "alpha_t_enter95.png",
+                          "alpha_success_rate.png", "beta_success_rate.png"})
     EXPECT_GT(fs::file_size(dir / "plots" / png), 1000u) << png;
   EXPECT_TRUE(fs::exists(dir / "results.log"));
   EXPECT_TRUE(fs::exists(dir / "ompl/alpha.log"));
@@ -181,8 +184,9 @@ TEST(BenchOmplLog, FollowsTheBenchmarkGrammar) {
   EXPECT_EQ(log.rfind("swarmform version ", 0), 0u);
   EXPECT_NE(log.find("\nExperiment alpha\n"), std::string::npos);
   EXPECT_NE(log.find("\n2 runs per planner\n"), std::string::npos);
-  EXPECT_NE(log.find("\n2 enum types\nstatus|exact|approximate|timeout|invalid_start|invalid_goal|no_path|cancelled|none\n"),
-            std::string::npos);
+  EXPECT_NE(
+      log.find("\n2 enum types\nstatus|exact|approximate|timeout|invalid_start|invalid_goal|no_path|cancelled|none\n"),
+      std::string::npos);
   EXPECT_NE(log.find("\n2 planners\nastar\n2 common properties\nplanner_type = grid_astar\nresolution = 0.5\n"),
             std::string::npos);
   EXPECT_NE(log.find("\nsolution_length REAL\n"), std::string::npos);
@@ -206,18 +210,19 @@ TEST(BenchOmplLog, OmplBenchmarkStatisticsReadsIt) {
   int status = 0;
   for (const std::string log : {"results.log", "ompl/alpha.log"}) {
     const fs::path db = dir / (fs::path(log).stem().string() + ".db");
-    const std::string out = capture("cd '" + dir.string() + "' && /usr/bin/python3 " + script + " '" + log + "' -d '" +
-                                        db.string() + "' 2>&1",
-                                    status);
+    const std::string out = capture(
+        "cd '" + dir.string() + "' && /usr/bin/python3 " + script + " '" + log + "' -d '" + db.string() + "' 2>&1",
+        status);
     ASSERT_EQ(status, 0) << out;
     ASSERT_TRUE(fs::exists(db)) << out;
   }
   auto query = [&](const std::string& db, const std::string& sql) {
     int st = 0;
-    const std::string out = capture("/usr/bin/python3 -c \"import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); "
-                                    "print('|'.join(str(v) for r in c.execute(sys.argv[2]) for v in r))\" '" +
-                                        (dir / db).string() + "' \"" + sql + "\" 2>&1",
-                                    st);
+    const std::string out = capture(
+        "/usr/bin/python3 -c \"import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); "
+        "print('|'.join(str(v) for r in c.execute(sys.argv[2]) for v in r))\" '" +
+            (dir / db).string() + "' \"" + sql + "\" 2>&1",
+        st);
     EXPECT_EQ(st, 0) << out;
     return out.substr(0, out.find_last_not_of('\n') + 1);
   };
@@ -227,7 +232,8 @@ TEST(BenchOmplLog, OmplBenchmarkStatisticsReadsIt) {
   EXPECT_EQ(query("results.db", "SELECT COUNT(*) FROM runs"), "8");
   EXPECT_EQ(query("results.db", "SELECT description FROM enums WHERE name='scenario' ORDER BY value"), "alpha|beta");
   // beta / line / seed 1: no_path (enum 5), not solved, no length (NULL), success false.
-  EXPECT_EQ(query("results.db", "SELECT status, solved, solution_length IS NULL, success FROM runs WHERE id=7"), "5|0|1|0");
+  EXPECT_EQ(query("results.db", "SELECT status, solved, solution_length IS NULL, success FROM runs WHERE id=7"),
+            "5|0|1|0");
   EXPECT_EQ(query("results.db", "SELECT run_status FROM runs WHERE id=6"), "1");  // alpha / line / seed 2: error
   // The per-scenario log: experiment properties and values typed REAL / INTEGER / BOOLEAN.
   EXPECT_EQ(query("alpha.db", "SELECT name, sim_time_limit, success_within FROM experiments"), "alpha|20.0|15.0");

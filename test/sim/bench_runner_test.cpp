@@ -1,5 +1,7 @@
 // The benchmark sweep: config validation, path metrics, job-count independence, shards + merge,
 // resume, a throwing run, a timed-out run.
+#include "sim/bench_runner.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,7 +20,6 @@
 #include "planners/registry.h"
 #include "sim/bench_config.h"
 #include "sim/bench_report.h"
-#include "sim/bench_runner.h"
 
 namespace swarmform::sim {
 namespace {
@@ -71,7 +72,8 @@ fs::path writeConfig(const fs::path& dir, const std::string& yaml) {
 TEST(BenchConfig, SeedListsAndRanges) {
   EXPECT_EQ(parseSeedList("1-3,7"), (std::vector<std::uint64_t>{1, 2, 3, 7}));
   EXPECT_EQ(parseSeedList(" 5 , 2 "), (std::vector<std::uint64_t>{5, 2}));
-  for (const char* bad : {"", "a", "3-1", "1,1", "0", "1-", "2.5", "1-3,2"}) EXPECT_THROW(parseSeedList(bad), InputError) << bad;
+  for (const char* bad : {"", "a", "3-1", "1,1", "0", "1-", "2.5", "1-3,2"})
+    EXPECT_THROW(parseSeedList(bad), InputError) << bad;
   try {
     parseSeedList("3-1", "cfg.yaml", 4);
     FAIL();
@@ -115,12 +117,16 @@ TEST(BenchConfig, ErrorsNameFileAndLine) {
     int line;
   };
   const std::vector<Case> cases = {
-      {"seeds: [1]\nplanners:\n  a: {type: no_such_planner}\nscenarios: [tiny.yaml]\n", "unknown planner type 'no_such_planner'", 3},
-      {"seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios:\n  - file: missing.yaml\n", "scenario file 'missing.yaml' does not exist", 5},
+      {"seeds: [1]\nplanners:\n  a: {type: no_such_planner}\nscenarios: [tiny.yaml]\n",
+       "unknown planner type 'no_such_planner'", 3},
+      {"seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios:\n  - file: missing.yaml\n",
+       "scenario file 'missing.yaml' does not exist", 5},
       {"seeds: \"4-2\"\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n", "seed range '4-2' is reversed", 1},
-      {"seeds: [1, x]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n", "seed 'x' is not a positive integer", 1},
+      {"seeds: [1, x]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n",
+       "seed 'x' is not a positive integer", 1},
       {"seeds: [1]\nplanners:\n  a: {type: grid_astar, resolution: -1}\nscenarios: [tiny.yaml]\n", "out of range", 3},
-      {"seeds: [1]\nplanners:\n  a: {type: straight}\n  a: {type: grid_astar}\nscenarios: [tiny.yaml]\n", "appears twice", 4},
+      {"seeds: [1]\nplanners:\n  a: {type: straight}\n  a: {type: grid_astar}\nscenarios: [tiny.yaml]\n",
+       "appears twice", 4},
       {"seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\nbogus: 1\n", "unknown key 'bogus'", 5},
   };
   for (const Case& c : cases) {
@@ -166,7 +172,8 @@ TEST(BenchPathMetrics, HandCheckedValues) {
   // The minimum lies inside a segment, not at a vertex: (0,2.6)-(3,2.6) passes 0.6 - 0.5 = 0.1 above.
   EXPECT_NEAR(computePathMetrics({{0, 2.6}, {3, 2.6}}, &world).clearance, 0.1, 1e-6);
   // Zig-zag: +90 then -90 degrees -> pi in total; a repeated vertex adds nothing.
-  EXPECT_NEAR(computePathMetrics({{0, 0}, {1, 0}, {1, 0}, {1, 1}, {2, 1}}, nullptr).smoothness, std::numbers::pi, 1e-12);
+  EXPECT_NEAR(computePathMetrics({{0, 0}, {1, 0}, {1, 0}, {1, 1}, {2, 1}}, nullptr).smoothness, std::numbers::pi,
+              1e-12);
   // Through the disc: the deepest sample is the centre line, 0.5 inside.
   EXPECT_NEAR(computePathMetrics({{0, 2}, {3, 2}}, &world).clearance, -0.5, 1e-9);
   // No obstacles: infinite clearance.
@@ -224,9 +231,10 @@ RunRow fakeRun(const BenchConfig& c, const RunSpec& spec, const std::atomic<bool
 }
 
 BenchConfig fakeConfig(const fs::path& dir, const std::string& seeds = "1-5") {
-  const fs::path cfg = writeConfig(dir, "seeds: \"" + seeds +
-                                            "\"\nplanners:\n  line: {type: straight}\n  astar: {type: grid_astar}\n"
-                                            "scenarios:\n  - {file: tiny.yaml, name: one}\n  - {file: tiny.yaml, name: two}\n");
+  const fs::path cfg =
+      writeConfig(dir, "seeds: \"" + seeds +
+                           "\"\nplanners:\n  line: {type: straight}\n  astar: {type: grid_astar}\n"
+                           "scenarios:\n  - {file: tiny.yaml, name: one}\n  - {file: tiny.yaml, name: two}\n");
   BenchConfig c = loadBenchConfig(cfg.string());
   validateScenarios(c);
   return c;
@@ -276,8 +284,8 @@ TEST(BenchSweep, ShardsMergeIntoTheUnshardedRun) {
   EXPECT_EQ(total, 20u);
   std::size_t missing = 99;
   // Shards given in any order.
-  const auto merged = mergeBenchDirs({shard_dirs[2], shard_dirs[0], shard_dirs[1]}, (dir / "merged").string(), missing,
-                                     {false});
+  const auto merged =
+      mergeBenchDirs({shard_dirs[2], shard_dirs[0], shard_dirs[1]}, (dir / "merged").string(), missing, {false});
   EXPECT_EQ(missing, 0u);
   EXPECT_EQ(readFile(dir / "merged/runs.csv"), readFile(dir / "full/runs.csv"));
   EXPECT_EQ(readFile(dir / "merged/progress.csv"), readFile(dir / "full/progress.csv"));
@@ -460,7 +468,8 @@ TEST(BenchPipeline, APlannerThatThrowsIsRecorded) {
   }
   const fs::path dir = tempDir("throwing_real");
   const fs::path cfg = writeConfig(
-      dir, "seeds: [1]\nplanners:\n  boom: {type: bench_test_throwing}\n  line: {type: straight}\nscenarios: [tiny.yaml]\n");
+      dir,
+      "seeds: [1]\nplanners:\n  boom: {type: bench_test_throwing}\n  line: {type: straight}\nscenarios: [tiny.yaml]\n");
   BenchConfig c = loadBenchConfig(cfg.string());
   validateScenarios(c);
   const SweepResult res = runSweep(c, quietOptions(dir / "out", 2), executePipelineRun);

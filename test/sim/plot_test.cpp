@@ -242,6 +242,7 @@ TEST(PlotCanvas, SameCallsSameBytes) {
     AxisOptions opt;
     opt.x_label = "t (s)";
     c.drawAxes(ax, opt);
+    c.drawRightAxis(Axes(PixelRect{40, 20, 240, 150}, 0, 3, 0, 50), "other (m)", 5, paletteColor(3));
     c.drawPolyline(ax, {0, 1, 2, 3}, {0, 0.7, 0.4, 1.0}, LineStyle{paletteColor(0), 2.0, true});
     c.drawLegend(ax, {{.label = "series", .color = paletteColor(0), .line_width_px = 2.0}}, LegendPos::kBest,
                  {{0, 0}, {1, 0.7}});

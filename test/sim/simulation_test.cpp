@@ -121,3 +121,41 @@ TEST_F(SimulationTest, SwarmFormsTheShapeNearTheGoal) {
 
 }  // namespace
 }  // namespace swarmform::sim
+
+namespace swarmform::sim {
+namespace {
+
+// The bundled paper scenario (DESIGN §5) with both controllers, one seed each: the targets.
+TEST(PaperScenario, FormsTheSnowflakeAfterFollowingThePath) {
+  const std::string file = SWARMFORM_SOURCE_DIR "/data/scenarios/paper.yaml";
+  for (const char* controller : {"paper", "shape_assembly"}) {
+    SCOPED_TRACE(controller);
+    const Scenario s = loadScenario(file, {std::string("controller.name=") + controller});
+    RunOptions options;
+    options.record_trajectories = false;
+    const RunResult r = runScenario(s, options);
+    ASSERT_EQ(r.plan.status, planners::PlanStatus::kExact);
+    EXPECT_GT(r.plan.length, distance(s.start, s.goal) + 0.5);  // the band blocks the straight line
+    EXPECT_EQ(r.summary.collisions, 0u);
+    EXPECT_GE(r.summary.min_separation_m, 2 * s.agents.body_radius);
+    EXPECT_GE(r.summary.min_obstacle_clearance_m, s.agents.body_radius);
+    ASSERT_TRUE(r.summary.t_enter95_s.has_value());
+    ASSERT_TRUE(r.summary.t_cover95_s.has_value());
+    EXPECT_LE(*r.summary.t_enter95_s, 15.0);
+    EXPECT_LE(*r.summary.t_cover95_s, 15.0);
+    EXPECT_GE(r.summary.final_entering, 0.95);
+    EXPECT_LT(r.summary.path_tracking_error_m, 1.0);
+    if (std::string(controller) == "paper") {
+      // The layer waits at the goal: both rates stay near 0 during the transit (paper Fig. 4).
+      for (const MetricsRow& row : r.metrics) {
+        if (row.t <= 6.0) {
+          EXPECT_LE(row.entering, 0.05) << row.t;
+        }
+      }
+      EXPECT_GE(*r.summary.t_enter95_s, 7.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarmform::sim

@@ -22,6 +22,7 @@ shape:
   file: ../../shapes/snowflake.pgm
 controller:
   name: paper
+  paper: {c1: 50.0, c2: 4.0, c3: 25.0, lambda: 0.4}   # the paper scenario's tuned gains
 reference:
   speed: 3.5
   lookahead_steps: 100

@@ -1,0 +1,19 @@
+# libFuzzer targets (issue 7): one per parser. Configure the whole tree with clang and
+# -DSWARMFORM_FUZZ=ON -DSWARMFORM_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link
+# (scripts/fuzz_smoke.sh does this); each target links -fsanitize=fuzzer. Seed corpora: corpus/<target>/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SWARMFORM_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
+endif()
+
+set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv)
+foreach(t ${fuzz_targets})
+  add_executable(${t} ${t}.cpp)
+  target_include_directories(${t} PRIVATE ${SWARMFORM_INCLUDE_ROOT})
+  target_compile_definitions(${t} PRIVATE SWARMFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${t} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${t} PRIVATE swarmform_sim swarmform_planners swarmform_formation swarmform_collision
+                        yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+endforeach()
+target_link_libraries(fuzz_positions_csv PRIVATE CLI11::CLI11)
+add_custom_target(fuzz_all DEPENDS ${fuzz_targets})
