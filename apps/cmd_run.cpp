@@ -1,6 +1,5 @@
 // swarmform run: load a scenario, plan, fly the swarm, write the run's files.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -65,10 +64,11 @@ int runCommand(const RunArgs& a) {
       std::printf("controller %s, layer %s: final entering %.3f, coverage %.3f, uniformity %.3f at t = %.2f s\n",
                   result.controller.c_str(), s.placement_mode.c_str(), s.final_entering, s.final_coverage,
                   s.final_uniformity, static_cast<double>(s.steps) * scenario.dt);
-      std::printf("t_enter95 %s, t_cover95 %s; collisions %zu; min separation %.3f m; min obstacle clearance %.3f m; "
-                  "path tracking %.3f m (mean)\n",
-                  seconds(s.t_enter95_s).c_str(), seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,
-                  s.min_obstacle_clearance_m, s.path_tracking_error_m);
+      std::printf(
+          "t_enter95 %s, t_cover95 %s; collisions %zu; min separation %.3f m; min obstacle clearance %.3f m; "
+          "path tracking %.3f m (mean)\n",
+          seconds(s.t_enter95_s).c_str(), seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,
+          s.min_obstacle_clearance_m, s.path_tracking_error_m);
     }
     std::printf("wall %.3f s; outputs in %s\n", s.wall_time_s, dir.c_str());
   }
@@ -79,13 +79,14 @@ int runCommand(const RunArgs& a) {
 
 Command addRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "run",
-      "Run a scenario: plan the global path, fly the swarm along it and let it form the shape.\n"
-      "Writes DIR/summary.json, metrics.csv, trajectories.csv, path.csv and three figures.\n"
-      "Exit code: 0 success, 1 no path (outputs still written; plan.status says why), 2 bad input.");
+  CLI::App* cmd =
+      app.add_subcommand("run",
+                         "Run a scenario: plan the global path, fly the swarm along it and let it form the shape.\n"
+                         "Writes DIR/summary.json, metrics.csv, trajectories.csv, path.csv and three figures.\n"
+                         "Exit code: 0 success, 1 no path (outputs still written; plan.status says why), 2 bad input.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file (see docs/scenario.md)")->required();
-  cmd->add_option("--seed", args->seed, "Master seed (overrides the scenario's `seed`); every random stream derives from it")
+  cmd->add_option("--seed", args->seed,
+                  "Master seed (overrides the scenario's `seed`); every random stream derives from it")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--planner", args->planner,
                   "Planner instance id from planner.instances, or a planner type id with its defaults "
@@ -96,8 +97,7 @@ Command addRunCommand(CLI::App& app) {
                   "Override a scenario key before validation, dotted path = YAML value; repeatable. "
                   "E.g. --set swarm.n=50 --set controller.gains.c1=3 --set start=[5,5]")
       ->type_name("KEY=VALUE");
-  cmd->add_option("--threads", args->threads,
-                  "Threads for the controller step (results are identical for any count)")
+  cmd->add_option("--threads", args->threads, "Threads for the controller step (results are identical for any count)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
   cmd->add_flag("--no-figures", args->no_figures, "Skip the three PNG figures (faster for sweeps)");

@@ -1,14 +1,13 @@
 // swarmform score: the shape metrics of DESIGN §4.2 for positions from any source (a recorded run,
 // another simulator), as one JSON object.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -106,14 +105,17 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
     }
     Row r{};
     if (!parseDouble(f[static_cast<std::size_t>(cx)], r.p.x)) {
-      throw InputError(path, line_no, "x = '" + f[static_cast<std::size_t>(cx)] + "' is not a number", "a finite real number");
+      throw InputError(path, line_no, "x = '" + f[static_cast<std::size_t>(cx)] + "' is not a number",
+                       "a finite real number");
     }
     if (!parseDouble(f[static_cast<std::size_t>(cy)], r.p.y)) {
-      throw InputError(path, line_no, "y = '" + f[static_cast<std::size_t>(cy)] + "' is not a number", "a finite real number");
+      throw InputError(path, line_no, "y = '" + f[static_cast<std::size_t>(cy)] + "' is not a number",
+                       "a finite real number");
     }
     r.t = 0.0;
     if (ct >= 0 && !parseDouble(f[static_cast<std::size_t>(ct)], r.t)) {
-      throw InputError(path, line_no, "t = '" + f[static_cast<std::size_t>(ct)] + "' is not a number", "a finite real number");
+      throw InputError(path, line_no, "t = '" + f[static_cast<std::size_t>(ct)] + "' is not a number",
+                       "a finite real number");
     }
     rows.push_back(r);
   }
@@ -133,7 +135,8 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
   for (const Row& r : rows) {
     if (ct < 0 || std::abs(r.t - pick) <= 1e-9 * std::max(1.0, std::abs(pick))) out.push_back(r.p);
   }
-  if (out.empty()) throw InputError(path, 0, "no row has t = " + std::to_string(pick), "a time present in the t column");
+  if (out.empty())
+    throw InputError(path, 0, "no row has t = " + std::to_string(pick), "a time present in the t column");
   return out;
 }
 
@@ -173,7 +176,9 @@ Command addScoreCommand(CLI::App& app) {
       "score",
       "Score agent positions against a shape (DESIGN §4.2): prints one JSON object with coverage, entering,\n"
       "uniformity and cell_size_m. The layer's cell side follows eq. 3 from --agents and --r-avoid.");
-  cmd->add_option("--shape", args->shape, "Shape file: P2/P5 PGM or PNG (dark pixels are the shape) or a polygon .yaml (data/shapes/)")->required();
+  cmd->add_option("--shape", args->shape,
+                  "Shape file: P2/P5 PGM or PNG (dark pixels are the shape) or a polygon .yaml (data/shapes/)")
+      ->required();
   cmd->add_option("--positions", args->positions,
                   "CSV with a header row containing x and y (other columns ignored); with a t column (e.g. a\n"
                   "run's trajectories.csv) only the rows at --time are scored (default: the last time)")
@@ -183,8 +188,10 @@ Command addScoreCommand(CLI::App& app) {
   cmd->add_option("--agents", args->agents,
                   "N used for the cell side of eq. 3 (default: the number of positions scored)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--r-avoid", args->r_avoid, "Avoidance radius r_avoid in metres (default 1.5): eq. 3 and coverage marks");
-  cmd->add_option("--r-sense", args->r_sense, "Sensing radius r_sense in metres (default 2.5): uniformity's neighbours");
+  cmd->add_option("--r-avoid", args->r_avoid,
+                  "Avoidance radius r_avoid in metres (default 1.5): eq. 3 and coverage marks");
+  cmd->add_option("--r-sense", args->r_sense,
+                  "Sensing radius r_sense in metres (default 2.5): uniformity's neighbours");
   cmd->add_option("--K", args->K, "Gray levels K of eq. 1 (default 30)")->check(CLI::Range(1, 1000));
   cmd->add_option("--time", args->time, "With a t column: score the rows at this time (s)");
   return {cmd, [args, cmd](const GlobalOptions&) {

@@ -27,7 +27,8 @@ struct Swarm {
   // `inside`: agents on the shape (formation phase); otherwise in transit far from the layer.
   Swarm(std::size_t n, bool inside) {
     std::vector<Vec2> ring;
-    for (int k = 0; k < 64; ++k) ring.push_back({std::cos(2 * std::numbers::pi * k / 64), std::sin(2 * std::numbers::pi * k / 64)});
+    for (int k = 0; k < 64; ++k)
+      ring.push_back({std::cos(2 * std::numbers::pi * k / 64), std::sin(2 * std::numbers::pi * k / 64)});
     // ~12000 black cells: N / |Q_T| as in the paper scenario (30 / 355), so l ~ 0.39 m as there.
     const sf::ShapeRaster r = sf::rasterizePolygon({ring}, 2.0 / 124);
     layers = sf::ShapeLayers(r, 30, n, agents.r_avoid);

@@ -1,6 +1,6 @@
 // OMPL adapters on the paper map (50 m x 50 m, 10 point obstacles walling off the straight line from
-// (10,10) to (40,40), clearance 2.0 m, as in data/scenarios/paper.yaml): time to the FIRST solution (stop_on_first, no simplification,
-// no iteration cap), and the default configuration (what the swarm pipeline runs: iteration caps,
+// (10,10) to (40,40), clearance 2.0 m, as in data/scenarios/paper.yaml): time to the FIRST solution (stop_on_first, no
+// simplification, no iteration cap), and the default configuration (what the swarm pipeline runs: iteration caps,
 // simplification). Each benchmark iteration plans with a new seed; counters report the mean path
 // length and the fraction of exact solutions.
 //   build/bench/ompl_bench --benchmark_min_time=0.5
@@ -76,7 +76,7 @@ void firstSolution(benchmark::State& state, const std::string& type) {
 
 void defaults(benchmark::State& state, const std::string& type) { run(state, type, {}); }
 
-#define OMPL_BENCH(id)                                                                      \
+#define OMPL_BENCH(id)                                                                   \
   BENCHMARK_CAPTURE(firstSolution, id, std::string(#id))->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(defaults, id, std::string(#id))->Unit(benchmark::kMillisecond)
 

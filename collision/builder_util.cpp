@@ -75,7 +75,8 @@ void checkKeys(const YAML::Node& node, const GeometrySource& source, std::initia
 bool has(const YAML::Node& node, const char* key) { return node.IsMap() && node[key].IsDefined(); }
 
 namespace {
-YAML::Node required(const YAML::Node& node, const char* key, const GeometrySource& source, const std::string& expected) {
+YAML::Node required(const YAML::Node& node, const char* key, const GeometrySource& source,
+                    const std::string& expected) {
   if (!has(node, key)) fail(node, source, std::string("missing key '") + key + "'", expected);
   return node[key];
 }
@@ -128,7 +129,8 @@ std::string string(const YAML::Node& node, const char* key, const GeometrySource
 
 Vec2 vec2(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
   if (!value.IsSequence() || value.size() != 2) fail(value, source, what + " is " + describe(value), "[x, y]");
-  return {toNumber(value[0], what + "[0]", lineOf(value), source), toNumber(value[1], what + "[1]", lineOf(value), source)};
+  return {toNumber(value[0], what + "[0]", lineOf(value), source),
+          toNumber(value[1], what + "[1]", lineOf(value), source)};
 }
 
 Vec2 vec2(const YAML::Node& node, const char* key, const GeometrySource& source) {
@@ -142,7 +144,8 @@ std::vector<Vec2> points(const YAML::Node& value, const std::string& what, const
   if (!value.IsSequence()) fail(value, source, what + " is " + describe(value), "a list of [x, y]");
   std::vector<Vec2> pts;
   pts.reserve(value.size());
-  for (std::size_t i = 0; i < value.size(); ++i) pts.push_back(vec2(value[i], what + "[" + std::to_string(i) + "]", source));
+  for (std::size_t i = 0; i < value.size(); ++i)
+    pts.push_back(vec2(value[i], what + "[" + std::to_string(i) + "]", source));
   return pts;
 }
 
@@ -169,7 +172,8 @@ bool pointInRing(Vec2 p, const std::vector<Vec2>& ring) {
 
 void checkRing(std::vector<Vec2>& ring, const std::string& what) {
   for (const Vec2& v : ring)
-    if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw std::invalid_argument(what + " has a vertex that is not a finite number");
+    if (!std::isfinite(v.x) || !std::isfinite(v.y))
+      throw std::invalid_argument(what + " has a vertex that is not a finite number");
   geom::dropRepeats(ring);
   if (ring.size() < 3)
     throw std::invalid_argument(what + " has " + std::to_string(ring.size()) + " distinct vertices (needs at least 3)");
@@ -442,7 +446,8 @@ GrayImage readPgm(const std::string& path, const std::string& data) {
       }
     }
     std::string t;
-    while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos])) && data[pos] != '#') t += data[pos++];
+    while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos])) && data[pos] != '#')
+      t += data[pos++];
     return t;
   };
   auto integer = [&](const char* what) {
@@ -544,7 +549,8 @@ GrayImage readGrayImage(const std::string& path) {
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     return readPgm(path, data);
   }
-  if (head.size() == 8 && static_cast<unsigned char>(head[0]) == 0x89 && head.substr(1, 3) == "PNG") return readPng(path);
+  if (head.size() == 8 && static_cast<unsigned char>(head[0]) == 0x89 && head.substr(1, 3) == "PNG")
+    return readPng(path);
   throw std::runtime_error("not a PGM (P2/P5) or PNG image");
 }
 

@@ -77,9 +77,8 @@ std::vector<CellRect> mergeCells(const std::vector<std::uint8_t>& occupied, int 
 // rectangle piece per merged rectangle. `cellCorner(col, row)` maps the lower-left corner of a cell...
 // Cell (col,row) covers local [col*res, (col+1)*res] x [(height-1-row)*res, (height-row)*res], rotated
 // by yaw about the origin and shifted by origin.
-void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution,
-                     Vec2 origin, double yaw, const std::string& type, const std::string& name,
-                     std::vector<Obstacle>& out);
+void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution, Vec2 origin,
+                     double yaw, const std::string& type, const std::string& name, std::vector<Obstacle>& out);
 
 // An 8-bit gray image (row 0 on top). For colour images value = mean of R, G, B (ROS map_server).
 struct GrayImage {

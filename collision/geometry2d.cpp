@@ -142,8 +142,7 @@ double segmentSigned(Vec2 a, Vec2 b, const std::vector<Vec2>& poly) {
   }
   if (empty) {
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i)
-      best = std::min(best, segmentSegmentDistance(a, b, poly[i], poly[(i + 1) % n]));
+    for (std::size_t i = 0; i < n; ++i) best = std::min(best, segmentSegmentDistance(a, b, poly[i], poly[(i + 1) % n]));
     return best;
   }
   // The segment meets the closed polygon; how deep is the middle of the clipped part?
@@ -184,8 +183,7 @@ bool selfIntersects(const std::vector<Vec2>& ring) {
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing vertex
       const Vec2 p = ring[j], q = ring[(j + 1) % n];
-      if (std::max(p.x, q.x) < ax0 || std::min(p.x, q.x) > ax1 || std::max(p.y, q.y) < ay0 ||
-          std::min(p.y, q.y) > ay1)
+      if (std::max(p.x, q.x) < ax0 || std::min(p.x, q.x) > ax1 || std::max(p.y, q.y) < ay0 || std::min(p.y, q.y) > ay1)
         continue;
       if (segmentsIntersect(a, b, p, q)) return true;
     }

@@ -22,7 +22,9 @@ void registerCircleGeometry(GeometryRegistry& registry) {
                   build::checkKeys(node, src, {"center", "radius"});
                   const Vec2 c = build::vec2(node, "center", src);
                   const double r = build::number(node, "radius", src);
-                  if (r < 0.0) build::fail(node["radius"], src, "radius " + node["radius"].Scalar() + " is negative", "a number >= 0");
+                  if (r < 0.0)
+                    build::fail(node["radius"], src, "radius " + node["radius"].Scalar() + " is negative",
+                                "a number >= 0");
                   Obstacle ob;
                   ob.circles.push_back({c, r});
                   out.push_back(std::move(ob));
@@ -36,7 +38,8 @@ void registerBoxGeometry(GeometryRegistry& registry) {
                   build::checkKeys(node, src, {"center", "size", "angle"});
                   const Vec2 c = build::vec2(node, "center", src);
                   const Vec2 s = build::vec2(node, "size", src);
-                  if (!(s.x > 0.0) || !(s.y > 0.0)) build::fail(node["size"], src, "size has a side <= 0", "[w, h] with w, h > 0");
+                  if (!(s.x > 0.0) || !(s.y > 0.0))
+                    build::fail(node["size"], src, "size has a side <= 0", "[w, h] with w, h > 0");
                   const double a = build::number(node, "angle", src, 0.0);
                   const Vec2 hx = rotate({0.5 * s.x, 0.0}, a), hy = rotate({0.0, 0.5 * s.y}, a);
                   Obstacle ob;

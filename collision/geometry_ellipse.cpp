@@ -36,7 +36,8 @@ void registerEllipseGeometry(GeometryRegistry& registry) {
                   build::checkKeys(node, src, {"center", "radii", "angle"});
                   const Vec2 c = build::vec2(node, "center", src);
                   const Vec2 r = build::vec2(node, "radii", src);
-                  if (!(r.x > 0.0) || !(r.y > 0.0)) build::fail(node["radii"], src, "a radius is <= 0", "radii: [a, b] with a, b > 0");
+                  if (!(r.x > 0.0) || !(r.y > 0.0))
+                    build::fail(node["radii"], src, "a radius is <= 0", "radii: [a, b] with a, b > 0");
                   const double angle = build::number(node, "angle", src, 0.0);
                   Obstacle ob;
                   ob.convex_pieces.push_back({ellipsePolygon(c, r.x, r.y, angle, 0.01)});

@@ -39,11 +39,11 @@ std::vector<Vec2> ring(const json& j, const std::string& what) {
 }
 
 void addPolygon(const json& coords, const std::string& what, Obstacle& ob) {
-  if (!coords.is_array() || coords.empty())
-    throw FeatureError(what + " has no rings", "[[outer ring], [hole], ...]");
+  if (!coords.is_array() || coords.empty()) throw FeatureError(what + " has no rings", "[[outer ring], [hole], ...]");
   const std::vector<Vec2> outer = ring(coords[0], what + "[0]");
   std::vector<std::vector<Vec2>> holes;
-  for (std::size_t i = 1; i < coords.size(); ++i) holes.push_back(ring(coords[i], what + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 1; i < coords.size(); ++i)
+    holes.push_back(ring(coords[i], what + "[" + std::to_string(i) + "]"));
   std::vector<ConvexPolygon> pieces;
   try {
     pieces = build::decomposePolygon(outer, holes);
@@ -56,7 +56,8 @@ void addPolygon(const json& coords, const std::string& what, Obstacle& ob) {
 }
 
 double property(const json& feature, const char* key, bool required, double fallback) {
-  const json* props = feature.contains("properties") && feature["properties"].is_object() ? &feature["properties"] : nullptr;
+  const json* props =
+      feature.contains("properties") && feature["properties"].is_object() ? &feature["properties"] : nullptr;
   if (!props || !props->contains(key)) {
     if (required) throw FeatureError(std::string("missing property '") + key + "'", std::string(key) + ": a number");
     return fallback;
@@ -120,7 +121,8 @@ void registerGeojsonGeometry(GeometryRegistry& registry) {
                 [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
                   build::checkKeys(node, src, {"file"});
                   const std::string path = build::resolve(src, build::string(node, "file", src));
-                  const std::string from = " (referenced from " + src.file + ":" + std::to_string(build::lineOf(node)) + ")";
+                  const std::string from =
+                      " (referenced from " + src.file + ":" + std::to_string(build::lineOf(node)) + ")";
                   std::ifstream in(path);
                   if (!in) throw InputError(path, 0, "cannot open the GeoJSON file" + from);
                   json doc;

@@ -13,7 +13,8 @@ void registerPolygonGeometry(GeometryRegistry& registry) {
                 "vertices: [[x, y], ...] (>= 3), holes: [[[x, y], ...], ...] (optional)",
                 [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
                   build::checkKeys(node, src, {"vertices", "holes"});
-                  if (!build::has(node, "vertices")) build::fail(node, src, "missing key 'vertices'", "vertices: [[x, y], ...]");
+                  if (!build::has(node, "vertices"))
+                    build::fail(node, src, "missing key 'vertices'", "vertices: [[x, y], ...]");
                   const std::vector<Vec2> outer = build::points(node["vertices"], "'vertices'", src);
                   std::vector<std::vector<Vec2>> holes;
                   if (build::has(node, "holes")) {
@@ -26,7 +27,8 @@ void registerPolygonGeometry(GeometryRegistry& registry) {
                   try {
                     ob.convex_pieces = build::decomposePolygon(outer, holes);
                   } catch (const std::invalid_argument& e) {
-                    build::fail(node["vertices"], src, e.what(), "a simple polygon with >= 3 vertices and non-zero area");
+                    build::fail(node["vertices"], src, e.what(),
+                                "a simple polygon with >= 3 vertices and non-zero area");
                   }
                   ob.outline.push_back(outer);
                   for (auto& hole : holes) ob.outline.push_back(std::move(hole));
@@ -39,7 +41,8 @@ void registerPolylineGeometry(GeometryRegistry& registry) {
                 "points: [[x, y], ...] (>= 2), width: m (> 0)",
                 [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
                   build::checkKeys(node, src, {"points", "width"});
-                  if (!build::has(node, "points")) build::fail(node, src, "missing key 'points'", "points: [[x, y], ...]");
+                  if (!build::has(node, "points"))
+                    build::fail(node, src, "missing key 'points'", "points: [[x, y], ...]");
                   const std::vector<Vec2> pts = build::points(node["points"], "'points'", src);
                   const double w = build::number(node, "width", src);
                   Obstacle ob;

@@ -38,7 +38,8 @@ MapParams readParams(const YAML::Node& node, const GeometrySource& src, const ch
     if (!o.IsSequence() || (o.size() != 2 && o.size() != 3))
       build::fail(o, src, "'origin' is not [x, y] or [x, y, yaw]", "origin: [x, y, yaw]");
     std::vector<double> v;
-    for (std::size_t i = 0; i < o.size(); ++i) v.push_back(build::numberValue(o[i], "origin[" + std::to_string(i) + "]", src));
+    for (std::size_t i = 0; i < o.size(); ++i)
+      v.push_back(build::numberValue(o[i], "origin[" + std::to_string(i) + "]", src));
     p.origin = {v[0], v[1]};
     if (v.size() == 3) p.yaw = v[2];
   }
@@ -57,9 +58,10 @@ void buildFromParams(const YAML::Node& node, const GeometrySource& src, const Ma
   try {
     img = build::readGrayImage(p.image);
   } catch (const std::runtime_error& e) {
-    throw InputError(p.image, 0, std::string(e.what()) + " (referenced from " + src.file + ":" +
-                                     std::to_string(build::lineOf(node)) + ")",
-                     "a readable P2/P5 PGM or PNG image");
+    throw InputError(
+        p.image, 0,
+        std::string(e.what()) + " (referenced from " + src.file + ":" + std::to_string(build::lineOf(node)) + ")",
+        "a readable P2/P5 PGM or PNG image");
   }
   std::vector<std::uint8_t> occ(img.pixels.size());
   for (std::size_t i = 0; i < occ.size(); ++i) {
@@ -79,8 +81,9 @@ void registerOccupancyImageGeometry(GeometryRegistry& registry) {
                 "image: file, resolution: m/pixel, origin: [x, y, yaw] (lower-left pixel), occupied_thresh (0.65), "
                 "free_thresh (0.196), negate (false), unknown_occupied (false)",
                 [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"image", "resolution", "origin", "occupied_thresh", "free_thresh",
-                                               "negate", "unknown_occupied", "mode"});
+                  build::checkKeys(node, src,
+                                   {"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate",
+                                    "unknown_occupied", "mode"});
                   buildFromParams(node, src, readParams(node, src, "image"), "occupancy_image", out);
                 }});
 }
@@ -95,14 +98,16 @@ void registerRosMapGeometry(GeometryRegistry& registry) {
                   try {
                     map = YAML::LoadFile(path);
                   } catch (const YAML::BadFile&) {
-                    throw InputError(path, 0, "cannot open the ROS map file (referenced from " + src.file + ":" +
-                                                  std::to_string(build::lineOf(node)) + ")");
+                    throw InputError(path, 0,
+                                     "cannot open the ROS map file (referenced from " + src.file + ":" +
+                                         std::to_string(build::lineOf(node)) + ")");
                   } catch (const YAML::Exception& e) {
                     throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
                   }
                   GeometrySource inner{path, std::filesystem::path(path).parent_path().string(), src.name};
-                  build::checkKeys(map, inner, {"image", "resolution", "origin", "occupied_thresh", "free_thresh",
-                                                "negate", "mode"});
+                  build::checkKeys(
+                      map, inner,
+                      {"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode"});
                   MapParams p = readParams(map, inner, "image");
                   p.unknown_occupied = build::boolean(node, "unknown_occupied", src, false);
                   buildFromParams(map, inner, p, "ros_map", out);
@@ -110,75 +115,76 @@ void registerRosMapGeometry(GeometryRegistry& registry) {
 }
 
 void registerMovingAiMapGeometry(GeometryRegistry& registry) {
-  registry.add({"movingai_map", "a MovingAI benchmark grid map (.map, type octile); '@OTW' blocked, '.GS' free",
-                "file: x.map, resolution: m/cell (default 1), origin: [x, y] (default [0, 0])",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"file", "resolution", "origin"});
-                  const std::string path = build::resolve(src, build::string(node, "file", src));
-                  const double res = build::number(node, "resolution", src, 1.0);
-                  if (!(res > 0.0)) build::fail(node["resolution"], src, "resolution must be > 0", "metres per cell > 0");
-                  const Vec2 origin = build::has(node, "origin") ? build::vec2(node, "origin", src) : Vec2{};
-                  std::ifstream in(path);
-                  if (!in)
-                    throw InputError(path, 0, "cannot open the MovingAI map (referenced from " + src.file + ":" +
-                                                  std::to_string(build::lineOf(node)) + ")");
-                  int line_no = 0;
-                  std::string line;
-                  auto header = [&](const std::string& key) -> std::string {
-                    if (!std::getline(in, line)) throw InputError(path, line_no + 1, "file ends inside the header", key);
-                    ++line_no;
-                    if (!line.empty() && line.back() == '\r') line.pop_back();
-                    std::istringstream ls(line);
-                    std::string k, v;
-                    ls >> k >> v;
-                    if (k != key.substr(0, key.find(' ')))
-                      throw InputError(path, line_no, "header line '" + line + "'", "'" + key + "'");
-                    return v;
-                  };
-                  const std::string type = header("type octile");
-                  if (type != "octile") throw InputError(path, line_no, "map type '" + type + "'", "'type octile'");
-                  auto dim = [&](const char* key) {
-                    const std::string v = header(std::string(key) + " N");
-                    int n = 0;
-                    try {
-                      std::size_t used = 0;
-                      n = std::stoi(v, &used);
-                      if (used != v.size()) n = 0;
-                    } catch (const std::exception&) {
-                    }
-                    if (n <= 0 || n > build::kMaxImageSide)
-                      throw InputError(path, line_no, std::string(key) + " '" + v + "'",
-                                       "an integer in 1.." + std::to_string(build::kMaxImageSide));
-                    return n;
-                  };
-                  const int h = dim("height");
-                  const int w = dim("width");
-                  header("map");
-                  std::vector<std::uint8_t> occ(static_cast<std::size_t>(w) * h);
-                  for (int r = 0; r < h; ++r) {
-                    if (!std::getline(in, line))
-                      throw InputError(path, line_no + 1, "map has " + std::to_string(r) + " rows",
-                                       std::to_string(h) + " rows");
-                    ++line_no;
-                    if (!line.empty() && line.back() == '\r') line.pop_back();
-                    if (static_cast<int>(line.size()) != w)
-                      throw InputError(path, line_no, "row has " + std::to_string(line.size()) + " cells",
-                                       std::to_string(w) + " cells");
-                    for (int c = 0; c < w; ++c) {
-                      const char ch = line[static_cast<std::size_t>(c)];
-                      if (ch == '.' || ch == 'G' || ch == 'S') continue;
-                      if (ch == '@' || ch == 'O' || ch == 'T' || ch == 'W') {
-                        occ[static_cast<std::size_t>(r) * w + c] = 1;
-                        continue;
-                      }
-                      throw InputError(path, line_no, "unknown terrain '" + std::string(1, ch) + "' in column " +
-                                                          std::to_string(c + 1),
-                                       "one of . G S (free) @ O T W (blocked)");
-                    }
-                  }
-                  build::rasterObstacles(occ, w, h, res, origin, 0.0, "movingai_map",
-                                         src.name.empty() ? std::string("movingai_map") : src.name, out);
-                }});
+  registry.add(
+      {"movingai_map", "a MovingAI benchmark grid map (.map, type octile); '@OTW' blocked, '.GS' free",
+       "file: x.map, resolution: m/cell (default 1), origin: [x, y] (default [0, 0])",
+       [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
+         build::checkKeys(node, src, {"file", "resolution", "origin"});
+         const std::string path = build::resolve(src, build::string(node, "file", src));
+         const double res = build::number(node, "resolution", src, 1.0);
+         if (!(res > 0.0)) build::fail(node["resolution"], src, "resolution must be > 0", "metres per cell > 0");
+         const Vec2 origin = build::has(node, "origin") ? build::vec2(node, "origin", src) : Vec2{};
+         std::ifstream in(path);
+         if (!in)
+           throw InputError(path, 0,
+                            "cannot open the MovingAI map (referenced from " + src.file + ":" +
+                                std::to_string(build::lineOf(node)) + ")");
+         int line_no = 0;
+         std::string line;
+         auto header = [&](const std::string& key) -> std::string {
+           if (!std::getline(in, line)) throw InputError(path, line_no + 1, "file ends inside the header", key);
+           ++line_no;
+           if (!line.empty() && line.back() == '\r') line.pop_back();
+           std::istringstream ls(line);
+           std::string k, v;
+           ls >> k >> v;
+           if (k != key.substr(0, key.find(' ')))
+             throw InputError(path, line_no, "header line '" + line + "'", "'" + key + "'");
+           return v;
+         };
+         const std::string type = header("type octile");
+         if (type != "octile") throw InputError(path, line_no, "map type '" + type + "'", "'type octile'");
+         auto dim = [&](const char* key) {
+           const std::string v = header(std::string(key) + " N");
+           int n = 0;
+           try {
+             std::size_t used = 0;
+             n = std::stoi(v, &used);
+             if (used != v.size()) n = 0;
+           } catch (const std::exception&) {
+           }
+           if (n <= 0 || n > build::kMaxImageSide)
+             throw InputError(path, line_no, std::string(key) + " '" + v + "'",
+                              "an integer in 1.." + std::to_string(build::kMaxImageSide));
+           return n;
+         };
+         const int h = dim("height");
+         const int w = dim("width");
+         header("map");
+         std::vector<std::uint8_t> occ(static_cast<std::size_t>(w) * h);
+         for (int r = 0; r < h; ++r) {
+           if (!std::getline(in, line))
+             throw InputError(path, line_no + 1, "map has " + std::to_string(r) + " rows", std::to_string(h) + " rows");
+           ++line_no;
+           if (!line.empty() && line.back() == '\r') line.pop_back();
+           if (static_cast<int>(line.size()) != w)
+             throw InputError(path, line_no, "row has " + std::to_string(line.size()) + " cells",
+                              std::to_string(w) + " cells");
+           for (int c = 0; c < w; ++c) {
+             const char ch = line[static_cast<std::size_t>(c)];
+             if (ch == '.' || ch == 'G' || ch == 'S') continue;
+             if (ch == '@' || ch == 'O' || ch == 'T' || ch == 'W') {
+               occ[static_cast<std::size_t>(r) * w + c] = 1;
+               continue;
+             }
+             throw InputError(path, line_no,
+                              "unknown terrain '" + std::string(1, ch) + "' in column " + std::to_string(c + 1),
+                              "one of . G S (free) @ O T W (blocked)");
+           }
+         }
+         build::rasterObstacles(occ, w, h, res, origin, 0.0, "movingai_map",
+                                src.name.empty() ? std::string("movingai_map") : src.name, out);
+       }});
 }
 
 }  // namespace swarmform::collision

@@ -46,8 +46,7 @@ void buildObstacles(const YAML::Node& node, const GeometrySource& source, std::v
                      "a mapping with 'type': one of " + registry.typeList());
   const YAML::Node type = node["type"];
   if (!type)
-    throw InputError(source.file, build::lineOf(node), label + ": missing key 'type'",
-                     "one of " + registry.typeList());
+    throw InputError(source.file, build::lineOf(node), label + ": missing key 'type'", "one of " + registry.typeList());
   if (!type.IsScalar())
     throw InputError(source.file, build::lineOf(type), label + ": 'type' is not a string",
                      "one of " + registry.typeList());

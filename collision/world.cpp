@@ -5,8 +5,10 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -41,6 +43,18 @@ class QueryObject : public fcl::CollisionObjectd {
   void setBox(double x0, double y0, double x1, double y1) {
     aabb.min_ = fcl::Vector3d(x0, y0, 0.0);
     aabb.max_ = fcl::Vector3d(x1, y1, 0.0);
+  }
+};
+
+// A piece's FCL object. Its world AABB is set from the piece's exact 2D bounds, as a thin slab around
+// z = 0: FCL's own AABB of a rotated shape is the box around its bounding sphere, which for a tall
+// prism is tens of metres wide, and a tall AABB would make the tree's top-down build split along z.
+class PieceObject : public fcl::CollisionObjectd {
+ public:
+  using fcl::CollisionObjectd::CollisionObjectd;
+  void setPlanarAabb(const Bounds& b) {
+    aabb.min_ = fcl::Vector3d(b.min_x, b.min_y, -1e-3);
+    aabb.max_ = fcl::Vector3d(b.max_x, b.max_y, 1e-3);
   }
 };
 
@@ -101,45 +115,44 @@ bool isRectangle(const std::vector<Vec2>& q, Vec2& centre, Vec2& size) {
 struct ObstacleWorld::Impl {
   std::vector<Obstacle> obstacles;
   std::vector<Piece> pieces;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::vector<std::unique_ptr<PieceObject>> objects;
+  // Mutable: a const query may rebuild the tree (under the mutex) after a batch of add() calls.
+  mutable fcl::DynamicAABBTreeCollisionManagerd manager;
+  mutable std::mutex rebuild_mutex;
+  mutable std::atomic<bool> dirty{false};
+  mutable std::size_t built_count = 0;  // pieces in the tree at its last top-down build
   Bounds bbox;
   bool any = false;
-  std::size_t built_count = 0;  // pieces in the tree at its last top-down build
 
   void addPiece(Piece pc) {
     const std::size_t index = pieces.size();
     const double h = prismHeight(pc.box);
-    std::unique_ptr<fcl::CollisionObjectd> obj;
+    std::unique_ptr<PieceObject> obj;
     if (pc.is_circle) {
       // FCL needs a positive radius; a point's object is a hair wide, only its AABB is used by queries.
       auto cyl = std::make_shared<fcl::Cylinderd>(std::max(pc.circle.radius, 1e-9), h);
-      obj = std::make_unique<fcl::CollisionObjectd>(
+      obj = std::make_unique<PieceObject>(
           cyl, fcl::Transform3d(fcl::Translation3d(fcl::Vector3d(pc.circle.center.x, pc.circle.center.y, 0.0))));
     } else if (Vec2 centre, size; isRectangle(pc.poly, centre, size)) {
       // Rectangles (boxes, raster cells) as fcl::Box: cheaper to build than a Convex, same geometry.
       const Vec2 e = pc.poly[1] - pc.poly[0];
       const fcl::Matrix3d rot = Eigen::AngleAxisd(std::atan2(e.y, e.x), fcl::Vector3d::UnitZ()).toRotationMatrix();
-      obj = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x, size.y, h), rot,
-                                                    fcl::Vector3d(centre.x, centre.y, 0.0));
+      obj = std::make_unique<PieceObject>(std::make_shared<fcl::Boxd>(size.x, size.y, h), rot,
+                                          fcl::Vector3d(centre.x, centre.y, 0.0));
     } else {
-      obj = std::make_unique<fcl::CollisionObjectd>(makePrism(pc.poly, h));
+      obj = std::make_unique<PieceObject>(makePrism(pc.poly, h));
     }
     obj->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(index)));
-    obj->computeAABB();
+    obj->setPlanarAabb(pc.box);
     objects.push_back(std::move(obj));
-    // Incremental insertion in scan order (raster maps) builds a lopsided tree; rebuild top-down
-    // whenever the piece count has doubled, so the total cost stays O(M log M).
-    if (objects.size() >= 2 * built_count) {
-      manager.clear();
-      std::vector<fcl::CollisionObjectd*> all;
-      all.reserve(objects.size());
-      for (const auto& o : objects) all.push_back(o.get());
-      manager.registerObjects(all);
-      manager.setup();
-      built_count = objects.size();
-    } else {
-      manager.registerObject(objects.back().get());
+    // Incremental insertion (in scan order for raster maps) builds a lopsided, deep tree. So a batch of
+    // pieces larger than 1/8 of the tree is not inserted: the next query rebuilds the tree top-down.
+    // Small additions to a built tree go in incrementally.
+    if (!dirty.load(std::memory_order_relaxed)) {
+      if (8 * (objects.size() - built_count) > built_count)
+        dirty.store(true, std::memory_order_release);
+      else
+        manager.registerObject(objects.back().get());
     }
     if (!any) {
       bbox = pc.box;
@@ -153,10 +166,27 @@ struct ObstacleWorld::Impl {
     pieces.push_back(std::move(pc));
   }
 
+  // Queries run concurrently; add() never overlaps them, so only queries race here, and the mutex
+  // lets exactly one of them rebuild.
+  void ensureBalanced() const {
+    if (!dirty.load(std::memory_order_acquire)) return;
+    std::lock_guard<std::mutex> lock(rebuild_mutex);
+    if (!dirty.load(std::memory_order_relaxed)) return;
+    manager.clear();
+    std::vector<fcl::CollisionObjectd*> all;
+    all.reserve(objects.size());
+    for (const auto& o : objects) all.push_back(o.get());
+    manager.registerObjects(all);  // top-down build into the empty manager
+    manager.setup();
+    built_count = objects.size();
+    dirty.store(false, std::memory_order_release);
+  }
+
   // Calls f(piece) for every piece whose AABB overlaps [x0,x1]x[y0,y1]; f returns true to stop.
   template <typename F>
   void forEachCandidate(double x0, double y0, double x1, double y1, F&& f) const {
     if (pieces.empty()) return;
+    ensureBalanced();
     QueryObject& q = queryObject();
     q.setBox(x0, y0, x1, y1);
     struct Data {
@@ -235,6 +265,7 @@ NearestPoint ObstacleWorld::nearest(Vec2 p) const {
   NearestPoint best;
   const auto& im = *impl_;
   if (im.pieces.empty()) return best;
+  im.ensureBalanced();
   QueryObject& q = queryObject();
   q.setBox(p.x, p.y, p.x, p.y);
   struct Data {
@@ -353,7 +384,7 @@ NearestPoint ObstacleWorld::nearestFcl(Vec2 p) const {
   for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
     const Piece& pc = impl_->pieces[i];
     fcl::DistanceRequestd request(true, true);  // nearest points, signed distance
-    request.distance_tolerance = 1e-10;          // GJK on a cylinder converges slowly at the 1e-6 default
+    request.distance_tolerance = 1e-10;         // GJK on a cylinder converges slowly at the 1e-6 default
     fcl::DistanceResultd result;
     fcl::distance(impl_->objects[i].get(), &query, request, result);
     double d = result.min_distance;

@@ -14,7 +14,7 @@ namespace swarmform::collision {
 
 // Result of a distance query from a point.
 struct NearestPoint {
-  Vec2 point;                    // nearest point on the obstacle boundary
+  Vec2 point;                                                 // nearest point on the obstacle boundary
   double distance = std::numeric_limits<double>::infinity();  // signed: negative inside the obstacle
   std::size_t obstacle = static_cast<std::size_t>(-1);        // index into ObstacleWorld::obstacles()
 };

@@ -50,8 +50,10 @@ class VisibilityPlanner : public swarmform::planners::Planner {
       return result;
     };
     auto free_point = [&](Vec2 p) { return bounds_.contains(p) && world_->discFree(p, req.clearance); };
-    if (!free_point(req.start)) return done(PlanStatus::kInvalidStart, "start outside the map or too close to an obstacle");
-    if (!free_point(req.goal)) return done(PlanStatus::kInvalidGoal, "goal outside the map or too close to an obstacle");
+    if (!free_point(req.start))
+      return done(PlanStatus::kInvalidStart, "start outside the map or too close to an obstacle");
+    if (!free_point(req.goal))
+      return done(PlanStatus::kInvalidGoal, "goal outside the map or too close to an obstacle");
 
     // Nodes: start, goal, then the free corners of every obstacle's box grown by clearance + margin.
     std::vector<Vec2> nodes{req.start, req.goal};

@@ -40,8 +40,8 @@ struct SwarmView {
   std::span<const Pose> layer_pose;
   // Per agent: the agent's estimate of the reference velocity (cdot_i of the shape-assembly law).
   std::span<const Vec2> reference_velocity;
-  const Neighbours* sensed = nullptr;                // within r_sense
-  const collision::ObstacleWorld* world = nullptr;   // may be null (no obstacles)
+  const Neighbours* sensed = nullptr;               // within r_sense
+  const collision::ObstacleWorld* world = nullptr;  // may be null (no obstacles)
 };
 
 // Gains by name (e.g. "c1", "lambda"); each controller declares its own with defaults.
@@ -59,7 +59,8 @@ class Controller {
   virtual std::string_view name() const = 0;
   // Phase 1: new velocity of agents [begin, end) from `view` (already saturated at v_max),
   // written to out[i]. Reads only `view` and the controller's immutable configuration.
-  virtual void computeCommands(const SwarmView& view, std::size_t begin, std::size_t end, std::span<Vec2> out) const = 0;
+  virtual void computeCommands(const SwarmView& view, std::size_t begin, std::size_t end,
+                               std::span<Vec2> out) const = 0;
 };
 
 struct ControllerType {

@@ -22,8 +22,8 @@ inline void checkView(const SwarmView& v, std::size_t begin, std::size_t end, st
                       bool need_ref_velocity) {
   const std::size_t n = v.position.size();
   auto bad = [](const std::string& what) { throw std::invalid_argument("computeCommands: " + what); };
-  if (begin > end || end > n) bad("range [" + std::to_string(begin) + ", " + std::to_string(end) + ") outside 0.." +
-                                  std::to_string(n));
+  if (begin > end || end > n)
+    bad("range [" + std::to_string(begin) + ", " + std::to_string(end) + ") outside 0.." + std::to_string(n));
   if (out.size() < end) bad("out has " + std::to_string(out.size()) + " entries, need >= " + std::to_string(end));
   if (v.velocity.size() != n) bad("velocity size differs from position size");
   if (v.layer_pose.size() != n) bad("layer_pose size differs from position size");
@@ -35,7 +35,8 @@ inline void checkView(const SwarmView& v, std::size_t begin, std::size_t end, st
 inline void checkAgents(const AgentParams& a) {
   auto ok = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (!ok(a.r_avoid) || !ok(a.r_sense) || !ok(a.v_max) || !ok(a.dt) || !(a.body_radius >= 0.0))
-    throw std::invalid_argument("controller: agent parameters must be > 0 (r_avoid, r_sense, v_max, dt) and body_radius >= 0");
+    throw std::invalid_argument(
+        "controller: agent parameters must be > 0 (r_avoid, r_sense, v_max, dt) and body_radius >= 0");
 }
 
 // The cells of a bounded disc window around an agent, sampled every `stride` layer cells. Entry k is
@@ -43,15 +44,15 @@ inline void checkAgents(const AgentParams& a) {
 // (dx, dy) = (dc l, -dr l) from the own cell's centre in the layer frame (rows grow downward).
 struct Window {
   int stride = 1;
-  int half = 0;        // box of side() rows x pitch() columns, a, b in [-half, half]
-  double step = 1.0;   // stride * l
-  double radius = 0;   // metres: cells whose centre lies within this distance of the agent
+  int half = 0;       // box of side() rows x pitch() columns, a, b in [-half, half]
+  double step = 1.0;  // stride * l
+  double radius = 0;  // metres: cells whose centre lies within this distance of the agent
   struct Cell {
-    int dc, dr;        // layer-cell offset
-    int box;           // index (b + half) pitch + (a + half) into the scratch box
-    int lin;           // dr * W + dc: offset in the row-major delta array
-    float dx, dy;      // centre offset from the own cell's centre (layer frame, metres)
-    float len;         // |(dx, dy)|
+    int dc, dr;    // layer-cell offset
+    int box;       // index (b + half) pitch + (a + half) into the scratch box
+    int lin;       // dr * W + dc: offset in the row-major delta array
+    float dx, dy;  // centre offset from the own cell's centre (layer frame, metres)
+    float len;     // |(dx, dy)|
   };
   std::vector<Cell> cells;
   // The same cells as structure-of-arrays (branch-free float loops), padded to a multiple of
@@ -71,8 +72,8 @@ struct Window {
       for (int a = -half; a <= half; ++a) {
         const double dx = a * step, dy = -b * step;
         if (dx * dx + dy * dy > reach * reach) continue;
-        cells.push_back({a * stride, b * stride, (b + half) * pitch() + (a + half), b * stride * layer_width + a * stride,
-                         static_cast<float>(dx), static_cast<float>(dy),
+        cells.push_back({a * stride, b * stride, (b + half) * pitch() + (a + half),
+                         b * stride * layer_width + a * stride, static_cast<float>(dx), static_cast<float>(dy),
                          static_cast<float>(std::sqrt(dx * dx + dy * dy))});
       }
     for (const Cell& c : cells) {
@@ -106,7 +107,8 @@ inline F4 load4(const float* q) {
 }
 inline void store4(float* q, F4 v) { std::memcpy(q, &v, sizeof v); }
 inline F4 splat4(float x) { return F4{x, x, x, x}; }
-inline F4 mask4(I4 m) { return __builtin_convertvector(-m, F4); }  // -1/0 lanes -> 1.0f/0.0f
+// x where the comparison mask m is set (-1), 0 elsewhere (a bitwise and, no conversion).
+inline F4 keep4(F4 x, I4 m) { return reinterpret_cast<F4>(reinterpret_cast<I4>(x) & m); }
 inline F4 sqrt4(F4 v) {  // per lane; becomes one sqrtps with -fno-math-errno
   return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
 }

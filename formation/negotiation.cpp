@@ -82,8 +82,8 @@ void consensusStepAngle(std::span<const double> x, const Neighbours& graph, doub
   }
 }
 
-void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps, std::span<const std::uint8_t> informed,
-                     Vec2 reference, double gain, std::span<Vec2> out) {
+void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps,
+                     std::span<const std::uint8_t> informed, Vec2 reference, double gain, std::span<Vec2> out) {
   checkInformed(x.size(), informed, gain);
   consensusStep(x, graph, eps, out);
   for (std::size_t i = 0; i < x.size(); ++i)
@@ -102,8 +102,8 @@ void negotiationStepAngle(std::span<const double> x, const Neighbours& graph, do
 std::vector<std::uint8_t> chooseInformed(std::size_t n, double fraction, std::span<const std::uint32_t> order) {
   if (!(fraction >= 0.0 && fraction <= 1.0)) throw std::invalid_argument("chooseInformed: fraction must be in [0, 1]");
   if (order.size() != n)
-    throw std::invalid_argument("chooseInformed: order must be a permutation of 0.." + std::to_string(n) +
-                                "-1 (got " + std::to_string(order.size()) + " entries)");
+    throw std::invalid_argument("chooseInformed: order must be a permutation of 0.." + std::to_string(n) + "-1 (got " +
+                                std::to_string(order.size()) + " entries)");
   std::vector<std::uint8_t> mask(n, 0), seen(n, 0);
   for (std::uint32_t k : order) {
     if (k >= n || seen[k]) throw std::invalid_argument("chooseInformed: order is not a permutation");

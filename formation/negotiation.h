@@ -39,8 +39,8 @@ double wrapAngle(double a);
 // Applied in that order (eq. 10 first, then the pull on the result), so each new estimate is a convex
 // combination of old estimates and the reference: no overshoot for any gain in [0, 1].
 // `out` must not alias `x` (all functions here); sizes must match the graph (std::invalid_argument).
-void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps, std::span<const std::uint8_t> informed,
-                     Vec2 reference, double gain, std::span<Vec2> out);
+void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps,
+                     std::span<const std::uint8_t> informed, Vec2 reference, double gain, std::span<Vec2> out);
 
 // Scalar version of negotiationStep (the heading, with wrapped differences as consensusStepAngle:
 // the pull toward the reference also takes the short way round).

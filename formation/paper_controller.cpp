@@ -15,12 +15,12 @@ namespace swarmform::formation::detail {
 
 const std::vector<GainSpec>& paperGainSpecs() {
   static const std::vector<GainSpec> specs = {
-      {"c1", 25.0,
+      {"c1", 50.0,
        "entering gain (m/s at delta = 1; eq. 14, times the cell's delta, then saturated at v_max): high so the pull "
-       "stays strong in the last gray rings; keep c3 (r_avoid - 2 r_body) > c1 + c2"},
-      {"c2", 1.0, "exploration speed (m/s) inside the gray band (eq. 16, times 1 - delta): filling vs jitter"},
+       "stays strong (c1/K) in the last gray rings; far out it saturates at v_max"},
+      {"c2", 4.0, "exploration speed (m/s) inside the gray band (eq. 16, times 1 - delta): filling the arms vs jitter"},
       {"c3", 25.0, "avoidance gain (1/s) (eq. 17): speed per metre of intrusion into r_avoid; larger = safer, stiffer"},
-      {"lambda", 0.8, "pheromone strength (eq. 15): how much a neighbour lightens the cells around it (0 = none)"},
+      {"lambda", 0.4, "pheromone strength (eq. 15): how much a neighbour lightens the cells around it (0 = none)"},
       {"window", 0.0, "exploration window radius M_op (m); 0 = r_sense. Larger = sees farther free cells, costs more"},
       {"exp_soft", 0.2,
        "exploration soft normalisation: below this weighted imbalance |sum w (q-p)| / sum w |q-p| the unit vector of "
@@ -38,8 +38,7 @@ namespace {
 
 class PaperController final : public Controller {
  public:
-  PaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a)
-      : layers_(layers), agents_(a) {
+  PaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a) : layers_(layers), agents_(a) {
     c1_ = g.at("c1"), c2_ = g.at("c2"), c3_ = g.at("c3"), lambda_ = g.at("lambda");
     exp_soft_ = g.at("exp_soft"), safety_ = g.at("safety") != 0.0, safety_gap_ = g.at("safety_gap");
     const double window = g.at("window");
@@ -105,8 +104,11 @@ class PaperController final : public Controller {
             const Vec2 u = Vec2{frame.cos_h * dj.x + frame.sin_h * dj.y, -frame.sin_h * dj.x + frame.cos_h * dj.y} + e;
             const int b0 = std::max(-half, static_cast<int>(std::ceil((-u.y - ra) / step)));
             const int b1 = std::min(half, static_cast<int>(std::floor((-u.y + ra) / step)));
-            // Whole box rows (pitch is a multiple of 4) in 4-float vectors: the pheromone
-            // max(0, 1 - |q - p_j| / r_avoid) is 0 wherever a cell is farther than r_avoid.
+            // Columns within r_avoid, widened to whole 4-float groups of the row (pitch is a multiple of 4).
+            const int c0 = (std::max(0, static_cast<int>(std::ceil((u.x - ra) / step)) + half)) & ~3;
+            const int c1 = std::min(pitch, static_cast<int>(std::floor((u.x + ra) / step)) + half + 1);
+            // 4-float vectors; the pheromone max(0, 1 - |q - p_j| / r_avoid) is 0 wherever a cell is
+            // farther than r_avoid, so the extra lanes add nothing.
             const F4 ux = splat4(static_cast<float>(u.x)), inv = splat4(inv_ra_f), one = splat4(1.0f);
             const F4 zero = splat4(0.0f);
             for (int b = b0; b <= b1; ++b) {
@@ -114,10 +116,10 @@ class PaperController final : public Controller {
               if (qy2 >= ra2_f) continue;
               float* row = pher.data() + static_cast<std::size_t>(b + half) * pitch;
               const F4 qy2v = splat4(qy2);
-              for (int a = 0; a < pitch; a += 4) {
+              for (int a = c0; a < c1; a += 4) {
                 const F4 qx = (splat4(static_cast<float>(a - half)) + lane) * step_v - ux;
                 const F4 v = one - sqrt4(qx * qx + qy2v) * inv;
-                store4(row + a, load4(row + a) + v * mask4(v > zero));
+                store4(row + a, load4(row + a) + keep4(v, v > zero));
               }
             }
           }
@@ -148,7 +150,7 @@ class PaperController final : public Controller {
         for (std::size_t k = 0; k < nc; k += 4) {
           const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
           // weight 1 - delta' (0 on white cells whatever the pheromone, 0 outside the disc)
-          const F4 w = (one - load4(dp + k)) * mask4(qx * qx + qy * qy <= r2v);
+          const F4 w = keep4(one - load4(dp + k), qx * qx + qy * qy <= r2v);
           axv += w * qx, ayv += w * qy, awv += w * load4(wlen + k);
         }
         const float sxf = sum4(axv), syf = sum4(ayv), wsf = sum4(awv);

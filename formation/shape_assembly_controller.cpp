@@ -101,8 +101,7 @@ class ShapeAssemblyController final : public Controller {
     auto need = [](bool ok, const char* what) {
       if (!ok) throw std::invalid_argument(std::string("controller 'shape_assembly': ") + what);
     };
-    need(c_e_ >= 0 && c_all_ >= 0 && c_free_ >= 0 && c_rep_ >= 0 && c_align_ >= 0 && c_ref_ >= 0,
-         "gains must be >= 0");
+    need(c_e_ >= 0 && c_all_ >= 0 && c_free_ >= 0 && c_rep_ >= 0 && c_align_ >= 0 && c_ref_ >= 0, "gains must be >= 0");
     need(lag > 0 && lag <= 1, "lag must be in (0, 1]");
     need(window >= 0, "window must be >= 0 (0 = r_sense)");
     need(max_cells >= 1 && max_cells <= 1000, "max_window_cells must be in [1, 1000]");
@@ -185,7 +184,8 @@ class ShapeAssemblyController final : public Controller {
         for (std::uint32_t j : nb) {
           const CellIndex cj = layers_.cellOf(frame, view.position[j]);
           const int oc = cj.col - cell.col, orow = cj.row - cell.row;
-          const int a0 = std::max(-half, ceilDiv(oc - occupy_, stride)), a1 = std::min(half, floorDiv(oc + occupy_, stride));
+          const int a0 = std::max(-half, ceilDiv(oc - occupy_, stride)),
+                    a1 = std::min(half, floorDiv(oc + occupy_, stride));
           const int b0 = std::max(-half, ceilDiv(orow - occupy_, stride)),
                     b1 = std::min(half, floorDiv(orow + occupy_, stride));
           for (int b = b0; b <= b1; ++b)
@@ -217,8 +217,8 @@ class ShapeAssemblyController final : public Controller {
         for (std::size_t k = 0; k < nc; k += 4) {
           const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
           const F4 s = (qx * qx + qy * qy) * inv;  // d^2 / r_w^2
-          const F4 in = mask4(s <= one);
-          const F4 ph = phi4(s * in) * in;  // s * in keeps the polynomial finite outside the disc
+          const I4 in = s <= one;
+          const F4 ph = keep4(phi4(keep4(s, in)), in);  // s -> 0 outside keeps the polynomial finite
           const F4 w = ph * load4(blk + k), wf = ph * load4(fre + k);
           aax += w * qx, aay += w * qy, aaw += w;
           afx += wf * qx, afy += wf * qy, afw += wf;

@@ -19,8 +19,7 @@ namespace {
 int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
 std::vector<Vec2> readRing(const YAML::Node& node, const std::string& path, const std::string& what) {
-  if (!node.IsSequence())
-    throw InputError(path, lineOf(node), what + " is not a list of points", "[[x, y], ...]");
+  if (!node.IsSequence()) throw InputError(path, lineOf(node), what + " is not a list of points", "[[x, y], ...]");
   std::vector<Vec2> ring;
   for (const YAML::Node& pt : node) {
     if (!pt.IsSequence() || pt.size() != 2)
@@ -65,7 +64,8 @@ ShapeRaster loadShapeFile(const std::string& path) {
   rings.push_back(readRing(root["polygon"], path, "polygon"));
   if (const YAML::Node holes = root["holes"]) {
     if (!holes.IsSequence()) throw InputError(path, lineOf(holes), "holes is not a list of rings", "[[[x, y], ...]]");
-    for (std::size_t k = 0; k < holes.size(); ++k) rings.push_back(readRing(holes[k], path, "hole " + std::to_string(k)));
+    for (std::size_t k = 0; k < holes.size(); ++k)
+      rings.push_back(readRing(holes[k], path, "hole " + std::to_string(k)));
   }
   double cell = 0.0;
   try {

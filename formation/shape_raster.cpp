@@ -93,10 +93,10 @@ ShapeRaster loadPgm(const std::string& data, const std::string& path) {
     ++pos;  // exactly one whitespace byte before the raster
     const std::size_t bytes = maxval < 256 ? 1 : 2;
     if (data.size() - pos < n * bytes)
-      throw InputError(path, 0,
-                       "truncated PGM: " + std::to_string((data.size() - pos) / bytes) + " of " +
-                           std::to_string(n) + " pixels",
-                       std::to_string(w) + " x " + std::to_string(h) + " pixels");
+      throw InputError(
+          path, 0,
+          "truncated PGM: " + std::to_string((data.size() - pos) / bytes) + " of " + std::to_string(n) + " pixels",
+          std::to_string(w) + " x " + std::to_string(h) + " pixels");
     r.black.resize(n);
     const auto* p = reinterpret_cast<const unsigned char*>(data.data()) + pos;
     for (std::size_t i = 0; i < n; ++i) {
@@ -186,8 +186,7 @@ ShapeRaster loadShapeImage(const std::string& path) {
   } else if (data.size() >= 8 && std::memcmp(data.data(), kPngSig, 8) == 0) {
     r = loadPng(data, path);
   } else {
-    throw InputError(path, 0, data.empty() ? "shape image is empty" : "not an image",
-                     "a P2/P5 PGM or a PNG file");
+    throw InputError(path, 0, data.empty() ? "shape image is empty" : "not an image", "a P2/P5 PGM or a PNG file");
   }
   requireBlack(r, path);
   return r;
@@ -200,8 +199,9 @@ ShapeRaster rasterizePolygon(const std::vector<std::vector<Vec2>>& rings, double
   double minx = std::numeric_limits<double>::infinity(), miny = minx, maxx = -minx, maxy = -minx;
   for (std::size_t k = 0; k < rings.size(); ++k) {
     if (rings[k].size() < 3)
-      throw InputError(source, 0, "polygon ring " + std::to_string(k) + " has " + std::to_string(rings[k].size()) +
-                                      " points", "at least 3");
+      throw InputError(source, 0,
+                       "polygon ring " + std::to_string(k) + " has " + std::to_string(rings[k].size()) + " points",
+                       "at least 3");
     for (const Vec2& p : rings[k]) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
         throw InputError(source, 0, "polygon ring " + std::to_string(k) + " has a non-finite coordinate");
@@ -211,8 +211,9 @@ ShapeRaster rasterizePolygon(const std::vector<std::vector<Vec2>>& rings, double
   }
   const double wc = std::ceil((maxx - minx) / cell_size), hc = std::ceil((maxy - miny) / cell_size);
   if (!(wc <= kMaxSide) || !(hc <= kMaxSide))
-    throw InputError(source, 0, "polygon raster too large (" + std::to_string(wc) + " x " + std::to_string(hc) +
-                                    " cells)", "at most 20000 x 20000; use a larger cell size");
+    throw InputError(source, 0,
+                     "polygon raster too large (" + std::to_string(wc) + " x " + std::to_string(hc) + " cells)",
+                     "at most 20000 x 20000; use a larger cell size");
   ShapeRaster r;
   r.width = std::max(1, static_cast<int>(wc));
   r.height = std::max(1, static_cast<int>(hc));

@@ -1,5 +1,6 @@
 #include "planners/grid_astar_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -174,7 +175,14 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) {
     if (path.empty() || !(path.back() == p)) path.push_back(p);
   };
   append(req.start);
-  for (const GridCell& c : cells) append(grid.cellCenter(c));
+  for (const GridCell& c : cells) {
+    Vec2 q = grid.cellCenter(c);
+    // The last raster column/row may stick out of the bounds; its centre is pulled back inside
+    // (still inside the cell, so the moves keep the clearance; the exact check below confirms).
+    q.x = std::clamp(q.x, b.min_x, b.max_x);
+    q.y = std::clamp(q.y, b.min_y, b.max_y);
+    append(q);
+  }
   append(req.goal);
   if (path.size() == 1) path.push_back(req.goal);  // start == goal: a zero-length segment
 
@@ -246,7 +254,7 @@ void registerGridAStarPlanner(PlannerRegistry& registry) {
       {"smooth", ParamKind::kBool, "true", 0, 0, {},
        "line-of-sight shortcutting after the search: shorter, fewer waypoints; false keeps the exact grid optimum"},
       {"max_cells", ParamKind::kInt, "16777216", 1, 1e9, {},
-       "refuse rasters with more cells than this (memory ~17 bytes per cell)"},
+       "refuse grids with more cells than this (memory ~14 bytes per cell: raster + search arrays)"},
   };
   t.factory = [](const PlanningSpace& space, const Params& p) -> std::unique_ptr<Planner> {
     GridAStarPlannerOptions o;

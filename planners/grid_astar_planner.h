@@ -18,7 +18,7 @@ struct GridAStarPlannerOptions {
   int connectivity = 8;     // 4 or 8
   bool corner_cutting = false;
   bool smooth = true;                    // line-of-sight shortcutting after the search
-  long max_cells = 16L * 1024L * 1024L;  // refuse rasters larger than this (memory ~ 17 bytes/cell)
+  long max_cells = 16L * 1024L * 1024L;  // refuse grids larger than this (memory ~14 bytes/cell)
 };
 
 class GridAStarPlanner : public Planner {

@@ -84,8 +84,10 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
                 {"entering", sum.final_entering},
                 {"uniformity", sum.final_uniformity},
                 {"polarisation", sum.final_polarisation}};
-  j["t_enter95_s"] = sum.t_enter95_s ? json(*sum.t_enter95_s) : json(nullptr);
-  j["t_cover95_s"] = sum.t_cover95_s ? json(*sum.t_cover95_s) : json(nullptr);
+  // Times are k dt: rounded to the microsecond so 11.45 does not print as 11.450000000000001.
+  auto time = [](const std::optional<double>& t) { return t ? json(std::round(*t * 1e6) / 1e6) : json(nullptr); };
+  j["t_enter95_s"] = time(sum.t_enter95_s);
+  j["t_cover95_s"] = time(sum.t_cover95_s);
   j["collisions"] = sum.collisions;
   j["agent_collisions"] = sum.agent_collisions;
   j["obstacle_collisions"] = sum.obstacle_collisions;

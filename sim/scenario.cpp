@@ -264,6 +264,7 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
   pl.center = s.start;
   pl.min_distance = 2.0 * s.agents.body_radius + 0.4;
   const YAML::Node p = sw["placement"];
+  pl.line = r.line(p.IsDefined() ? p : sw);
   if (p.IsDefined() && !p.IsNull()) {
     r.requireMap(p, "swarm.placement");
     r.checkKeys(p, "swarm.placement", {"type", "center", "radius", "spacing", "size", "min_distance"});
@@ -388,7 +389,8 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
   for (const formation::ControllerType& t : formation::controllerTypes()) {
     if (t.name == s.controller) type = &t;
   }
-  if (!type) r.fail(c["name"], "controller.name", "unknown controller '" + s.controller + "'", "one of: " + joined(names));
+  if (!type)
+    r.fail(c["name"], "controller.name", "unknown controller '" + s.controller + "'", "one of: " + joined(names));
   auto readGains = [&](const YAML::Node& g, const std::string& path, const formation::ControllerType& t,
                        formation::Gains* into) {
     if (!g.IsDefined() || g.IsNull()) return;
@@ -407,6 +409,23 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
     readGains(c[t.name], "controller." + t.name, t, t.name == s.controller ? &s.gains : nullptr);
   }
   readGains(c["gains"], "controller.gains", *type, &s.gains);
+}
+
+// Builds the layers and the controller once, so bad gain values (ranges checked by the controller)
+// and unusable shapes are input errors now, not exceptions in the middle of a run.
+void checkControllerBuilds(const Reader& r, const YAML::Node& root, const Scenario& s) {
+  const YAML::Node c = root["controller"];
+  try {
+    const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+    formation::AgentParams agents = s.agents;
+    agents.dt = s.dt;
+    (void)formation::makeController(s.controller, s.gains, layers, agents);
+  } catch (const InputError& e) {
+    r.fail(root["shape"], "shape", std::string("shape: ") + e.what());
+  } catch (const std::exception& e) {
+    r.fail(c.IsDefined() ? c : root, "controller", std::string("controller: ") + e.what(),
+           "gains in the ranges of docs/controllers.md");
+  }
 }
 
 // False (with the message parts) when `id` is neither a declared instance nor a registered type.
@@ -557,6 +576,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
   parseShape(r, root, s);
   parseController(r, root, s);
   parsePlanner(r, root, s);
+  checkControllerBuilds(r, root, s);
 
   // reference
   const YAML::Node ref = root["reference"];

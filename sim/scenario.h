@@ -30,6 +30,7 @@ struct PlacementSpec {
   // placements resample (deterministically) until every agent keeps it and keeps
   // max(body_radius, min_distance / 2) from every obstacle and stays inside the map.
   double min_distance = 0.0;
+  int line = 0;  // scenario line of swarm.placement (for late placement errors)
 };
 
 struct ShapeSpec {

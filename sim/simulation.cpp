@@ -68,7 +68,7 @@ class PoissonGrid {
   std::vector<int> cells_;
 };
 
-int placementLine(const Scenario&) { return 0; }
+int placementLine(const Scenario& s) { return s.placement.line; }
 
 }  // namespace
 

@@ -117,6 +117,8 @@ bool gridSegmentFree(const OccupancyGrid& grid, Vec2 a, Vec2 b, double clearance
   });
 }
 
-bool gridDiscFree(const OccupancyGrid& grid, Vec2 p, double clearance) { return gridSegmentFree(grid, p, p, clearance); }
+bool gridDiscFree(const OccupancyGrid& grid, Vec2 p, double clearance) {
+  return gridSegmentFree(grid, p, p, clearance);
+}
 
 }  // namespace swarmform::planners

@@ -42,9 +42,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
-#include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -218,8 +218,8 @@ class SeededPRM : public og::PRM {
         // Grow by one milestone; the sample loop is bounded so a map with no free space still stops.
         const std::size_t target = milestoneCount() + 1;
         unsigned tries = 0;
-        growRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || milestoneCount() >= target || ++tries > 64; }),
-                    work);
+        growRoadmap(
+            ob::PlannerTerminationCondition([&] { return ptc() || milestoneCount() >= target || ++tries > 64; }), work);
       } else {
         bool once = false;
         expandRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || std::exchange(once, true); }), bounce);
@@ -243,6 +243,14 @@ class SeededPRM : public og::PRM {
   bool has_solution_ = false;
 };
 
+// RRT-Connect with its tree sizes readable: its two trees grow fast, and PlannerData for 10^5
+// vertices costs a noticeable part of a second.
+class CountedRRTConnect : public og::RRTConnect {
+ public:
+  using og::RRTConnect::RRTConnect;
+  std::size_t treeSize() const { return (tStart_ ? tStart_->size() : 0) + (tGoal_ ? tGoal_->size() : 0); }
+};
+
 // LazyPRM* with its best cost readable (to count iterations after the first solution).
 class ProbedLazyPRMstar : public og::LazyPRMstar {
  public:
@@ -258,6 +266,9 @@ enum class Algo { kRRTstar, kRRTConnect, kInformedRRTstar, kPRM, kPRMstar, kLazy
 struct MadePlanner {
   ob::PlannerPtr planner;
   std::function<bool()> has_solution;
+  // Graph size for PlanResult::expansions; null = count PlannerData vertices (too slow for roadmaps
+  // of a few 10^4 milestones, which PRM grows in a second).
+  std::function<std::size_t()> size;
 };
 
 MadePlanner makeOmplPlanner(Algo algo, const ob::SpaceInformationPtr& si) {
@@ -270,35 +281,38 @@ MadePlanner makeOmplPlanner(Algo algo, const ob::SpaceInformationPtr& si) {
       else
         p = std::make_shared<og::InformedRRTstar>(si);
       og::RRTstar* raw = p.get();
-      return {p, [raw] { return std::isfinite(raw->bestCost().value()); }};
+      return {p, [raw] { return std::isfinite(raw->bestCost().value()); }, nullptr};
     }
-    case Algo::kRRTConnect:
-      return {std::make_shared<og::RRTConnect>(si), nullptr};
+    case Algo::kRRTConnect: {
+      auto p = std::make_shared<CountedRRTConnect>(si);
+      CountedRRTConnect* raw = p.get();
+      return {p, nullptr, [raw] { return raw->treeSize(); }};
+    }
     case Algo::kPRM:
     case Algo::kPRMstar: {
       auto p = std::make_shared<SeededPRM>(si, algo == Algo::kPRMstar);
       SeededPRM* raw = p.get();
-      return {p, [raw] { return raw->hasSolution(); }};
+      return {p, [raw] { return raw->hasSolution(); }, [raw] { return raw->milestoneCount(); }};
     }
     case Algo::kLazyPRMstar: {
       auto p = std::make_shared<ProbedLazyPRMstar>(si);
       ProbedLazyPRMstar* raw = p.get();
-      return {p, [raw] { return raw->hasSolution(); }};
+      return {p, [raw] { return raw->hasSolution(); }, [raw] { return raw->milestoneCount(); }};
     }
     case Algo::kBITstar: {
       auto p = std::make_shared<og::BITstar>(si);
       og::BITstar* raw = p.get();
-      return {p, [raw] { return std::isfinite(raw->bestCost().value()); }};
+      return {p, [raw] { return std::isfinite(raw->bestCost().value()); }, nullptr};
     }
     case Algo::kFMT:
-      return {std::make_shared<og::FMT>(si), nullptr};
+      return {std::make_shared<og::FMT>(si), nullptr, nullptr};
   }
   throw std::logic_error("unknown OMPL algorithm");
 }
 
 // Our own (non-OMPL) parameters, common to every adapter.
-const char* const kCommonParams[] = {"simplify",          "stop_on_first", "max_iterations", "improve_iterations",
-                                     "allow_approximate", "objective"};
+const char* const kCommonParams[] = {"simplify",           "stop_on_first",     "max_iterations",
+                                     "improve_iterations", "allow_approximate", "objective"};
 
 bool isCommonParam(const std::string& name) {
   for (const char* p : kCommonParams)
@@ -409,7 +423,8 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
   const ob::PlannerPtr& planner = made.planner;
   for (const auto& [name, value] : config_.ompl_params)
     if (!planner->params().setParam(name, value))
-      throw std::invalid_argument("planner " + planner->getName() + ": OMPL rejected parameter " + name + " = " + value);
+      throw std::invalid_argument("planner " + planner->getName() + ": OMPL rejected parameter " + name + " = " +
+                                  value);
   planner->setProblemDefinition(pdef);
   planner->setup();
 
@@ -442,9 +457,13 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
   const ob::PlannerStatus status = planner->solve(ptc);
 
   PlanResult result;
-  ob::PlannerData data(si);
-  planner->getPlannerData(data);
-  result.expansions = data.numVertices();
+  if (made.size) {
+    result.expansions = made.size();
+  } else {
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    result.expansions = data.numVertices();
+  }
   const bool time_up = !(std::chrono::duration<double>(Clock::now() - t0).count() < request.time_budget_s);
   if (cancel != nullptr && cancel->load()) {
     result.status = PlanStatus::kCancelled;
@@ -564,11 +583,13 @@ ParamSpec boolean(std::string name, bool def, std::string desc) {
 
 std::vector<ParamSpec> commonParams(bool stop_on_first_default, long improve_default, bool has_stop) {
   std::vector<ParamSpec> ps;
-  ps.push_back(boolean("simplify", true,
-                       "OMPL PathSimplifier (reduceVertices + shortcutPath, exact checks): shorter paths, a little time"));
+  ps.push_back(
+      boolean("simplify", true,
+              "OMPL PathSimplifier (reduceVertices + shortcutPath, exact checks): shorter paths, a little time"));
   if (has_stop)
-    ps.push_back(boolean("stop_on_first", stop_on_first_default,
-                         "stop at the first solution (fast, longer path) instead of optimising for improve_iterations"));
+    ps.push_back(
+        boolean("stop_on_first", stop_on_first_default,
+                "stop at the first solution (fast, longer path) instead of optimising for improve_iterations"));
   ps.push_back(integer("max_iterations", "0", 0, 1e9,
                        "hard cap on planner iterations, found or not (0 = none; then an unreachable goal uses the "
                        "whole time budget): ending here, not on the clock, is reproducible"));
@@ -583,8 +604,9 @@ std::vector<ParamSpec> commonParams(bool stop_on_first_default, long improve_def
   obj.kind = ParamKind::kEnum;
   obj.default_value = "path_length";
   obj.choices = {"path_length", "max_min_clearance"};
-  obj.description = "what optimising planners optimise: the path length, or (obstacle worlds only) the smallest "
-                    "obstacle clearance along the path, maximised (safer, longer paths)";
+  obj.description =
+      "what optimising planners optimise: the path length, or (obstacle worlds only) the smallest "
+      "obstacle clearance along the path, maximised (safer, longer paths)";
   ps.push_back(obj);
   return ps;
 }
@@ -594,8 +616,10 @@ std::vector<ParamSpec> rrtstarParams(bool informed) {
   ps.push_back(real("range", "0", 0, 1e4,
                     "longest tree edge, m (0 = OMPL's default, 0.2 x map diagonal): short edges hug obstacles "
                     "but grow slowly"));
-  ps.push_back(real("goal_bias", "0.05", 0, 1, "probability of sampling the goal: faster first solution, less exploration"));
-  ps.push_back(real("rewire_factor", "1.1", 1, 2, "scales the rewiring radius / k: better paths, more checks per iteration"));
+  ps.push_back(
+      real("goal_bias", "0.05", 0, 1, "probability of sampling the goal: faster first solution, less exploration"));
+  ps.push_back(
+      real("rewire_factor", "1.1", 1, 2, "scales the rewiring radius / k: better paths, more checks per iteration"));
   ps.push_back(boolean("use_k_nearest", true, "rewire k nearest instead of a radius"));
   ps.push_back(boolean("delay_collision_checking", true, "check edges only when they would improve a cost: faster"));
   ps.push_back(real("prune_threshold", "0.05", 0, 1, "fractional cost improvement before the tree is pruned"));
@@ -618,52 +642,94 @@ struct TypeDef {
   std::vector<ParamSpec> ompl_params;
   bool stop_on_first_default;
   long improve_default;  // 0: the type does not declare improve_iterations
-  bool has_stop;  // planners that stop at their first solution anyway do not declare stop_on_first
+  bool has_stop;         // planners that stop at their first solution anyway do not declare stop_on_first
 };
 
 std::vector<TypeDef> typeDefs() {
   std::vector<TypeDef> defs;
-  defs.push_back({"ompl_rrtstar", Algo::kRRTstar, "OMPL RRT*: asymptotically optimal tree, rewired towards short paths",
-                  {true, true, false}, rrtstarParams(false), false, 1000, true});
-  defs.push_back({"ompl_informed_rrtstar", Algo::kInformedRRTstar,
+  defs.push_back({"ompl_rrtstar",
+                  Algo::kRRTstar,
+                  "OMPL RRT*: asymptotically optimal tree, rewired towards short paths",
+                  {true, true, false},
+                  rrtstarParams(false),
+                  false,
+                  1000,
+                  true});
+  defs.push_back({"ompl_informed_rrtstar",
+                  Algo::kInformedRRTstar,
                   "OMPL Informed RRT*: RRT* that samples only the ellipse able to improve the current path",
-                  {true, true, false}, rrtstarParams(true), false, 1000, true});
+                  {true, true, false},
+                  rrtstarParams(true),
+                  false,
+                  1000,
+                  true});
   {
     std::vector<ParamSpec> ps;
     ps.push_back(real("range", "0", 0, 1e4, "longest tree edge, m (0 = OMPL's default, 0.2 x map diagonal)"));
     ps.push_back(boolean("intermediate_states", false, "keep the states along each extension (denser path)"));
-    defs.push_back({"ompl_rrtconnect", Algo::kRRTConnect,
+    defs.push_back({"ompl_rrtconnect",
+                    Algo::kRRTConnect,
                     "OMPL RRT-Connect: two trees grown toward each other; fast first solution, not optimising",
-                    {false, false, false}, ps, false, 0, false});
+                    {false, false, false},
+                    ps,
+                    false,
+                    0,
+                    false});
   }
   {
     std::vector<ParamSpec> ps;
-    ps.push_back(integer("max_nearest_neighbors", "10", 1, 1000, "roadmap neighbours tried per milestone: denser graph, more checks"));
-    defs.push_back({"ompl_prm", Algo::kPRM, "OMPL PRM: probabilistic roadmap of k-nearest connections (multi-query)",
-                    {false, false, false}, ps, true, 1000, true});
+    ps.push_back(integer("max_nearest_neighbors", "10", 1, 1000,
+                         "roadmap neighbours tried per milestone: denser graph, more checks"));
+    defs.push_back({"ompl_prm",
+                    Algo::kPRM,
+                    "OMPL PRM: probabilistic roadmap of k-nearest connections (multi-query)",
+                    {false, false, false},
+                    ps,
+                    true,
+                    1000,
+                    true});
   }
-  defs.push_back({"ompl_prmstar", Algo::kPRMstar,
+  defs.push_back({"ompl_prmstar",
+                  Algo::kPRMstar,
                   "OMPL PRM*: roadmap with the asymptotically optimal k(n) connections",
-                  {true, true, false}, {}, false, 1000, true});
-  defs.push_back({"ompl_lazyprmstar", Algo::kLazyPRMstar,
+                  {true, true, false},
+                  {},
+                  false,
+                  1000,
+                  true});
+  defs.push_back({"ompl_lazyprmstar",
+                  Algo::kLazyPRMstar,
                   "OMPL LazyPRM*: PRM* that checks edges only on the candidate path",
-                  {true, true, false}, {}, false, 300, true});
+                  {true, true, false},
+                  {},
+                  false,
+                  300,
+                  true});
   {
     std::vector<ParamSpec> ps;
     ps.push_back(real("rewire_factor", "1.1", 1, 3, "scales the connection radius / k"));
-    ps.push_back(integer("samples_per_batch", "100", 1, 1000000, "samples added per batch: fewer batches, coarser search"));
+    ps.push_back(
+        integer("samples_per_batch", "100", 1, 1000000, "samples added per batch: fewer batches, coarser search"));
     ps.push_back(boolean("use_k_nearest", true, "k-nearest instead of radius connections"));
     ps.push_back(boolean("use_graph_pruning", true, "prune samples that cannot improve the solution"));
-    ps.push_back(real("prune_threshold_as_fractional_cost_change", "0.05", 0, 1, "cost improvement that triggers pruning"));
-    ps.push_back(boolean("delay_rewiring_to_first_solution", false, "skip rewiring until a solution exists: faster first path"));
+    ps.push_back(
+        real("prune_threshold_as_fractional_cost_change", "0.05", 0, 1, "cost improvement that triggers pruning"));
+    ps.push_back(
+        boolean("delay_rewiring_to_first_solution", false, "skip rewiring until a solution exists: faster first path"));
     ps.push_back(boolean("use_just_in_time_sampling", false, "sample only where needed (unbounded spaces)"));
     ps.push_back(boolean("drop_unconnected_samples_on_prune", false, "drop unconnected samples when pruning"));
     ps.push_back(boolean("stop_on_each_solution_improvement", false, "return after each improvement (debugging)"));
-    ps.push_back(boolean("use_strict_queue_ordering", true, "keep the edge queue exactly ordered: better paths, more work"));
+    ps.push_back(
+        boolean("use_strict_queue_ordering", true, "keep the edge queue exactly ordered: better paths, more work"));
     ps.push_back(boolean("find_approximate_solutions", false, "track the vertex closest to the goal"));
-    defs.push_back({"ompl_bitstar", Algo::kBITstar,
+    defs.push_back({"ompl_bitstar",
+                    Algo::kBITstar,
                     "OMPL BIT*: batch informed trees, heuristic search over growing random geometric graphs",
-                    {true, true, false}, ps, false, 3000, true});
+                    {true, true, false},
+                    ps,
+                    false,
+                    3000,
+                    true});
   }
   {
     std::vector<ParamSpec> ps;
@@ -673,9 +739,14 @@ std::vector<TypeDef> typeDefs() {
     ps.push_back(boolean("cache_cc", true, "cache collision checks"));
     ps.push_back(boolean("heuristics", false, "expand toward the goal first (A*-like)"));
     ps.push_back(boolean("extended_fmt", true, "add samples when the batch fails to connect"));
-    defs.push_back({"ompl_fmt", Algo::kFMT,
+    defs.push_back({"ompl_fmt",
+                    Algo::kFMT,
                     "OMPL FMT*: fast marching tree over one batch of samples (runs to completion)",
-                    {true, false, false}, ps, false, 0, false});
+                    {true, false, false},
+                    ps,
+                    false,
+                    0,
+                    false});
   }
   return defs;
 }

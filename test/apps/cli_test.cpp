@@ -1,11 +1,11 @@
 // CLI tests: run the built `swarmform` executable and check exit codes, messages and files.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -74,7 +74,8 @@ TEST_F(Cli, BadInputGivesOneLineAndExitCode2) {
   expectBadInput(replace(base, "n: 12", "n: [12]"), "^error: .*bad\\.yaml:9: swarm\\.n is not an integer");
   expectBadInput(replace(base, "id: astar", "id: teleport"),
                  "^error: .*bad\\.yaml:16: unknown planner 'teleport' \\(expected one of: astar, .*grid_astar");
-  expectBadInput(replace(base, "[15, 12]}", "[8.1, 8]}"), "^error: .*bad\\.yaml:6: start \\(8, 8\\) is inside obstacle");
+  expectBadInput(replace(base, "[15, 12]}", "[8.1, 8]}"),
+                 "^error: .*bad\\.yaml:6: start \\(8, 8\\) is inside obstacle");
   swarmform::formation::writePgm(blockRaster(6, 6, 0, 0, 0, 0), (dir / "white.pgm").string());
   expectBadInput(replace(base, "file: square.pgm", "file: white.pgm"), "^error: .*bad\\.yaml:14: .*black");
   writeText(dir / "broken.png", "\x89PNG\r\n\x1a\n truncated");
@@ -122,10 +123,12 @@ TEST_F(Cli, SameSeedSameBytes) {
 
 TEST_F(Cli, NoPathExitsWith1AndStillWritesOutputs) {
   std::string wall = "obstacles=[";
-  for (int k = 0; k <= 30; ++k) wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
+  for (int k = 0; k <= 30; ++k)
+    wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
   wall += "]";
   const fs::path out = dir / "nopath";
-  const Result r = run("run '" + (dir / "mini.yaml").string() + "' --no-figures --set '" + wall + "' --out '" + out.string() + "'");
+  const Result r =
+      run("run '" + (dir / "mini.yaml").string() + "' --no-figures --set '" + wall + "' --out '" + out.string() + "'");
   EXPECT_EQ(r.code, 1) << r.err;
   const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_NE(s["plan"]["status"], "exact");
@@ -154,7 +157,9 @@ TEST_F(Cli, ScoreReproducesHandComputedMetricsAndTheRunsFinalValues) {
   // Scoring a run's trajectories.csv at its last time gives the run's final metrics.
   const fs::path out = dir / "scored";
   ASSERT_EQ(run("run '" + (dir / "mini.yaml").string() + "' --quiet --no-figures --set duration=3 --out '" +
-                out.string() + "'").code, 0);
+                out.string() + "'")
+                .code,
+            0);
   r = run("score --shape '" + (dir / "square.pgm").string() + "' --positions '" + (out / "trajectories.csv").string() +
           "' --center 20,20");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -171,9 +176,13 @@ TEST_F(Cli, ScoreReproducesHandComputedMetricsAndTheRunsFinalValues) {
   EXPECT_TRUE(std::regex_search(r.err, std::regex("badpos\\.csv:3: y = 'oops' is not a number"))) << r.err;
   writeText(dir / "nox.csv", "a,b\n1,2\n");
   EXPECT_EQ(run("score --shape '" + (dir / "block.pgm").string() + "' --positions '" + (dir / "nox.csv").string() +
-                "' --center 0,0").code, 2);
+                "' --center 0,0")
+                .code,
+            2);
   EXPECT_EQ(run("score --shape '" + (dir / "block.pgm").string() + "' --positions '" + (dir / "pos.csv").string() +
-                "' --center 0").code, 2);
+                "' --center 0")
+                .code,
+            2);
 }
 
 TEST(CliHelp, EveryOptionIsExplained) {
@@ -184,7 +193,8 @@ TEST(CliHelp, EveryOptionIsExplained) {
   }
   const Result score_help = run("score --help");
   EXPECT_EQ(score_help.code, 0);
-  for (const char* opt : {"--shape", "--positions", "--center", "--heading", "--agents", "--r-avoid", "--r-sense", "--K"}) {
+  for (const char* opt :
+       {"--shape", "--positions", "--center", "--heading", "--agents", "--r-avoid", "--r-sense", "--K"}) {
     EXPECT_NE(score_help.out.find(opt), std::string::npos) << opt;
   }
 }

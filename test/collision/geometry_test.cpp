@@ -155,8 +155,8 @@ TEST(Ellipse, WithinOnePercentOutward) {
     const double t = i * M_PI / 180.0;
     const Vec2 p = Vec2{1, 2} + rotate({3 * std::cos(t), std::sin(t)}, 0.5);
     const double d = w.nearest(p).distance;
-    EXPECT_LE(d, 1e-12) << i;    // the polygon contains the ellipse
-    EXPECT_GE(d, -0.01) << i;    // and is at most 1% of the smaller radius bigger
+    EXPECT_LE(d, 1e-12) << i;  // the polygon contains the ellipse
+    EXPECT_GE(d, -0.01) << i;  // and is at most 1% of the smaller radius bigger
   }
   EXPECT_LT(w.nearest({1, 2}).distance, -0.99);
   expectError("type: ellipse\ncenter: [0, 0]\nradii: [1, -1]\n", {"scen.yaml:3:", "radius"});
@@ -165,8 +165,8 @@ TEST(Ellipse, WithinOnePercentOutward) {
 TEST(OccupancyImage, PgmPngAndRgbGiveTheSameObstacles) {
   for (const char* image : {"grid.pgm", "grid_ascii.pgm", "grid.png", "grid_rgb.png", "grid16.png"}) {
     SCOPED_TRACE(image);
-    const ObstacleWorld w = world(std::string("type: occupancy_image\nimage: ") + image +
-                                  "\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\n");
+    const ObstacleWorld w =
+        world(std::string("type: occupancy_image\nimage: ") + image + "\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\n");
     // Top-left 2x2 block -> [1, 2] x [3, 4]; bottom-right pixel -> [3.5, 4] x [2, 2.5]; gray pixel unknown.
     ASSERT_EQ(w.size(), 2u);
     EXPECT_NEAR(w.nearest({1.5, 3.5}).distance, -0.5, 1e-12);
@@ -181,7 +181,8 @@ TEST(OccupancyImage, PgmPngAndRgbGiveTheSameObstacles) {
       world("type: occupancy_image\nimage: grid.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nunknown_occupied: true\n");
   EXPECT_EQ(u.size(), 3u);
   // Negated: white pixels are the obstacles, one blob.
-  const ObstacleWorld n = world("type: occupancy_image\nimage: grid.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nnegate: 1\n");
+  const ObstacleWorld n =
+      world("type: occupancy_image\nimage: grid.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nnegate: 1\n");
   EXPECT_EQ(n.size(), 1u);
   EXPECT_GT(n.nearest({1.5, 3.5}).distance, 0.0);
   // Yaw turns the map about its origin: pi/2 maps local (x, y) to (-y, x).

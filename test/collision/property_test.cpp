@@ -60,8 +60,8 @@ std::string randomEntry(const std::string& type, std::mt19937_64& rng) {
   } else if (type == "ellipse") {
     y << "center: " << pt(c) << "\nradii: [" << r(rng) << ", " << r(rng) << "]\nangle: " << a(rng) << "\n";
   } else if (type == "occupancy_image") {
-    y << "image: " << (rng() % 2 ? "grid.png" : "grid.pgm") << "\nresolution: " << 0.3 + 0.2 * r(rng)
-      << "\norigin: [" << c.x << ", " << c.y << ", " << a(rng) << "]\nunknown_occupied: true\n";
+    y << "image: " << (rng() % 2 ? "grid.png" : "grid.pgm") << "\nresolution: " << 0.3 + 0.2 * r(rng) << "\norigin: ["
+      << c.x << ", " << c.y << ", " << a(rng) << "]\nunknown_occupied: true\n";
   } else if (type == "ros_map") {
     y << "file: grid.yaml\n";
   } else if (type == "movingai_map") {
@@ -83,7 +83,8 @@ TEST(Property, DistanceGridAndCountAgreeForEveryGeometry) {
       for (int i = 0; i < n; ++i) {
         std::vector<Obstacle> obs;
         const std::string yaml = randomEntry(type, rng);
-        buildObstacles(YAML::Load(yaml), GeometrySource{"random.yaml", kDir, std::string("o").append(std::to_string(i))}, obs);
+        buildObstacles(YAML::Load(yaml),
+                       GeometrySource{"random.yaml", kDir, std::string("o").append(std::to_string(i))}, obs);
         for (Obstacle& o : obs) w.add(std::move(o));
       }
       ASSERT_FALSE(w.empty());

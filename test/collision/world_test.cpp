@@ -109,9 +109,9 @@ TEST(World, AddValidates) {
   EXPECT_THROW(w.add(circle({0, 0}, -1)), std::invalid_argument);
   EXPECT_THROW(w.add(circle({NAN, 0}, 1)), std::invalid_argument);
   EXPECT_THROW(w.add(polygon({{0, 0}, {1, 1}})), std::invalid_argument);
-  EXPECT_THROW(w.add(polygon({{0, 0}, {1, 1}, {2, 2}})), std::invalid_argument);              // zero area
-  EXPECT_THROW(w.add(polygon({{0, 0}, {4, 0}, {1, 1}, {0, 4}})), std::invalid_argument);      // reflex vertex
-  EXPECT_THROW(w.add(polygon({{0, 0}, {2, 0}, {0, 2}, {2, 2}})), std::invalid_argument);      // bow tie
+  EXPECT_THROW(w.add(polygon({{0, 0}, {1, 1}, {2, 2}})), std::invalid_argument);          // zero area
+  EXPECT_THROW(w.add(polygon({{0, 0}, {4, 0}, {1, 1}, {0, 4}})), std::invalid_argument);  // reflex vertex
+  EXPECT_THROW(w.add(polygon({{0, 0}, {2, 0}, {0, 2}, {2, 2}})), std::invalid_argument);  // bow tie
   EXPECT_THROW(w.add(Obstacle{}), std::invalid_argument);
   // A pentagram: every turn is to the left, but it winds twice.
   std::vector<Vec2> star;
@@ -292,8 +292,10 @@ TEST(World, ExactNarrowPhaseAgreesWithFcl) {
 }
 
 TEST(World, ConcurrentQueriesAgree) {
-  std::mt19937_64 rng(3);
+  std::mt19937_64 rng(3), rng2(3);
   const ObstacleWorld w = randomWorld(rng, 200, 100.0);
+  // The same world, queried first by several threads at once (the lazy tree build races there).
+  const ObstacleWorld fresh = randomWorld(rng2, 200, 100.0);
   std::vector<Vec2> pts;
   std::uniform_real_distribution<double> q(0, 100);
   for (int i = 0; i < 2000; ++i) pts.push_back({q(rng), q(rng)});
@@ -305,7 +307,7 @@ TEST(World, ConcurrentQueriesAgree) {
     threads.emplace_back([&, t] {
       std::vector<NearestPoint> tmp;
       for (const Vec2& p : pts) {
-        results[t].push_back(w.nearest(p).distance);
+        results[t].push_back(fresh.nearest(p).distance);
         w.nearestWithin(p, 3.0, tmp);
       }
     });
@@ -334,6 +336,36 @@ TEST(World, TiesGoToTheSmallerIndex) {
       ASSERT_EQ(a.obstacle, b.obstacle) << x << "," << y;
       ASSERT_EQ(a.distance, b.distance);
     }
+}
+
+}  // namespace
+}  // namespace swarmform::collision
+
+namespace swarmform::collision {
+namespace {
+
+// Adding after queries: small batches go into the built tree incrementally, large ones trigger a
+// rebuild; both must stay exact.
+TEST(World, AddAfterQueriesStaysExact) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 60), r(0.1, 1.5);
+  ObstacleWorld w;
+  std::vector<NearestPoint> a, b;
+  for (int round = 0; round < 30; ++round) {
+    const int batch = round % 5 == 4 ? 200 : 1 + round % 3;
+    for (int i = 0; i < batch; ++i) {
+      Obstacle o;
+      o.circles.push_back({{u(rng), u(rng)}, r(rng)});
+      w.add(std::move(o));
+    }
+    for (int q = 0; q < 50; ++q) {
+      const Vec2 p{u(rng), u(rng)};
+      ASSERT_EQ(w.nearest(p).obstacle, w.nearestBruteForce(p).obstacle);
+      w.nearestWithin(p, 3.0, a);
+      w.nearestWithinBruteForce(p, 3.0, b);
+      ASSERT_EQ(a.size(), b.size()) << "round " << round;
+    }
+  }
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // The controllers: eqs. 14, 15-16, 17 (with its guard), 18, the shape-assembly terms, the registry,
 // and a small closed-loop run that must form a shape without any body overlap.
+#include "formation/controller.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 
 #include "collision/obstacle.h"
 #include "collision/world.h"
-#include "formation/controller.h"
 #include "formation/controller_internal.h"
 #include "formation/shape_raster.h"
 

@@ -1,4 +1,6 @@
 // Eqs. 10-13 (consensus), the step size, informed agents, the heading version.
+#include "formation/negotiation.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <numeric>
 #include <vector>
 
-#include "formation/negotiation.h"
 #include "formation/neighbours.h"
 
 namespace sf = swarmform::formation;
@@ -149,7 +150,7 @@ TEST(Negotiation, HeadingWrapsTheShortWay) {
 
 TEST(Negotiation, ChooseInformed) {
   std::vector<std::uint32_t> order(30);
-  std::iota(order.rbegin(), order.rend(), 0u);  // 29, 28, ..., 0
+  std::iota(order.rbegin(), order.rend(), 0u);        // 29, 28, ..., 0
   const auto m = sf::chooseInformed(30, 0.2, order);  // ceil(30 * 0.2) = 6: agents 29..24
   EXPECT_EQ(std::accumulate(m.begin(), m.end(), 0), 6);
   EXPECT_EQ(m[29], 1);

@@ -1,4 +1,6 @@
 // Eq. 1 (gray iteration) and its distance-transform form, eq. 3, padding, the cell lookup of DESIGN §4.1.
+#include "formation/shape_layers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <vector>
 
 #include "collision/error.h"
-#include "formation/shape_layers.h"
 
 namespace sf = swarmform::formation;
 using swarmform::collision::Vec2;
@@ -112,11 +113,11 @@ TEST(CellLookup, FormulaAndHalfWayRounding) {
   auto cell = [&](double x, double y) { return L.cellOf(pose, {x, y}); };
   EXPECT_EQ(cell(0, 0).col, 2);
   EXPECT_EQ(cell(0, 0).row, 2);
-  EXPECT_EQ(cell(0.5, 0).col, 3);    // half-way rounds away from zero
-  EXPECT_EQ(cell(-0.5, 0).col, 1);   // round(-0.5) = -1
+  EXPECT_EQ(cell(0.5, 0).col, 3);   // half-way rounds away from zero
+  EXPECT_EQ(cell(-0.5, 0).col, 1);  // round(-0.5) = -1
   EXPECT_EQ(cell(0.49, 0).col, 2);
   EXPECT_EQ(cell(-0.49, 0).col, 2);
-  EXPECT_EQ(cell(0, 0.5).row, 1);    // up is a smaller row
+  EXPECT_EQ(cell(0, 0.5).row, 1);  // up is a smaller row
   EXPECT_EQ(cell(0, -0.5).row, 3);
   EXPECT_EQ(cell(-2, 2).col, 0);
   EXPECT_EQ(cell(-2, 2).row, 0);
@@ -166,8 +167,8 @@ TEST(CellLookup, HeadingAndCentre) {
 TEST(CellLookup, PaddingKeepsTheCentreOnTheSameBlackCells) {
   // An asymmetric 4 x 3 pattern (even width, odd height) and a 3 x 4 one: for every point of a
   // fine grid the black/white answer is the same with K = 1 and K = 6.
-  for (const auto& r : {raster(4, 3, {1, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 0}),
-                        raster(3, 4, {0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1})}) {
+  for (const auto& r :
+       {raster(4, 3, {1, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 0}), raster(3, 4, {0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1})}) {
     const auto a = sf::ShapeLayers::withCellSide(r, 1, 0.7);
     const auto b = sf::ShapeLayers::withCellSide(r, 6, 0.7);
     const sf::Pose pose{{3, -1}, 0.3};

@@ -1,4 +1,6 @@
 // Image loading (PGM P2/P5, PNG of several colour types), every image error, polygon rasterisation.
+#include "formation/shape_raster.h"
+
 #include <gtest/gtest.h>
 #include <png.h>
 #include <zlib.h>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "collision/error.h"
-#include "formation/shape_raster.h"
 
 namespace sf = swarmform::formation;
 using swarmform::collision::InputError;
@@ -242,20 +243,30 @@ TEST(Polygon, TriangleOrientationAndCentring) {
 }
 
 TEST(Polygon, Errors) {
-  expectInputError([] { sf::rasterizePolygon({{{0, 0}, {0.1, 0}, {0, 0.1}}}, 1.0, "tiny.yaml"); }, "tiny.yaml",
-                   "covers no cell");
+  expectInputError(
+      [] {
+        sf::rasterizePolygon({{{0, 0}, {0.1, 0}, {0, 0.1}}}, 1.0, "tiny.yaml");
+      },
+      "tiny.yaml", "covers no cell");
   expectInputError([] { sf::rasterizePolygon({{{0, 0}, {1, 0}}}, 1.0, "two.yaml"); }, "two.yaml", "at least 3");
-  expectInputError([] { sf::rasterizePolygon({{{0, 0}, {1, 0}, {0, 1}}}, 0.0, "zero.yaml"); }, "zero.yaml",
-                   "cell size");
+  expectInputError(
+      [] {
+        sf::rasterizePolygon({{{0, 0}, {1, 0}, {0, 1}}}, 0.0, "zero.yaml");
+      },
+      "zero.yaml", "cell size");
   expectInputError([] { sf::rasterizePolygon({}, 1.0, "none.yaml"); }, "none.yaml", "no ring");
-  expectInputError([] { sf::rasterizePolygon({{{0, 0}, {1e6, 0}, {0, 1e6}}}, 1.0, "big.yaml"); }, "big.yaml",
-                   "too large");
+  expectInputError(
+      [] {
+        sf::rasterizePolygon({{{0, 0}, {1e6, 0}, {0, 1e6}}}, 1.0, "big.yaml");
+      },
+      "big.yaml", "too large");
 }
 
 TEST(ShapeFile, YamlPolygonAndErrors) {
-  const auto p = writeFile("sq.yaml", "polygon: [[0, 0], [4, 0], [4, 4], [0, 4]]\n"
-                                      "holes: [[[1, 1], [3, 1], [3, 3], [1, 3]]]\n"
-                                      "cell_size: 1.0\n");
+  const auto p = writeFile("sq.yaml",
+                           "polygon: [[0, 0], [4, 0], [4, 4], [0, 4]]\n"
+                           "holes: [[[1, 1], [3, 1], [3, 3], [1, 3]]]\n"
+                           "cell_size: 1.0\n");
   EXPECT_EQ(sf::loadShapeFile(p).blackCount(), 12u);
   const auto bad = writeFile("bad.yaml", "polygon: [[0, 0], [4, 0], [4, 4]]\ncell_size: 1.0\ncolour: red\n");
   expectInputError([&] { sf::loadShapeFile(bad); }, bad + ":3", "unknown key");

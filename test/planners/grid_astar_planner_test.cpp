@@ -165,6 +165,23 @@ TEST(GridAStarPlanner, TimeoutAndCancel) {
   EXPECT_EQ(p->plan(req).status, PlanStatus::kCancelled);
 }
 
+TEST(GridAStarPlanner, PathStaysInsideBoundsNotMultipleOfResolution) {
+  // 10.2 m at 0.5 m: 21 cells, the last one reaches 10.5 and its centre (10.25) lies outside.
+  ObstacleWorld world;
+  world.add(box(4, 0, 5, 9.5));  // forces the path up to the top row
+  PlanningSpace space{&world, nullptr, {0, 0, 10.2, 10.2}};
+  auto p = make(space, {{"smooth", "false"}});
+  const PlanResult r = p->plan(request({0.3, 10.1}, {10.1, 10.1}, 0.1));
+  ASSERT_EQ(r.status, PlanStatus::kExact) << r.message;
+  double top = 0.0;
+  for (const Vec2& q : r.path) {
+    EXPECT_TRUE(space.bounds.contains(q)) << q.x << ", " << q.y;
+    top = std::max(top, q.y);
+  }
+  EXPECT_DOUBLE_EQ(top, 10.2);  // a top-row centre, pulled back onto the boundary
+  for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(world.segmentFree(r.path[i - 1], r.path[i], 0.1));
+}
+
 TEST(GridAStarPlanner, RefusesHugeRasters) {
   ObstacleWorld world;
   PlanningSpace space{&world, nullptr, {0, 0, 1000, 1000}};

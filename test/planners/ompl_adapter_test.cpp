@@ -24,9 +24,8 @@ using collision::Obstacle;
 using collision::ObstacleWorld;
 using collision::OccupancyGrid;
 
-const std::vector<std::string> kOmplTypes = {"ompl_rrtstar", "ompl_informed_rrtstar", "ompl_rrtconnect",
-                                             "ompl_prm",     "ompl_prmstar",          "ompl_lazyprmstar",
-                                             "ompl_bitstar", "ompl_fmt"};
+const std::vector<std::string> kOmplTypes = {"ompl_rrtstar", "ompl_informed_rrtstar", "ompl_rrtconnect", "ompl_prm",
+                                             "ompl_prmstar", "ompl_lazyprmstar",      "ompl_bitstar",    "ompl_fmt"};
 
 constexpr double kClearance = 1.2;  // gaps of 2 m between the points are closed at 2 x 1.2 m
 const double kS = std::sqrt(2.0);
@@ -163,8 +162,8 @@ ObstacleWorld enclosedGoalWorld() {
   const double pi = std::acos(-1.0);
   for (int i = 0; i < 64; ++i) {
     const double a = 2 * pi * i / 64;
-    w.add(Obstacle{"circle", std::to_string(i),
-                   {Circle{{40.0 + 5.0 * std::cos(a), 40.0 + 5.0 * std::sin(a)}, 0.0}}, {}, {}});
+    w.add(Obstacle{
+        "circle", std::to_string(i), {Circle{{40.0 + 5.0 * std::cos(a), 40.0 + 5.0 * std::sin(a)}, 0.0}}, {}, {}});
   }
   return w;
 }
@@ -200,7 +199,8 @@ TEST(OmplAdapters, ApproximateOnlyWhenAllowed) {
   PlanningSpace space{&w, nullptr, kBounds};
   PlanRequest req = paperRequest();
   req.clearance = 0.3;
-  auto planner = omplRegistry().create("ompl_rrtstar", {{"max_iterations", "500"}, {"allow_approximate", "true"}}, space);
+  auto planner =
+      omplRegistry().create("ompl_rrtstar", {{"max_iterations", "500"}, {"allow_approximate", "true"}}, space);
   const PlanResult r = planner->plan(req);
   ASSERT_EQ(r.status, PlanStatus::kApproximate) << r.message;
   // Ends outside the ring (radius 5 m around the goal, minus the clearance).
@@ -234,8 +234,8 @@ TEST(OmplAdapters, RangeReachesOmpl) {
   const ObstacleWorld w = paperWorld();
   PlanningSpace space{&w, nullptr, kBounds};
   for (double range : {0.75, 3.0}) {
-    auto planner = omplRegistry().create(
-        "ompl_rrtconnect", {{"range", std::to_string(range)}, {"simplify", "false"}}, space);
+    auto planner =
+        omplRegistry().create("ompl_rrtconnect", {{"range", std::to_string(range)}, {"simplify", "false"}}, space);
     const PlanResult r = planner->plan(paperRequest());
     ASSERT_EQ(r.status, PlanStatus::kExact) << r.message;
     double longest = 0.0;
@@ -298,7 +298,8 @@ TEST(OmplAdapters, HardIterationCapEndsASolvablePlanToo) {
 TEST(OmplAdapters, MaxMinClearanceObjectiveKeepsAwayFromObstacles) {
   const ObstacleWorld w = paperWorld();
   PlanningSpace space{&w, nullptr, kBounds};
-  auto planner = omplRegistry().create("ompl_rrtstar", {{"objective", "max_min_clearance"}, {"simplify", "false"}, {"max_iterations", "500"}}, space);
+  auto planner = omplRegistry().create(
+      "ompl_rrtstar", {{"objective", "max_min_clearance"}, {"simplify", "false"}, {"max_iterations", "500"}}, space);
   const PlanResult r = planner->plan(paperRequest());
   ASSERT_EQ(r.status, PlanStatus::kExact) << r.message;
   expectCollisionFree(w, r, kClearance);
@@ -341,7 +342,7 @@ TEST(GridCollision, SupercoverAtZeroClearance) {
   const OccupancyGrid g = gridFromRows({"...", ".@.", "@.."});
   EXPECT_TRUE(gridDiscFree(g, {2.5, 0.5}, 0.0));
   EXPECT_FALSE(gridDiscFree(g, {0.5, 0.5}, 0.0));
-  EXPECT_FALSE(gridDiscFree(g, {1.0, 0.5}, 0.0));  // on the edge of the blocked cell (0,0)
+  EXPECT_FALSE(gridDiscFree(g, {1.0, 0.5}, 0.0));   // on the edge of the blocked cell (0,0)
   EXPECT_FALSE(gridDiscFree(g, {-0.5, 0.5}, 0.0));  // outside the grid
   EXPECT_TRUE(gridSegmentFree(g, {1.5, 0.5}, {2.5, 0.5}, 0.0));
   EXPECT_FALSE(gridSegmentFree(g, {1.5, 0.5}, {2.5, 2.5}, 0.0));  // crosses the square of (1,1)
@@ -391,7 +392,8 @@ TEST(OmplAdapters, GridModeSolvesAroundAWall) {
     auto planner = omplRegistry().create(id, pv, space);
     const PlanResult r = planner->plan(req);
     ASSERT_EQ(r.status, PlanStatus::kExact) << id << ": " << r.message;
-    for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(gridSegmentFree(g, r.path[i - 1], r.path[i], 0.0)) << id;
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+      EXPECT_TRUE(gridSegmentFree(g, r.path[i - 1], r.path[i], 0.0)) << id;
     // Over the wall top (y >= 6): at least 2 * |(1.5,1.5)-(5,6)| = 2 * 5.70 m.
     EXPECT_GE(r.length, 2 * std::hypot(3.5, 4.5) - 1e-6) << id;
     PlanRequest bad = req;

@@ -86,10 +86,11 @@ Digest runPaper(int threads) {
   return d;
 }
 
-// Recorded from the pre-optimisation code (see the file comment).
-constexpr const char* kGoldenMetricsCsv = "GOLDEN_M";
-constexpr const char* kGoldenTrajectoriesCsv = "GOLDEN_T";
-constexpr const char* kGoldenRawState = "GOLDEN_R";
+// Recorded from the pre-optimisation code at 06:55 UTC 2026-12-13 (see the file comment); the CLI
+// gives the same CSV hashes: swarmform run data/scenarios/paper.yaml --no-figures.
+constexpr const char* kGoldenMetricsCsv = "fbcfaa475c5d15bf";
+constexpr const char* kGoldenTrajectoriesCsv = "ea69f835dd98eba1";
+constexpr const char* kGoldenRawState = "554fcbf474367e2d";
 
 TEST(PerfEquivalence, PaperScenarioGivesTheRecordedBytes) {
   const Digest d = runPaper(1);

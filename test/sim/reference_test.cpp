@@ -25,8 +25,8 @@ TEST(PathReference, ArcLengthLookups) {
 
 TEST(PathReference, CarrotIsLookaheadAheadOfTheProjectedEstimate) {
   const PathReference path({{0, 0}, {3, 0}, {3, 4}});
-  EXPECT_EQ(carrot(path, {1, -1}, 3.0), (Vec2{3, 1}));   // s = 1 + 3 = 4
-  EXPECT_EQ(carrot(path, {2, 3}, 10.0), (Vec2{3, 4}));   // clamped at the goal
+  EXPECT_EQ(carrot(path, {1, -1}, 3.0), (Vec2{3, 1}));  // s = 1 + 3 = 4
+  EXPECT_EQ(carrot(path, {2, 3}, 10.0), (Vec2{3, 4}));  // clamped at the goal
   EXPECT_EQ(carrot(path, {0.5, 0.2}, 0.0), (Vec2{0.5, 0}));
   // Motion: s(t) = min(speed t, L).
   const ReferenceMotion m{2.0};

@@ -64,8 +64,8 @@ TEST_F(ScenarioTest, MinimalScenarioGetsDocumentedDefaults) {
 }
 
 TEST_F(ScenarioTest, OverridesUseDottedKeysAndTheSameValidation) {
-  const Scenario s = load(base, {"swarm.n=50", "controller.gains.c1=3", "start=[5, 6]", "obstacles.0.position=[1,2]",
-                                 "shape.K=12"});
+  const Scenario s =
+      load(base, {"swarm.n=50", "controller.gains.c1=3", "start=[5, 6]", "obstacles.0.position=[1,2]", "shape.K=12"});
   EXPECT_EQ(s.n, 50u);
   EXPECT_DOUBLE_EQ(s.gains.at("c1"), 3.0);
   EXPECT_EQ(s.start, (Vec2{5, 6}));
@@ -89,14 +89,16 @@ TEST_F(ScenarioTest, WrongTypeNamesTheLine) {
             "test.yaml:9: swarm.n = 'twelve' is not an integer (expected a whole number)");
   EXPECT_TRUE(std::regex_search(error(replace(base, "start: [8, 8]", "start: 8")),
                                 std::regex("^test\\.yaml:6: start is not a point")));
-  EXPECT_TRUE(std::regex_search(error(replace(base, "dt: 0.01", "dt: [1]")), std::regex("^test\\.yaml:11: dt is not a number")));
+  EXPECT_TRUE(std::regex_search(error(replace(base, "dt: 0.01", "dt: [1]")),
+                                std::regex("^test\\.yaml:11: dt is not a number")));
 }
 
 TEST_F(ScenarioTest, UnknownKeyPlannerAndController) {
   EXPECT_TRUE(std::regex_search(error(replace(base, "seed: 3", "sead: 3")),
                                 std::regex("^test\\.yaml:2: unknown key 'sead' \\(expected one of: name, seed")));
   const std::string e = error(replace(base, "id: astar", "id: warp_drive"));
-  EXPECT_TRUE(std::regex_search(e, std::regex("^test\\.yaml:16: unknown planner 'warp_drive' \\(expected one of: astar,.*grid_astar")))
+  EXPECT_TRUE(std::regex_search(
+      e, std::regex("^test\\.yaml:16: unknown planner 'warp_drive' \\(expected one of: astar,.*grid_astar")))
       << e;
   const std::string c = error(base, {"controller.name=magic"});
   EXPECT_NE(c.find("unknown controller 'magic'"), std::string::npos) << c;
@@ -105,8 +107,8 @@ TEST_F(ScenarioTest, UnknownKeyPlannerAndController) {
 }
 
 TEST_F(ScenarioTest, StartOrGoalInsideAnObstacleOrOutsideTheMap) {
-  const std::string inside = replace(base, "  - {type: point, position: [15, 12]}\n",
-                                     "  - {type: circle, center: [8.5, 8], radius: 1.0}\n");
+  const std::string inside =
+      replace(base, "  - {type: point, position: [15, 12]}\n", "  - {type: circle, center: [8.5, 8], radius: 1.0}\n");
   EXPECT_TRUE(std::regex_search(error(inside), std::regex("^test\\.yaml:6: start \\(8, 8\\) is inside obstacle")))
       << error(inside);
   EXPECT_TRUE(std::regex_search(error(replace(base, "goal: [20, 20]", "goal: [20, 40]")),
@@ -137,8 +139,10 @@ TEST_F(ScenarioTest, NumericRangesAreRefusedBeforeAllocating) {
 }
 
 TEST_F(ScenarioTest, PolygonShapeAndPlannerInstances) {
-  std::string text = replace(base, "  file: square.pgm\n", "  polygon: [[0, 0], [4, 0], [4, 2], [0, 2]]\n  resolution: 0.5\n");
-  text = replace(text, "  id: astar\n", "  id: coarse\n  instances:\n    coarse: {type: grid_astar, resolution: 1.0}\n");
+  std::string text =
+      replace(base, "  file: square.pgm\n", "  polygon: [[0, 0], [4, 0], [4, 2], [0, 2]]\n  resolution: 0.5\n");
+  text =
+      replace(text, "  id: astar\n", "  id: coarse\n  instances:\n    coarse: {type: grid_astar, resolution: 1.0}\n");
   const Scenario s = load(text);
   EXPECT_EQ(s.shape.raster.blackCount(), 32u);  // 8 x 4 cells of 0.5
   EXPECT_EQ(s.planner.id, "coarse");
@@ -149,9 +153,21 @@ TEST_F(ScenarioTest, PolygonShapeAndPlannerInstances) {
   EXPECT_NE(bad.find("resolution"), std::string::npos) << bad;
 }
 
-TEST(ScenarioFile, MissingFileIsAnInputError) {
-  EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), InputError);
+TEST_F(ScenarioTest, ControllerGainRangesAreCheckedAtLoad) {
+  const std::string e = error(base, {"controller.gains.c1=-1"});
+  EXPECT_NE(e.find("controller: "), std::string::npos) << e;
+  EXPECT_NE(e.find("c1"), std::string::npos) << e;
+  // Per-controller gain sets: the selected one is used, every one is validated.
+  const std::string both = base + "controller:\n  name: shape_assembly\n  paper: {c1: 7}\n  shape_assembly: {c_e: 3}\n";
+  const Scenario s = load(both);
+  EXPECT_EQ(s.controller, "shape_assembly");
+  EXPECT_EQ(s.gains.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.gains.at("c_e"), 3.0);
+  EXPECT_DOUBLE_EQ(load(both, {"controller.name=paper"}).gains.at("c1"), 7.0);
+  EXPECT_NE(error(both, {"controller.paper.c_e=1"}).find("unknown key 'controller.paper.c_e'"), std::string::npos);
 }
+
+TEST(ScenarioFile, MissingFileIsAnInputError) { EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), InputError); }
 
 }  // namespace
 }  // namespace swarmform::sim

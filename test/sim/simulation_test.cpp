@@ -45,7 +45,13 @@ TEST_F(SimulationTest, PlacementKeepsDistancesAndIsDeterministic) {
   EXPECT_NE(placeAgents(other, world), p);
   // 40 agents 0.8 m apart do not fit in a 1 m disc.
   const Scenario tight = load({"swarm.n=40", "swarm.placement.radius=1"});
-  EXPECT_THROW(placeAgents(tight, world), collision::InputError);
+  try {
+    placeAgents(tight, world);
+    ADD_FAILURE() << "no error";
+  } catch (const collision::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("mini.yaml:10: swarm.placement (disc): cannot place 40 agents", 0), 0u)
+        << e.what();
+  }
   const Scenario grid = load({"swarm.n=10", "swarm.placement.type=grid", "swarm.placement.spacing=1"});
   const std::vector<Vec2> g = placeAgents(grid, world);
   ASSERT_EQ(g.size(), 10u);  // 4 columns x 3 rows centred on the start
@@ -97,7 +103,8 @@ TEST_F(SimulationTest, NoPathIsAResultNotAnException) {
   // A wall of circles across the whole map: no path.
   std::vector<std::string> o;
   std::string wall = "obstacles=[";
-  for (int k = 0; k <= 30; ++k) wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
+  for (int k = 0; k <= 30; ++k)
+    wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
   wall += "]";
   const Scenario s = load({wall});
   const RunResult r = runScenario(s);

@@ -32,7 +32,7 @@ TEST(SpatialIndex, EqualsBruteForceOnRandomSwarms) {
     const double r = uniform(rng, 0.3, 5.0);
     std::vector<Vec2> p(n);
     for (Vec2& q : p) q = {uniform(rng, -extent, extent), uniform(rng, -extent, extent)};
-    if (trial % 5 == 0) p[0] = {1e5, -1e5};  // one far outlier: the grid must grow its cells
+    if (trial % 5 == 0) p[0] = {1e5, -1e5};    // one far outlier: the grid must grow its cells
     if (trial % 7 == 0 && n > 3) p[2] = p[1];  // coincident agents
     index.build(p, r, nb);
     const formation::Neighbours ref = bruteForce(p, r);
