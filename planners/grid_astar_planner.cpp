@@ -81,12 +81,37 @@ void GridAStarPlanner::clear() {
   astar_.release();
 }
 
+OccupancyGrid inflateGrid(const OccupancyGrid& grid, double clearance) {
+  OccupancyGrid out = grid;
+  if (!(clearance > 0.0)) return out;
+  // Cells whose square comes closer than `clearance` to a blocked square: offsets (dx, dy) with
+  // the gap between the squares, (max(0, |d| - 1) cells per axis), below the clearance.
+  const double r = clearance / grid.resolution;
+  const int reach = static_cast<int>(std::ceil(r)) + 1;
+  std::vector<std::pair<int, int>> offsets;
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const double gx = std::max(0, std::abs(dx) - 1), gy = std::max(0, std::abs(dy) - 1);
+      if (gx * gx + gy * gy < r * r && (dx != 0 || dy != 0)) offsets.emplace_back(dx, dy);
+    }
+  for (int y = 0; y < grid.height; ++y)
+    for (int x = 0; x < grid.width; ++x) {
+      if (grid.blocked[static_cast<std::size_t>(y) * grid.width + x] == 0) continue;
+      for (const auto& [dx, dy] : offsets)
+        if (grid.inBounds(x + dx, y + dy)) out.blocked[static_cast<std::size_t>(y + dy) * grid.width + x + dx] = 1;
+    }
+  return out;
+}
+
 const OccupancyGrid& GridAStarPlanner::gridFor(double clearance) {
-  if (space_.grid != nullptr) return *space_.grid;
+  if (space_.grid != nullptr && !(clearance > 0.0)) return *space_.grid;
   auto it = rasters_.find(clearance);
-  if (it == rasters_.end())
-    it = rasters_.emplace(clearance, collision::rasterize(*space_.world, space_.bounds, options_.resolution, clearance))
-             .first;
+  if (it == rasters_.end()) {
+    OccupancyGrid g = space_.grid != nullptr
+                          ? inflateGrid(*space_.grid, clearance)
+                          : collision::rasterize(*space_.world, space_.bounds, options_.resolution, clearance);
+    it = rasters_.emplace(clearance, std::move(g)).first;
+  }
   return it->second;
 }
 

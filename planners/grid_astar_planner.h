@@ -2,7 +2,8 @@
 // The "grid_astar" planner type: a thin adapter from a PlanningSpace to the GridAStar core.
 // With a world it rasterises (per clearance, cached) so that moves between free centres keep the
 // clearance, then plans start -> cell centres -> goal and shortcuts with the world's exact swept-disc
-// test. With a given grid (e.g. a MovingAI map) it plans on that grid as is, in the grid's units.
+// test. With a given grid (e.g. a MovingAI map) it plans on that grid in the grid's units; a
+// clearance > 0 there blocks every cell whose square comes closer than it to a blocked square.
 #include <map>
 #include <memory>
 #include <vector>
@@ -31,16 +32,21 @@ class GridAStarPlanner : public Planner {
 
   // The cell path of the last successful plan() (before smoothing), for tests and the CLI.
   const std::vector<GridCell>& lastCells() const { return last_cells_; }
-  // The grid searched for the given clearance (the given grid, or the cached raster); builds it.
+  // The grid searched for the given clearance (the given grid, its cached inflation, or the cached
+  // raster of the world); builds it on first use.
   const OccupancyGrid& gridFor(double clearance);
 
  private:
   PlanningSpace space_;
   GridAStarPlannerOptions options_;
   GridAStar astar_;
-  std::map<double, OccupancyGrid> rasters_;  // by clearance
+  std::map<double, OccupancyGrid> rasters_;  // by clearance (world rasters or inflated grids)
   std::vector<GridCell> last_cells_;
 };
+
+// The given grid with every cell blocked whose square comes closer than `clearance` (grid units x
+// resolution) to a blocked cell's square; moves between free centres then keep the clearance.
+OccupancyGrid inflateGrid(const OccupancyGrid& grid, double clearance);
 
 // Registers "grid_astar" (resolution, connectivity, corner_cutting, smooth, max_cells).
 void registerGridAStarPlanner(PlannerRegistry& registry);

@@ -66,6 +66,28 @@ std::string writePng(const std::string& name, int w, int h, png_uint_32 format, 
   return p;
 }
 
+// Assembles a PNG by hand (any bit depth / colour type libpng's simplified writer cannot make):
+// unfiltered scanlines `rows` (without the filter byte), zlib-compressed into one IDAT.
+std::string handPng(int w, int h, int bit_depth, int colour_type, const std::vector<std::string>& rows,
+                    const std::string& extra_chunks = "") {
+  auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const std::uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size());
+    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
+  };
+  std::string raw;
+  for (const auto& r : rows) raw += std::string(1, '\0') + r;
+  uLongf len = compressBound(raw.size());
+  std::string z(len, '\0');
+  compress(reinterpret_cast<Bytef*>(z.data()), &len, reinterpret_cast<const Bytef*>(raw.data()), raw.size());
+  z.resize(len);
+  const std::string ihdr = be32(w) + be32(h) + std::string{char(bit_depth), char(colour_type), 0, 0, 0};
+  return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + extra_chunks + chunk("IDAT", z) + chunk("IEND", "");
+}
+
 std::vector<int> blackBits(const sf::ShapeRaster& r) { return {r.black.begin(), r.black.end()}; }
 
 }  // namespace
@@ -136,6 +158,31 @@ TEST(ShapeImage, PngGrayRgbAlphaPaletteSixteenBit) {
     const auto p = writePng("pal.png", 3, 1, PNG_FORMAT_RGB_COLORMAP, idx, cmap, 2);
     EXPECT_EQ(blackBits(sf::loadShapeImage(p)), (std::vector<int>{1, 0, 1}));
   }
+}
+
+TEST(ShapeImage, PngLowBitDepthSixteenBitRgbAndPaletteAlpha) {
+  // 1-bit gray, 8 x 2: bits 1 = white. Row 0 = 0b10100000 (white, black, white, black x 5),
+  // row 1 = 0b11111110 (seven white, one black).
+  const auto p1 = writeFile("g1.png", handPng(8, 2, 1, 0, {std::string(1, char(0xA0)), std::string(1, char(0xFE))}));
+  EXPECT_EQ(blackBits(sf::loadShapeImage(p1)), (std::vector<int>{0, 1, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 1}));
+  // 16-bit RGB (big endian), 2 x 1: (0x2000, 0x2000, 0x2000) dark -> black; (0xFFFF, 0xFFFF, 0xFFFF) white.
+  const std::string px16 = std::string{0x20, 0, 0x20, 0, 0x20, 0} + std::string(6, char(0xff));
+  const auto p16 = writeFile("rgb16.png", handPng(2, 1, 16, 2, {px16}));
+  EXPECT_EQ(blackBits(sf::loadShapeImage(p16)), (std::vector<int>{1, 0}));
+  // 2-bit palette with transparency (tRNS): entries 0 black opaque, 1 black fully transparent (-> white
+  // over the white background), 2 white. Pixels 0, 1, 2, 0 packed in one byte: 00 01 10 00.
+  auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const std::uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size());
+    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
+  };
+  const std::string plte = chunk("PLTE", std::string{0, 0, 0, 0, 0, 0} + std::string(3, char(0xff)));
+  const std::string trns = chunk("tRNS", std::string{char(0xff), 0, char(0xff)});
+  const auto pp = writeFile("pal2.png", handPng(4, 1, 2, 3, {std::string(1, char(0x18))}, plte + trns));
+  EXPECT_EQ(blackBits(sf::loadShapeImage(pp)), (std::vector<int>{1, 0, 0, 1}));
 }
 
 TEST(ShapeImage, EveryError) {

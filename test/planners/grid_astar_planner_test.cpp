@@ -150,6 +150,39 @@ TEST(GridAStarPlanner, GivenGridInCellUnits) {
   EXPECT_EQ(raw->plan(request({0.0, 0.0}, {3.0, 3.0}, 0.0)).status, PlanStatus::kExact);
 }
 
+int countBlocked(const OccupancyGrid& g) {
+  int n = 0;
+  for (auto c : g.blocked) n += c;
+  return n;
+}
+
+TEST(GridAStarPlanner, GivenGridInflatedByClearance) {
+  OccupancyGrid g;
+  g.width = g.height = 7;
+  g.blocked.assign(49, 0);
+  g.blocked[3 * 7 + 3] = 1;  // one blocked cell in the middle
+  EXPECT_EQ(countBlocked(inflateGrid(g, 0.0)), 1);
+  EXPECT_EQ(countBlocked(inflateGrid(g, 0.5)), 9);   // the 8 touching cells (gap 0)
+  EXPECT_EQ(countBlocked(inflateGrid(g, 1.0)), 9);   // gap exactly 1 keeps the clearance
+  EXPECT_EQ(countBlocked(inflateGrid(g, 1.01)), 21);  // + the 12 cells one cell away (5x5 minus corners)
+  OccupancyGrid coarse = g;
+  coarse.resolution = 2.0;  // clearance is in the grid's units: 1.01 m is half a cell here
+  EXPECT_EQ(countBlocked(inflateGrid(coarse, 1.01)), 9);
+
+  PlanningSpace space{nullptr, &g, {0, 0, 7, 7}};
+  auto p = make(space, {{"smooth", "false"}});
+  // (0,3) -> (6,3) passes the block: straight at clearance 0, around it at clearance 1.
+  PlanRequest req = request({0.5, 3.5}, {6.5, 3.5}, 0.0);
+  // No corner cutting past the block: 4 axis moves and 2 diagonals, e.g. (1,3) (2,2) ... (5,3).
+  EXPECT_NEAR(p->plan(req).length, 4.0 + 2.0 * std::sqrt(2.0), 1e-12);
+  req.clearance = 1.0;
+  const PlanResult r = p->plan(req);
+  ASSERT_EQ(r.status, PlanStatus::kExact);
+  for (const Vec2& q : r.path) EXPECT_GE(std::max(std::abs(q.x - 3.5), std::abs(q.y - 3.5)), 2.0 - 1e-12);
+  req.start = {2.5, 3.5};  // touching the blocked cell: not clear at 1
+  EXPECT_EQ(p->plan(req).status, PlanStatus::kInvalidStart);
+}
+
 TEST(GridAStarPlanner, TimeoutAndCancel) {
   ObstacleWorld world;
   world.add(box(50, 0, 51, 99.5));
