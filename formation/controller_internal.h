@@ -11,6 +11,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "collision/vec2.h"
 #include "formation/controller.h"
 #include "formation/shape_layers.h"
@@ -109,8 +113,14 @@ inline void store4(float* q, F4 v) { std::memcpy(q, &v, sizeof v); }
 inline F4 splat4(float x) { return F4{x, x, x, x}; }
 // x where the comparison mask m is set (-1), 0 elsewhere (a bitwise and, no conversion).
 inline F4 keep4(F4 x, I4 m) { return reinterpret_cast<F4>(reinterpret_cast<I4>(x) & m); }
-inline F4 sqrt4(F4 v) {  // per lane; becomes one sqrtps with -fno-math-errno
+inline F4 sqrt4(F4 v) {
+#if defined(__SSE2__)
+  // One sqrtps: IEEE square root per lane, the same bits as std::sqrt (which the default errno
+  // semantics keep scalar, with a branch per lane).
+  return reinterpret_cast<F4>(_mm_sqrt_ps(reinterpret_cast<__m128>(v)));
+#else
   return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+#endif
 }
 inline float sum4(F4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 

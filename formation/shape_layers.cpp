@@ -128,22 +128,6 @@ ShapeLayers ShapeLayers::withCellSide(const ShapeRaster& raster, int K, double c
   return s;
 }
 
-CellIndex ShapeLayers::cellOfLocal(Vec2 local) const {
-  CellIndex out;
-  // std::round rounds half away from zero (DESIGN §4.1).
-  const double rx = std::round(local.x / cell_side_), ry = std::round(local.y / cell_side_);
-  constexpr double kLimit = 1e9;  // beyond this the point is far outside; avoid int overflow
-  if (!(std::abs(rx) < kLimit) || !(std::abs(ry) < kLimit)) {
-    out.col = out.row = -1;
-    out.inside = false;
-    return out;
-  }
-  out.col = static_cast<int>(rx) + half_w_ - 1;
-  out.row = height_ - half_h_ - static_cast<int>(ry);
-  out.inside = out.col >= 0 && out.row >= 0 && out.col < width_ && out.row < height_;
-  return out;
-}
-
 CellIndex ShapeLayers::cellOf(const Pose& pose, Vec2 p) const { return cellOf(LayerFrame(pose), p); }
 
 Vec2 ShapeLayers::cellCenter(const Pose& pose, int col, int row) const {

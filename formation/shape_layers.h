@@ -76,7 +76,27 @@ class ShapeLayers {
   CellIndex cellOf(const Pose& pose, Vec2 p) const;
   CellIndex cellOf(const LayerFrame& frame, Vec2 p) const { return cellOfLocal(frame.toLocal(p)); }
   // Cell of a point already in the layer frame (x right, y up, origin at the layer centre).
-  CellIndex cellOfLocal(Vec2 local) const;
+  // Inline: it runs several times per agent and step (controller, metrics).
+  CellIndex cellOfLocal(Vec2 local) const {
+    CellIndex out;
+    const double qx = local.x / cell_side_, qy = local.y / cell_side_;
+    constexpr double kLimit = 1e9;  // beyond this the point is far outside; avoid int overflow
+    // (|q| >= 2e9 rounds to >= kLimit; the test is first so the integer conversion below is safe.)
+    if (!(std::abs(qx) < 2 * kLimit) || !(std::abs(qy) < 2 * kLimit)) return {-1, -1, false};
+    const double rx = roundHalfAway(qx), ry = roundHalfAway(qy);
+    if (!(std::abs(rx) < kLimit) || !(std::abs(ry) < kLimit)) return {-1, -1, false};
+    out.col = static_cast<int>(rx) + half_w_ - 1;
+    out.row = height_ - half_h_ - static_cast<int>(ry);
+    out.inside = out.col >= 0 && out.row >= 0 && out.col < width_ && out.row < height_;
+    return out;
+  }
+  // std::round (half away from zero) for |x| < 2^62, without the library call: the truncation and
+  // x - trunc(x) are exact, so the result is the same (up to the sign of a zero result).
+  static double roundHalfAway(double x) {
+    const double t = static_cast<double>(static_cast<long long>(x));
+    const double f = x - t;
+    return f >= 0.5 ? t + 1.0 : (f <= -0.5 ? t - 1.0 : t);
+  }
   // Inverse of cellOf: the world position of a cell's centre.
   Vec2 cellCenter(const Pose& pose, int col, int row) const;
   Vec2 cellCenter(const LayerFrame& frame, int col, int row) const { return frame.toWorld(cellCenterLocal(col, row)); }

@@ -47,7 +47,7 @@ struct ShapeSpec {
 
 // The formation reference moving along the planned path (DESIGN §4.4).
 struct ReferenceSpec {
-  double speed = 3.5;               // m/s along the path (arc length per second)
+  double speed = -1.0;              // m/s along the path (arc length per second); < 0: swarm.v_max
   int lookahead_steps = 100;        // m of eq. 14: the carrot is speed * dt * m metres ahead on the path
   double informed_gain = 0.1;       // per step: an informed agent's estimate x += gain * (ref - x)
   double consensus_fraction = 0.9;  // eps = fraction / (d_max + 1) (< 1 / d_max, eq. 10)
@@ -57,7 +57,7 @@ struct PlannerSpec {
   std::string id = "astar";      // an instance id from `instances`, or a planner type id with defaults
   std::string type;              // resolved type
   planners::ParamValues params;  // resolved instance parameters (defaults come from the type)
-  double clearance = -1.0;       // m, every path point keeps it from obstacles; < 0: r_avoid
+  double clearance = -1.0;       // m, every path point keeps it from obstacles; < 0: 2 r_avoid
   double time_budget_s = 5.0;
   // All instances declared by the scenario (id -> type + params), for the benchmark.
   std::vector<planners::PlannerInstance> instances;

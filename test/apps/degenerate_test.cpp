@@ -250,7 +250,7 @@ TEST_F(Degenerate, AMillionByMillionImageHeaderIsRefused) {
   // A 22-byte PGM whose header claims 10^12 pixels.
   writeText(dir / "huge.pgm", "P5\n1000000 1000000\n255\n");
   expectOneLineError(run("--set shape.file=huge.pgm"), "^error: .*huge.pgm: image too large \\(1000000 x 1000000\\)");
-  // The same as a PNG: a valid signature and IHDR chunk (with its CRC), no image data.
+  // The same as a PNG: a valid signature and IHDR chunk (with its CRC) ...
   auto crc32 = [](const std::string& bytes) {
     std::uint32_t c = 0xffffffffu;
     for (unsigned char b : bytes) {
@@ -264,7 +264,11 @@ TEST_F(Degenerate, AMillionByMillionImageHeaderIsRefused) {
                        static_cast<char>(v)};
   };
   const std::string ihdr = "IHDR" + be32(1000000) + be32(1000000) + std::string("\x08\x00\x00\x00\x00", 5);
-  writeText(dir / "huge.png", std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(crc32(ihdr)));
+  // ... then an empty IDAT (libpng reads the header up to the first IDAT) and IEND.
+  auto chunk = [&](const std::string& type_and_data) {
+    return be32(static_cast<std::uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc32(type_and_data));
+  };
+  writeText(dir / "huge.png", std::string("\x89PNG\r\n\x1a\n", 8) + chunk(ihdr) + chunk("IDAT") + chunk("IEND"));
   expectOneLineError(run("--set shape.file=huge.png"), "^error: .*huge.png: .*(too large|1000000)");
 }
 

@@ -60,19 +60,44 @@ TEST_F(SimulationTest, PlacementKeepsDistancesAndIsDeterministic) {
 }
 
 TEST_F(SimulationTest, ThreadCountDoesNotChangeResults) {
-  const Scenario s = load({"swarm.n=40", "swarm.placement.radius=4"});
-  const collision::ObstacleWorld world = worldOf(s);
-  const std::vector<Vec2> path{{8, 8}, {14, 8}, {20, 20}};
-  Simulation one(s, world, path, 1), two(s, world, path, 2), three(s, world, path, 3);
-  for (int k = 0; k < 80; ++k) {
-    one.advance();
-    two.advance();
-    three.advance();
+  for (const char* controller : {"paper", "shape_assembly"}) {
+    SCOPED_TRACE(controller);
+    const Scenario s = load({"swarm.n=40", "swarm.placement.radius=4", std::string("controller.name=") + controller,
+                             "shape.heading=0.4"});
+    const collision::ObstacleWorld world = worldOf(s);
+    const std::vector<Vec2> path{{8, 8}, {14, 8}, {20, 20}};
+    Simulation one(s, world, path, 1), two(s, world, path, 2), three(s, world, path, 3);
+    for (int k = 0; k < 80; ++k) {
+      one.advance();
+      two.advance();
+      three.advance();
+    }
+    EXPECT_GT(distance(one.positions()[0], placeAgents(s, world)[0]), 0.1);  // they did move
+    EXPECT_EQ(one.positions(), two.positions());
+    EXPECT_EQ(one.positions(), three.positions());
+    EXPECT_EQ(one.velocities(), three.velocities());
+    EXPECT_EQ(one.estimates(), two.estimates());
+    EXPECT_EQ(one.placementMode(), std::string(controller) == "paper" ? "goal" : "travel");
   }
-  EXPECT_EQ(one.positions(), two.positions());
-  EXPECT_EQ(one.positions(), three.positions());
-  EXPECT_EQ(one.velocities(), three.velocities());
-  EXPECT_EQ(one.estimates(), two.estimates());
+}
+
+TEST_F(SimulationTest, NegotiationTracksTheReference) {
+  // Travel mode: the estimates follow the moving reference and the heading converges to shape.heading.
+  const Scenario s = load({"swarm.n=20", "obstacles=[]", "shape.placement=travel", "shape.heading=0.5"});
+  const collision::ObstacleWorld world = worldOf(s);
+  const std::vector<Vec2> path{{8, 8}, {20, 8}};
+  Simulation sim(s, world, path, 1);
+  // 6 s: the reference (5 m/s) reached the end (12 m) at 2.4 s; the estimates overshoot by about 1 m
+  // (velocity estimates lag) and settle within about 3 s.
+  for (int k = 0; k < 600; ++k) sim.advance();
+  EXPECT_TRUE(sim.referenceArrived());
+  EXPECT_EQ(sim.referencePosition(), (Vec2{20, 8}));
+  EXPECT_EQ(sim.referenceVelocity(), (Vec2{}));
+  const formation::Pose pose = sim.formationPose();
+  EXPECT_LT(distance(pose.center, {20, 8}), 0.2);
+  for (const Vec2& e : sim.estimates()) EXPECT_LT(distance(e, {20, 8}), 0.3);
+  EXPECT_NEAR(pose.heading, 0.5, 0.05);
+  for (const Vec2& t : sim.targets()) EXPECT_EQ(t, (Vec2{20, 8}));  // carrots clamp at the goal
 }
 
 TEST_F(SimulationTest, SameSeedSameBytes) {
