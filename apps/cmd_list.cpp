@@ -1,10 +1,9 @@
 // swarmform list planners|geometries|controllers: what the registries hold, with parameters,
 // defaults and ranges, so a scenario can be written without reading the source.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -74,8 +73,8 @@ void listPlanners(bool json) {
     for (const auto& [id, t] : all) {
       nlohmann::json params = nlohmann::json::array();
       for (const auto& p : t.params) {
-        nlohmann::json pj = {{"name", p.name}, {"kind", kindName(p.kind)}, {"default", p.default_value},
-                             {"description", p.description}};
+        nlohmann::json pj = {
+            {"name", p.name}, {"kind", kindName(p.kind)}, {"default", p.default_value}, {"description", p.description}};
         if (p.kind == planners::ParamKind::kReal || p.kind == planners::ParamKind::kInt) {
           pj["min"] = p.min;
           pj["max"] = p.max;
@@ -98,8 +97,9 @@ void listPlanners(bool json) {
   std::cout << "Planner types (use the id as `planner:` in a scenario or with --planner; a scenario may declare\n"
                "instances `my_id: {type: ID, param: value}`):\n";
   for (const auto& [id, t] : all) {
-    std::cout << "\n" << id << "  (type " << t.type << ")\n  " << t.description << "\n  capabilities: "
-              << capabilities(t.capabilities) << "\n";
+    std::cout << "\n"
+              << id << "  (type " << t.type << ")\n  " << t.description
+              << "\n  capabilities: " << capabilities(t.capabilities) << "\n";
     if (t.params.empty()) std::cout << "  parameters: none\n";
     for (const auto& p : t.params)
       std::cout << "  " << p.name << " (" << kindName(p.kind) << ", default " << p.default_value << ", " << range(p)
@@ -117,7 +117,8 @@ void listControllers() {
   std::cout << "Formation controllers (`controller:` in a scenario or --controller):\n";
   for (const auto& c : formation::controllerTypes()) {
     std::cout << "\n" << c.name << "\n  " << c.description << "\n";
-    for (const auto& g : c.gains) std::cout << "  " << g.name << " (default " << num(g.default_value) << "): " << g.description << "\n";
+    for (const auto& g : c.gains)
+      std::cout << "  " << g.name << " (default " << num(g.default_value) << "): " << g.description << "\n";
   }
 }
 
@@ -126,8 +127,9 @@ void listControllers() {
 Command addListCommand(CLI::App& app) {
   auto topic = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* sub = app.add_subcommand("list", "List what can be selected by name: planners (types, capabilities, "
-                                             "parameters with defaults and ranges), geometries, controllers");
+  CLI::App* sub = app.add_subcommand("list",
+                                     "List what can be selected by name: planners (types, capabilities, "
+                                     "parameters with defaults and ranges), geometries, controllers");
   sub->add_option("topic", *topic, std::string("What to list: ") + kTopics)->required()->type_name("TOPIC");
   sub->add_flag("--json", *json, "planners: print the registry as JSON");
   return Command{sub, [topic, json](const GlobalOptions&) -> int {

@@ -3,8 +3,6 @@
 //   plan --map FILE.map --start X,Y --goal X,Y   one problem on a MovingAI map (cell coordinates)
 //   plan --scen FILE.scen [--map FILE.map]       every problem of a MovingAI scenario, as CSV
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -269,31 +268,32 @@ Command addPlanCommand(CLI::App& app) {
                   "parameter key=value (repeatable)")
       ->type_name("KEY=VALUE");
   sub->add_option("--out", args->out, "With --scen: write the CSV here instead of stdout")->type_name("CSV");
-  sub->add_flag("--json", args->json, "Print the result as one JSON object (status, length, time_s, expansions, "
-                                      "path; --map paths in MovingAI cell coordinates)");
+  sub->add_flag("--json", args->json,
+                "Print the result as one JSON object (status, length, time_s, expansions, "
+                "path; --map paths in MovingAI cell coordinates)");
   sub->add_option("--budget", args->budget, "With --map/--scen: time budget per problem, s (default 10)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--clearance", args->clearance, "With --map/--scen: clearance, cells (default 0)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", args->seed, "Planner seed (--map/--scen: used as is; scenario: replaces its seed)");
-  return Command{sub, [args, sub](const GlobalOptions&) -> int {
-                   PlanArgs a = *args;
-                   // `plan FILE.map --start ... --goal ...` reads as --map FILE.map.
-                   if (a.map.empty() && a.scenario.size() > 4 &&
-                       a.scenario.compare(a.scenario.size() - 4, 4, ".map") == 0) {
-                     a.map = a.scenario;
-                     a.scenario.clear();
-                   }
-                   a.seed_given = sub->count("--seed") > 0;
-                   const int forms = !a.scenario.empty() + !a.scen.empty() + (!a.map.empty() && a.scen.empty());
-                   if (forms != 1)
-                     throw InputError("plan", 0,
-                                      "give exactly one of SCENARIO, --map with --start/--goal, or --scen "
-                                      "(see swarmform plan --help)");
-                   if (!a.scenario.empty()) return planScenario(a);
-                   if (!a.scen.empty()) return planScen(a);
-                   return planMap(a);
-                 }};
+  return Command{
+      sub, [args, sub](const GlobalOptions&) -> int {
+        PlanArgs a = *args;
+        // `plan FILE.map --start ... --goal ...` reads as --map FILE.map.
+        if (a.map.empty() && a.scenario.size() > 4 && a.scenario.compare(a.scenario.size() - 4, 4, ".map") == 0) {
+          a.map = a.scenario;
+          a.scenario.clear();
+        }
+        a.seed_given = sub->count("--seed") > 0;
+        const int forms = !a.scenario.empty() + !a.scen.empty() + (!a.map.empty() && a.scen.empty());
+        if (forms != 1)
+          throw InputError("plan", 0,
+                           "give exactly one of SCENARIO, --map with --start/--goal, or --scen "
+                           "(see swarmform plan --help)");
+        if (!a.scenario.empty()) return planScenario(a);
+        if (!a.scen.empty()) return planScen(a);
+        return planMap(a);
+      }};
 }
 
 }  // namespace swarmform::apps

@@ -124,6 +124,25 @@ ShapeRaster loadPgm(const std::string& data, const std::string& path) {
   return r;
 }
 
+// Deflate cannot compress better than 1032:1, so a PNG whose header promises more raw scanline bytes
+// than 1032 x its file size is truncated: refuse it before allocating the pixel buffer (a 67-byte file
+// claiming 20000 x 20000 pixels would otherwise allocate 800 MB first). IHDR is the first chunk
+// (libpng checked it): width, height at bytes 16..23, bit depth at 24, colour type at 25.
+void checkPngDataSize(const std::string& data, const std::string& path, unsigned w, unsigned h) {
+  if (data.size() < 26) return;
+  const unsigned depth = static_cast<unsigned char>(data[24]);
+  const unsigned type = static_cast<unsigned char>(data[25]);
+  const unsigned channels = type == 2 ? 3 : type == 4 ? 2 : type == 6 ? 4 : 1;
+  const double row_bytes = 1.0 + std::ceil(static_cast<double>(w) * channels * depth / 8.0);
+  const double raw = static_cast<double>(h) * row_bytes;
+  if (raw > 1032.0 * static_cast<double>(data.size()) + 1024.0) {
+    throw InputError(path, 0,
+                     "truncated PNG: " + std::to_string(w) + " x " + std::to_string(h) + " pixels in a " +
+                         std::to_string(data.size()) + "-byte file",
+                     "a complete PNG file");
+  }
+}
+
 ShapeRaster loadPng(const std::string& data, const std::string& path) {
   // libpng's simplified API: expands palettes, strips 16-bit, converts colour to gray (luminance)
   // and keeps alpha, whatever the file's colour type and bit depth.
@@ -137,6 +156,7 @@ ShapeRaster loadPng(const std::string& data, const std::string& path) {
   }
   try {
     checkSize(path, img.width, img.height);
+    checkPngDataSize(data, path, img.width, img.height);
   } catch (...) {
     png_image_free(&img);
     throw;

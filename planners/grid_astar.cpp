@@ -84,7 +84,8 @@ GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, Gr
   if (rule_.connectivity != 4 && rule_.connectivity != 8)
     throw std::invalid_argument("grid A*: connectivity " + std::to_string(rule_.connectivity) + " (expected 4 or 8)");
   if (grid.width <= 0 || grid.height <= 0)
-    throw std::invalid_argument("grid A*: empty grid " + std::to_string(grid.width) + "x" + std::to_string(grid.height));
+    throw std::invalid_argument("grid A*: empty grid " + std::to_string(grid.width) + "x" +
+                                std::to_string(grid.height));
   const std::size_t n = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
   if (n >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("grid A*: grid of " + std::to_string(n) + " cells is too large");

@@ -17,7 +17,7 @@ using collision::OccupancyGrid;
 
 // The cost rule: which moves exist. Step costs are Euclidean in cell units.
 struct GridCostRule {
-  int connectivity = 8;         // 4 or 8
+  int connectivity = 8;  // 4 or 8
   // false (MovingAI rule): a diagonal move needs both orthogonal neighbours free, so the path never
   // squeezes past a blocked corner. true: a diagonal move needs only its target cell free.
   bool corner_cutting = false;
@@ -49,7 +49,8 @@ class GridAStar {
   // Shortest path from start to goal cell. Ties on f go to the larger g (deeper node), then the
   // lower cell index, so the result is fully deterministic. Throws std::invalid_argument on an empty
   // or inconsistent grid.
-  GridSearchResult search(const OccupancyGrid& grid, GridCell start, GridCell goal, const GridSearchLimits& limits = {});
+  GridSearchResult search(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                          const GridSearchLimits& limits = {});
 
   // Drops the reusable buffers (memory back to the system).
   void release();
@@ -59,7 +60,7 @@ class GridAStar {
  private:
   GridCostRule rule_;
   // Per cell, structure of arrays: the stamp is read for every neighbour, g only for open ones.
-  std::vector<std::uint8_t> stamp_;     // == gen_: open (g_ valid); == gen_ + 1: closed; else unseen
+  std::vector<std::uint8_t> stamp_;  // == gen_: open (g_ valid); == gen_ + 1: closed; else unseen
   std::vector<double> g_;
   std::vector<std::uint32_t> parent_;
   std::vector<Key> heap_;  // open list: binary heap of packed (f, g, index) keys

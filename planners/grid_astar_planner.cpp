@@ -62,8 +62,7 @@ GridAStarPlanner::GridAStarPlanner(const PlanningSpace& space, GridAStarPlannerO
     return;
   }
   const collision::Bounds& b = space_.bounds;
-  if (!(b.width() > 0.0) || !(b.height() > 0.0))
-    throw std::invalid_argument("grid_astar: empty map bounds");
+  if (!(b.width() > 0.0) || !(b.height() > 0.0)) throw std::invalid_argument("grid_astar: empty map bounds");
   if (!(options_.resolution > 0.0)) throw std::invalid_argument("grid_astar: resolution must be > 0");
   const double cells = std::ceil(b.width() / options_.resolution) * std::ceil(b.height() / options_.resolution);
   if (cells > static_cast<double>(options_.max_cells)) {
@@ -192,8 +191,8 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) {
   last_cells_ = s.cells;
 
   // Waypoints: start, the centres where the cell path turns, goal.
-  std::vector<GridCell> cells =
-      (!world_mode && options_.smooth) ? smoothCells(grid, s.cells, options_.corner_cutting) : collapseCollinear(s.cells);
+  std::vector<GridCell> cells = (!world_mode && options_.smooth) ? smoothCells(grid, s.cells, options_.corner_cutting)
+                                                                 : collapseCollinear(s.cells);
   std::vector<Vec2> path;
   path.reserve(cells.size() + 2);
   auto append = [&path](Vec2 p) {
@@ -270,15 +269,40 @@ void registerGridAStarPlanner(PlannerRegistry& registry) {
   t.description = "A* on an occupancy grid (paper eqs. 19-21), Euclidean g and h, then line-of-sight smoothing";
   t.capabilities.deterministic = true;
   t.params = {
-      {"resolution", ParamKind::kReal, "0.5", 1e-4, 1e6, {},
+      {"resolution",
+       ParamKind::kReal,
+       "0.5",
+       1e-4,
+       1e6,
+       {},
        "cell side in metres (world maps only): finer finds narrower gaps and shorter paths, costs more cells"},
-      {"connectivity", ParamKind::kEnum, "8", 0, 0, {"4", "8"},
+      {"connectivity",
+       ParamKind::kEnum,
+       "8",
+       0,
+       0,
+       {"4", "8"},
        "neighbours per cell: 8 gives shorter, straighter paths; 4 only axis moves"},
-      {"corner_cutting", ParamKind::kBool, "false", 0, 0, {},
+      {"corner_cutting",
+       ParamKind::kBool,
+       "false",
+       0,
+       0,
+       {},
        "allow a diagonal move past a blocked orthogonal neighbour (false = MovingAI rule, safer paths)"},
-      {"smooth", ParamKind::kBool, "true", 0, 0, {},
+      {"smooth",
+       ParamKind::kBool,
+       "true",
+       0,
+       0,
+       {},
        "line-of-sight shortcutting after the search: shorter, fewer waypoints; false keeps the exact grid optimum"},
-      {"max_cells", ParamKind::kInt, "16777216", 1, 1e9, {},
+      {"max_cells",
+       ParamKind::kInt,
+       "16777216",
+       1,
+       1e9,
+       {},
        "refuse grids with more cells than this (memory ~14 bytes per cell: raster + search arrays)"},
   };
   t.factory = [](const PlanningSpace& space, const Params& p) -> std::unique_ptr<Planner> {

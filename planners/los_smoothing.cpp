@@ -6,7 +6,8 @@
 
 namespace swarmform::planners {
 
-std::vector<std::size_t> smoothIndices(std::size_t count, const std::function<bool(std::size_t, std::size_t)>& visible) {
+std::vector<std::size_t> smoothIndices(std::size_t count,
+                                       const std::function<bool(std::size_t, std::size_t)>& visible) {
   std::vector<std::size_t> kept;
   if (count == 0) return kept;
   kept.push_back(0);
@@ -24,7 +25,8 @@ std::vector<std::size_t> smoothIndices(std::size_t count, const std::function<bo
 }
 
 std::vector<Vec2> smoothPath(const std::vector<Vec2>& path, const std::function<bool(Vec2, Vec2)>& segment_free) {
-  const auto kept = smoothIndices(path.size(), [&](std::size_t i, std::size_t j) { return segment_free(path[i], path[j]); });
+  const auto kept =
+      smoothIndices(path.size(), [&](std::size_t i, std::size_t j) { return segment_free(path[i], path[j]); });
   std::vector<Vec2> out;
   out.reserve(kept.size());
   for (std::size_t i : kept) out.push_back(path[i]);
@@ -77,8 +79,9 @@ std::vector<GridCell> collapseCollinear(const std::vector<GridCell>& cells) {
 
 std::vector<GridCell> smoothCells(const OccupancyGrid& grid, const std::vector<GridCell>& cells, bool corner_cutting) {
   const std::vector<GridCell> turns = collapseCollinear(cells);
-  const auto kept = smoothIndices(
-      turns.size(), [&](std::size_t i, std::size_t j) { return gridLineOfSight(grid, turns[i], turns[j], corner_cutting); });
+  const auto kept = smoothIndices(turns.size(), [&](std::size_t i, std::size_t j) {
+    return gridLineOfSight(grid, turns[i], turns[j], corner_cutting);
+  });
   std::vector<GridCell> out;
   out.reserve(kept.size());
   for (std::size_t i : kept) out.push_back(turns[i]);
@@ -88,7 +91,8 @@ std::vector<GridCell> smoothCells(const OccupancyGrid& grid, const std::vector<G
 double cellPathLength(const std::vector<GridCell>& cells) {
   double length = 0.0;
   for (std::size_t i = 1; i < cells.size(); ++i)
-    length += std::hypot(static_cast<double>(cells[i].x - cells[i - 1].x), static_cast<double>(cells[i].y - cells[i - 1].y));
+    length +=
+        std::hypot(static_cast<double>(cells[i].x - cells[i - 1].x), static_cast<double>(cells[i].y - cells[i - 1].y));
   return length;
 }
 

@@ -75,8 +75,7 @@ OccupancyGrid parseMovingAiMap(std::istream& in, const std::string& file) {
   if (h <= 0) throw InputError(file, height_line, "height " + std::to_string(h) + " is not positive");
   if (w <= 0) throw InputError(file, number, "width " + std::to_string(w) + " is not positive");
   if (static_cast<long double>(w) * h > kMaxMovingAiCells)
-    throw InputError(file, number,
-                     "map of " + std::to_string(w) + " x " + std::to_string(h) + " cells is too large",
+    throw InputError(file, number, "map of " + std::to_string(w) + " x " + std::to_string(h) + " cells is too large",
                      "at most " + std::to_string(kMaxMovingAiCells) + " cells");
   std::string line;
   if (!nextLine(in, line, number) || trimmed(line) != "map")

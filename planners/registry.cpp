@@ -103,7 +103,8 @@ PlannerRegistry& PlannerRegistry::instance() {
 
 void PlannerRegistry::add(PlannerType type) {
   if (type.type.empty()) throw std::logic_error("planner registry: empty planner type id");
-  if (types_.count(type.type) != 0) throw std::logic_error("planner registry: duplicate planner type '" + type.type + "'");
+  if (types_.count(type.type) != 0)
+    throw std::logic_error("planner registry: duplicate planner type '" + type.type + "'");
   std::string name = type.type;
   types_.emplace(std::move(name), std::move(type));
 }
@@ -132,8 +133,8 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
     if (!declared) {
       std::vector<std::string> names;
       for (const auto& spec : t->params) names.push_back(spec.name);
-      throw std::invalid_argument(where + "unknown parameter '" + name + "' (declared: " +
-                                  (names.empty() ? std::string("none") : joined(names)) + ")");
+      throw std::invalid_argument(where + "unknown parameter '" + name +
+                                  "' (declared: " + (names.empty() ? std::string("none") : joined(names)) + ")");
     }
   }
 

@@ -67,7 +67,8 @@ TEST(GridAStarPlanner, DetoursAroundAWallKeepingClearance) {
   ASSERT_EQ(a.status, PlanStatus::kExact) << a.message;
   ASSERT_EQ(b.status, PlanStatus::kExact) << b.message;
   for (const PlanResult* r : {&a, &b})
-    for (std::size_t i = 1; i < r->path.size(); ++i) EXPECT_TRUE(world.segmentFree(r->path[i - 1], r->path[i], clearance));
+    for (std::size_t i = 1; i < r->path.size(); ++i)
+      EXPECT_TRUE(world.segmentFree(r->path[i - 1], r->path[i], clearance));
   EXPECT_LE(a.length, b.length + 1e-9);
   EXPECT_LT(a.path.size(), b.path.size());
   // Any path goes over the wall's top corners (4, 8) and (5, 8): at least 7.616 + 1 + 8.062.
@@ -162,8 +163,8 @@ TEST(GridAStarPlanner, GivenGridInflatedByClearance) {
   g.blocked.assign(49, 0);
   g.blocked[3 * 7 + 3] = 1;  // one blocked cell in the middle
   EXPECT_EQ(countBlocked(inflateGrid(g, 0.0)), 1);
-  EXPECT_EQ(countBlocked(inflateGrid(g, 0.5)), 9);   // the 8 touching cells (gap 0)
-  EXPECT_EQ(countBlocked(inflateGrid(g, 1.0)), 9);   // gap exactly 1 keeps the clearance
+  EXPECT_EQ(countBlocked(inflateGrid(g, 0.5)), 9);    // the 8 touching cells (gap 0)
+  EXPECT_EQ(countBlocked(inflateGrid(g, 1.0)), 9);    // gap exactly 1 keeps the clearance
   EXPECT_EQ(countBlocked(inflateGrid(g, 1.01)), 21);  // + the 12 cells one cell away (5x5 minus corners)
   OccupancyGrid coarse = g;
   coarse.resolution = 2.0;  // clearance is in the grid's units: 1.01 m is half a cell here

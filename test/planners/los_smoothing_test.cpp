@@ -35,8 +35,10 @@ int classify(GridCell a, GridCell b, int cx, int cy) {
       if (q[i] < 0.0) return 0;
     } else {
       const double t = q[i] / p[i];
-      if (p[i] < 0.0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
+      if (p[i] < 0.0)
+        t0 = std::max(t0, t);
+      else
+        t1 = std::min(t1, t);
     }
   }
   if (t1 < t0 - 1e-12) return 0;
@@ -110,8 +112,7 @@ TEST(Smoothing, NeverLongerAndStaysVisible) {
       const double before = cellPathLength(r.cells), after = cellPathLength(smooth);
       EXPECT_LE(after, before + 1e-9);
       if (after < before - 1e-9) ++shortened;
-      for (std::size_t i = 1; i < smooth.size(); ++i)
-        EXPECT_TRUE(bruteLos(g, smooth[i - 1], smooth[i], cut));
+      for (std::size_t i = 1; i < smooth.size(); ++i) EXPECT_TRUE(bruteLos(g, smooth[i - 1], smooth[i], cut));
     }
   }
   EXPECT_GT(shortened, 50);

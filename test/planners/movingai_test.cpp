@@ -86,8 +86,8 @@ void expectOptimaReproduced(const std::string& map) {
   const auto problems = loadMovingAiScenario(kDir + map + ".scen");
   ASSERT_FALSE(problems.empty());
   GridAStar astar({8, false});
-  auto planner = PlannerRegistry::instance().create("grid_astar", {{"smooth", "false"}},
-                                                    PlanningSpace{nullptr, &g, {0, 0, double(g.width), double(g.height)}});
+  auto planner = PlannerRegistry::instance().create(
+      "grid_astar", {{"smooth", "false"}}, PlanningSpace{nullptr, &g, {0, 0, double(g.width), double(g.height)}});
   int unreachable = 0;
   for (const MovingAiProblem& p : problems) {
     const GridCell s = fromMovingAi(g, p.start_x, p.start_y), t = fromMovingAi(g, p.goal_x, p.goal_y);
@@ -122,12 +122,14 @@ TEST(MovingAi, MapErrorsNameTheLine) {
             "m.map:2: 'width 2' is not a 'height' line (expected 'height <value>')");
   EXPECT_EQ(mapError("type octile\nheight two\nwidth 2\nmap\n"), "m.map:2: height 'two' is not an integer");
   EXPECT_EQ(mapError("type octile\nheight 2\nwidth 0\nmap\n"), "m.map:3: width 0 is not positive");
-  EXPECT_EQ(mapError("type octile\nheight 2\nwidth 2\n..\n"), "m.map:4: missing the 'map' line after the header (expected 'map')");
+  EXPECT_EQ(mapError("type octile\nheight 2\nwidth 2\n..\n"),
+            "m.map:4: missing the 'map' line after the header (expected 'map')");
   EXPECT_EQ(mapError("type octile\nheight 2\nwidth 3\nmap\n...\n..\n"),
             "m.map:6: row of 2 characters (expected 3 characters)");
   EXPECT_EQ(mapError("type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n"),
             "m.map:6: unknown map character 'x' in column 2 (expected one of . G S @ O T W)");
-  EXPECT_EQ(mapError("type octile\nheight 3\nwidth 3\nmap\n...\n...\n"), "m.map:7: the map ends after 2 rows (expected 3 rows)");
+  EXPECT_EQ(mapError("type octile\nheight 3\nwidth 3\nmap\n...\n...\n"),
+            "m.map:7: the map ends after 2 rows (expected 3 rows)");
   EXPECT_EQ(mapError("type octile\nheight 1\nwidth 1\nmap\n.\n@\n"), "m.map:6: extra text after the last map row");
   // Refused before allocating 10^12 cells.
   EXPECT_NE(mapError("type octile\nheight 1000000\nwidth 1000000\nmap\n").find("is too large"), std::string::npos);

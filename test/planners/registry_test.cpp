@@ -55,8 +55,7 @@ TEST(PlannerRegistry, WrongKindAndRange) {
   EXPECT_NE(validateError("grid_astar", {{"resolution", "fine"}}).find("'resolution' = 'fine' is not a real number"),
             std::string::npos);
   EXPECT_NE(validateError("grid_astar", {{"resolution", "0.5m"}}).find("is not a real number"), std::string::npos);
-  EXPECT_NE(validateError("grid_astar", {{"resolution", "0"}}).find("out of range [0.0001, 1e+06]"),
-            std::string::npos);
+  EXPECT_NE(validateError("grid_astar", {{"resolution", "0"}}).find("out of range [0.0001, 1e+06]"), std::string::npos);
   EXPECT_NE(validateError("grid_astar", {{"resolution", "-1"}}).find("out of range"), std::string::npos);
   EXPECT_NE(validateError("grid_astar", {{"resolution", "nan"}}).find("not a real number"), std::string::npos);
   EXPECT_NE(validateError("grid_astar", {{"max_cells", "1.5"}}).find("is not an integer"), std::string::npos);

@@ -62,8 +62,8 @@ TEST_F(SimulationTest, PlacementKeepsDistancesAndIsDeterministic) {
 TEST_F(SimulationTest, ThreadCountDoesNotChangeResults) {
   for (const char* controller : {"paper", "shape_assembly"}) {
     SCOPED_TRACE(controller);
-    const Scenario s = load({"swarm.n=40", "swarm.placement.radius=4", std::string("controller.name=") + controller,
-                             "shape.heading=0.4"});
+    const Scenario s = load(
+        {"swarm.n=40", "swarm.placement.radius=4", std::string("controller.name=") + controller, "shape.heading=0.4"});
     const collision::ObstacleWorld world = worldOf(s);
     const std::vector<Vec2> path{{8, 8}, {14, 8}, {20, 20}};
     Simulation one(s, world, path, 1), two(s, world, path, 2), three(s, world, path, 3);

@@ -1,0 +1,59 @@
+// Regression (issue 7, found with a hand-made header while testing the limits): a 67-byte PNG whose
+// IHDR claims 20000 x 20000 pixels (inside the 20000 limit) made loadShapeImage allocate its 800 MB
+// pixel buffer before libpng found that the data was missing. It must be refused from the header and
+// the file size alone, with the one-line "truncated PNG" error.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "collision/error.h"
+#include "formation/shape_raster.h"
+
+namespace swarmform::formation {
+namespace {
+
+std::string be32(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+std::string chunk(const std::string& type_and_data) {
+  return be32(static_cast<std::uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc32(type_and_data));
+}
+
+// Signature, IHDR (w x h, 8-bit gray), an empty IDAT, IEND: 67 bytes.
+std::string headerOnlyPng(std::uint32_t w, std::uint32_t h) {
+  const std::string ihdr = "IHDR" + be32(w) + be32(h) + std::string("\x08\x00\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk(ihdr) + chunk("IDAT") + chunk("IEND");
+}
+
+TEST(RegressionPngAlloc, HeaderOnlyPngIsRefusedBeforeAllocating) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "swarmform_regression_png_alloc.png";
+  {
+    std::ofstream out(p, std::ios::binary);
+    out << headerOnlyPng(20000, 20000);
+  }
+  EXPECT_EQ(std::filesystem::file_size(p), 67u);
+  try {
+    loadShapeImage(p.string());
+    FAIL() << "a header-only PNG loaded";
+  } catch (const collision::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("truncated PNG: 20000 x 20000 pixels in a 67-byte file"), std::string::npos) << what;
+  }
+  std::filesystem::remove(p);
+}
+
+}  // namespace
+}  // namespace swarmform::formation
