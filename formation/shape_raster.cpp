@@ -125,7 +125,7 @@ ShapeRaster loadPgm(const std::string& data, const std::string& path) {
 }
 
 // Deflate cannot compress better than 1032:1, so a PNG whose header promises more raw scanline bytes
-// than 1032 x its file size is truncated: refuse it before allocating the pixel buffer (a 67-byte file
+// than 1032 x its file size is truncated: refuse it before allocating the pixel buffer (a 57-byte file
 // claiming 20000 x 20000 pixels would otherwise allocate 800 MB first). IHDR is the first chunk
 // (libpng checked it): width, height at bytes 16..23, bit depth at 24, colour type at 25.
 void checkPngDataSize(const std::string& data, const std::string& path, unsigned w, unsigned h) {

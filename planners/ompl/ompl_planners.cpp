@@ -255,6 +255,7 @@ class CountedRRTConnect : public og::RRTConnect {
 class ProbedLazyPRMstar : public og::LazyPRMstar {
  public:
   using og::LazyPRMstar::LazyPRMstar;
+  ~ProbedLazyPRMstar() override { clear(); }
   bool hasSolution() const { return std::isfinite(bestCost_.value()); }
 };
 

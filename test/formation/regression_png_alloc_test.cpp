@@ -1,4 +1,4 @@
-// Regression (issue 7, found with a hand-made header while testing the limits): a 67-byte PNG whose
+// Regression (issue 7, found with a hand-made header while testing the limits): a 57-byte PNG whose
 // IHDR claims 20000 x 20000 pixels (inside the 20000 limit) made loadShapeImage allocate its 800 MB
 // pixel buffer before libpng found that the data was missing. It must be refused from the header and
 // the file size alone, with the one-line "truncated PNG" error.
@@ -32,7 +32,7 @@ std::string chunk(const std::string& type_and_data) {
   return be32(static_cast<std::uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc32(type_and_data));
 }
 
-// Signature, IHDR (w x h, 8-bit gray), an empty IDAT, IEND: 67 bytes.
+// Signature, IHDR (w x h, 8-bit gray), an empty IDAT, IEND: 57 bytes.
 std::string headerOnlyPng(std::uint32_t w, std::uint32_t h) {
   const std::string ihdr = "IHDR" + be32(w) + be32(h) + std::string("\x08\x00\x00\x00\x00", 5);
   return std::string("\x89PNG\r\n\x1a\n", 8) + chunk(ihdr) + chunk("IDAT") + chunk("IEND");
@@ -44,13 +44,13 @@ TEST(RegressionPngAlloc, HeaderOnlyPngIsRefusedBeforeAllocating) {
     std::ofstream out(p, std::ios::binary);
     out << headerOnlyPng(20000, 20000);
   }
-  EXPECT_EQ(std::filesystem::file_size(p), 67u);
+  EXPECT_EQ(std::filesystem::file_size(p), 57u);
   try {
     loadShapeImage(p.string());
     FAIL() << "a header-only PNG loaded";
   } catch (const collision::InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("truncated PNG: 20000 x 20000 pixels in a 67-byte file"), std::string::npos) << what;
+    EXPECT_NE(what.find("truncated PNG: 20000 x 20000 pixels in a 57-byte file"), std::string::npos) << what;
   }
   std::filesystem::remove(p);
 }
