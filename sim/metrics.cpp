@@ -42,20 +42,18 @@ double ShapeScorer::coverage(const formation::Pose& pose, std::span<const Vec2> 
   }
   const int w = layers_->width(), h = layers_->height();
   const formation::LayerFrame frame(pose);  // cos/sin once, not per agent
-  const std::uint8_t* black_mask = layers_->padded().black.data();  // w x h, row-major
   std::size_t marked = 0;
   for (const Vec2& p : positions) {
     const formation::CellIndex c = layers_->cellOf(frame, p);
     if (!c.inside) continue;
     const int r0 = std::max(0, c.row - half_), r1 = std::min(h - 1, c.row + half_);
     const int c0 = std::max(0, c.col - half_), c1 = std::min(w - 1, c.col + half_);
-    // Branch-free over the clipped box: a cell counts once, when it is black and not yet stamped.
     for (int r = r0; r <= r1; ++r) {
       std::uint32_t* row = stamp_.data() + static_cast<std::size_t>(r) * w;
-      const std::uint8_t* black_row = black_mask + static_cast<std::size_t>(r) * w;
       for (int col = c0; col <= c1; ++col) {
-        marked += static_cast<std::size_t>((row[col] != gen_) & (black_row[col] != 0));
+        if (row[col] == gen_) continue;
         row[col] = gen_;
+        if (layers_->isBlack(col, r)) ++marked;
       }
     }
   }
