@@ -36,11 +36,11 @@ double threadCpu() {
 
 struct Row {
   std::size_t n = 0;
-  double ns1 = 0, ns2 = 0;          // ns per agent-step (wall), 1 / 2 threads
-  double cpu1 = 0;                  // ns per agent-step, CPU time of the 1-thread run
-  double metrics_share = 0;         // evaluate / (advance + evaluate), 1 thread
-  bool identical = false;           // 2-thread positions == 1-thread positions after the same steps
-  double degree = 0;                // mean neighbours within r_sense
+  double ns1 = 0, ns2 = 0;   // ns per agent-step (wall), 1 / 2 threads
+  double cpu1 = 0;           // ns per agent-step, CPU time of the 1-thread run
+  double metrics_share = 0;  // evaluate / (advance + evaluate), 1 thread
+  bool identical = false;    // 2-thread positions == 1-thread positions after the same steps
+  double degree = 0;         // mean neighbours within r_sense
   double entering = 0, coverage = 0;
 };
 
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
       row.ns1 = timeSteps(*one, steps, reps, &row.metrics_share, &row.cpu1);
       auto two = swarmform::bench::makeScaleCase(n, 2, swarmform::bench::kWarmupSteps);
       row.ns2 = timeSteps(*two, steps, reps, nullptr, nullptr);
-      row.identical = one->sim->positions() == two->sim->positions() &&
-                      one->sim->velocities() == two->sim->velocities();
+      row.identical =
+          one->sim->positions() == two->sim->positions() && one->sim->velocities() == two->sim->velocities();
       row.degree = static_cast<double>(one->sim->neighbours().index.size()) / static_cast<double>(n);
       row.entering = one->last.entering;
       row.coverage = one->last.coverage;
@@ -129,9 +129,10 @@ int main(int argc, char** argv) {
     double ref = 0.0, ref_cpu = 0.0;
     for (const Row& r : rows)
       if (r.n == 300) ref = r.ns1, ref_cpu = r.cpu1;
-    std::printf("| N | agent-steps/s, 1 thread | agent-steps/s, 2 threads | 2-thread speed-up | ns/agent-step (1 thr) "
-                "| ratio to N=300 | ns/agent-step (1 thr, CPU time) | ratio to N=300 (CPU) | metrics share "
-                "| 2 thr == 1 thr | mean degree | entering |\n");
+    std::printf(
+        "| N | agent-steps/s, 1 thread | agent-steps/s, 2 threads | 2-thread speed-up | ns/agent-step (1 thr) "
+        "| ratio to N=300 | ns/agent-step (1 thr, CPU time) | ratio to N=300 (CPU) | metrics share "
+        "| 2 thr == 1 thr | mean degree | entering |\n");
     std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|\n");
     for (const Row& r : rows) {
       char ratio[32] = "-", ratio_cpu[32] = "-";
@@ -155,11 +156,11 @@ int main(int argc, char** argv) {
           best_sim = std::min(best_sim, res.summary.sim_time_s);
           best_wall = std::min(best_wall, res.summary.wall_time_s);
         }
-        std::printf("\npaper scenario (30 agents, %zu steps, A*), %d thread%s: simulation %.2f ms, "
-                    "runScenario (world + plan + simulation) %.2f ms wall, %.2f ms CPU of the main thread "
-                    "(best of %d)\n",
-                    s.steps(), threads, threads > 1 ? "s" : "", 1e3 * best_sim, 1e3 * best_wall, 1e3 * best_cpu,
-                    paper_reps);
+        std::printf(
+            "\npaper scenario (30 agents, %zu steps, A*), %d thread%s: simulation %.2f ms, "
+            "runScenario (world + plan + simulation) %.2f ms wall, %.2f ms CPU of the main thread "
+            "(best of %d)\n",
+            s.steps(), threads, threads > 1 ? "s" : "", 1e3 * best_sim, 1e3 * best_wall, 1e3 * best_cpu, paper_reps);
       }
     }
   } catch (const std::exception& e) {

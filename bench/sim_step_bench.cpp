@@ -42,9 +42,9 @@ void BM_Step(benchmark::State& state) {
     benchmark::DoNotOptimize(c->last);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(n));
-  state.counters["ns_per_agent_step"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(n),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.counters["ns_per_agent_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
   const auto& nb = c->sim->neighbours();
   state.counters["mean_degree"] = static_cast<double>(nb.index.size()) / static_cast<double>(n);
   state.counters["entering"] = c->last.entering;

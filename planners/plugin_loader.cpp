@@ -10,6 +10,10 @@
 #include <dlfcn.h>
 
 #include <exception>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -36,10 +40,41 @@ std::string dlErrorText() {
   return e != nullptr ? e : "unknown dlopen error";
 }
 
+// Libraries already loaded into each registry, by canonical path: naming one plugin twice (say with
+// --plugin and in a scenario's plugins: list) loads it once instead of failing on its own types.
+class LoadedPlugins {
+ public:
+  static bool contains(const std::string& path, const PlannerRegistry& registry) {
+    const std::lock_guard<std::mutex> lock(mutex());
+    const auto& set = paths()[&registry];
+    return set.count(key(path)) != 0;
+  }
+  static void add(const std::string& path, const PlannerRegistry& registry) {
+    const std::lock_guard<std::mutex> lock(mutex());
+    paths()[&registry].insert(key(path));
+  }
+
+ private:
+  static std::string key(const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+    return ec ? path : canonical.string();
+  }
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::map<const PlannerRegistry*, std::set<std::string>>& paths() {
+    static std::map<const PlannerRegistry*, std::set<std::string>> p;
+    return p;
+  }
+};
+
 }  // namespace
 
 void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry) {
   if (path.empty()) fail(path, "empty plugin path (expected PATH.so)");
+  if (LoadedPlugins::contains(path, registry)) return;
   dlerror();  // clear any stale error
   // RTLD_NOW: an unresolved symbol fails here, with dlerror naming it, instead of crashing later.
   // RTLD_LOCAL: two plugins may define the same internal names.
@@ -90,6 +125,7 @@ void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry) {
     }
     if (error.empty()) {
       for (const auto& [id, type] : scratch.all()) registry.add(type);
+      LoadedPlugins::add(path, registry);
       return;  // keep the library loaded for the registry's lifetime (the process)
     }
   }  // the scratch registry (and any plugin-made std::function in it) is gone before dlclose

@@ -652,7 +652,12 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
       }
     }
   }
-  if (!root["swarm"]["placement"]["center"].IsDefined()) s.placement.center = s.start;
+  // The placement centre defaults to the start. Look the key up level by level: chaining
+  // operator[] through a missing key, or asking a missing node its type, throws yaml-cpp's InvalidNode.
+  const YAML::Node swarm_node = root["swarm"];
+  const bool has_center = swarm_node.IsDefined() && swarm_node.IsMap() && swarm_node["placement"].IsDefined() &&
+                          swarm_node["placement"].IsMap() && swarm_node["placement"]["center"].IsDefined();
+  if (!has_center) s.placement.center = s.start;
   return s;
 }
 

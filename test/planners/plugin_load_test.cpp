@@ -72,9 +72,13 @@ TEST(PluginLoad, ExamplePluginRegistersAndPlans) {
   EXPECT_THROW(reg.create("example_visibility", {{"margin", "-1"}}, PlanningSpace{&w, nullptr, {0, 0, 50, 50}}),
                std::invalid_argument);
 
-  // Loading it a second time into the same registry is a duplicate.
-  EXPECT_NE(loadError(kExample, reg).find("planner type 'example_visibility' is already registered"),
-            std::string::npos);
+  // Loading the same library a second time (e.g. --plugin and a scenario's plugins: list) is a
+  // no-op, also through another spelling of its path; another library defining the same type is
+  // a duplicate.
+  const auto types = reg.typeIds();
+  EXPECT_NO_THROW(loadPlannerPlugin(kExample, reg));
+  EXPECT_NO_THROW(loadPlannerPlugin(SWARMFORM_BINARY_DIR "/examples/../examples/libexample_plugin.so", reg));
+  EXPECT_EQ(reg.typeIds(), types);
   EXPECT_NE(loadError(fixture("duplicate"), reg).find("already registered"), std::string::npos);
 }
 

@@ -63,6 +63,13 @@ TEST_F(ScenarioTest, MinimalScenarioGetsDocumentedDefaults) {
   ASSERT_EQ(s.obstacles.size(), 1u);
 }
 
+// Regression: a scenario without swarm.placement threw yaml-cpp's InvalidNode ("invalid node")
+// instead of taking the documented default (a disc around the start).
+TEST_F(ScenarioTest, PlacementKeyIsOptional) {
+  const Scenario s = load(replace(base, "  placement: {type: disc, radius: 3}\n", ""));
+  EXPECT_EQ(s.placement.center, (Vec2{8, 8}));
+}
+
 TEST_F(ScenarioTest, OverridesUseDottedKeysAndTheSameValidation) {
   const Scenario s =
       load(base, {"swarm.n=50", "controller.gains.c1=3", "start=[5, 6]", "obstacles.0.position=[1,2]", "shape.K=12"});
