@@ -69,7 +69,16 @@ class PaperController final : public Controller {
     const double reach = win + ra + layers_.cellSide();  // neighbours farther than this leave no pheromone in view
     const double step = window_.step;
     const int half = window_.half, pitch = window_.pitch();
-    const F4 lane = {0.0f, 1.0f, 2.0f, 3.0f}, step_v = splat4(static_cast<float>(step));
+    // Column centres (a - half) step in float, computed as the vector form did: the integer sum
+    // (a - half) + lane is exact in float, so float(c - half) * step_f gives the same bits.
+    thread_local std::vector<float> colx_buf, qx2_buf;
+    colx_buf.resize(static_cast<std::size_t>(pitch)), qx2_buf.resize(static_cast<std::size_t>(pitch));
+    float* const colx = colx_buf.data();
+    float* const qx2 = qx2_buf.data();
+    {
+      const float step_f = static_cast<float>(step);
+      for (int c = 0; c < pitch; ++c) colx[c] = static_cast<float>(c - half) * step_f;
+    }
     const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
     const double contact_obst = agents_.body_radius + safety_gap_;
     const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
@@ -111,14 +120,18 @@ class PaperController final : public Controller {
             // farther than r_avoid, so the extra lanes add nothing.
             const F4 ux = splat4(static_cast<float>(u.x)), inv = splat4(inv_ra_f), one = splat4(1.0f);
             const F4 zero = splat4(0.0f);
+            // qx^2 depends on the column only: once per neighbour, not once per row (same float ops).
+            for (int a = c0; a < c1; a += 4) {
+              const F4 qx = load4(colx + a) - ux;
+              store4(qx2 + a, qx * qx);
+            }
             for (int b = b0; b <= b1; ++b) {
-              const float qy = static_cast<float>(-b * step - u.y), qy2 = qy * qy;
-              if (qy2 >= ra2_f) continue;
+              const float qy = static_cast<float>(-b * step - u.y), qy2v1 = qy * qy;
+              if (qy2v1 >= ra2_f) continue;
               float* row = pher.data() + static_cast<std::size_t>(b + half) * pitch;
-              const F4 qy2v = splat4(qy2);
+              const F4 qy2v = splat4(qy2v1);
               for (int a = c0; a < c1; a += 4) {
-                const F4 qx = (splat4(static_cast<float>(a - half)) + lane) * step_v - ux;
-                const F4 v = one - sqrt4(qx * qx + qy2v) * inv;
+                const F4 v = one - sqrt4(load4(qx2 + a) + qy2v) * inv;
                 store4(row + a, load4(row + a) + keep4(v, v > zero));
               }
             }
