@@ -10,6 +10,7 @@
 #include "sim/outputs.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim/warnings.h"
 
 namespace swarmform::apps {
 
@@ -43,7 +44,9 @@ int runCommand(const RunArgs& a) {
   const sim::Scenario scenario = sim::loadScenario(a.scenario, overrides);
   sim::RunOptions options;
   options.threads = a.threads;
+  for (const std::string& w : sim::scenarioWarnings(scenario)) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const sim::RunResult result = sim::runScenario(scenario, options);
+  for (const std::string& w : sim::runWarnings(scenario, result)) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
   sim::OutputOptions out_options;
   out_options.figures = !a.no_figures;

@@ -494,11 +494,20 @@ GrayImage readPgm(const std::string& path, const std::string& data) {
   return img;
 }
 
-GrayImage readPng(const std::string& path) {
+GrayImage readPng(const std::string& path, const std::string& head) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&png, path.c_str()))
     throw std::runtime_error(std::string("PNG does not decode: ") + png.message);
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(path, ec);
+  if (!ec && head.size() >= 26 &&
+      pngTooSmallForHeader(file_bytes, static_cast<unsigned char>(head[24]), static_cast<unsigned char>(head[25]),
+                           png.width, png.height)) {
+    png_image_free(&png);
+    throw std::runtime_error("truncated PNG: " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+                             " pixels in a " + std::to_string(file_bytes) + "-byte file");
+  }
   if (png.width > static_cast<png_uint_32>(kMaxImageSide) || png.height > static_cast<png_uint_32>(kMaxImageSide)) {
     png_image_free(&png);
     throw std::runtime_error("image is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
@@ -538,19 +547,28 @@ GrayImage readPng(const std::string& path) {
 
 }  // namespace
 
+bool pngTooSmallForHeader(std::size_t file_bytes, unsigned bit_depth, unsigned color_type, std::uint32_t width,
+                          std::uint32_t height) {
+  const unsigned channels = color_type == 2 ? 3 : color_type == 4 ? 2 : color_type == 6 ? 4 : 1;
+  const double row_bytes = 1.0 + std::ceil(static_cast<double>(width) * channels * bit_depth / 8.0);
+  const double raw = static_cast<double>(height) * row_bytes;
+  return raw > 1032.0 * static_cast<double>(file_bytes) + 1024.0;
+}
+
 GrayImage readGrayImage(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open the image file");
-  std::string head(8, '\0');
-  in.read(head.data(), 8);
+  std::string head(26, '\0');  // signature + IHDR (size, bit depth, colour type)
+  in.read(head.data(), 26);
   head.resize(static_cast<std::size_t>(in.gcount()));
   if (head.size() >= 2 && head[0] == 'P' && (head[1] == '2' || head[1] == '5')) {
+    in.clear();  // a file shorter than the 26 header bytes set eof/fail; rewinding needs them cleared
     in.seekg(0);
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     return readPgm(path, data);
   }
-  if (head.size() == 8 && static_cast<unsigned char>(head[0]) == 0x89 && head.substr(1, 3) == "PNG")
-    return readPng(path);
+  if (head.size() >= 8 && static_cast<unsigned char>(head[0]) == 0x89 && head.substr(1, 3) == "PNG")
+    return readPng(path, head);
   throw std::runtime_error("not a PGM (P2/P5) or PNG image");
 }
 

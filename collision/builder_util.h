@@ -86,6 +86,11 @@ struct GrayImage {
   std::vector<std::uint8_t> pixels;
 };
 constexpr int kMaxImageSide = 20000;
+// True when a PNG of `file_bytes` bytes cannot hold the pixels its IHDR header (bit depth, colour
+// type, size) announces: deflate compresses at most ~1032:1, so such a file is truncated. Checking
+// this before allocating the pixel buffer stops "header bombs" (a 57-byte file claiming 20000^2).
+bool pngTooSmallForHeader(std::size_t file_bytes, unsigned bit_depth, unsigned color_type, std::uint32_t width,
+                          std::uint32_t height);
 // Reads P2/P5 PGM or PNG (by content). Throws std::runtime_error with a readable reason.
 GrayImage readGrayImage(const std::string& path);
 

@@ -122,6 +122,24 @@ inline F4 sqrt4(F4 v) {
   return F4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
 #endif
 }
+// keep4(v, v > 0): v where v > 0, +0.0 elsewhere (NaN included). On SSE2 one maxps(v, +0): it returns
+// its second operand unless the first is greater (zeros of either sign and NaN give +0.0), so the bits
+// are the same as the masked form.
+inline F4 positivePart4(F4 v) {
+#if defined(__SSE2__)
+  return reinterpret_cast<F4>(_mm_max_ps(reinterpret_cast<__m128>(v), _mm_setzero_ps()));
+#else
+  return keep4(v, v > F4{0.0f, 0.0f, 0.0f, 0.0f});
+#endif
+}
+// std::min(x, hi) per lane: x < hi ? x : hi (NaN gives hi), as minps(x, hi) computes it.
+inline F4 min4(F4 x, F4 hi) {
+#if defined(__SSE2__)
+  return reinterpret_cast<F4>(_mm_min_ps(reinterpret_cast<__m128>(x), reinterpret_cast<__m128>(hi)));
+#else
+  return x < hi ? x : hi;
+#endif
+}
 inline float sum4(F4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
 // Caches the cosine and sine of the last pose seen (agents usually share one pose estimate, or

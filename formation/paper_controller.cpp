@@ -36,6 +36,17 @@ const std::vector<GainSpec>& paperGainSpecs() {
 
 namespace {
 
+// (int)ceil(x) and (int)floor(x) for |x| < 2^31 without the libm-compatible sequences: truncation
+// toward zero is exact, and it is off by one exactly when it lies on the wrong side of x.
+inline int iceil(double x) {
+  const int t = static_cast<int>(x);
+  return t + (static_cast<double>(t) < x);
+}
+inline int ifloor(double x) {
+  const int t = static_cast<int>(x);
+  return t - (static_cast<double>(t) > x);
+}
+
 class PaperController final : public Controller {
  public:
   PaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a) : layers_(layers), agents_(a) {
@@ -64,6 +75,10 @@ class PaperController final : public Controller {
     thread_local std::vector<SafetyConstraint> constraints;
     thread_local std::vector<float> gather;
     pher.resize(window_.boxSize());
+    float* const pher_box = pher.data();  // not re-read from the thread_local in the loops
+    const std::size_t pher_size = pher.size();
+    gather.resize(window_.paddedSize());
+    float* const dp = gather.data();
     const double ra = agents_.r_avoid, ra2 = ra * ra;
     const double win = window_.radius, win2 = win * win;
     const double reach = win + ra + layers_.cellSide();  // neighbours farther than this leave no pheromone in view
@@ -104,35 +119,35 @@ class PaperController final : public Controller {
       // pheromone; only inside the gray band (the factor 1 - delta_i).
       if (delta_i < 1.0 && c2_ > 0.0) {
         const Vec2 e = local - layers_.cellCenterLocal(cell.col, cell.row);  // agent - own cell centre
-        std::fill(pher.begin(), pher.end(), 0.0f);
+        std::fill(pher_box, pher_box + pher_size, 0.0f);
         if (lambda_ > 0.0) {
           for (std::uint32_t j : nb) {
             const Vec2 dj = view.position[j] - p;
             if (std::abs(dj.x) > reach || std::abs(dj.y) > reach) continue;
             // Neighbour relative to the own cell centre, in the layer frame.
             const Vec2 u = Vec2{frame.cos_h * dj.x + frame.sin_h * dj.y, -frame.sin_h * dj.x + frame.cos_h * dj.y} + e;
-            const int b0 = std::max(-half, static_cast<int>(std::ceil((-u.y - ra) / step)));
-            const int b1 = std::min(half, static_cast<int>(std::floor((-u.y + ra) / step)));
+            const int b0 = std::max(-half, iceil((-u.y - ra) / step));
+            const int b1 = std::min(half, ifloor((-u.y + ra) / step));
             // Columns within r_avoid, widened to whole 4-float groups of the row (pitch is a multiple of 4).
-            const int c0 = (std::max(0, static_cast<int>(std::ceil((u.x - ra) / step)) + half)) & ~3;
-            const int c1 = std::min(pitch, static_cast<int>(std::floor((u.x + ra) / step)) + half + 1);
+            const int c0 = (std::max(0, iceil((u.x - ra) / step) + half)) & ~3;
+            const int c1 = std::min(pitch, ifloor((u.x + ra) / step) + half + 1);
+            if (b0 > b1 || c0 >= c1) continue;  // reaches no cell of the box (the loops would not run)
             // 4-float vectors; the pheromone max(0, 1 - |q - p_j| / r_avoid) is 0 wherever a cell is
             // farther than r_avoid, so the extra lanes add nothing.
             const F4 ux = splat4(static_cast<float>(u.x)), inv = splat4(inv_ra_f), one = splat4(1.0f);
-            const F4 zero = splat4(0.0f);
             // qx^2 depends on the column only: once per neighbour, not once per row (same float ops).
             for (int a = c0; a < c1; a += 4) {
               const F4 qx = load4(colx + a) - ux;
               store4(qx2 + a, qx * qx);
             }
-            for (int b = b0; b <= b1; ++b) {
+            float* row = pher_box + static_cast<std::ptrdiff_t>(b0 + half) * pitch;
+            for (int b = b0; b <= b1; ++b, row += pitch) {
               const float qy = static_cast<float>(-b * step - u.y), qy2v1 = qy * qy;
               if (qy2v1 >= ra2_f) continue;
-              float* row = pher.data() + static_cast<std::size_t>(b + half) * pitch;
               const F4 qy2v = splat4(qy2v1);
               for (int a = c0; a < c1; a += 4) {
                 const F4 v = one - sqrt4(load4(qx2 + a) + qy2v) * inv;
-                store4(row + a, load4(row + a) + keep4(v, v > zero));
+                store4(row + a, load4(row + a) + positivePart4(v));
               }
             }
           }
@@ -147,24 +162,30 @@ class PaperController final : public Controller {
         const int *wdc = window_.dc.data(), *wdr = window_.dr.data();
         const float *wdx = window_.dx.data(), *wdy = window_.dy.data(), *wlen = window_.len.data();
         constexpr std::size_t kL = Window::kLanes;
-        // Gather delta' (scalar loads; unchecked when the whole window lies in the raster), then a
-        // branch-free pass in 4-float vectors (padding cells lie far outside the disc: weight 0).
-        gather.resize(nc);
-        float* dp = gather.data();
-        if (fast) {
-          for (std::size_t k = 0; k < nc; ++k) dp[k] = std::min(1.0f, base[lin[k]] + lam * pher[box[k]]);
-        } else {
-          for (std::size_t k = 0; k < nc; ++k)
-            dp[k] = std::min(1.0f, layers_.delta(cell.col + wdc[k], cell.row + wdr[k]) + lam * pher[box[k]]);
-        }
+        // delta' = min(1, delta + lambda pher) per window cell, then a branch-free pass in 4-float
+        // vectors (padding cells lie far outside the disc: weight 0). Cell k feeds lane k mod 4.
         static_assert(kL % 4 == 0);
         const F4 exv = splat4(ex), eyv = splat4(ey), r2v = splat4(win2_f), one = splat4(1.0f);
         F4 axv = {}, ayv = {}, awv = {};
-        for (std::size_t k = 0; k < nc; k += 4) {
+        auto accumulate = [&](std::size_t k, F4 d) {
           const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
           // weight 1 - delta' (0 on white cells whatever the pheromone, 0 outside the disc)
-          const F4 w = keep4(one - load4(dp + k), qx * qx + qy * qy <= r2v);
+          const F4 w = keep4(one - d, qx * qx + qy * qy <= r2v);
           axv += w * qx, ayv += w * qy, awv += w * load4(wlen + k);
+        };
+        if (fast) {
+          // Unchecked loads when the whole window lies in the raster, fused with the accumulation:
+          // the same float operations per lane as the scalar min(1, delta + lam * pher).
+          const F4 lamv = splat4(lam);
+          for (std::size_t k = 0; k < nc; k += 4) {
+            const F4 d = {base[lin[k]], base[lin[k + 1]], base[lin[k + 2]], base[lin[k + 3]]};
+            const F4 ph = {pher_box[box[k]], pher_box[box[k + 1]], pher_box[box[k + 2]], pher_box[box[k + 3]]};
+            accumulate(k, min4(d + lamv * ph, one));
+          }
+        } else {
+          for (std::size_t k = 0; k < nc; ++k)
+            dp[k] = std::min(1.0f, layers_.delta(cell.col + wdc[k], cell.row + wdr[k]) + lam * pher_box[box[k]]);
+          for (std::size_t k = 0; k < nc; k += 4) accumulate(k, load4(dp + k));
         }
         const float sxf = sum4(axv), syf = sum4(ayv), wsf = sum4(awv);
         const double sx = sxf, sy = syf, wsum = wsf;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/builder_util.h"
 #include "collision/error.h"
 
 namespace swarmform::formation {
@@ -130,12 +131,8 @@ ShapeRaster loadPgm(const std::string& data, const std::string& path) {
 // (libpng checked it): width, height at bytes 16..23, bit depth at 24, colour type at 25.
 void checkPngDataSize(const std::string& data, const std::string& path, unsigned w, unsigned h) {
   if (data.size() < 26) return;
-  const unsigned depth = static_cast<unsigned char>(data[24]);
-  const unsigned type = static_cast<unsigned char>(data[25]);
-  const unsigned channels = type == 2 ? 3 : type == 4 ? 2 : type == 6 ? 4 : 1;
-  const double row_bytes = 1.0 + std::ceil(static_cast<double>(w) * channels * depth / 8.0);
-  const double raw = static_cast<double>(h) * row_bytes;
-  if (raw > 1032.0 * static_cast<double>(data.size()) + 1024.0) {
+  if (collision::build::pngTooSmallForHeader(data.size(), static_cast<unsigned char>(data[24]),
+                                             static_cast<unsigned char>(data[25]), w, h)) {
     throw InputError(path, 0,
                      "truncated PNG: " + std::to_string(w) + " x " + std::to_string(h) + " pixels in a " +
                          std::to_string(data.size()) + "-byte file",

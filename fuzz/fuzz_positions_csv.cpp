@@ -1,14 +1,13 @@
 // libFuzzer target: the positions CSV of `swarmform score` (x,y[,t] with a header row).
 // The parser is internal to apps/cmd_score.cpp (an anonymous namespace), so this target compiles
 // that file into itself; when the parser moves to sim/, this include becomes its header.
-#include "apps/cmd_score.cpp"  // NOLINT(bugprone-suspicious-include)
-
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "apps/cmd_score.cpp"  // NOLINT(bugprone-suspicious-include)
 #include "fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -92,6 +92,7 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
   j["agent_collisions"] = sum.agent_collisions;
   j["obstacle_collisions"] = sum.obstacle_collisions;
   j["max_simultaneous_contacts"] = sum.max_simultaneous_contacts;
+  j["initial_overlaps"] = sum.initial_overlaps;
   j["min_separation_m"] = number(sum.min_separation_m);
   j["min_obstacle_clearance_m"] = number(sum.min_obstacle_clearance_m);
   j["path_tracking_error_m"] = sum.path_tracking_error_m;

@@ -283,15 +283,9 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
     }
     pl.min_distance = r.positive(p, "swarm.placement", "min_distance", pl.min_distance);
   }
-  if (!(pl.min_distance > 2.0 * s.agents.body_radius)) {
-    r.fail(p.IsDefined() ? p : sw, "swarm.placement.min_distance",
-           "swarm.placement.min_distance = " + formatNumber(pl.min_distance) + " lets bodies overlap at t = 0",
-           "min_distance > 2 * body_radius");
-  }
-  if (pl.type == "grid" && !(pl.spacing > 2.0 * s.agents.body_radius)) {
-    r.fail(p, "swarm.placement.spacing", "grid spacing " + formatNumber(pl.spacing) + " lets bodies overlap",
-           "spacing > 2 * body_radius");
-  }
+  // A placement that lets bodies overlap at t = 0 (min_distance or grid spacing <= 2 body_radius) is
+  // accepted: the run reports the overlaps (a warning and summary.initial_overlaps) and the avoidance
+  // separates the agents (issue 7).
 }
 
 void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {

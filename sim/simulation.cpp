@@ -421,6 +421,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   const std::size_t n = sim.size();
   const std::size_t steps = planned ? s.steps() : 0;
   RunSummary& sum = result.summary;
+  sum.initial_overlaps = sim.safety().currentContacts();
   sum.placement_resamples = sim.placementResamples();
   sum.placement_mode = sim.placementMode();
   sum.cell_side_m = sim.layers().cellSide();

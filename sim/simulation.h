@@ -126,6 +126,9 @@ struct RunSummary {
   std::optional<double> t_enter95_s, t_cover95_s;  // first time the rate reaches 0.95
   double final_coverage = 0.0, final_entering = 0.0, final_uniformity = 0.0, final_polarisation = 0.0;
   std::size_t collisions = 0, agent_collisions = 0, obstacle_collisions = 0, max_simultaneous_contacts = 0;
+  // Contacts (overlapping agent pairs or agent-obstacle overlaps) already present at t = 0, from a
+  // placement that allows them; they are counted in `collisions` too.
+  std::size_t initial_overlaps = 0;
   double min_separation_m = 0.0;          // min centre distance of two agents (capped at r_sense)
   double min_obstacle_clearance_m = 0.0;  // min centre-to-obstacle-surface distance (inf: no obstacle)
   // Mean / max distance of the swarm centroid to the path while the reference is still moving.

@@ -1,9 +1,7 @@
 // Degenerate cases and size limits through the CLI (issue 7, items 4 and 5; docs/reliability.md).
 // Each case has a defined outcome: exit code, one-line message, which outputs exist, hand-checked
-// values. Tests named DISABLED_ specify a defined behaviour that is not implemented yet (see
-// docs/reliability.md "Open"); they are enabled together with the fix.
+// values (docs/reliability.md).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -12,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -195,17 +194,9 @@ TEST_F(Degenerate, SensingRadiusBelowTheSpacingLeavesADisconnectedGraphThatStill
   EXPECT_TRUE(e >= 0.0 && e <= 1.0);
 }
 
-TEST_F(Degenerate, OverlappingStartPlacementIsRefusedWithOneLine) {
-  // Current defined outcome: a placement that lets bodies overlap at t = 0 is bad input.
-  expectOneLineError(run("--set 'swarm.placement={type: grid, spacing: 0.3}'"),
-                     "^error: .*grid spacing 0.3 lets bodies overlap \\(expected spacing > 2 \\* body_radius\\)");
-  expectOneLineError(run("--set 'swarm.placement={type: disc, min_distance: 0.2}'"),
-                     "^error: .*min_distance = 0.2 lets bodies overlap at t = 0");
-}
-
-// Defined (docs/reliability.md), not implemented yet: a time step that lets an agent cross more than
+// Defined (docs/reliability.md): a time step that lets an agent cross more than
 // half its avoidance radius per step is warned about on stderr, and the run goes on.
-TEST_F(Degenerate, DISABLED_TooLargeTimeStepIsWarned) {
+TEST_F(Degenerate, TooLargeTimeStepIsWarned) {
   const Result r = run("--set dt=0.2");  // v_max dt = 1 m > r_avoid / 2 = 0.75 m
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("^warning: .*v_max \\* dt = 1 m exceeds r_avoid / 2 = 0.75 m")))
@@ -214,24 +205,45 @@ TEST_F(Degenerate, DISABLED_TooLargeTimeStepIsWarned) {
   EXPECT_TRUE(ok.err.empty()) << ok.err;
 }
 
-// Defined, not implemented yet: a formation larger than the map (eq. 3 sizes it from N and r_avoid)
+// Defined: a formation larger than the map (eq. 3 sizes it from N and r_avoid)
 // is warned about, and the run goes on.
-TEST_F(Degenerate, DISABLED_ShapeBiggerThanTheMapIsWarned) {
-  const Result r = run("--set map.bounds=[0,0,12,12] --set start=[3,3] --set goal=[9,9] --set swarm.n=60 "
-                       "--set 'swarm.placement={type: grid, spacing: 0.5}'");
+TEST_F(Degenerate, ShapeBiggerThanTheMapIsWarned) {
+  const Result r =
+      run("--set map.bounds=[0,0,12,12] --set start=[3,3] --set goal=[9,9] --set swarm.n=60 "
+          "--set 'swarm.placement={type: grid, spacing: 0.5}'");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("^warning: .*formation .* larger than the map"))) << r.err;
 }
 
-// Defined, not implemented yet: overlapping agents at t = 0 (an explicit min_distance below
+// Defined: overlapping agents at t = 0 (an explicit min_distance below
 // 2 body_radius) are reported (warning + summary.initial_overlaps) and separated by the avoidance.
-TEST_F(Degenerate, DISABLED_OverlappingStartIsReportedThenSeparated) {
+TEST_F(Degenerate, OverlappingStartIsReportedThenSeparated) {
   const Result r = run("--set 'swarm.placement={type: grid, spacing: 0.3}'");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("^warning: .*overlap"))) << r.err;
   const json s = summary();
   EXPECT_GT(s["initial_overlaps"].get<int>(), 0);
   EXPECT_EQ(s["max_simultaneous_contacts"].get<int>(), s["initial_overlaps"].get<int>());
+  // ... and separated: at the last recorded time no two bodies (radius 0.2 m) overlap.
+  std::istringstream csv(slurp(out / "trajectories.csv"));
+  std::string line;
+  std::getline(csv, line);  // header t,agent,x,y,vx,vy
+  std::vector<std::pair<double, std::pair<double, double>>> rows;
+  while (std::getline(csv, line)) {
+    double t, x, y;
+    int agent;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf", &t, &agent, &x, &y), 4) << line;
+    rows.push_back({t, {x, y}});
+  }
+  ASSERT_FALSE(rows.empty());
+  const double t_end = rows.back().first;
+  std::vector<std::pair<double, double>> last;
+  for (const auto& r : rows)
+    if (r.first == t_end) last.push_back(r.second);
+  ASSERT_EQ(last.size(), 12u);
+  for (std::size_t i = 0; i < last.size(); ++i)
+    for (std::size_t j = i + 1; j < last.size(); ++j)
+      EXPECT_GE(std::hypot(last[i].first - last[j].first, last[i].second - last[j].second), 0.4) << i << " " << j;
 }
 
 // --- item 5: limits, refused before allocating --------------------------------------------------

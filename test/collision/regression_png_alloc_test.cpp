@@ -3,7 +3,7 @@
 // 20000 * 20000 * 8 bytes = 3.2 GB before libpng reports the missing data (measured: std::bad_alloc
 // under `ulimit -v 1500000`). It must be refused from the header and the file size (deflate cannot
 // exceed 1032:1; formation/shape_raster.cpp checkPngDataSize does this for shapes).
-// DISABLED until the collision owner applies the same check; then enable.
+// Fixed in collision/builder_util.cpp (build::pngTooSmallForHeader, shared with the shape loader).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -36,15 +36,14 @@ std::string chunk(const std::string& type_and_data) {
   return be32(static_cast<std::uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc32(type_and_data));
 }
 
-TEST(RegressionPngAlloc, DISABLED_HeaderOnlyOccupancyPngIsRefusedBeforeAllocating) {
+TEST(RegressionPngAlloc, HeaderOnlyOccupancyPngIsRefusedBeforeAllocating) {
   const std::string ihdr = "IHDR" + be32(20000) + be32(20000) + std::string("\x10\x06\x00\x00\x00", 5);
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
   {
     std::ofstream out(dir / "swarmform_regression_occ.png", std::ios::binary);
     out << std::string("\x89PNG\r\n\x1a\n", 8) + chunk(ihdr) + chunk("IDAT") + chunk("IEND");
   }
-  const YAML::Node node =
-      YAML::Load("{type: occupancy_image, image: swarmform_regression_occ.png, resolution: 0.01}");
+  const YAML::Node node = YAML::Load("{type: occupancy_image, image: swarmform_regression_occ.png, resolution: 0.01}");
   std::vector<Obstacle> out;
   try {
     buildObstacles(node, {"scenario.yaml", dir.string(), "obstacles[0]"}, out);

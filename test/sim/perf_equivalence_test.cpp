@@ -3,6 +3,7 @@
 // the code before the optimisations; a deliberate behaviour change (new defaults, a changed law) must
 // regenerate them (run this test, copy the "actual" values it prints) and say so in the change.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <bit>
 #include <cstdint>
@@ -58,7 +59,8 @@ Digest runPaper(int threads) {
   opt.threads = threads;
   const RunResult r = runScenario(s, opt);
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("swarmform_perf_equivalence_" + std::to_string(threads));
+      std::filesystem::temp_directory_path() /
+      ("swarmform_perf_equivalence_" + std::to_string(::getpid()) + "_" + std::to_string(threads));
   std::filesystem::remove_all(dir);
   OutputOptions out;
   out.figures = false;

@@ -97,7 +97,8 @@ class Generator {
       Vec2 c;
       for (int tries = 0; tries < 100; ++tries) {
         c = {uni(2.0, w - 2.0), uni(2.0, h - 2.0)};
-        if (std::hypot(c.x - start.x, c.y - start.y) > keep + 3.0 && std::hypot(c.x - goal.x, c.y - goal.y) > keep + 3.0)
+        if (std::hypot(c.x - start.x, c.y - start.y) > keep + 3.0 &&
+            std::hypot(c.x - goal.x, c.y - goal.y) > keep + 3.0)
           break;
         c = {-100.0, -100.0};
       }

@@ -4,12 +4,17 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "formation/shape_raster.h"
 
 namespace swarmform::test {
 
+// One folder per process and name: CTest runs each test in its own process, in parallel, so a
+// shared folder would let one test delete another's files.
 inline std::filesystem::path tempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("swarmform_sim_test_" + name);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("swarmform_sim_test_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::create_directories(dir);
   return dir;
 }
