@@ -10,7 +10,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_R
   -DSWARMFORM_SANITIZE=ON -DSWARMFORM_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
 # Third-party libraries (OMPL, Boost, FCL, yaml-cpp, libpng, Cairo) are not instrumented; any
-# suppression lives in scripts/sanitize.supp with the reason next to it.
+# suppression lives in scripts/lsan.supp with the reason next to it.
 supp="$PWD/scripts/lsan.supp"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"

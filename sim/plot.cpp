@@ -20,18 +20,6 @@
 #include <mutex>
 #include <stdexcept>
 
-// Under AddressSanitizer, release Cairo's and fontconfig's process-wide font caches at exit, so
-// LeakSanitizer reports only our own leaks (fontconfig keeps unreachable cache blocks otherwise).
-#if defined(__SANITIZE_ADDRESS__)
-#define SWARMFORM_RELEASE_FONT_CACHES 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SWARMFORM_RELEASE_FONT_CACHES 1
-#endif
-#endif
-#ifdef SWARMFORM_RELEASE_FONT_CACHES
-#include <dlfcn.h>
-#endif
 
 namespace swarmform::sim {
 
@@ -112,23 +100,6 @@ class CoverageMask {
   std::vector<std::uint16_t> bits_;
   int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
 };
-
-void registerFontCacheRelease() {
-#ifdef SWARMFORM_RELEASE_FONT_CACHES
-  static std::once_flag once;
-  std::call_once(once, [] {
-    std::atexit([] {
-      cairo_debug_reset_static_data();
-      // fontconfig is loaded by Cairo but not linked by us: look FcFini up at run time.
-      if (void* sym = dlsym(RTLD_DEFAULT, "FcFini")) {
-        void (*fc_fini)() = nullptr;
-        std::memcpy(&fc_fini, &sym, sizeof sym);
-        fc_fini();
-      }
-    });
-  });
-#endif
-}
 
 }  // namespace
 
@@ -422,7 +393,6 @@ PlotCanvas::PlotCanvas(int width_px, int height_px) : impl_(std::make_unique<Imp
     throw std::invalid_argument("PlotCanvas: image size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
                                 " out of range (expected 1..20000 px per side)");
   }
-  registerFontCacheRelease();
   impl_->w = width_px;
   impl_->h = height_px;
   // Drawing is recorded, then replayed into a PNG or an SVG, so one figure can be written as both.
