@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/outputs.h"
 #include "sim/scenario.h"
@@ -108,6 +110,73 @@ TEST(PerfEquivalence, TwoThreadsGiveTheSameBytesAsOne) {
   EXPECT_EQ(two.trajectories_csv, one.trajectories_csv);
   EXPECT_EQ(two.raw_state, one.raw_state);
 }
+
+// Raw bits of every recorded position, velocity and metric of a scenario run (no CSV files).
+std::string rawDigest(const Scenario& s, int threads) {
+  RunOptions opt;
+  opt.threads = threads;
+  const RunResult r = runScenario(s, opt);
+  Fnv f;
+  for (const Vec2& p : r.record_pos) f.value(p.x), f.value(p.y);
+  for (const Vec2& v : r.record_vel) f.value(v.x), f.value(v.y);
+  for (const MetricsRow& row : r.metrics) {
+    f.value(row.coverage), f.value(row.entering), f.value(row.uniformity), f.value(row.polarisation);
+    f.value(row.min_separation);
+  }
+  f.value(static_cast<double>(r.summary.collisions));
+  return hex(f.h);
+}
+
+// Code paths the paper scenario does not reach: the other controller, a sampled window (stride > 1),
+// windows clipped at the raster edge, a large raster, many obstacles, a layer that travels and turns.
+// Golden values recorded from the code before the second performance pass (09:20 UTC 2026-12-13).
+struct GoldenCase {
+  const char* label;
+  const char* scenario;
+  double duration_s;
+  const char* controller;
+  std::vector<std::pair<const char*, double>> gains;
+  const char* raw_state;
+  double heading = 0.0;            // rad; != 0 turns the layer (rotated stamp and window)
+  const char* placement = "auto";  // "travel": the layer rides on each agent's (turning) estimate
+};
+
+class PerfEquivalenceCases : public ::testing::TestWithParam<GoldenCase> {};
+
+Scenario caseScenario(const GoldenCase& c) {
+  Scenario s = loadScenario(std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/" + c.scenario);
+  s.duration = c.duration_s;
+  if (s.controller != c.controller) s.gains.clear();  // the scenario's gains belong to its own controller
+  s.controller = c.controller;
+  s.shape.placement = c.placement;
+  for (const auto& [k, v] : c.gains) s.gains[k] = v;
+  if (c.heading != 0.0) s.shape.heading = c.heading;
+  return s;
+}
+
+TEST_P(PerfEquivalenceCases, GiveTheRecordedBytes) {
+  const GoldenCase& c = GetParam();
+  const Scenario s = caseScenario(c);
+  const std::string one = rawDigest(s, 1);
+  EXPECT_EQ(one, c.raw_state) << c.label << ": raw recorded state changed";
+  EXPECT_EQ(rawDigest(s, 2), one) << c.label << ": 2 threads differ from 1";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Golden, PerfEquivalenceCases,
+    ::testing::Values(
+        GoldenCase{"shape_assembly", "paper.yaml", 20.0, "shape_assembly", {}, "0c139f6b97e7f782"},
+        GoldenCase{"sampled_window", "paper.yaml", 20.0, "paper", {{"max_window_cells", 3.0}}, "b0d3effc4e9eb0c0"},
+        GoldenCase{"wide_window", "paper.yaml", 20.0, "paper", {{"window", 4.0}}, "5383972dbf5931ac"},
+        GoldenCase{"turned_layer", "paper.yaml", 20.0, "paper", {}, "862ee135bcb92976", 0.5},
+        GoldenCase{"turned_assembly", "paper.yaml", 20.0, "shape_assembly", {}, "8eed653512c3eed8", 0.5},
+        GoldenCase{"travelling_layer", "paper.yaml", 20.0, "paper", {}, "76bc661ae988aba1", 0.5, "travel"},
+        GoldenCase{"star", "star.yaml", 12.0, "paper", {}, "cf63515fb35bdf69"},
+        GoldenCase{"letter", "letter.yaml", 12.0, "paper", {}, "ed5c39e5809f3188"},
+        GoldenCase{"polygons", "geo_polygons.yaml", 12.0, "paper", {}, "d7f8ba2e8407b4c0"},
+        GoldenCase{"scale_300", "scale_300.yaml", 1.0, "paper", {}, "17bbe16d5936399e"},
+        GoldenCase{"scale_300_assembly", "scale_300.yaml", 1.0, "shape_assembly", {}, "94e5bbe0376fa13f"}),
+    [](const ::testing::TestParamInfo<GoldenCase>& i) { return std::string(i.param.label); });
 
 }  // namespace
 }  // namespace swarmform::sim
