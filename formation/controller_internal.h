@@ -16,6 +16,7 @@
 #endif
 
 #include "collision/vec2.h"
+#include "collision/world.h"
 #include "formation/controller.h"
 #include "formation/shape_layers.h"
 
@@ -192,6 +193,69 @@ inline Vec2 safetyFilter(Vec2 v, std::span<const SafetyConstraint> cs) {
 
 // Deterministic push-apart direction for two coincident points (i < j pushes i to -x, j to +x).
 inline Vec2 tieDirection(std::size_t i, std::size_t j) { return i < j ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0}; }
+
+// What the two laws share in their avoidance term: which nearby agents and obstacle points they look
+// at, the unit direction away from each, and the safety filter's constraints.
+struct ContactRanges {
+  double near2 = 0.0;           // squared distance: sensed neighbours closer than this are visited
+  double obstacle_query = 0.0;  // obstacle nearest points within this distance are visited
+  double contact_agent = 0.0;   // centre distance the filter keeps between two agents
+  double contact_obst = 0.0;    // centre-to-surface distance it keeps from an obstacle
+  double inv_dt = 0.0, vmax = 0.0;
+  bool safety = true;
+};
+
+// Farther than near / obstacle_query the safety bound exceeds v_max and cannot bind, and the point
+// lies outside r_avoid.
+inline ContactRanges contactRanges(const AgentParams& a, bool safety, double safety_gap) {
+  ContactRanges r;
+  r.contact_agent = 2.0 * a.body_radius + safety_gap;
+  r.contact_obst = a.body_radius + safety_gap;
+  r.vmax = a.v_max, r.inv_dt = 1.0 / a.dt, r.safety = safety;
+  const double near = std::max(a.r_avoid, safety ? r.contact_agent + 2.0 * a.v_max * a.dt : 0.0);
+  r.near2 = near * near;
+  r.obstacle_query = std::max(a.r_avoid, safety ? r.contact_obst + a.v_max * a.dt : 0.0);
+  return r;
+}
+
+// Visits agent i's neighbours j closer than sqrt(near2) as on_agent(dir, d, d2) and the obstacle
+// nearest points as on_obstacle(dir, signed distance), dir the unit vector away from the point
+// (toward the boundary when inside an obstacle), in list order; `constraints` ends with the safety
+// filter's constraints (both agents filter, so each may close half the gap per step; a convex
+// obstacle lies beyond the tangent at its nearest point).
+template <class OnAgent, class OnObstacle>
+void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::uint32_t> nb, const ContactRanges& r,
+                   std::vector<collision::NearestPoint>& obstacles, std::vector<SafetyConstraint>& constraints,
+                   OnAgent&& on_agent, OnObstacle&& on_obstacle) {
+  constexpr double kTiny = 1e-9;
+  const Vec2 p = view.position[i];
+  constraints.clear();
+  for (std::uint32_t j : nb) {
+    const Vec2 diff = p - view.position[j];
+    const double d2 = diff.squaredNorm();
+    if (d2 >= r.near2) continue;
+    const double d = std::sqrt(d2);
+    const Vec2 dir = d > kTiny ? diff / d : tieDirection(i, j);
+    on_agent(dir, d, d2);
+    if (r.safety) {
+      const double b = 0.5 * std::max(0.0, d - r.contact_agent) * r.inv_dt;
+      if (b < r.vmax) constraints.push_back({-dir, b});
+    }
+  }
+  if (!view.world) return;
+  view.world->nearestWithin(p, r.obstacle_query, obstacles);
+  for (const collision::NearestPoint& o : obstacles) {
+    const Vec2 diff = p - o.point;
+    const double dn = diff.norm();
+    Vec2 dir = dn > kTiny ? diff / dn : Vec2{1.0, 0.0};
+    if (o.distance < 0.0) dir = -dir;
+    on_obstacle(dir, o.distance);
+    if (r.safety) {
+      const double b = std::max(0.0, o.distance - r.contact_obst) * r.inv_dt;
+      if (b < r.vmax) constraints.push_back({-dir, b});
+    }
+  }
+}
 
 std::unique_ptr<Controller> makePaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a);
 std::unique_ptr<Controller> makeShapeAssemblyController(const Gains& g, const ShapeLayers& layers,

@@ -94,12 +94,8 @@ class PaperController final : public Controller {
       const float step_f = static_cast<float>(step);
       for (int c = 0; c < pitch; ++c) colx[c] = static_cast<float>(c - half) * step_f;
     }
-    const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
-    const double contact_obst = agents_.body_radius + safety_gap_;
-    const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
-    // Farther than this, the safety bound exceeds v_max and cannot bind.
-    const double near = std::max(ra, safety_ ? contact_agent + 2.0 * vmax * agents_.dt : 0.0), near2 = near * near;
-    const double obstacle_query = std::max(ra, safety_ ? contact_obst + vmax * agents_.dt : 0.0);
+    const ContactRanges contacts = contactRanges(agents_, safety_, safety_gap_);
+    const double vmax = agents_.v_max;
     const float* deltas = layers_.deltas().data();
     const int W = layers_.width(), H = layers_.height();
     const float ra_f = static_cast<float>(ra), ra2_f = ra_f * ra_f, inv_ra_f = 1.0f / ra_f;
@@ -200,41 +196,20 @@ class PaperController final : public Controller {
       // it equals the printed form whenever |sum| >= the largest single distance (e.g. one point).
       Vec2 num, dsum;
       double dmax = 0.0;
-      constraints.clear();
       auto point = [&](Vec2 diff, double d) {  // diff = p - P_k (unit direction * d), d = |p - P_k|
         num += diff * (ra - d);
         dsum += diff;
         dmax = std::max(dmax, d);
       };
       constexpr double kTiny = 1e-9;
-      for (std::uint32_t j : nb) {
-        const Vec2 diff = p - view.position[j];
-        const double d2 = diff.squaredNorm();
-        if (d2 >= near2) continue;
-        const double d = std::sqrt(d2);
-        const Vec2 dir = d > kTiny ? diff / d : tieDirection(i, j);
-        if (d2 < ra2) point(dir * std::max(d, kTiny), d);
-        if (safety_) {  // both agents filter: each may close half the gap per step
-          const double b = 0.5 * std::max(0.0, d - contact_agent) * inv_dt;
-          if (b < vmax) constraints.push_back({-dir, b});
-        }
-      }
-      if (view.world) {
-        view.world->nearestWithin(p, obstacle_query, obstacles);
-        for (const collision::NearestPoint& o : obstacles) {
-          const Vec2 diff = p - o.point;
-          const double dn = diff.norm();
-          // Inside an obstacle (signed distance < 0) the boundary point lies ahead: push toward it.
-          Vec2 dir = dn > kTiny ? diff / dn : Vec2{1.0, 0.0};
-          if (o.distance < 0.0) dir = -dir;
-          const double d = o.distance;  // signed; r_avoid - d > r_avoid inside
-          if (d < ra) point(dir * std::max(std::abs(d), kTiny), d);
-          if (safety_) {  // a convex obstacle lies beyond the tangent at its nearest point
-            const double b = std::max(0.0, d - contact_obst) * inv_dt;
-            if (b < vmax) constraints.push_back({-dir, b});
-          }
-        }
-      }
+      visitContacts(
+          view, i, nb, contacts, obstacles, constraints,
+          [&](Vec2 dir, double d, double d2) {
+            if (d2 < ra2) point(dir * std::max(d, kTiny), d);
+          },
+          [&](Vec2 dir, double d) {  // d signed: r_avoid - d > r_avoid inside
+            if (d < ra) point(dir * std::max(std::abs(d), kTiny), d);
+          });
       const double den = std::max(dsum.norm(), dmax);
       if (den > 0.0) v += num * (c3_ / den);
 

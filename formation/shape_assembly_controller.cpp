@@ -152,11 +152,8 @@ class ShapeAssemblyController final : public Controller {
     const double l = layers_.cellSide(), ra = agents_.r_avoid, ra2 = ra * ra;
     const double rw = window_.radius, rw2 = rw * rw;
     const int half = window_.half, pitch = window_.pitch(), stride = window_.stride;
-    const double vmax = agents_.v_max, inv_dt = 1.0 / agents_.dt;
-    const double contact_agent = 2.0 * agents_.body_radius + safety_gap_;
-    const double contact_obst = agents_.body_radius + safety_gap_;
-    const double near = std::max(ra, safety_ ? contact_agent + 2.0 * vmax * agents_.dt : 0.0), near2 = near * near;
-    const double obstacle_query = std::max(ra, safety_ ? contact_obst + vmax * agents_.dt : 0.0);
+    const ContactRanges contacts = contactRanges(agents_, safety_, safety_gap_);
+    const double vmax = agents_.v_max;
     const double inv_rw2 = 1.0 / rw2;
     const float* deltas = layers_.deltas().data();
     FrameCache frames;
@@ -236,34 +233,15 @@ class ShapeAssemblyController final : public Controller {
       // velocity alignment with all sensed neighbours.
       constexpr double kMinD = 1e-6;
       Vec2 rep, align;
-      constraints.clear();
-      for (std::uint32_t j : nb) {
-        const Vec2 diff = p - view.position[j];
-        align += view.velocity[j] - vi;
-        const double d2 = diff.squaredNorm();
-        if (d2 >= near2) continue;
-        const double d = std::sqrt(d2);
-        const Vec2 dir = d > 1e-9 ? diff / d : tieDirection(i, j);
-        if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);
-        if (safety_) {
-          const double b = 0.5 * std::max(0.0, d - contact_agent) * inv_dt;
-          if (b < vmax) constraints.push_back({-dir, b});
-        }
-      }
-      if (view.world) {
-        view.world->nearestWithin(p, obstacle_query, obstacles);
-        for (const collision::NearestPoint& o : obstacles) {
-          const Vec2 diff = p - o.point;
-          const double dn = diff.norm();
-          Vec2 dir = dn > 1e-9 ? diff / dn : Vec2{1.0, 0.0};
-          if (o.distance < 0.0) dir = -dir;  // inside: the boundary point is the way out
-          if (o.distance < ra) rep += dir * (ra / std::max(o.distance, kMinD) - 1.0);
-          if (safety_) {
-            const double b = std::max(0.0, o.distance - contact_obst) * inv_dt;
-            if (b < vmax) constraints.push_back({-dir, b});
-          }
-        }
-      }
+      for (std::uint32_t j : nb) align += view.velocity[j] - vi;
+      visitContacts(
+          view, i, nb, contacts, obstacles, constraints,
+          [&](Vec2 dir, double d, double d2) {
+            if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);
+          },
+          [&](Vec2 dir, double d) {
+            if (d < ra) rep += dir * (ra / std::max(d, kMinD) - 1.0);
+          });
       u += c_rep_ * rep;
       if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;
 
