@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "collision/box_cover.h"
 #include "collision/geometry2d.h"
 
 namespace swarmform::collision {
@@ -123,6 +124,9 @@ struct ObstacleWorld::Impl {
   mutable std::size_t built_count = 0;  // pieces in the tree at its last top-down build
   Bounds bbox;
   bool any = false;
+  // Exact "no candidate" pre-check in front of the tree, rebuilt by the first query after add().
+  mutable BoxCover cover;
+  mutable std::atomic<bool> cover_stale{true};
 
   void addPiece(Piece pc) {
     const std::size_t index = pieces.size();
@@ -164,6 +168,7 @@ struct ObstacleWorld::Impl {
       bbox.max_y = std::max(bbox.max_y, pc.box.max_y);
     }
     pieces.push_back(std::move(pc));
+    cover_stale.store(true, std::memory_order_release);
   }
 
   // Queries run concurrently; add() never overlaps them, so only queries race here, and the mutex
@@ -182,10 +187,23 @@ struct ObstacleWorld::Impl {
     dirty.store(false, std::memory_order_release);
   }
 
+  void ensureCover() const {
+    if (!cover_stale.load(std::memory_order_acquire)) return;
+    std::lock_guard<std::mutex> lock(rebuild_mutex);
+    if (!cover_stale.load(std::memory_order_relaxed)) return;
+    std::vector<Bounds> boxes;
+    boxes.reserve(pieces.size());
+    for (const Piece& pc : pieces) boxes.push_back(pc.box);
+    cover = BoxCover(boxes);
+    cover_stale.store(false, std::memory_order_release);
+  }
+
   // Calls f(piece) for every piece whose AABB overlaps [x0,x1]x[y0,y1]; f returns true to stop.
   template <typename F>
   void forEachCandidate(double x0, double y0, double x1, double y1, F&& f) const {
     if (pieces.empty()) return;
+    ensureCover();
+    if (!cover.mayOverlap(x0, y0, x1, y1)) return;  // no piece box overlaps the query box
     ensureBalanced();
     QueryObject& q = queryObject();
     q.setBox(x0, y0, x1, y1);
