@@ -1,7 +1,6 @@
 // swarmform score: the shape metrics of DESIGN §4.2 for positions from any source (a recorded run,
 // another simulator), as one JSON object.
 #include <CLI/CLI.hpp>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +13,7 @@
 
 #include "apps/commands.h"
 #include "collision/error.h"
+#include "collision/parse_number.h"
 #include "formation/shape_layers.h"
 #include "formation/shape_raster.h"
 #include "sim/metrics.h"
@@ -57,14 +57,6 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return out;
 }
 
-bool parseDouble(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(s.c_str(), &end);
-  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(v);
-}
-
 // Positions from a CSV with a header naming x and y (other columns ignored). With a `t` column,
 // only the rows at `time` (default: the last time in the file) are used, so trajectories.csv works.
 std::vector<Vec2> readPositions(const std::string& path, std::optional<double> time) {
@@ -104,16 +96,16 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
                        "at least " + std::to_string(need) + " like the header");
     }
     Row r{};
-    if (!parseDouble(f[static_cast<std::size_t>(cx)], r.p.x)) {
+    if (!collision::parseFiniteNumber(f[static_cast<std::size_t>(cx)], r.p.x)) {
       throw InputError(path, line_no, "x = '" + f[static_cast<std::size_t>(cx)] + "' is not a number",
                        "a finite real number");
     }
-    if (!parseDouble(f[static_cast<std::size_t>(cy)], r.p.y)) {
+    if (!collision::parseFiniteNumber(f[static_cast<std::size_t>(cy)], r.p.y)) {
       throw InputError(path, line_no, "y = '" + f[static_cast<std::size_t>(cy)] + "' is not a number",
                        "a finite real number");
     }
     r.t = 0.0;
-    if (ct >= 0 && !parseDouble(f[static_cast<std::size_t>(ct)], r.t)) {
+    if (ct >= 0 && !collision::parseFiniteNumber(f[static_cast<std::size_t>(ct)], r.t)) {
       throw InputError(path, line_no, "t = '" + f[static_cast<std::size_t>(ct)] + "' is not a number",
                        "a finite real number");
     }
@@ -143,7 +135,7 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
 int scoreCommand(const ScoreArgs& a) {
   const std::vector<std::string> c = splitCsv(a.center);
   Vec2 center;
-  if (c.size() != 2 || !parseDouble(c[0], center.x) || !parseDouble(c[1], center.y)) {
+  if (c.size() != 2 || !collision::parseFiniteNumber(c[0], center.x) || !collision::parseFiniteNumber(c[1], center.y)) {
     throw InputError("--center", 0, "'" + a.center + "' is not a point", "X,Y in metres, e.g. --center 40,40");
   }
   if (!(a.r_avoid > 0.0) || !(a.r_sense > 0.0)) {

@@ -1,14 +1,11 @@
 #include "collision/builder_util.h"
 
-#include <png.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -431,145 +428,8 @@ void rasterObstacles(const std::vector<std::uint8_t>& occ, int w, int h, double 
   }
 }
 
-namespace {
-
-GrayImage readPgm(const std::string& path, const std::string& data) {
-  std::size_t pos = 2;
-  auto token = [&]() -> std::string {
-    while (pos < data.size()) {
-      if (data[pos] == '#') {
-        while (pos < data.size() && data[pos] != '\n') ++pos;
-      } else if (std::isspace(static_cast<unsigned char>(data[pos]))) {
-        ++pos;
-      } else {
-        break;
-      }
-    }
-    std::string t;
-    while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos])) && data[pos] != '#')
-      t += data[pos++];
-    return t;
-  };
-  auto integer = [&](const char* what) {
-    const std::string t = token();
-    if (t.empty() || t.size() > 9 || !std::all_of(t.begin(), t.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
-      throw std::runtime_error(std::string("PGM header: bad ") + what + " '" + t + "'");
-    return std::stoi(t);
-  };
-  const bool binary = data[1] == '5';
-  const int w = integer("width"), h = integer("height"), maxval = integer("maxval");
-  if (w <= 0 || h <= 0) throw std::runtime_error("PGM has an empty size");
-  if (w > kMaxImageSide || h > kMaxImageSide)
-    throw std::runtime_error("image is " + std::to_string(w) + " x " + std::to_string(h) + " pixels (at most " +
-                             std::to_string(kMaxImageSide) + " per side)");
-  if (maxval <= 0 || maxval > 65535) throw std::runtime_error("PGM maxval out of range 1..65535");
-  GrayImage img;
-  img.width = w;
-  img.height = h;
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  img.pixels.resize(n);
-  auto scale = [&](long v) {
-    if (v < 0 || v > maxval) throw std::runtime_error("PGM pixel value out of range");
-    return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval);
-  };
-  if (binary) {
-    ++pos;  // the single whitespace after maxval
-    const std::size_t bpp = maxval < 256 ? 1 : 2;
-    if (data.size() < pos + n * bpp) throw std::runtime_error("PGM pixel data is truncated");
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto* b = reinterpret_cast<const unsigned char*>(data.data() + pos + i * bpp);
-      img.pixels[i] = scale(bpp == 1 ? b[0] : (b[0] << 8 | b[1]));
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::string t = token();
-      if (t.empty()) throw std::runtime_error("PGM pixel data is truncated");
-      char* end = nullptr;
-      const long v = std::strtol(t.c_str(), &end, 10);
-      if (*end != '\0') throw std::runtime_error("PGM pixel '" + t + "' is not a number");
-      img.pixels[i] = scale(v);
-    }
-  }
-  (void)path;
-  return img;
-}
-
-GrayImage readPng(const std::string& path, const std::string& head) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str()))
-    throw std::runtime_error(std::string("PNG does not decode: ") + png.message);
-  std::error_code ec;
-  const auto file_bytes = std::filesystem::file_size(path, ec);
-  if (!ec && head.size() >= 26 &&
-      pngTooSmallForHeader(file_bytes, static_cast<unsigned char>(head[24]), static_cast<unsigned char>(head[25]),
-                           png.width, png.height)) {
-    png_image_free(&png);
-    throw std::runtime_error("truncated PNG: " + std::to_string(png.width) + " x " + std::to_string(png.height) +
-                             " pixels in a " + std::to_string(file_bytes) + "-byte file");
-  }
-  if (png.width > static_cast<png_uint_32>(kMaxImageSide) || png.height > static_cast<png_uint_32>(kMaxImageSide)) {
-    png_image_free(&png);
-    throw std::runtime_error("image is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
-                             " pixels (at most " + std::to_string(kMaxImageSide) + " per side)");
-  }
-  GrayImage img;
-  img.width = static_cast<int>(png.width);
-  img.height = static_cast<int>(png.height);
-  img.pixels.resize(static_cast<std::size_t>(img.width) * img.height);
-  auto finish = [&](void* buffer) {
-    if (!png_image_finish_read(&png, nullptr, buffer, 0, nullptr)) {
-      const std::string msg = png.message;
-      png_image_free(&png);
-      throw std::runtime_error("PNG does not decode: " + msg);
-    }
-  };
-  if (png.format & PNG_FORMAT_FLAG_LINEAR) {
-    // 16-bit files: libpng treats them as linear; reading them as 8-bit sRGB would re-encode the
-    // values, so read 16-bit linear (alpha-premultiplied) and undo the premultiplication.
-    png.format = PNG_FORMAT_LINEAR_RGB_ALPHA;
-    std::vector<std::uint16_t> rgba(PNG_IMAGE_SIZE(png) / 2);
-    finish(rgba.data());
-    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
-      const double a = rgba[4 * i + 3];
-      const double mean = (static_cast<double>(rgba[4 * i]) + rgba[4 * i + 1] + rgba[4 * i + 2]) / 3.0;
-      img.pixels[i] = a > 0 ? static_cast<std::uint8_t>(std::lround(std::min(255.0, mean / a * 255.0))) : 255;
-    }
-  } else {
-    png.format = PNG_FORMAT_RGBA;
-    std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(png));
-    finish(rgba.data());
-    for (std::size_t i = 0; i < img.pixels.size(); ++i)
-      img.pixels[i] = static_cast<std::uint8_t>((rgba[4 * i] + rgba[4 * i + 1] + rgba[4 * i + 2] + 1) / 3);
-  }
-  return img;
-}
-
-}  // namespace
-
-bool pngTooSmallForHeader(std::size_t file_bytes, unsigned bit_depth, unsigned color_type, std::uint32_t width,
-                          std::uint32_t height) {
-  const unsigned channels = color_type == 2 ? 3 : color_type == 4 ? 2 : color_type == 6 ? 4 : 1;
-  const double row_bytes = 1.0 + std::ceil(static_cast<double>(width) * channels * bit_depth / 8.0);
-  const double raw = static_cast<double>(height) * row_bytes;
-  return raw > 1032.0 * static_cast<double>(file_bytes) + 1024.0;
-}
-
 GrayImage readGrayImage(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open the image file");
-  std::string head(26, '\0');  // signature + IHDR (size, bit depth, colour type)
-  in.read(head.data(), 26);
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.size() >= 2 && head[0] == 'P' && (head[1] == '2' || head[1] == '5')) {
-    in.clear();  // a file shorter than the 26 header bytes set eof/fail; rewinding needs them cleared
-    in.seekg(0);
-    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return readPgm(path, data);
-  }
-  if (head.size() >= 8 && static_cast<unsigned char>(head[0]) == 0x89 && head.substr(1, 3) == "PNG")
-    return readPng(path, head);
-  throw std::runtime_error("not a PGM (P2/P5) or PNG image");
+  return readImageFile(path, {GrayRule::kMeanRgb, AlphaRule::kIgnore});
 }
 
 }  // namespace swarmform::collision::build

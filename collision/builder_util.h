@@ -1,13 +1,14 @@
 #pragma once
 // Helpers shared by the geometry builders (internal to collision/): reading YAML keys with
 // "file:line" errors, resolving paths, splitting polygons into convex pieces, merging occupied
-// raster cells into rectangles, decoding PGM/PNG images.
+// raster cells into rectangles, reading occupancy images.
 #include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "collision/geometry_registry.h"
+#include "collision/image_decode.h"
 #include "collision/obstacle.h"
 #include "collision/vec2.h"
 
@@ -80,18 +81,12 @@ std::vector<CellRect> mergeCells(const std::vector<std::uint8_t>& occupied, int 
 void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution, Vec2 origin,
                      double yaw, const std::string& type, const std::string& name, std::vector<Obstacle>& out);
 
-// An 8-bit gray image (row 0 on top). For colour images value = mean of R, G, B (ROS map_server).
-struct GrayImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> pixels;
-};
-constexpr int kMaxImageSide = 20000;
-// True when a PNG of `file_bytes` bytes cannot hold the pixels its IHDR header (bit depth, colour
-// type, size) announces: deflate compresses at most ~1032:1, so such a file is truncated. Checking
-// this before allocating the pixel buffer stops "header bombs" (a 57-byte file claiming 20000^2).
-bool pngTooSmallForHeader(std::size_t file_bytes, unsigned bit_depth, unsigned color_type, std::uint32_t width,
-                          std::uint32_t height);
-// Reads P2/P5 PGM or PNG (by content). Throws std::runtime_error with a readable reason.
+// Occupancy images (collision/image_decode.h does the decoding).
+using collision::GrayImage;
+using collision::kMaxImageSide;
+using collision::pngTooSmallForHeader;
+// Reads a P2/P5 PGM or a PNG (by content) in the ROS map_server convention: gray = mean of R, G, B,
+// alpha ignored. Throws ImageDecodeError (a std::runtime_error) with a readable reason, no file name.
 GrayImage readGrayImage(const std::string& path);
 
 }  // namespace swarmform::collision::build

@@ -1,21 +1,15 @@
 // Shape rasters: image loading (PGM, PNG), polygon rasterisation, PGM writing.
 #include "formation/shape_raster.h"
 
-#include <png.h>
-
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "collision/builder_util.h"
 #include "collision/error.h"
+#include "collision/image_decode.h"
 
 namespace swarmform::formation {
 
@@ -23,161 +17,11 @@ using collision::InputError;
 
 namespace {
 
-constexpr long long kMaxSide = 20000;  // refuse larger images before allocating
-
-void checkSize(const std::string& path, long long w, long long h) {
-  if (w <= 0 || h <= 0)
-    throw InputError(path, 0, "image has zero size (" + std::to_string(w) + " x " + std::to_string(h) + ")",
-                     "width and height >= 1");
-  if (w > kMaxSide || h > kMaxSide)
-    throw InputError(path, 0, "image too large (" + std::to_string(w) + " x " + std::to_string(h) + ")",
-                     "at most 20000 x 20000 pixels");
-}
+constexpr long long kMaxSide = collision::kMaxImageSide;  // refuse larger rasters before allocating
 
 void requireBlack(const ShapeRaster& r, const std::string& path) {
   if (r.blackCount() == 0)
     throw InputError(path, 0, "shape has no black pixels", "at least one pixel darker than half the maximum");
-}
-
-// PGM header token reader: skips whitespace and '#' comments (to end of line).
-class PgmHeader {
- public:
-  PgmHeader(const std::string& data, const std::string& path) : d_(data), path_(path) {}
-  std::size_t pos = 2;  // after the magic
-
-  long long number(const char* what) {
-    for (;;) {
-      while (pos < d_.size() && std::isspace(static_cast<unsigned char>(d_[pos]))) ++pos;
-      if (pos < d_.size() && d_[pos] == '#') {
-        while (pos < d_.size() && d_[pos] != '\n' && d_[pos] != '\r') ++pos;
-        continue;
-      }
-      break;
-    }
-    if (pos >= d_.size()) throw InputError(path_, 0, std::string("truncated PGM header: missing ") + what);
-    if (!std::isdigit(static_cast<unsigned char>(d_[pos])))
-      throw InputError(path_, 0, std::string("malformed PGM header at ") + what, "a non-negative integer");
-    long long v = 0;
-    while (pos < d_.size() && std::isdigit(static_cast<unsigned char>(d_[pos]))) {
-      v = v * 10 + (d_[pos] - '0');
-      if (v > std::numeric_limits<int>::max())
-        throw InputError(path_, 0, std::string("PGM ") + what + " out of range", "a value below 2^31");
-      ++pos;
-    }
-    return v;
-  }
-
- private:
-  const std::string& d_;
-  const std::string& path_;
-};
-
-ShapeRaster loadPgm(const std::string& data, const std::string& path) {
-  const bool binary = data[1] == '5';
-  PgmHeader hdr(data, path);
-  const long long w = hdr.number("width");
-  const long long h = hdr.number("height");
-  checkSize(path, w, h);
-  const long long maxval = hdr.number("maxval");
-  if (maxval < 1 || maxval > 65535)
-    throw InputError(path, 0, "PGM maxval " + std::to_string(maxval) + " out of range", "1..65535");
-
-  ShapeRaster r;
-  r.width = static_cast<int>(w);
-  r.height = static_cast<int>(h);
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  // Black when value < maxval / 2, i.e. 2 * value < maxval (integer-exact).
-  if (binary) {
-    std::size_t pos = hdr.pos;
-    if (pos >= data.size() || !std::isspace(static_cast<unsigned char>(data[pos])))
-      throw InputError(path, 0, "truncated PGM: no pixel data");
-    ++pos;  // exactly one whitespace byte before the raster
-    const std::size_t bytes = maxval < 256 ? 1 : 2;
-    if (data.size() - pos < n * bytes)
-      throw InputError(
-          path, 0,
-          "truncated PGM: " + std::to_string((data.size() - pos) / bytes) + " of " + std::to_string(n) + " pixels",
-          std::to_string(w) + " x " + std::to_string(h) + " pixels");
-    r.black.resize(n);
-    const auto* p = reinterpret_cast<const unsigned char*>(data.data()) + pos;
-    for (std::size_t i = 0; i < n; ++i) {
-      const long long v = bytes == 1 ? p[i] : (static_cast<long long>(p[2 * i]) << 8) | p[2 * i + 1];
-      r.black[i] = 2 * v < maxval ? 1 : 0;
-    }
-  } else {
-    r.black.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      long long v = 0;
-      try {
-        v = hdr.number("pixel value");
-      } catch (const InputError&) {
-        if (hdr.pos >= data.size())
-          throw InputError(path, 0, "truncated PGM: " + std::to_string(i) + " of " + std::to_string(n) + " pixels",
-                           std::to_string(w) + " x " + std::to_string(h) + " pixels");
-        throw;
-      }
-      if (v > maxval)
-        throw InputError(path, 0, "PGM pixel value " + std::to_string(v) + " above maxval",
-                         "0.." + std::to_string(maxval));
-      r.black[i] = 2 * v < maxval ? 1 : 0;
-    }
-  }
-  return r;
-}
-
-// Deflate cannot compress better than 1032:1, so a PNG whose header promises more raw scanline bytes
-// than 1032 x its file size is truncated: refuse it before allocating the pixel buffer (a 57-byte file
-// claiming 20000 x 20000 pixels would otherwise allocate 800 MB first). IHDR is the first chunk
-// (libpng checked it): width, height at bytes 16..23, bit depth at 24, colour type at 25.
-void checkPngDataSize(const std::string& data, const std::string& path, unsigned w, unsigned h) {
-  if (data.size() < 26) return;
-  if (collision::build::pngTooSmallForHeader(data.size(), static_cast<unsigned char>(data[24]),
-                                             static_cast<unsigned char>(data[25]), w, h)) {
-    throw InputError(path, 0,
-                     "truncated PNG: " + std::to_string(w) + " x " + std::to_string(h) + " pixels in a " +
-                         std::to_string(data.size()) + "-byte file",
-                     "a complete PNG file");
-  }
-}
-
-ShapeRaster loadPng(const std::string& data, const std::string& path) {
-  // libpng's simplified API: expands palettes, strips 16-bit, converts colour to gray (luminance)
-  // and keeps alpha, whatever the file's colour type and bit depth.
-  png_image img;
-  std::memset(&img, 0, sizeof img);
-  img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&img, data.data(), data.size())) {
-    const std::string msg = img.message;
-    png_image_free(&img);
-    throw InputError(path, 0, "unreadable PNG: " + msg);
-  }
-  try {
-    checkSize(path, img.width, img.height);
-    checkPngDataSize(data, path, img.width, img.height);
-  } catch (...) {
-    png_image_free(&img);
-    throw;
-  }
-  img.format = PNG_FORMAT_GA;  // 8-bit gray + alpha, sRGB-encoded, not premultiplied
-  std::vector<png_byte> buf(PNG_IMAGE_SIZE(img));
-  if (!png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr)) {
-    const std::string msg = img.message;
-    png_image_free(&img);
-    throw InputError(path, 0, "unreadable PNG (truncated or corrupt): " + msg);
-  }
-  ShapeRaster r;
-  r.width = static_cast<int>(img.width);
-  r.height = static_cast<int>(img.height);
-  const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
-  r.black.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int g = buf[2 * i], a = buf[2 * i + 1];
-    // Composite over white: value = (g a + 255 (255 - a)) / 255; black when value < 255 / 2.
-    const int v255 = g * a + 255 * (255 - a);  // value * 255
-    r.black[i] = 2 * v255 < 255 * 255 ? 1 : 0;
-  }
-  png_image_free(&img);
-  return r;
 }
 
 }  // namespace
@@ -187,24 +31,19 @@ std::size_t ShapeRaster::blackCount() const {
 }
 
 ShapeRaster loadShapeImage(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "shape image not found", "an existing file");
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, 0, "shape image is a directory", "a PGM or PNG file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open shape image for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, 0, "error while reading shape image");
-
-  ShapeRaster r;
-  static const unsigned char kPngSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (data.size() >= 2 && data[0] == 'P' && (data[1] == '2' || data[1] == '5')) {
-    r = loadPgm(data, path);
-  } else if (data.size() >= 8 && std::memcmp(data.data(), kPngSig, 8) == 0) {
-    r = loadPng(data, path);
-  } else {
-    throw InputError(path, 0, data.empty() ? "shape image is empty" : "not an image", "a P2/P5 PGM or a PNG file");
+  collision::GrayImage img;
+  try {
+    img = collision::readImageFile(path, {collision::GrayRule::kLuminance, collision::AlphaRule::kOverWhite});
+  } catch (const collision::ImageDecodeError& e) {
+    throw InputError(path, 0, e.problem(), e.expected());
   }
+  ShapeRaster r;
+  r.width = img.width;
+  r.height = img.height;
+  r.black.resize(img.pixels.size());
+  // Black below half the maximum: gray < 127.5 (the decoder's rounding keeps this exact for any
+  // PGM maxval and for the alpha composite).
+  for (std::size_t i = 0; i < img.pixels.size(); ++i) r.black[i] = img.pixels[i] < 128 ? 1 : 0;
   requireBlack(r, path);
   return r;
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "collision/error.h"
+#include "collision/parse_number.h"
 
 namespace swarmform::planners {
 
@@ -52,11 +53,8 @@ long parseLong(const std::string& text, const std::string& file, int line, const
 }
 
 double parseDouble(const std::string& text, const std::string& file, int line, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-    throw InputError(file, line, what + " '" + text + "' is not a number");
+  double v = 0.0;
+  if (!collision::parseFiniteNumber(text, v)) throw InputError(file, line, what + " '" + text + "' is not a number");
   return v;
 }
 

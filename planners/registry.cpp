@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "collision/parse_number.h"
+
 namespace swarmform::planners {
 
 namespace {
@@ -20,16 +22,6 @@ std::string joined(const std::vector<std::string>& items, const char* sep = ", "
 }
 
 // Full-string numeric parses: "1.5x" or "" are errors, not 1.5 / 0.
-bool parseReal(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
-
 bool parseInt(const std::string& text, long& out) {
   if (text.empty()) return false;
   char* end = nullptr;
@@ -70,7 +62,7 @@ const std::string& Params::text(const std::string& name) const {
 
 double Params::real(const std::string& name) const {
   double v = 0.0;
-  if (!parseReal(text(name), v))
+  if (!collision::parseFiniteNumber(text(name), v))
     throw std::invalid_argument("planner parameter '" + name + "' = '" + text(name) + "' is not a real number");
   return v;
 }
@@ -146,7 +138,7 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
     switch (spec.kind) {
       case ParamKind::kReal: {
         double v = 0.0;
-        if (!parseReal(value, v)) throw std::invalid_argument(head + "is not a real number");
+        if (!collision::parseFiniteNumber(value, v)) throw std::invalid_argument(head + "is not a real number");
         if (v < spec.min || v > spec.max)
           throw std::invalid_argument(head + "is out of range [" + formatNumber(spec.min) + ", " +
                                       formatNumber(spec.max) + "]");

@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "collision/error.h"
+#include "collision/parse_number.h"
 
 namespace swarmform::sim {
 
@@ -25,16 +25,6 @@ std::string formatSeconds(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
-}
-
-bool parseDouble(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return false;
-  out = v;
-  return true;
 }
 
 bool parseUnsigned(const std::string& text, std::uint64_t& out) {
@@ -71,7 +61,8 @@ class Reader {
 
   double number(const YAML::Node& node, const std::string& key, double min, double max) const {
     double v = 0.0;
-    if (!parseDouble(scalar(node, key), v)) fail(node, "'" + key + "' = '" + node.Scalar() + "' is not a number");
+    if (!collision::parseFiniteNumber(scalar(node, key), v))
+      fail(node, "'" + key + "' = '" + node.Scalar() + "' is not a number");
     if (v < min || v > max)
       fail(node, "'" + key + "' = " + node.Scalar() + " is out of range",
            "a number in [" + formatSeconds(min) + ", " + formatSeconds(max) + "]");

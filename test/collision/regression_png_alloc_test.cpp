@@ -2,8 +2,8 @@
 // 20000-pixel side limit) makes the occupancy-image decoder (build::readGrayImage) allocate
 // 20000 * 20000 * 8 bytes = 3.2 GB before libpng reports the missing data (measured: std::bad_alloc
 // under `ulimit -v 1500000`). It must be refused from the header and the file size (deflate cannot
-// exceed 1032:1; formation/shape_raster.cpp checkPngDataSize does this for shapes).
-// Fixed in collision/builder_util.cpp (build::pngTooSmallForHeader, shared with the shape loader).
+// exceed 1032:1). Fixed in the one image decoder, collision/image_decode.cpp (pngTooSmallForHeader),
+// which the occupancy and the shape loaders share.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
