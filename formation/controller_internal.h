@@ -52,6 +52,7 @@ struct Window {
   int half = 0;       // box of side() rows x pitch() columns, a, b in [-half, half]
   double step = 1.0;  // stride * l
   double radius = 0;  // metres: cells whose centre lies within this distance of the agent
+  int extent = 0;     // cells use only a, b in [-extent, extent] (<= half: the box corners may be empty)
   struct Cell {
     int dc, dr;    // layer-cell offset
     int box;       // index (b + half) pitch + (a + half) into the scratch box
@@ -65,6 +66,7 @@ struct Window {
   static constexpr std::size_t kLanes = 8;
   std::vector<int> lin, box, dc, dr;
   std::vector<float> dx, dy, len;
+  std::vector<int> row_first, row_count;  // per box row: first cell index k and number of cells
 
   Window() = default;
   Window(double radius_m, double cell_side, int max_cells, int layer_width) : radius(radius_m) {
@@ -82,8 +84,15 @@ struct Window {
                          static_cast<float>(std::sqrt(dx * dx + dy * dy))});
       }
     for (const Cell& c : cells) {
+      extent = std::max(extent, std::max(std::abs(c.dc), std::abs(c.dr)) / stride);
       lin.push_back(c.lin), box.push_back(c.box), dc.push_back(c.dc), dr.push_back(c.dr);
       dx.push_back(c.dx), dy.push_back(c.dy), len.push_back(c.len);
+    }
+    // Per box row: the run of cells (listed row by row, columns ascending), for row-wise fills.
+    row_first.assign(static_cast<std::size_t>(side()), 0), row_count.assign(static_cast<std::size_t>(side()), 0);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const int r = cells[k].box / pitch();
+      if (row_count[r]++ == 0) row_first[r] = static_cast<int>(k);
     }
     while (lin.size() % kLanes) {
       lin.push_back(0), box.push_back(0), dc.push_back(0), dr.push_back(0);

@@ -74,16 +74,16 @@ class PaperController final : public Controller {
     thread_local std::vector<collision::NearestPoint> obstacles;
     thread_local std::vector<SafetyConstraint> constraints;
     thread_local std::vector<float> gather;
-    pher.resize(window_.boxSize());
+    pher.resize(window_.boxSize() + 4);   // slack for the row fill's last 4-float group
     float* const pher_box = pher.data();  // not re-read from the thread_local in the loops
     const std::size_t pher_size = pher.size();
-    gather.resize(window_.paddedSize());
+    gather.resize(window_.paddedSize() + 4);
     float* const dp = gather.data();
     const double ra = agents_.r_avoid, ra2 = ra * ra;
     const double win = window_.radius, win2 = win * win;
     const double reach = win + ra + layers_.cellSide();  // neighbours farther than this leave no pheromone in view
     const double step = window_.step;
-    const int half = window_.half, pitch = window_.pitch();
+    const int half = window_.half, pitch = window_.pitch(), extent = window_.extent;
     // Column centres (a - half) step in float, computed as the vector form did: the integer sum
     // (a - half) + lane is exact in float, so float(c - half) * step_f gives the same bits.
     thread_local std::vector<float> colx_buf, qx2_buf;
@@ -122,11 +122,12 @@ class PaperController final : public Controller {
             if (std::abs(dj.x) > reach || std::abs(dj.y) > reach) continue;
             // Neighbour relative to the own cell centre, in the layer frame.
             const Vec2 u = Vec2{frame.cos_h * dj.x + frame.sin_h * dj.y, -frame.sin_h * dj.x + frame.cos_h * dj.y} + e;
-            const int b0 = std::max(-half, iceil((-u.y - ra) / step));
-            const int b1 = std::min(half, ifloor((-u.y + ra) / step));
-            // Columns within r_avoid, widened to whole 4-float groups of the row (pitch is a multiple of 4).
-            const int c0 = (std::max(0, iceil((u.x - ra) / step) + half)) & ~3;
-            const int c1 = std::min(pitch, ifloor((u.x + ra) / step) + half + 1);
+            // Rows and columns within r_avoid and within the window's extent (box cells beyond it are
+            // never read), the columns widened to whole 4-float groups of the row (pitch % 4 == 0).
+            const int b0 = std::max(-extent, iceil((-u.y - ra) / step));
+            const int b1 = std::min(extent, ifloor((-u.y + ra) / step));
+            const int c0 = (std::max(half - extent, iceil((u.x - ra) / step) + half)) & ~3;
+            const int c1 = std::min(half + extent + 1, ifloor((u.x + ra) / step) + half + 1);
             if (b0 > b1 || c0 >= c1) continue;  // reaches no cell of the box (the loops would not run)
             // 4-float vectors; the pheromone max(0, 1 - |q - p_j| / r_avoid) is 0 wherever a cell is
             // farther than r_avoid, so the extra lanes add nothing.
@@ -169,7 +170,22 @@ class PaperController final : public Controller {
           const F4 w = keep4(one - d, qx * qx + qy * qy <= r2v);
           axv += w * qx, ayv += w * qy, awv += w * load4(wlen + k);
         };
-        if (fast) {
+        if (fast && window_.stride == 1 && window_.interior(cell.col + 3, cell.row, W, H)) {
+          // Whole window in the raster (3 columns to spare), cells contiguous along each row: fill
+          // delta' row by row with 4-float loads (the same float operations per cell as the scalar
+          // form), then accumulate with cell k in lane k mod 4 as everywhere else. A row's last group
+          // may run up to 3 cells past its run: into the next run's slots (rewritten next) or the
+          // padding, reading raster cells of the same row and box cells of the padded scratch.
+          const F4 lamv = splat4(lam);
+          const int *rfirst = window_.row_first.data(), *rcount = window_.row_count.data();
+          for (int r = 0; r < window_.side(); ++r) {
+            const int n = rcount[r], k0 = rfirst[r];
+            const float* drow = base + lin[k0];
+            const float* prow = pher_box + box[k0];
+            for (int t = 0; t < n; t += 4) store4(dp + k0 + t, min4(load4(drow + t) + lamv * load4(prow + t), one));
+          }
+          for (std::size_t k = 0; k < nc; k += 4) accumulate(k, load4(dp + k));
+        } else if (fast) {
           // Unchecked loads when the whole window lies in the raster, fused with the accumulation:
           // the same float operations per lane as the scalar min(1, delta + lam * pher).
           const F4 lamv = splat4(lam);
