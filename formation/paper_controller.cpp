@@ -90,6 +90,11 @@ class PaperController final : public Controller {
     colx_buf.resize(static_cast<std::size_t>(pitch)), qx2_buf.resize(static_cast<std::size_t>(pitch));
     float* const colx = colx_buf.data();
     float* const qx2 = qx2_buf.data();
+    // Row centres -b step of the box (the same double product the loop would form).
+    thread_local std::vector<double> rowy_buf;
+    rowy_buf.resize(static_cast<std::size_t>(window_.side()));
+    double* const rowy = rowy_buf.data();
+    for (int b = -window_.half; b <= window_.half; ++b) rowy[b + window_.half] = -b * window_.step;
     {
       const float step_f = static_cast<float>(step);
       for (int c = 0; c < pitch; ++c) colx[c] = static_cast<float>(c - half) * step_f;
@@ -137,15 +142,21 @@ class PaperController final : public Controller {
               const F4 qx = load4(colx + a) - ux;
               store4(qx2 + a, qx * qx);
             }
-            float* row = pher_box + static_cast<std::ptrdiff_t>(b0 + half) * pitch;
+            float* row = pher_box + static_cast<std::ptrdiff_t>(b0 + half) * pitch + c0;
+            const float* q2 = qx2 + c0;
+            const int groups = (c1 - c0 + 3) >> 2;  // 2 or 3 at the paper's sizes: unrolled below
+            auto stamp = [&](int g, F4 qy2v) {
+              const F4 v = one - sqrt4(load4(q2 + 4 * g) + qy2v) * inv;
+              store4(row + 4 * g, load4(row + 4 * g) + positivePart4(v));
+            };
             for (int b = b0; b <= b1; ++b, row += pitch) {
-              const float qy = static_cast<float>(-b * step - u.y), qy2v1 = qy * qy;
+              const float qy = static_cast<float>(rowy[b + half] - u.y), qy2v1 = qy * qy;
               if (qy2v1 >= ra2_f) continue;
               const F4 qy2v = splat4(qy2v1);
-              for (int a = c0; a < c1; a += 4) {
-                const F4 v = one - sqrt4(load4(qx2 + a) + qy2v) * inv;
-                store4(row + a, load4(row + a) + positivePart4(v));
-              }
+              stamp(0, qy2v);
+              if (groups > 1) stamp(1, qy2v);
+              if (groups > 2) stamp(2, qy2v);
+              for (int g = 3; g < groups; ++g) stamp(g, qy2v);
             }
           }
         }
