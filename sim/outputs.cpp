@@ -1,11 +1,14 @@
 #include "sim/outputs.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <system_error>
 
 #include "formation/shape_layers.h"
 #include "sim/figures.h"
@@ -14,22 +17,32 @@ namespace swarmform::sim {
 
 namespace {
 
+// printf("%.*f") in the C locale (std::to_chars is specified to give exactly its characters), without
+// stdio's per-call overhead: the CSV writers format millions of numbers.
 void appendFixed(std::string& out, double v, int decimals) {
-  char buf[64];
   if (!std::isfinite(v)) {
     out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
     return;
   }
-  int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  if (len > 0 && buf[0] == '-') {  // "-0.000000" -> "0.000000"
+  char small[64];
+  std::string large;  // |v| >= 1e40 or so (never in practice: the map is bounded)
+  char* first = small;
+  auto res = std::to_chars(small, small + sizeof small, v, std::chars_format::fixed, decimals);
+  if (res.ec != std::errc()) {
+    large.resize(400 + static_cast<std::size_t>(std::max(decimals, 0)));
+    first = large.data();
+    res = std::to_chars(first, first + large.size(), v, std::chars_format::fixed, decimals);
+  }
+  const auto len = static_cast<std::size_t>(res.ptr - first);
+  if (len > 0 && first[0] == '-') {  // "-0.000000" -> "0.000000"
     bool zero = true;
-    for (int i = 1; i < len; ++i) zero = zero && (buf[i] == '0' || buf[i] == '.');
+    for (std::size_t i = 1; i < len; ++i) zero = zero && (first[i] == '0' || first[i] == '.');
     if (zero) {
-      out.append(buf + 1, static_cast<std::size_t>(len - 1));
+      out.append(first + 1, len - 1);
       return;
     }
   }
-  out.append(buf, static_cast<std::size_t>(len));
+  out.append(first, len);
 }
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
