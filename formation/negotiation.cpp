@@ -90,6 +90,35 @@ void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double ep
     if (informed[i]) out[i] += gain * (reference - out[i]);
 }
 
+void negotiationStepPair(std::span<const Vec2> x, std::span<const Vec2> y, const Neighbours& graph, double eps,
+                         std::span<const std::uint8_t> informed, Vec2 reference_x, Vec2 reference_y, double gain,
+                         std::span<Vec2> out_x, std::span<Vec2> out_y, std::size_t begin, std::size_t end) {
+  checkInformed(x.size(), informed, gain);
+  checkSizes("negotiationStepPair", x, graph, out_x);
+  checkSizes("negotiationStepPair", y, graph, out_y);
+  checkEps("negotiationStepPair", eps);
+  if (static_cast<const void*>(x.data()) == static_cast<const void*>(out_y.data()) ||
+      static_cast<const void*>(y.data()) == static_cast<const void*>(out_x.data()))
+    throw std::invalid_argument("negotiationStepPair: an output must not alias an input");
+  // The operations of consensusStep and negotiationStep per agent and field, in the same order.
+  end = std::min(end, x.size());
+  for (std::size_t i = begin; i < end; ++i) {
+    Vec2 sx, sy;
+    const Vec2 xi = x[i], yi = y[i];
+    for (std::uint32_t j : graph.of(i)) {
+      sx += xi - x[j];
+      sy += yi - y[j];
+    }
+    Vec2 ox = xi - eps * sx, oy = yi - eps * sy;
+    if (informed[i]) {
+      ox += gain * (reference_x - ox);
+      oy += gain * (reference_y - oy);
+    }
+    out_x[i] = ox;
+    out_y[i] = oy;
+  }
+}
+
 void negotiationStepAngle(std::span<const double> x, const Neighbours& graph, double eps,
                           std::span<const std::uint8_t> informed, double reference, double gain,
                           std::span<double> out) {

@@ -42,6 +42,15 @@ double wrapAngle(double a);
 void negotiationStep(std::span<const Vec2> x, const Neighbours& graph, double eps,
                      std::span<const std::uint8_t> informed, Vec2 reference, double gain, std::span<Vec2> out);
 
+// Two negotiationStep()s over the same graph in one pass (the position and velocity estimates):
+// exactly the results of negotiationStep(x, ..., reference_x, ..., out_x) and of the same for y.
+// Only agents [begin, end) are written (each depends on the inputs only), so disjoint ranges can run
+// on different threads.
+void negotiationStepPair(std::span<const Vec2> x, std::span<const Vec2> y, const Neighbours& graph, double eps,
+                         std::span<const std::uint8_t> informed, Vec2 reference_x, Vec2 reference_y, double gain,
+                         std::span<Vec2> out_x, std::span<Vec2> out_y, std::size_t begin = 0,
+                         std::size_t end = static_cast<std::size_t>(-1));
+
 // Scalar version of negotiationStep (the heading, with wrapped differences as consensusStepAngle:
 // the pull toward the reference also takes the short way round).
 void negotiationStepAngle(std::span<const double> x, const Neighbours& graph, double eps,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "collision/world.h"
 
@@ -30,45 +31,110 @@ formation::Pose meanPose(std::span<const formation::Pose> poses) {
 
 ShapeScorer::ShapeScorer(const formation::ShapeLayers& layers, double r_avoid) : layers_(&layers) {
   half_ = static_cast<int>(std::floor(r_avoid / layers.cellSide()));
-  stamp_.assign(static_cast<std::size_t>(layers.width()) * layers.height(), 0);
+  // delta is stored as float; the first gray ring is exactly 1/K up to float rounding.
+  enter_limit_ = 1.0 / layers.levels() + 1e-6;
+  count_.assign(static_cast<std::size_t>(layers.width()) * layers.height(), 0);
+}
+
+namespace {
+
+// Adds kSign (+1 / -1) to the count of every black cell of the square of half-width `half` around
+// (row, col), clipped to the w x h raster, that is not also in the square around (keep_row, keep_col)
+// (keep_row < 0: no such square); `marked` follows the black cells whose count leaves / reaches 0.
+template <int kSign>
+void stampSquare(std::uint32_t* count, const std::uint8_t* black, int w, int h, int half, int row, int col,
+                 int keep_row, int keep_col, std::size_t& marked) {
+  const int r0 = std::max(0, row - half), r1 = std::min(h - 1, row + half);
+  const int c0 = std::max(0, col - half), c1 = std::min(w - 1, col + half);
+  int kr0 = keep_row - half, kr1 = keep_row + half;
+  if (keep_row < 0) kr0 = kr1 = -1;  // rows are >= 0: no row is kept
+  const int kc0 = keep_col - half, kc1 = keep_col + half;
+  std::size_t m = marked;
+  auto run = [&](std::size_t base, int a, int b) {
+    for (int c = a; c <= b; ++c) {
+      const std::size_t k = base + static_cast<std::size_t>(c);
+      const std::uint32_t is_black = black[k] != 0;  // white cells are never counted
+      if constexpr (kSign > 0) {
+        const std::uint32_t before = count[k];
+        count[k] = before + is_black;
+        m += (before == 0) & is_black;
+      } else {
+        const std::uint32_t after = count[k] - is_black;
+        count[k] = after;
+        m -= (after == 0) & is_black;
+      }
+    }
+  };
+  auto rows = [&](int a, int b, int ca, int cb) {
+    if (ca > cb) return;
+    for (int r = a; r <= b; ++r) run(static_cast<std::size_t>(r) * static_cast<std::size_t>(w), ca, cb);
+  };
+  // Rows outside the kept square: the whole row span; rows inside: the columns left and right of it.
+  const int kin0 = std::max(r0, kr0), kin1 = std::min(r1, kr1);
+  if (kin0 > kin1) {
+    rows(r0, r1, c0, c1);
+  } else {
+    rows(r0, kin0 - 1, c0, c1);
+    rows(kin0, kin1, c0, std::min(c1, kc0 - 1));
+    rows(kin0, kin1, std::max(c0, kc1 + 1), c1);
+    rows(kin1 + 1, r1, c0, c1);
+  }
+  marked = m;
+}
+
+}  // namespace
+
+std::size_t ShapeScorer::update(const formation::LayerFrame& frame, std::span<const Vec2> positions) {
+  const std::size_t n = positions.size();
+  if (row_.size() != n) {  // a different swarm: start from nothing marked
+    std::fill(count_.begin(), count_.end(), 0);
+    marked_ = 0;
+    row_.assign(n, -1);
+    col_.assign(n, -1);
+  }
+  const int w = layers_->width(), h = layers_->height();
+  const std::uint8_t* const black = layers_->padded().black.data();
+  const float* const delta = layers_->deltas().data();
+  std::uint32_t* const count = count_.data();
+  std::size_t in = 0, marked = marked_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const formation::CellIndex c = layers_->cellOf(frame, positions[i]);
+    const int row = c.inside ? c.row : -1, col = c.inside ? c.col : -1;
+    if (c.inside && delta[static_cast<std::size_t>(row) * static_cast<std::size_t>(w) + col] <= enter_limit_) ++in;
+    const int old_row = row_[i], old_col = col_[i];
+    if (row == old_row && col == old_col) continue;
+    // Only the cells of the old square not in the new one, and the reverse, change.
+    if (old_row >= 0) stampSquare<-1>(count, black, w, h, half_, old_row, old_col, row, col, marked);
+    if (row >= 0) stampSquare<+1>(count, black, w, h, half_, row, col, old_row, old_col, marked);
+    row_[i] = row;
+    col_[i] = col;
+  }
+  marked_ = marked;
+  return in;
 }
 
 double ShapeScorer::coverage(const formation::Pose& pose, std::span<const Vec2> positions) {
   const std::size_t black = layers_->blackCount();
   if (black == 0) return 0.0;
-  if (++gen_ == 0) {  // wrapped: clear once every 2^32 calls
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    gen_ = 1;
-  }
-  const int w = layers_->width(), h = layers_->height();
-  const formation::LayerFrame frame(pose);  // cos/sin once, not per agent
-  std::size_t marked = 0;
-  for (const Vec2& p : positions) {
-    const formation::CellIndex c = layers_->cellOf(frame, p);
-    if (!c.inside) continue;
-    const int r0 = std::max(0, c.row - half_), r1 = std::min(h - 1, c.row + half_);
-    const int c0 = std::max(0, c.col - half_), c1 = std::min(w - 1, c.col + half_);
-    for (int r = r0; r <= r1; ++r) {
-      std::uint32_t* row = stamp_.data() + static_cast<std::size_t>(r) * w;
-      for (int col = c0; col <= c1; ++col) {
-        if (row[col] == gen_) continue;
-        row[col] = gen_;
-        if (layers_->isBlack(col, r)) ++marked;
-      }
-    }
-  }
-  return static_cast<double>(marked) / static_cast<double>(black);
+  update(formation::LayerFrame(pose), positions);
+  return static_cast<double>(marked_) / static_cast<double>(black);
+}
+
+void ShapeScorer::score(const formation::Pose& pose, std::span<const Vec2> positions, double& coverage,
+                        double& entering) {
+  const std::size_t in = update(formation::LayerFrame(pose), positions);
+  const std::size_t black = layers_->blackCount();
+  coverage = black == 0 ? 0.0 : static_cast<double>(marked_) / static_cast<double>(black);
+  entering = positions.empty() ? 0.0 : static_cast<double>(in) / static_cast<double>(positions.size());
 }
 
 double ShapeScorer::entering(const formation::Pose& pose, std::span<const Vec2> positions) const {
   if (positions.empty()) return 0.0;
-  // delta is stored as float; the first gray ring is exactly 1/K up to float rounding.
-  const double limit = 1.0 / layers_->levels() + 1e-6;
   const formation::LayerFrame frame(pose);
   std::size_t in = 0;
   for (const Vec2& p : positions) {
     const formation::CellIndex c = layers_->cellOf(frame, p);
-    if (c.inside && layers_->delta(c.col, c.row) <= limit) ++in;
+    if (c.inside && layers_->delta(c.col, c.row) <= enter_limit_) ++in;
   }
   return static_cast<double>(in) / static_cast<double>(positions.size());
 }
@@ -86,16 +152,26 @@ double uniformity(std::span<const Vec2> positions, const formation::Neighbours& 
   const double r2 = r_sense * r_sense;
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    double best = r2;
-    bool any = false;
-    for (const std::uint32_t j : sensed.of(i)) {
-      const double d2 = (positions[j] - positions[i]).squaredNorm();
-      if (d2 <= r2 && (!any || d2 < best)) {
-        best = d2;
-        any = true;
-      }
-    }
-    d[i] = any ? std::sqrt(best) : r_sense;
+    // The smallest d2 <= r2 is the smallest d2 when that is <= r2 (min is exact, no NaN here).
+    double best = std::numeric_limits<double>::infinity();
+    for (const std::uint32_t j : sensed.of(i)) best = std::min(best, (positions[j] - positions[i]).squaredNorm());
+    d[i] = best <= r2 ? std::sqrt(best) : r_sense;
+    sum += d[i];
+  }
+  const double mean = sum / static_cast<double>(n);
+  double u = 0.0;
+  for (std::size_t i = 0; i < n; ++i) u += (d[i] - mean) * (d[i] - mean);
+  return u;
+}
+
+double uniformityFromNearest(std::span<const double> nearest_d2, double r_sense, std::vector<double>& d) {
+  const std::size_t n = nearest_d2.size();
+  if (n == 0) return 0.0;
+  d.resize(n);
+  const double r2 = r_sense * r_sense;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i] = nearest_d2[i] <= r2 ? std::sqrt(nearest_d2[i]) : r_sense;
     sum += d[i];
   }
   const double mean = sum / static_cast<double>(n);
@@ -133,15 +209,25 @@ void SafetyMonitor::update(std::span<const Vec2> positions, const formation::Nei
   const std::size_t n = positions.size();
   const double contact2 = 4.0 * body_radius_ * body_radius_;
   next_pairs_.clear();
-  double min_d2 = std::numeric_limits<double>::infinity();
+  nearest_.assign(n, std::numeric_limits<double>::infinity());
+  double* const nearest = nearest_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    for (const std::uint32_t j : sensed.of(i)) {
-      if (j <= i) continue;
-      const double d2 = (positions[j] - positions[i]).squaredNorm();
-      min_d2 = std::min(min_d2, d2);
-      if (d2 < contact2) next_pairs_.push_back((static_cast<std::uint64_t>(i) << 32) | j);
+    const std::span<const std::uint32_t> list = sensed.of(i);
+    // Lists are ascending: the pairs i < j are the tail after the last j <= i.
+    const std::uint32_t* j = list.data() + list.size();
+    while (j != list.data() && j[-1] > i) --j;
+    const Vec2 p = positions[i];
+    double best = nearest[i];
+    for (; j != list.data() + list.size(); ++j) {
+      const double d2 = (positions[*j] - p).squaredNorm();
+      best = std::min(best, d2);
+      nearest[*j] = std::min(nearest[*j], d2);
+      if (d2 < contact2) next_pairs_.push_back((static_cast<std::uint64_t>(i) << 32) | *j);
     }
+    nearest[i] = best;
   }
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) min_d2 = std::min(min_d2, nearest[i]);
   // Lists are ascending per agent and i ascends, so next_pairs_ is already sorted.
   agent_events_ += newKeys(pairs_, next_pairs_);
   pairs_.swap(next_pairs_);

@@ -31,25 +31,37 @@ using collision::Vec2;
 // When every pose is the same, that pose exactly (no rounding drift).
 formation::Pose meanPose(std::span<const formation::Pose> poses);
 
-// Reusable scratch for coverage (a stamp per raster cell, so nothing is cleared per call).
+// Coverage and entering of a swarm. Keeps, per raster cell, how many agents' squares cover it and,
+// per agent, the cell it was in at the last call, so a call only updates the agents whose cell
+// changed (most agents stay in their cell for several steps): the counts are integers, so the
+// values are exactly those of a recount from scratch, for any sequence of poses and positions.
 class ShapeScorer {
  public:
   ShapeScorer(const formation::ShapeLayers& layers, double r_avoid);
   double coverage(const formation::Pose& pose, std::span<const Vec2> positions);
   double entering(const formation::Pose& pose, std::span<const Vec2> positions) const;
+  // Both at once (one cell lookup per agent); the same values as coverage() and entering().
+  void score(const formation::Pose& pose, std::span<const Vec2> positions, double& coverage, double& entering);
   int markHalfWidth() const { return half_; }  // floor(r_avoid / l)
 
  private:
+  std::size_t update(const formation::LayerFrame& frame, std::span<const Vec2> positions);  // -> entering count
+
   const formation::ShapeLayers* layers_;
   int half_ = 0;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t gen_ = 0;
+  double enter_limit_ = 0.0;
+  std::vector<std::uint32_t> count_;     // per raster cell (black cells only): squares covering it
+  std::vector<std::int32_t> row_, col_;  // per agent: its cell at the last call (row -1: outside the raster)
+  std::size_t marked_ = 0;               // black cells with count > 0
 };
 
 double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense);
 // The same with a caller-owned buffer for the d_i (no allocation once it has grown).
 double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
                   std::vector<double>& scratch);
+// uniformity from each agent's smallest squared neighbour distance (+inf or > r_sense^2: none), e.g.
+// SafetyMonitor::nearestSquared(); `d` is scratch.
+double uniformityFromNearest(std::span<const double> nearest_d2, double r_sense, std::vector<double>& d);
 double polarisation(std::span<const Vec2> velocities);
 
 // Contacts and clearances over a run. A collision is an overlap EVENT: a pair of agents whose
@@ -65,6 +77,12 @@ class SafetyMonitor {
   // One state. `sensed` lists neighbours within r_sense (>= 2 body_radius) of `positions`.
   // minSeparation is taken over sensed pairs, so it is capped at r_sense (documented).
   void update(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense);
+
+  // Per agent, at the last update: the smallest squared distance to a sensed neighbour (over the
+  // pairs i < j of `sensed`, counted for both agents), +inf without one. For a symmetric graph (the
+  // spatial index's) this is the minimum over each agent's own list, so
+  // uniformityFromNearest(nearestSquared(), r) == uniformity(positions, sensed, r) exactly.
+  const std::vector<double>& nearestSquared() const { return nearest_; }
 
   std::size_t collisions() const { return agent_events_ + obstacle_events_; }
   std::size_t agentCollisions() const { return agent_events_; }
@@ -82,6 +100,7 @@ class SafetyMonitor {
   std::vector<std::uint64_t> hits_, next_hits_;    // (agent << 32 | obstacle), sorted
   std::vector<double> lower_bound_;                // per agent: a lower bound on its obstacle clearance
   std::vector<Vec2> last_;                         // positions at the last update (to shrink the bounds)
+  std::vector<double> nearest_;                    // per agent: min squared distance to a sensed neighbour
   std::size_t agent_events_ = 0, obstacle_events_ = 0, max_simultaneous_ = 0;
   double min_sep_run_ = std::numeric_limits<double>::infinity();
   double min_sep_last_ = std::numeric_limits<double>::infinity();

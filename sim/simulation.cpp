@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -166,82 +165,108 @@ std::string resolvedPlacement(const Scenario& s) {
   return s.controller == "shape_assembly" ? "travel" : "goal";
 }
 
-// A fixed set of worker threads; run() splits [0, n) into T contiguous ranges and blocks until done.
+// A fixed set of worker threads; run() splits [0, n) into contiguous chunks and returns when all are
+// done. Which thread computes a chunk never changes a result (each agent's command depends only on
+// the snapshot), so any thread count gives the same bits.
+// - Fewer than kMinParallel agents run inline on the calling thread: a hand-off costs more than it
+//   saves (the paper scenario's 30 agents took 78 ms on 2 threads vs 34 ms on 1 with a
+//   condition-variable wake-up per step).
+// - Chunks are claimed from one atomic ticket by every thread, the caller included: a worker that
+//   is descheduled (the cores are shared) or still waking up simply claims nothing, so 2 threads
+//   are not held up by a slow one beyond the chunk it is already computing.
+// - A waiting thread spins briefly (in a run the next step comes within microseconds) before it
+//   blocks in std::atomic::wait (a futex), so an idle pool costs no CPU.
 struct Simulation::Pool {
+  // Below this many agents the split does not pay (sim_step_bench BM_PaperRun, N = 30 split into
+  // chunks of 8 on 2 threads: at best 5% faster on an idle machine while a second core spins, and
+  // several times slower when another process holds that core); N = 300 gains 1.4-1.8x.
+  static constexpr std::size_t kMinParallel = 128;
+  static constexpr std::size_t kMinChunk = 32;  // agents per claim
+  static constexpr int kSpins = 4000;           // ~0.1 ms of pause instructions before blocking
+
   explicit Pool(int threads) : count(std::max(1, threads)) {
-    for (int k = 1; k < count; ++k) workers.emplace_back([this, k] { loop(k); });
+    for (int k = 1; k < count; ++k) workers.emplace_back([this] { loop(); });
   }
   ~Pool() {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      stop = true;
-      ++generation;
-    }
-    wake.notify_all();
+    stop.store(true, std::memory_order_relaxed);
+    generation.fetch_add(1, std::memory_order_release);
+    generation.notify_all();
     for (std::thread& t : workers) t.join();
   }
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
   void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& f) {
-    if (count == 1 || n < 2) {
+    if (count == 1 || n < kMinParallel || n >= (std::size_t{1} << 31)) {
       f(0, n);
       return;
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      job = &f;
-      total = n;
-      pending = count - 1;
-      error = nullptr;
-      ++generation;
-    }
-    wake.notify_all();
-    std::exception_ptr mine;
-    try {
-      f(0, chunkEnd(0));
-    } catch (...) {
-      mine = std::current_exception();
-    }
-    std::unique_lock<std::mutex> lock(mutex);
-    done.wait(lock, [this] { return pending == 0; });
+    job = &f;
+    total = n;
+    chunk = std::max(kMinChunk, (n + 4 * static_cast<std::size_t>(count) - 1) / (4 * static_cast<std::size_t>(count)));
+    chunks = static_cast<std::uint32_t>((n + chunk - 1) / chunk);
+    error = nullptr;
+    done.store(0, std::memory_order_relaxed);
+    ticket.store(static_cast<std::uint64_t>(chunks) << 32, std::memory_order_release);
+    generation.fetch_add(1, std::memory_order_release);
+    generation.notify_all();
+    work();
+    for (int k = 0; k < kSpins && done.load(std::memory_order_acquire) != chunks; ++k) pause();
+    for (std::uint32_t d = done.load(std::memory_order_acquire); d != chunks; d = done.load(std::memory_order_acquire))
+      done.wait(d, std::memory_order_acquire);
     job = nullptr;
-    if (mine) std::rethrow_exception(mine);
     if (error) std::rethrow_exception(error);
   }
-  std::size_t chunkBegin(int k) const { return total * static_cast<std::size_t>(k) / static_cast<std::size_t>(count); }
-  std::size_t chunkEnd(int k) const { return chunkBegin(k + 1); }
-  void loop(int k) {
-    std::uint64_t seen = 0;
+  // Claims and computes chunks until none is left. The ticket holds (chunks << 32 | next): a thread
+  // reads the job only after claiming a chunk, and run() cannot start the next job before that chunk
+  // is done, so a late thread never sees a half-written job.
+  void work() {
     for (;;) {
-      const std::function<void(std::size_t, std::size_t)>* f = nullptr;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        wake.wait(lock, [&] { return generation != seen; });
-        seen = generation;
-        if (stop) return;
-        f = job;
-      }
-      std::exception_ptr err;
+      std::uint64_t t = ticket.load(std::memory_order_acquire);
+      do {
+        if ((t & 0xffffffffu) >= (t >> 32)) return;
+      } while (!ticket.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel, std::memory_order_acquire));
+      const std::size_t b = static_cast<std::size_t>(t & 0xffffffffu) * chunk;
+      const std::size_t e = std::min(total, b + chunk);
       try {
-        (*f)(chunkBegin(k), chunkEnd(k));
+        (*job)(b, e);
       } catch (...) {
-        err = std::current_exception();
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
       }
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (err && !error) error = err;
-        if (--pending == 0) done.notify_one();
+      if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(t >> 32)) done.notify_one();
+    }
+  }
+  void loop() {
+    std::uint32_t seen = 0;
+    for (;;) {
+      std::uint32_t g = generation.load(std::memory_order_acquire);
+      for (int s = 0; s < kSpins && g == seen; ++s) {
+        pause();
+        g = generation.load(std::memory_order_acquire);
       }
+      while (g == seen) {
+        generation.wait(seen, std::memory_order_acquire);
+        g = generation.load(std::memory_order_acquire);
+      }
+      seen = g;
+      if (stop.load(std::memory_order_relaxed)) return;
+      work();
     }
   }
 
   int count;
   std::vector<std::thread> workers;
-  std::mutex mutex;
-  std::condition_variable wake, done;
+  // The job: written by run() before the ticket is published, read only by a thread holding a chunk.
   const std::function<void(std::size_t, std::size_t)>* job = nullptr;
-  std::size_t total = 0;
-  int pending = 0;
-  std::uint64_t generation = 0;
-  bool stop = false;
+  std::size_t total = 0, chunk = 1;
+  std::uint32_t chunks = 0;
+  std::atomic<std::uint64_t> ticket{0};
+  std::atomic<std::uint32_t> done{0}, generation{0};
+  std::atomic<bool> stop{false};
+  std::mutex error_mutex;
   std::exception_ptr error;
 };
 
@@ -347,9 +372,18 @@ void Simulation::advance() {
   // uninformed agent that loses its neighbours would keep a frozen estimate).
   const double eps = formation::consensusStepSize(nb_, s.reference.consensus_fraction);
   const double gain = s.reference.informed_gain;
-  formation::negotiationStep(est_, nb_, eps, informed_, referencePosition(), gain, est_next_);
-  formation::negotiationStep(west_, nb_, eps, informed_, referenceVelocity(), gain, west_next_);
-  for (std::size_t i = 0; i < n; ++i) est_next_[i] += west_[i] * dt_;
+  // Per agent (its estimates, then its carrot from the new position estimate), on the pool: each
+  // agent reads only the old estimates, so the ranges are independent.
+  const Vec2 ref_pos = referencePosition(), ref_vel = referenceVelocity();
+  const std::function<void(std::size_t, std::size_t)> negotiate = [&](std::size_t b, std::size_t e) {
+    formation::negotiationStepPair(est_, west_, nb_, eps, informed_, ref_pos, ref_vel, gain, est_next_, west_next_, b,
+                                   e);
+    for (std::size_t i = b; i < e; ++i) {
+      est_next_[i] += west_[i] * dt_;
+      target_[i] = carrot(path_, est_next_[i], lookahead_);
+    }
+  };
+  pool_->run(n, negotiate);
   est_.swap(est_next_);
   west_.swap(west_next_);
   if (travel_) {
@@ -357,7 +391,6 @@ void Simulation::advance() {
     head_.swap(head_next_);
   }
   refreshLayerPoses();
-  for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
 
   // Phase 1: every command from this snapshot. Phase 2: integrate.
   computeAll();
@@ -372,9 +405,10 @@ void Simulation::advance() {
 StateMetrics Simulation::evaluate() {
   StateMetrics m;
   const formation::Pose pose = formationPose();
-  m.coverage = scorer_->coverage(pose, pos_);
-  m.entering = scorer_->entering(pose, pos_);
-  m.uniformity = uniformity(pos_, nb_, scenario_->agents.r_sense, uniformity_scratch_);
+  scorer_->score(pose, pos_, m.coverage, m.entering);
+  // The safety monitor already has each agent's nearest sensed neighbour for this state (nb_ is
+  // symmetric), so this equals uniformity(pos_, nb_, r_sense) without a second pass over the lists.
+  m.uniformity = uniformityFromNearest(safety_.nearestSquared(), scenario_->agents.r_sense, uniformity_scratch_);
   m.polarisation = polarisation(vel_);
   m.min_separation = safety_.lastMinSeparation();
   return m;

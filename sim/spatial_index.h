@@ -27,9 +27,13 @@ class SpatialIndex {
 
  private:
   double cell_ = 0.0;
-  std::vector<std::uint32_t> cell_of_;     // cell of each agent
-  std::vector<std::uint32_t> cell_start_;  // CSR over cells
-  std::vector<std::uint32_t> sorted_;      // agents ordered by cell (stable: ascending within a cell)
+  std::vector<std::uint32_t> cell_of_;       // cell of each agent
+  std::vector<std::uint32_t> cell_start_;    // CSR over cells
+  std::vector<std::uint32_t> sorted_;        // agents ordered by cell
+  std::vector<double> sorted_x_, sorted_y_;  // their coordinates, same order (contiguous 2-wide scans)
+  std::vector<std::uint32_t> found_;         // neighbours per agent as found (cell order, unsorted)
+  std::vector<std::uint32_t> found_at_;      // where agent i's run starts in found_
+  std::vector<std::uint32_t> cursor_;        // scatter cursor per agent
 };
 
 }  // namespace swarmform::sim

@@ -128,8 +128,10 @@ TEST_F(SimulationTest, NoPathIsAResultNotAnException) {
   // A wall of circles across the whole map: no path.
   std::vector<std::string> o;
   std::string wall = "obstacles=[";
-  for (int k = 0; k <= 30; ++k)
-    wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
+  for (int k = 0; k <= 30; ++k) {
+    if (k) wall += ",";  // appended separately: GCC 12 -Wrestrict misfires on (const char*) + std::string&&
+    wall += "{type: circle, center: [" + std::to_string(k) + ", 15], radius: 0.8}";
+  }
   wall += "]";
   const Scenario s = load({wall});
   const RunResult r = runScenario(s);
