@@ -20,6 +20,7 @@
 #include "planners/movingai.h"
 #include "sim/bench_config.h"
 #include "sim/sim_fixtures.h"
+#include "test/common/png_bytes.h"
 
 namespace {
 
@@ -262,25 +263,8 @@ TEST_F(Degenerate, AMillionByMillionImageHeaderIsRefused) {
   // A 22-byte PGM whose header claims 10^12 pixels.
   writeText(dir / "huge.pgm", "P5\n1000000 1000000\n255\n");
   expectOneLineError(run("--set shape.file=huge.pgm"), "^error: .*huge.pgm: image too large \\(1000000 x 1000000\\)");
-  // The same as a PNG: a valid signature and IHDR chunk (with its CRC) ...
-  auto crc32 = [](const std::string& bytes) {
-    std::uint32_t c = 0xffffffffu;
-    for (unsigned char b : bytes) {
-      c ^= b;
-      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
-    }
-    return c ^ 0xffffffffu;
-  };
-  auto be32 = [](std::uint32_t v) {
-    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
-                       static_cast<char>(v)};
-  };
-  const std::string ihdr = "IHDR" + be32(1000000) + be32(1000000) + std::string("\x08\x00\x00\x00\x00", 5);
-  // ... then an empty IDAT (libpng reads the header up to the first IDAT) and IEND.
-  auto chunk = [&](const std::string& type_and_data) {
-    return be32(static_cast<std::uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc32(type_and_data));
-  };
-  writeText(dir / "huge.png", std::string("\x89PNG\r\n\x1a\n", 8) + chunk(ihdr) + chunk("IDAT") + chunk("IEND"));
+  // The same as a PNG: a valid signature and IHDR chunk (with its CRC), an empty IDAT and IEND.
+  writeText(dir / "huge.png", swarmform::test::headerOnlyPng(1000000, 1000000, 8, 0));
   expectOneLineError(run("--set shape.file=huge.png"), "^error: .*huge.png: .*(too large|1000000)");
 }
 

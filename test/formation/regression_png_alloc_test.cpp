@@ -11,32 +11,13 @@
 
 #include "collision/error.h"
 #include "formation/shape_raster.h"
+#include "test/common/png_bytes.h"
 
 namespace swarmform::formation {
 namespace {
 
-std::string be32(std::uint32_t v) {
-  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
-}
-
-std::uint32_t crc32(const std::string& bytes) {
-  std::uint32_t c = 0xffffffffu;
-  for (unsigned char b : bytes) {
-    c ^= b;
-    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
-  }
-  return c ^ 0xffffffffu;
-}
-
-std::string chunk(const std::string& type_and_data) {
-  return be32(static_cast<std::uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc32(type_and_data));
-}
-
 // Signature, IHDR (w x h, 8-bit gray), an empty IDAT, IEND: 57 bytes.
-std::string headerOnlyPng(std::uint32_t w, std::uint32_t h) {
-  const std::string ihdr = "IHDR" + be32(w) + be32(h) + std::string("\x08\x00\x00\x00\x00", 5);
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk(ihdr) + chunk("IDAT") + chunk("IEND");
-}
+std::string headerOnlyPng(std::uint32_t w, std::uint32_t h) { return test::headerOnlyPng(w, h, 8, 0); }
 
 TEST(RegressionPngAlloc, HeaderOnlyPngIsRefusedBeforeAllocating) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / "swarmform_regression_png_alloc.png";

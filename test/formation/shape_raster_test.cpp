@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "collision/error.h"
+#include "test/common/png_bytes.h"
 
 namespace sf = swarmform::formation;
 using swarmform::collision::InputError;
@@ -70,22 +71,16 @@ std::string writePng(const std::string& name, int w, int h, png_uint_32 format, 
 // unfiltered scanlines `rows` (without the filter byte), zlib-compressed into one IDAT.
 std::string handPng(int w, int h, int bit_depth, int colour_type, const std::vector<std::string>& rows,
                     const std::string& extra_chunks = "") {
-  auto be32 = [](std::uint32_t v) {
-    return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
-  };
-  auto chunk = [&](const std::string& type, const std::string& data) {
-    const std::string body = type + data;
-    const std::uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size());
-    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
-  };
   std::string raw;
   for (const auto& r : rows) raw += std::string(1, '\0') + r;
   uLongf len = compressBound(raw.size());
   std::string z(len, '\0');
   compress(reinterpret_cast<Bytef*>(z.data()), &len, reinterpret_cast<const Bytef*>(raw.data()), raw.size());
   z.resize(len);
-  const std::string ihdr = be32(w) + be32(h) + std::string{char(bit_depth), char(colour_type), 0, 0, 0};
-  return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + extra_chunks + chunk("IDAT", z) + chunk("IEND", "");
+  const std::string ihdr =
+      swarmform::test::be32(w) + swarmform::test::be32(h) + std::string{char(bit_depth), char(colour_type), 0, 0, 0};
+  return swarmform::test::kPngSignature + swarmform::test::pngChunk("IHDR", ihdr) + extra_chunks +
+         swarmform::test::pngChunk("IDAT", z) + swarmform::test::pngChunk("IEND", "");
 }
 
 std::vector<int> blackBits(const sf::ShapeRaster& r) { return {r.black.begin(), r.black.end()}; }
@@ -171,16 +166,9 @@ TEST(ShapeImage, PngLowBitDepthSixteenBitRgbAndPaletteAlpha) {
   EXPECT_EQ(blackBits(sf::loadShapeImage(p16)), (std::vector<int>{1, 0}));
   // 2-bit palette with transparency (tRNS): entries 0 black opaque, 1 black fully transparent (-> white
   // over the white background), 2 white. Pixels 0, 1, 2, 0 packed in one byte: 00 01 10 00.
-  auto be32 = [](std::uint32_t v) {
-    return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
-  };
-  auto chunk = [&](const std::string& type, const std::string& data) {
-    const std::string body = type + data;
-    const std::uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size());
-    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
-  };
-  const std::string plte = chunk("PLTE", std::string{0, 0, 0, 0, 0, 0} + std::string(3, char(0xff)));
-  const std::string trns = chunk("tRNS", std::string{char(0xff), 0, char(0xff)});
+  const std::string plte =
+      swarmform::test::pngChunk("PLTE", std::string{0, 0, 0, 0, 0, 0} + std::string(3, char(0xff)));
+  const std::string trns = swarmform::test::pngChunk("tRNS", std::string{char(0xff), 0, char(0xff)});
   const auto pp = writeFile("pal2.png", handPng(4, 1, 2, 3, {std::string(1, char(0x18))}, plte + trns));
   EXPECT_EQ(blackBits(sf::loadShapeImage(pp)), (std::vector<int>{1, 0, 0, 1}));
 }
@@ -225,17 +213,7 @@ TEST(ShapeImage, EveryError) {
     expectInputError([&] { sf::loadShapeImage(t); }, t, "PNG");
   }
   {  // a PNG whose IHDR claims 30000 x 4 (valid CRC): refused as too large before reading pixels
-    std::string ihdr = "IHDR";
-    auto be32 = [](std::uint32_t v) {
-      return std::string{char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
-    };
-    ihdr += be32(30000) + be32(4) + std::string{char(8), char(0), char(0), char(0), char(0)};
-    const std::uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(ihdr.data()), ihdr.size());
-    std::string png = "\x89PNG\r\n\x1a\n" + be32(13) + ihdr + be32(crc);
-    for (const char* type : {"IDAT", "IEND"}) {  // empty chunks with valid CRCs
-      const std::uint32_t c = crc32(0, reinterpret_cast<const Bytef*>(type), 4);
-      png += be32(0) + type + be32(c);
-    }
+    const std::string png = swarmform::test::headerOnlyPng(30000, 4, 8, 0);
     const auto p = writeFile("wide.png", png);
     expectInputError([&] { sf::loadShapeImage(p); }, p, "too large");
   }

@@ -1,20 +1,36 @@
 #pragma once
 // Small on-the-fly fixtures for the sim tests: a temporary folder with shape images and scenarios.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
-#include <unistd.h>
-
+#include "collision/vec2.h"
+#include "formation/neighbours.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::test {
 
+// Every j != i within distance r of i, ascending: the O(N^2) reference for the neighbour index.
+inline formation::Neighbours bruteForceNeighbours(const std::vector<collision::Vec2>& p, double r) {
+  formation::Neighbours nb;
+  nb.offset.assign(p.size() + 1, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (j != i && (p[j] - p[i]).squaredNorm() <= r * r) nb.index.push_back(static_cast<std::uint32_t>(j));
+    }
+    nb.offset[i + 1] = static_cast<std::uint32_t>(nb.index.size());
+  }
+  return nb;
+}
+
 // One folder per process and name: CTest runs each test in its own process, in parallel, so a
 // shared folder would let one test delete another's files.
 inline std::filesystem::path tempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("swarmform_sim_test_" + std::to_string(::getpid()) + "_" + name);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("swarmform_sim_test_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::create_directories(dir);
   return dir;
 }

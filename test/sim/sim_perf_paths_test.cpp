@@ -24,23 +24,11 @@
 namespace swarmform::sim {
 namespace {
 
-formation::Neighbours bruteForce(const std::vector<Vec2>& p, double r) {
-  formation::Neighbours nb;
-  nb.offset.assign(p.size() + 1, 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      if (j != i && (p[j] - p[i]).squaredNorm() <= r * r) nb.index.push_back(static_cast<std::uint32_t>(j));
-    }
-    nb.offset[i + 1] = static_cast<std::uint32_t>(nb.index.size());
-  }
-  return nb;
-}
-
 void expectSameAsBruteForce(SpatialIndex& index, const std::vector<Vec2>& p, double r, const std::string& what) {
   formation::Neighbours nb;
   nb.index.assign(7, 99);  // stale content must not leak into the result
   index.build(p, r, nb);
-  const formation::Neighbours ref = bruteForce(p, r);
+  const formation::Neighbours ref = test::bruteForceNeighbours(p, r);
   ASSERT_EQ(nb.offset, ref.offset) << what;
   ASSERT_EQ(nb.index, ref.index) << what;
 }

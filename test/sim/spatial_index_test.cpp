@@ -6,21 +6,10 @@
 #include <random>
 
 #include "sim/rng.h"
+#include "sim_fixtures.h"
 
 namespace swarmform::sim {
 namespace {
-
-formation::Neighbours bruteForce(const std::vector<Vec2>& p, double r) {
-  formation::Neighbours nb;
-  nb.offset.assign(p.size() + 1, 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      if (j != i && (p[j] - p[i]).squaredNorm() <= r * r) nb.index.push_back(static_cast<std::uint32_t>(j));
-    }
-    nb.offset[i + 1] = static_cast<std::uint32_t>(nb.index.size());
-  }
-  return nb;
-}
 
 TEST(SpatialIndex, EqualsBruteForceOnRandomSwarms) {
   std::mt19937_64 rng(7);
@@ -35,7 +24,7 @@ TEST(SpatialIndex, EqualsBruteForceOnRandomSwarms) {
     if (trial % 5 == 0) p[0] = {1e5, -1e5};    // one far outlier: the grid must grow its cells
     if (trial % 7 == 0 && n > 3) p[2] = p[1];  // coincident agents
     index.build(p, r, nb);
-    const formation::Neighbours ref = bruteForce(p, r);
+    const formation::Neighbours ref = test::bruteForceNeighbours(p, r);
     ASSERT_EQ(nb.offset, ref.offset) << "trial " << trial;
     ASSERT_EQ(nb.index, ref.index) << "trial " << trial;
     EXPECT_GE(index.cellSize(), r);
