@@ -147,21 +147,14 @@ double uniformity(std::span<const Vec2> positions, const formation::Neighbours& 
 double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
                   std::vector<double>& d) {
   const std::size_t n = positions.size();
-  if (n == 0) return 0.0;
   d.resize(n);
-  const double r2 = r_sense * r_sense;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    // The smallest d2 <= r2 is the smallest d2 when that is <= r2 (min is exact, no NaN here).
+  for (std::size_t i = 0; i < n; ++i) {  // squared nearest distance, +inf without a neighbour
     double best = std::numeric_limits<double>::infinity();
     for (const std::uint32_t j : sensed.of(i)) best = std::min(best, (positions[j] - positions[i]).squaredNorm());
-    d[i] = best <= r2 ? std::sqrt(best) : r_sense;
-    sum += d[i];
+    d[i] = best;
   }
-  const double mean = sum / static_cast<double>(n);
-  double u = 0.0;
-  for (std::size_t i = 0; i < n; ++i) u += (d[i] - mean) * (d[i] - mean);
-  return u;
+  // In place: entry i is read before it is overwritten.
+  return uniformityFromNearest(d, r_sense, d);
 }
 
 double uniformityFromNearest(std::span<const double> nearest_d2, double r_sense, std::vector<double>& d) {

@@ -60,7 +60,7 @@ double uniformity(std::span<const Vec2> positions, const formation::Neighbours& 
 double uniformity(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
                   std::vector<double>& scratch);
 // uniformity from each agent's smallest squared neighbour distance (+inf or > r_sense^2: none), e.g.
-// SafetyMonitor::nearestSquared(); `d` is scratch.
+// SafetyMonitor::nearestSquared(); `d` is scratch (it may hold nearest_d2 itself: computed in place).
 double uniformityFromNearest(std::span<const double> nearest_d2, double r_sense, std::vector<double>& d);
 double polarisation(std::span<const Vec2> velocities);
 
