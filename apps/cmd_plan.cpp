@@ -21,6 +21,7 @@
 #include "collision/world.h"
 #include "planners/movingai.h"
 #include "planners/registry.h"
+#include "sim/plan_request.h"
 #include "sim/rng.h"
 #include "sim/scenario.h"
 
@@ -129,12 +130,7 @@ int planScenario(const PlanArgs& a) {
     throw InputError(s.file, 0, "planner '" + s.planner.id + "': " + e.what());
   }
   // The same request `swarmform run` makes, so the path here is the path of the run.
-  planners::PlanRequest req;
-  req.start = s.start;
-  req.goal = s.goal;
-  req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : s.agents.r_avoid;
-  req.time_budget_s = s.planner.time_budget_s;
-  req.seed = sim::streamSeed(a.seed_given ? a.seed : s.seed, sim::Stream::kPlanner);
+  const planners::PlanRequest req = sim::planRequest(s, a.seed_given ? a.seed : s.seed);
   const PlanResult r = planner->plan(req);
   printResult(r, s.planner.id, s.planner.type, r.path, a.json);
   return planners::solved(r.status) ? 0 : 1;

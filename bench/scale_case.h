@@ -13,6 +13,7 @@
 
 #include "collision/world.h"
 #include "planners/registry.h"
+#include "sim/plan_request.h"
 #include "sim/rng.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -42,12 +43,7 @@ struct ScaleCase {
     planners::PlanningSpace space;
     space.world = &world;
     space.bounds = scenario.bounds;
-    planners::PlanRequest req;
-    req.start = scenario.start;
-    req.goal = scenario.goal;
-    req.clearance = scenario.planner.clearance >= 0.0 ? scenario.planner.clearance : 2.0 * scenario.agents.r_avoid;
-    req.time_budget_s = scenario.planner.time_budget_s;
-    req.seed = sim::streamSeed(scenario.seed, sim::Stream::kPlanner);
+    const planners::PlanRequest req = sim::planRequest(scenario, scenario.seed);
     auto planner = planners::PlannerRegistry::instance().create(scenario.planner.type, scenario.planner.params, space);
     const planners::PlanResult plan = planner->plan(req);
     if (!planners::solved(plan.status) || plan.path.empty())

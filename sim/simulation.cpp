@@ -16,6 +16,7 @@
 #include "collision/world.h"
 #include "formation/negotiation.h"
 #include "planners/registry.h"
+#include "sim/plan_request.h"
 #include "sim/rng.h"
 
 namespace swarmform::sim {
@@ -432,13 +433,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   space.world = &world;
   space.bounds = s.bounds;
   {
-    planners::PlanRequest req;
-    req.start = s.start;
-    req.goal = s.goal;
-    req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : 2.0 * s.agents.r_avoid;
-    req.time_budget_s = s.planner.time_budget_s;
+    planners::PlanRequest req = planRequest(s, s.seed);
     req.cancel = options.cancel;
-    req.seed = streamSeed(s.seed, Stream::kPlanner);
     std::unique_ptr<planners::Planner> planner;
     try {
       planner = planners::PlannerRegistry::instance().create(s.planner.type, s.planner.params, space);

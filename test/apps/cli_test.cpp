@@ -121,6 +121,29 @@ TEST_F(Cli, SameSeedSameBytes) {
   EXPECT_EQ(path.substr(0, path.find('\n')), "index,x,y");
 }
 
+// `plan SCENARIO` poses the problem `run` poses (both build it with sim::planRequest), here with the
+// default clearance (2 r_avoid) and an obstacle it changes the path around.
+TEST_F(Cli, PlanGivesThePathOfTheRun) {
+  std::string text = base;
+  const std::string clearance = "  clearance: 0.5\n";
+  ASSERT_NE(text.find(clearance), std::string::npos);
+  text.erase(text.find(clearance), clearance.size());  // the default clearance
+  const std::string point = "  - {type: point, position: [15, 12]}\n";
+  ASSERT_NE(text.find(point), std::string::npos);
+  text.replace(text.find(point), point.size(), "  - {type: circle, center: [14, 14], radius: 1.0}\n");
+  writeText(dir / "default_clearance.yaml", text);
+  const fs::path out = dir / "plan_vs_run";
+  const Result plan = run("plan '" + (dir / "default_clearance.yaml").string() + "' --json");
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  ASSERT_EQ(
+      run("run '" + (dir / "default_clearance.yaml").string() + "' --quiet --no-figures --out '" + out.string() + "'")
+          .code,
+      0);
+  const nlohmann::json planned = nlohmann::json::parse(plan.out);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_DOUBLE_EQ(planned["length"].get<double>(), summary["plan"]["length"].get<double>());
+}
+
 TEST_F(Cli, NoPathExitsWith1AndStillWritesOutputs) {
   std::string wall = "obstacles=[";
   for (int k = 0; k <= 30; ++k)

@@ -1,0 +1,24 @@
+#pragma once
+// The planning problem a scenario poses: the one request `swarmform run`, `swarmform plan` and the
+// benchmarks send to the planner, so a path planned alone is the path of the run.
+#include <cstdint>
+
+#include "planners/planner.h"
+#include "sim/rng.h"
+#include "sim/scenario.h"
+
+namespace swarmform::sim {
+
+// start -> goal, the scenario's clearance (default 2 r_avoid: about the swarm's radius), its time
+// budget, and the planner's seed stream of `seed` (normally the scenario's).
+inline planners::PlanRequest planRequest(const Scenario& s, std::uint64_t seed) {
+  planners::PlanRequest req;
+  req.start = s.start;
+  req.goal = s.goal;
+  req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : 2.0 * s.agents.r_avoid;
+  req.time_budget_s = s.planner.time_budget_s;
+  req.seed = streamSeed(seed, Stream::kPlanner);
+  return req;
+}
+
+}  // namespace swarmform::sim
