@@ -12,24 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kExe = std::string(SWARMFORM_BINARY_DIR) + "/apps/swarmform";
 const std::string kFixtures = std::string(SWARMFORM_TEST_DATA) + "/bench";
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using Result = swarmform::test::CliResult;
+using swarmform::test::runSwarmform;
+std::string readFile(const fs::path& p) { return swarmform::test::slurp(p); }
+std::string q(const std::string& s) { return swarmform::test::shellQuote(s); }
 
 fs::path tempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("swarmform_benchcli_" + std::to_string(getpid()) + "_" + name);
@@ -38,27 +32,7 @@ fs::path tempDir(const std::string& name) {
   return dir;
 }
 
-// Single-quoted for the shell (built by appending: GCC 12 warns falsely on "literal" + std::string).
-std::string q(const std::string& s) {
-  std::string out(1, '\'');
-  out += s;
-  out += '\'';
-  return out;
-}
-
-Result run(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  std::string cmd = q(kExe);
-  cmd += ' ';
-  cmd += args;
-  cmd += " >" + q(out.string()) + " 2>" + q(err.string()) + " </dev/null";
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = readFile(out);
-  r.err = readFile(err);
-  return r;
-}
+Result run(const std::string& args, const fs::path& scratch) { return runSwarmform(args, scratch); }
 
 // runs.csv without the wall-clock columns (plan_time_s, sim_wall_s); the fixture has no quoted fields.
 std::string withoutTiming(const fs::path& csv) {
@@ -131,7 +105,7 @@ TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
     args += c.args;
     if (c.args.find("--out") == std::string::npos) args += " --out " + q(out.string());
     const Result r = run(args, dir);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_EQ(lineCount(r.err), 1u) << r.err;
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
@@ -146,7 +120,7 @@ TEST(BenchCli, SweepShardsMergeAndResume) {
   const fs::path full = dir / "full", s1 = dir / "s1", s2 = dir / "s2", merged = dir / "merged";
 
   Result r = run("bench " + tiny + " --jobs 2 --out " + q(full.string()), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   // Not a terminal: plain progress lines, one per run, then the totals.
   EXPECT_NE(r.err.find("bench: 6 runs to do"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bench: [6/6] "), std::string::npos) << r.err;
@@ -159,24 +133,24 @@ TEST(BenchCli, SweepShardsMergeAndResume) {
   EXPECT_EQ(lineCount(readFile(full / "runs.csv")), 7u);  // header + 6 runs
 
   r = run("bench " + tiny + " --quiet --jobs 1 --shard 1/2 --out " + q(s1.string()), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // --quiet
   r = run("bench " + tiny + " --quiet --jobs 2 --shard 2/2 --out " + q(s2.string()), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(lineCount(readFile(s1 / "runs.csv")), 4u);
   r = run("bench merge " + q(s2.string()) + " " + q(s1.string()) + " --out " + q(merged.string()), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(withoutTiming(merged / "runs.csv"), withoutTiming(full / "runs.csv"));
   EXPECT_TRUE(fs::exists(merged / "summary.md"));
   EXPECT_TRUE(fs::exists(merged / "results.log"));
   // A single shard merged alone is incomplete: exit code 1 and a warning.
   r = run("bench merge " + q(s1.string()) + " --out " + q((dir / "partial").string()), dir);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("3 runs of the sweep are in none of the folders"), std::string::npos) << r.err;
 
   // Resume into the shard-1 folder: only shard 2's runs execute, and the result equals the full sweep.
   r = run("bench " + tiny + " --resume --jobs 2 --out " + q(s1.string()), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("bench: 6 runs (3 executed, 3 resumed, 0 failed)"), std::string::npos) << r.err;
   EXPECT_EQ(withoutTiming(s1 / "runs.csv"), withoutTiming(full / "runs.csv"));
   fs::remove_all(dir);
@@ -185,7 +159,7 @@ TEST(BenchCli, SweepShardsMergeAndResume) {
 TEST(BenchCli, HelpNamesEveryOption) {
   const fs::path dir = tempDir("help");
   const Result r = run("bench --help", dir);
-  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.code, 0);
   for (const char* opt : {"--jobs", "--out", "--shard", "--resume", "--quiet", "--seeds", "merge"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   fs::remove_all(dir);

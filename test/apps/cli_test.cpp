@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.h"
 #include "sim/sim_fixtures.h"
 
 namespace {
@@ -18,31 +19,10 @@ namespace fs = std::filesystem;
 using swarmform::test::blockRaster;
 using swarmform::test::writeText;
 
-const std::string kBinary = SWARMFORM_BINARY_DIR "/apps/swarmform";
+using Result = swarmform::test::CliResult;
+using swarmform::test::slurp;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result run(const std::string& args) {
-  const fs::path dir = swarmform::test::tempDir("cli_io");
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = kBinary + " " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+Result run(const std::string& args) { return swarmform::test::runSwarmform(args, swarmform::test::tempDir("cli_io")); }
 
 class Cli : public ::testing::Test {
  protected:

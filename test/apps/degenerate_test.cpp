@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
 #include "collision/error.h"
 #include "planners/movingai.h"
 #include "sim/bench_config.h"
@@ -29,19 +30,8 @@ using nlohmann::json;
 using swarmform::test::blockRaster;
 using swarmform::test::writeText;
 
-const std::string kBinary = SWARMFORM_BINARY_DIR "/apps/swarmform";
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = swarmform::test::CliResult;
+using swarmform::test::slurp;
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -81,15 +71,8 @@ class Degenerate : public ::testing::Test {
   }
   // Runs `swarmform run deg.yaml --no-figures --quiet --out out ARGS`.
   Result run(const std::string& args, const std::string& scenario = "deg.yaml") const {
-    const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
-    const std::string cmd = kBinary + " run '" + (dir / scenario).string() + "' --no-figures --out '" + out.string() +
-                            "' " + args + " > '" + o.string() + "' 2> '" + e.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(o);
-    r.err = slurp(e);
-    return r;
+    return swarmform::test::runSwarmform(
+        "run '" + (dir / scenario).string() + "' --no-figures --out '" + out.string() + "' " + args, dir);
   }
   json summary() const { return json::parse(slurp(out / "summary.json")); }
   // Every numeric field of metrics.csv is finite.
