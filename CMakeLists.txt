@@ -15,6 +15,7 @@ option(SWARMFORM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 option(SWARMFORM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWARMFORM_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(SWARMFORM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SWARMFORM_WITH_OMPL "Build the OMPL planner adapters (planners/ompl/)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -33,8 +34,10 @@ add_compile_definitions(SWARMFORM_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
-find_package(ompl REQUIRED)              # lower-case; sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES
-find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+if(SWARMFORM_WITH_OMPL)
+  find_package(ompl REQUIRED)            # lower-case; sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES
+  find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -45,10 +48,23 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Headers are included as "collision/world.h", "planners/planner.h", ... from the repository root.
 set(SWARMFORM_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The layers, bottom up: apps -> benchmark -> report -> sim -> {formation, planners} -> collision -> core
+# (scripts/check_layers.py enforces the direction; docs/architecture.md explains it).
+add_subdirectory(core)
 add_subdirectory(collision)
 add_subdirectory(planners)
+# Planner libraries beyond the core: linked by the executables, which register them at start-up.
+set(SWARMFORM_PLANNER_LIBS "")
+set(SWARMFORM_PLANNER_STARTUP "")
+if(SWARMFORM_WITH_OMPL)
+  add_subdirectory(planners/ompl)
+  set(SWARMFORM_PLANNER_LIBS swarmform_planners_ompl)
+  set(SWARMFORM_PLANNER_STARTUP swarmform_planners_ompl_startup)
+endif()
 add_subdirectory(formation)
 add_subdirectory(sim)
+add_subdirectory(report)
+add_subdirectory(benchmark)
 add_subdirectory(apps)
 add_subdirectory(examples)
 
@@ -59,7 +75,7 @@ endif()
 if(SWARMFORM_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
-    add_subdirectory(bench)
+    add_subdirectory(perf)
   endif()
 endif()
 

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "collision/error.h"
-#include "sim/bench_config.h"
-#include "sim/bench_report.h"
-#include "sim/bench_runner.h"
-#include "sim/ompl_log.h"
+#include "core/error.h"
+#include "benchmark/sweep_config.h"
+#include "benchmark/sweep_tables.h"
+#include "benchmark/sweep_runner.h"
+#include "benchmark/ompl_log.h"
 
 namespace swarmform::apps {
 
@@ -48,15 +48,15 @@ std::string defaultConfig() {
 #endif
   for (const auto& c : candidates)
     if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
-  throw collision::InputError("data/bench/default.yaml", 0, "the bundled bench suite was not found",
+  throw core::InputError("data/bench/default.yaml", 0, "the bundled bench suite was not found",
                               "run from the repository root or pass CONFIG.yaml");
 }
 
 int runMerge(const BenchArgs& a) {
   std::size_t missing = 0;
-  sim::ReportOptions ro;
+  benchmark::ReportOptions ro;
   ro.plots = !a.no_plots;
-  const auto rows = sim::mergeBenchDirs(a.merge_dirs, a.merge_out, missing, ro);
+  const auto rows = benchmark::mergeBenchDirs(a.merge_dirs, a.merge_out, missing, ro);
   std::printf("merged %zu runs from %zu folders into %s\n", rows.size(), a.merge_dirs.size(), a.merge_out.c_str());
   if (missing > 0) {
     std::fprintf(stderr, "warning: %zu runs of the sweep are in none of the folders\n", missing);
@@ -68,24 +68,24 @@ int runMerge(const BenchArgs& a) {
 int runBench(const BenchArgs& a) {
   // Everything that can be wrong with the input is checked before the first run.
   const std::string path = a.config.empty() ? defaultConfig() : a.config;
-  sim::BenchConfig config = sim::loadBenchConfig(path);
-  if (!a.seeds.empty()) config.seeds = sim::parseSeedList(a.seeds, "--seeds", 0);
-  sim::SweepOptions options;
-  if (!a.shard.empty()) options.shard = sim::parseShard(a.shard);
-  if (a.jobs < 0) throw collision::InputError("--jobs", 0, "negative job count", "N >= 1, or 0 for all cores");
-  sim::validateScenarios(config);
-  options.out_dir = a.out.empty() ? "bench_" + sim::safeFileName(config.name) : a.out;
-  sim::ensureWritableDir(options.out_dir);
+  benchmark::BenchConfig config = benchmark::loadBenchConfig(path);
+  if (!a.seeds.empty()) config.seeds = benchmark::parseSeedList(a.seeds, "--seeds", 0);
+  benchmark::SweepOptions options;
+  if (!a.shard.empty()) options.shard = benchmark::parseShard(a.shard);
+  if (a.jobs < 0) throw core::InputError("--jobs", 0, "negative job count", "N >= 1, or 0 for all cores");
+  benchmark::validateScenarios(config);
+  options.out_dir = a.out.empty() ? "bench_" + benchmark::safeFileName(config.name) : a.out;
+  benchmark::ensureWritableDir(options.out_dir);
   options.jobs = a.jobs;
   options.resume = a.resume;
-  options.progress = a.quiet ? sim::ProgressMode::kNone : sim::ProgressMode::kAuto;
+  options.progress = a.quiet ? benchmark::ProgressMode::kNone : benchmark::ProgressMode::kAuto;
 
   // bench.json first, so even an interrupted shard folder can be merged or resumed.
-  sim::writeBenchMeta((fs::path(options.out_dir) / "bench.json").string(), config);
-  const sim::SweepResult result = sim::runSweep(config, options, sim::executePipelineRun);
-  sim::ReportOptions ro;
+  benchmark::writeBenchMeta((fs::path(options.out_dir) / "bench.json").string(), config);
+  const benchmark::SweepResult result = benchmark::runSweep(config, options, benchmark::executePipelineRun);
+  benchmark::ReportOptions ro;
   ro.plots = !a.no_plots;
-  sim::writeReports(config, result.rows, options.out_dir, result.rows.size(), ro);
+  benchmark::writeReports(config, result.rows, options.out_dir, result.rows.size(), ro);
   if (!a.quiet)
     std::fprintf(stderr, "bench: %zu runs (%zu executed, %zu resumed, %zu failed) in %.1f s\n", result.rows.size(),
                  result.executed, result.skipped, result.failed, result.wall_s);

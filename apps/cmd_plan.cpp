@@ -17,20 +17,20 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/world.h"
 #include "planners/movingai.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 
 namespace swarmform::apps {
 
 namespace {
 
-using collision::InputError;
-using collision::Vec2;
+using core::InputError;
+using core::Vec2;
 using planners::PlanResult;
 using planners::PlanStatus;
 

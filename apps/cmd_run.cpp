@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "sim/outputs.h"
+#include "report/outputs.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/warnings.h"
@@ -48,9 +48,9 @@ int runCommand(const RunArgs& a) {
   const sim::RunResult result = sim::runScenario(scenario, options);
   for (const std::string& w : sim::runWarnings(scenario, result)) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
-  sim::OutputOptions out_options;
+  report::OutputOptions out_options;
   out_options.figures = !a.no_figures;
-  sim::writeRunOutputs(dir, scenario, result, out_options);
+  report::writeRunOutputs(dir, scenario, result, out_options);
 
   const sim::RunSummary& s = result.summary;
   const bool planned = planners::solved(result.plan.status);

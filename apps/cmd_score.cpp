@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "collision/error.h"
-#include "collision/parse_number.h"
+#include "core/error.h"
+#include "core/parse_number.h"
 #include "formation/shape_layers.h"
 #include "formation/shape_raster.h"
 #include "sim/metrics.h"
@@ -23,8 +23,8 @@ namespace swarmform::apps {
 
 namespace {
 
-using collision::InputError;
-using collision::Vec2;
+using core::InputError;
+using core::Vec2;
 
 struct ScoreArgs {
   std::string shape, positions, center;
@@ -96,16 +96,16 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
                        "at least " + std::to_string(need) + " like the header");
     }
     Row r{};
-    if (!collision::parseFiniteNumber(f[static_cast<std::size_t>(cx)], r.p.x)) {
+    if (!core::parseFiniteNumber(f[static_cast<std::size_t>(cx)], r.p.x)) {
       throw InputError(path, line_no, "x = '" + f[static_cast<std::size_t>(cx)] + "' is not a number",
                        "a finite real number");
     }
-    if (!collision::parseFiniteNumber(f[static_cast<std::size_t>(cy)], r.p.y)) {
+    if (!core::parseFiniteNumber(f[static_cast<std::size_t>(cy)], r.p.y)) {
       throw InputError(path, line_no, "y = '" + f[static_cast<std::size_t>(cy)] + "' is not a number",
                        "a finite real number");
     }
     r.t = 0.0;
-    if (ct >= 0 && !collision::parseFiniteNumber(f[static_cast<std::size_t>(ct)], r.t)) {
+    if (ct >= 0 && !core::parseFiniteNumber(f[static_cast<std::size_t>(ct)], r.t)) {
       throw InputError(path, line_no, "t = '" + f[static_cast<std::size_t>(ct)] + "' is not a number",
                        "a finite real number");
     }
@@ -135,7 +135,7 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
 int scoreCommand(const ScoreArgs& a) {
   const std::vector<std::string> c = splitCsv(a.center);
   Vec2 center;
-  if (c.size() != 2 || !collision::parseFiniteNumber(c[0], center.x) || !collision::parseFiniteNumber(c[1], center.y)) {
+  if (c.size() != 2 || !core::parseFiniteNumber(c[0], center.x) || !core::parseFiniteNumber(c[1], center.y)) {
     throw InputError("--center", 0, "'" + a.center + "' is not a point", "X,Y in metres, e.g. --center 40,40");
   }
   if (!(a.r_avoid > 0.0) || !(a.r_sense > 0.0)) {

@@ -6,8 +6,10 @@
 #include <iostream>
 
 #include "apps/commands.h"
-#include "collision/error.h"
 #include "planners/registry.h"
+#if SWARMFORM_WITH_OMPL
+#include "planners/ompl/ompl_planners.h"
+#endif
 
 namespace {
 
@@ -37,17 +39,14 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitBadInput;
   }
   try {
+#if SWARMFORM_WITH_OMPL
+    swarmform::ompl_planners::registerOmplPlanners(swarmform::planners::PlannerRegistry::instance());
+#endif
     loadPlugins(global.plugins);
     for (const Command& command : commands) {
       if (command.subcommand->parsed()) return command.run(global);
     }
-  } catch (const swarmform::collision::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // input errors, invalid arguments and the rest: one line, exit 2
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }

@@ -3,4 +3,5 @@ file(GLOB COLLISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(swarmform_collision STATIC ${COLLISION_SOURCES})
 add_library(swarmform::collision ALIAS swarmform_collision)
 target_include_directories(swarmform_collision PUBLIC ${SWARMFORM_INCLUDE_ROOT})
-target_link_libraries(swarmform_collision PRIVATE fcl Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PNG::PNG)
+target_link_libraries(swarmform_collision PUBLIC swarmform_core
+                      PRIVATE fcl Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)

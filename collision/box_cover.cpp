@@ -5,6 +5,8 @@
 
 namespace swarmform::collision {
 
+using core::Bounds;
+
 BoxCover::BoxCover(const std::vector<Bounds>& boxes, std::size_t max_cells) {
   if (boxes.empty()) return;
   all_ = boxes.front();

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::collision {
 
@@ -16,7 +16,7 @@ class BoxCover {
  public:
   BoxCover() = default;
   // max_cells bounds the grid (cells per side <= sqrt(max_cells) on the longer side).
-  explicit BoxCover(const std::vector<Bounds>& boxes, std::size_t max_cells = 1u << 16);
+  explicit BoxCover(const std::vector<core::Bounds>& boxes, std::size_t max_cells = 1u << 16);
 
   // False only when no box overlaps [x0, x1] x [y0, y1] (NaN bounds give true: the caller decides).
   bool mayOverlap(double x0, double y0, double x1, double y1) const;
@@ -28,7 +28,7 @@ class BoxCover {
   int colOf(double x) const;
   int rowOf(double y) const;
 
-  Bounds all_{};
+  core::Bounds all_{};
   bool any_ = false;
   double inv_cell_ = 1.0;
   int nx_ = 0, ny_ = 0;

@@ -10,10 +10,17 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/geometry2d.h"
 
 namespace swarmform::collision::build {
+
+using core::AlphaRule;
+using core::GrayImage;
+using core::GrayRule;
+using core::InputError;
+using core::Vec2;
+using core::readImageFile;
 
 namespace {
 

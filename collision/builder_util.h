@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "collision/geometry_registry.h"
-#include "collision/image_decode.h"
+#include "core/image_decode.h"
 #include "collision/obstacle.h"
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace YAML {
 class Node;
@@ -48,25 +48,25 @@ double numberValue(const YAML::Node& value, const std::string& what, const Geome
 bool boolean(const YAML::Node& node, const char* key, const GeometrySource& source, bool fallback);
 std::string string(const YAML::Node& node, const char* key, const GeometrySource& source);
 // [x, y] at node[key].
-Vec2 vec2(const YAML::Node& node, const char* key, const GeometrySource& source);
+core::Vec2 vec2(const YAML::Node& node, const char* key, const GeometrySource& source);
 // A [x, y] sequence node.
-Vec2 vec2(const YAML::Node& value, const std::string& what, const GeometrySource& source);
+core::Vec2 vec2(const YAML::Node& value, const std::string& what, const GeometrySource& source);
 // [[x, y], ...] at a node.
-std::vector<Vec2> points(const YAML::Node& value, const std::string& what, const GeometrySource& source);
+std::vector<core::Vec2> points(const YAML::Node& value, const std::string& what, const GeometrySource& source);
 // Relative paths resolve against source.base_dir.
 std::string resolve(const GeometrySource& source, const std::string& path);
 
 // A polygon (outer ring + holes, any orientation) as convex pieces whose union is the polygon.
 // Throws std::invalid_argument naming the problem (fewer than 3 vertices, NaN, zero area, a
 // self-intersecting ring, a hole crossing the boundary or outside it).
-std::vector<ConvexPolygon> decomposePolygon(const std::vector<Vec2>& outer,
-                                            const std::vector<std::vector<Vec2>>& holes);
+std::vector<ConvexPolygon> decomposePolygon(const std::vector<core::Vec2>& outer,
+                                            const std::vector<std::vector<core::Vec2>>& holes);
 // Validates rings as decomposePolygon does, without decomposing.
-void validatePolygon(const std::vector<Vec2>& outer, const std::vector<std::vector<Vec2>>& holes);
+void validatePolygon(const std::vector<core::Vec2>& outer, const std::vector<std::vector<core::Vec2>>& holes);
 
 // Pieces of a wall of thickness `width` along `pts` (>= 2 points): a rotated box per segment and a disc
 // at each interior joint. Throws std::invalid_argument.
-void thickPolyline(const std::vector<Vec2>& pts, double width, Obstacle& out);
+void thickPolyline(const std::vector<core::Vec2>& pts, double width, Obstacle& out);
 
 // A rectangle of raster cells [col0, col1) x [row0, row1) (row 0 = top row of the raster).
 struct CellRect {
@@ -78,15 +78,15 @@ std::vector<CellRect> mergeCells(const std::vector<std::uint8_t>& occupied, int 
 // rectangle piece per merged rectangle. `cellCorner(col, row)` maps the lower-left corner of a cell...
 // Cell (col,row) covers local [col*res, (col+1)*res] x [(height-1-row)*res, (height-row)*res], rotated
 // by yaw about the origin and shifted by origin.
-void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution, Vec2 origin,
+void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution, core::Vec2 origin,
                      double yaw, const std::string& type, const std::string& name, std::vector<Obstacle>& out);
 
 // Occupancy images (collision/image_decode.h does the decoding).
-using collision::GrayImage;
-using collision::kMaxImageSide;
-using collision::pngTooSmallForHeader;
+using core::GrayImage;
+using core::kMaxImageSide;
+using core::pngTooSmallForHeader;
 // Reads a P2/P5 PGM or a PNG (by content) in the ROS map_server convention: gray = mean of R, G, B,
 // alpha ignored. Throws ImageDecodeError (a std::runtime_error) with a readable reason, no file name.
-GrayImage readGrayImage(const std::string& path);
+core::GrayImage readGrayImage(const std::string& path);
 
 }  // namespace swarmform::collision::build

@@ -8,6 +8,8 @@
 
 namespace swarmform::collision::geom {
 
+using core::Vec2;
+
 namespace {
 
 // Orientation of c relative to a->b: > 0 left, < 0 right, 0 collinear.

@@ -6,6 +6,9 @@
 
 namespace swarmform::collision {
 
+using core::Vec2;
+using core::rotate;
+
 void registerPointGeometry(GeometryRegistry& registry) {
   registry.add({"point", "a point obstacle (a disc of radius 0; agents keep their own radius from it)",
                 "position: [x, y]", [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {

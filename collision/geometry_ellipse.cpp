@@ -12,6 +12,9 @@
 
 namespace swarmform::collision {
 
+using core::Vec2;
+using core::rotate;
+
 // Vertices of a convex polygon circumscribing the ellipse (semi-axes a, b, rotated by angle about c).
 // The affine image of a regular n-gon circumscribing the unit circle: its distance outside the ellipse is
 // at most max(a, b) * (1 / cos(pi / n) - 1), kept <= tolerance * min(a, b).

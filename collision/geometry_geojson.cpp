@@ -8,10 +8,13 @@
 #include <stdexcept>
 
 #include "collision/builder_util.h"
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/geometry_registry.h"
 
 namespace swarmform::collision {
+
+using core::InputError;
+using core::Vec2;
 
 namespace {
 

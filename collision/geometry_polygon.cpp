@@ -8,6 +8,8 @@
 
 namespace swarmform::collision {
 
+using core::Vec2;
+
 void registerPolygonGeometry(GeometryRegistry& registry) {
   registry.add({"polygon", "a simple polygon, convex or not, optionally with holes (split into convex pieces)",
                 "vertices: [[x, y], ...] (>= 3), holes: [[[x, y], ...], ...] (optional)",

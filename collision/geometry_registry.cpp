@@ -5,9 +5,11 @@
 #include <stdexcept>
 
 #include "collision/builder_util.h"
-#include "collision/error.h"
+#include "core/error.h"
 
 namespace swarmform::collision {
+
+using core::InputError;
 
 GeometryRegistry& GeometryRegistry::instance() {
   // Function-local static: initialised once, thread-safe, filled before first use.

@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::collision {
 
 // A disc; radius 0 is a point obstacle.
 struct Circle {
-  Vec2 center;
+  core::Vec2 center;
   double radius = 0.0;
 };
 
 // Vertices counter-clockwise, convex, at least 3, no repeated vertex.
 struct ConvexPolygon {
-  std::vector<Vec2> vertices;
+  std::vector<core::Vec2> vertices;
 };
 
 struct Obstacle {
@@ -28,7 +28,7 @@ struct Obstacle {
   std::vector<ConvexPolygon> convex_pieces;
   // Rings for drawing: outer boundary rings and hole rings (holes counter-clockwise or not, it is only
   // for the figures). Circles are drawn from `circles`.
-  std::vector<std::vector<Vec2>> outline;
+  std::vector<std::vector<core::Vec2>> outline;
 };
 
 }  // namespace swarmform::collision

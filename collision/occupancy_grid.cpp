@@ -10,6 +10,9 @@
 
 namespace swarmform::collision {
 
+using core::Bounds;
+using core::Vec2;
+
 GridCell OccupancyGrid::cellOf(Vec2 p) const {
   if (std::isnan(p.x) || std::isnan(p.y)) return {-1, -1};  // out of bounds, hence blocked
   const double fx = std::floor((p.x - origin.x) / resolution);

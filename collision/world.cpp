@@ -17,6 +17,9 @@
 
 namespace swarmform::collision {
 
+using core::Bounds;
+using core::Vec2;
+
 namespace {
 
 // One convex piece of an obstacle: what the broad phase stores as one FCL object.

@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "collision/obstacle.h"
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::collision {
 
 // Result of a distance query from a point.
 struct NearestPoint {
-  Vec2 point;                                                 // nearest point on the obstacle boundary
+  core::Vec2 point;                                                 // nearest point on the obstacle boundary
   double distance = std::numeric_limits<double>::infinity();  // signed: negative inside the obstacle
   std::size_t obstacle = static_cast<std::size_t>(-1);        // index into ObstacleWorld::obstacles()
 };
@@ -36,39 +36,39 @@ class ObstacleWorld {
 
   // Signed distance from p to the nearest obstacle and the nearest point on it. Infinite distance when
   // the world is empty. Thread-safe (const queries may run concurrently).
-  NearestPoint nearest(Vec2 p) const;
+  NearestPoint nearest(core::Vec2 p) const;
 
   // One entry per obstacle whose signed distance from p is < radius (the nearest point of that
   // obstacle), appended to `out` (cleared first), ordered by obstacle index. This is eq. 17's P_avo
   // for obstacles. Cost O(log M + k) through the broad phase.
-  void nearestWithin(Vec2 p, double radius, std::vector<NearestPoint>& out) const;
+  void nearestWithin(core::Vec2 p, double radius, std::vector<NearestPoint>& out) const;
 
   // True when the closed disc of radius r at p touches no obstacle (signed distance >= r).
-  bool discFree(Vec2 p, double r) const;
+  bool discFree(core::Vec2 p, double r) const;
 
   // True when the disc of radius r swept along the segment a->b (a capsule) touches no obstacle.
   // Exact (no sampling).
-  bool segmentFree(Vec2 a, Vec2 b, double r) const;
+  bool segmentFree(core::Vec2 a, core::Vec2 b, double r) const;
 
   // Number of obstacles the disc of radius r at p overlaps (penetration, not touching).
-  std::size_t countOverlaps(Vec2 p, double r) const;
+  std::size_t countOverlaps(core::Vec2 p, double r) const;
 
   // Union of all obstacles' bounding boxes (empty Bounds when the world is empty).
-  Bounds boundingBox() const;
+  core::Bounds boundingBox() const;
 
   // Signed distance from p to obstacle i alone (its nearest piece; inside a multi-piece obstacle the
   // depth is that of the deepest piece containing p, a lower bound of the union's depth; the sign is
   // exact).
-  NearestPoint nearestTo(std::size_t obstacle, Vec2 p) const;
+  NearestPoint nearestTo(std::size_t obstacle, core::Vec2 p) const;
 
   // Reference implementations for tests and benchmarks: no broad phase, every piece is tested.
-  NearestPoint nearestBruteForce(Vec2 p) const;  // the exact 2D narrow phase
-  void nearestWithinBruteForce(Vec2 p, double radius, std::vector<NearestPoint>& out) const;
+  NearestPoint nearestBruteForce(core::Vec2 p) const;  // the exact 2D narrow phase
+  void nearestWithinBruteForce(core::Vec2 p, double radius, std::vector<NearestPoint>& out) const;
   // FCL's own narrow phase (fcl::distance with signed distance, GJK/libccd) of a zero-radius sphere at
   // (p, 0) against every prism; its nearest point is FCL's (GJK tolerance ~1e-6 m).
-  NearestPoint nearestFcl(Vec2 p) const;
+  NearestPoint nearestFcl(core::Vec2 p) const;
   // FCL collide of an in-plane capsule (fcl::Capsuled rotated along a->b) with every prism.
-  bool segmentFreeFcl(Vec2 a, Vec2 b, double r) const;
+  bool segmentFreeFcl(core::Vec2 a, core::Vec2 b, double r) const;
 
  private:
   struct Impl;

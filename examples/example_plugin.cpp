@@ -23,7 +23,7 @@
 
 namespace {
 
-using swarmform::collision::Bounds;
+using swarmform::core::Bounds;
 using swarmform::collision::ObstacleWorld;
 using swarmform::planners::Params;
 using swarmform::planners::PlannerRegistry;

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/neighbours.h"
 #include "formation/shape_layers.h"
 

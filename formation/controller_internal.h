@@ -15,7 +15,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "collision/world.h"
 #include "formation/controller.h"
 #include "formation/shape_layers.h"

@@ -6,12 +6,12 @@
 #include <span>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/neighbours.h"
 
 namespace swarmform::formation {
 
-using collision::Vec2;
+using core::Vec2;
 
 // Eq. 11/12: u_i = -sum_j a_ij (x_i - x_j), for every agent.
 void consensusInput(std::span<const Vec2> x, const Neighbours& graph, std::span<Vec2> u);

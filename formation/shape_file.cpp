@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::formation {
 
-using collision::InputError;
+using core::InputError;
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "collision/error.h"
+#include "core/error.h"
 
 namespace swarmform::formation {
 
@@ -60,13 +60,13 @@ void ShapeLayers::build(const ShapeRaster& raster, int K) {
   if (K < 1) throw std::invalid_argument("ShapeLayers: K must be >= 1 (got " + std::to_string(K) + ")");
   if (raster.width <= 0 || raster.height <= 0 ||
       raster.black.size() != static_cast<std::size_t>(raster.width) * raster.height)
-    throw collision::InputError("<shape>", 0, "empty or inconsistent shape raster");
+    throw core::InputError("<shape>", 0, "empty or inconsistent shape raster");
   black_count_ = raster.blackCount();
   if (black_count_ == 0)
-    throw collision::InputError("<shape>", 0, "shape has no black pixels", "at least one black cell");
+    throw core::InputError("<shape>", 0, "shape has no black pixels", "at least one black cell");
   const long long W = raster.width + 2LL * K, H = raster.height + 2LL * K;
   if (W > 100000 || H > 100000 || W * H > 400000000LL)
-    throw collision::InputError("<shape>", 0, "padded shape raster too large", "a smaller raster or K");
+    throw core::InputError("<shape>", 0, "padded shape raster too large", "a smaller raster or K");
   K_ = K;
   width_ = static_cast<int>(W);
   height_ = static_cast<int>(H);

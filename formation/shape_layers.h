@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::formation {
@@ -52,7 +52,7 @@ class ShapeLayers {
  public:
   ShapeLayers() = default;
   // Pads `raster` by K cells per side, computes delta = clip(d_inf / K, 0, 1) (equal to eq. 1), and
-  // l from eq. 3. Throws collision::InputError when the raster has no black cell.
+  // l from eq. 3. Throws core::InputError when the raster has no black cell.
   ShapeLayers(const ShapeRaster& raster, int K, std::size_t n_agents, double r_avoid);
   // Same layers with an explicit cell side l (metres) instead of eq. 3 (tests, fixed-scale shapes).
   static ShapeLayers withCellSide(const ShapeRaster& raster, int K, double cell_side);

@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "collision/error.h"
-#include "collision/image_decode.h"
+#include "core/error.h"
+#include "core/image_decode.h"
 
 namespace swarmform::formation {
 
-using collision::InputError;
+using core::InputError;
 
 namespace {
 
-constexpr long long kMaxSide = collision::kMaxImageSide;  // refuse larger rasters before allocating
+constexpr long long kMaxSide = core::kMaxImageSide;  // refuse larger rasters before allocating
 
 void requireBlack(const ShapeRaster& r, const std::string& path) {
   if (r.blackCount() == 0)
@@ -31,10 +31,10 @@ std::size_t ShapeRaster::blackCount() const {
 }
 
 ShapeRaster loadShapeImage(const std::string& path) {
-  collision::GrayImage img;
+  core::GrayImage img;
   try {
-    img = collision::readImageFile(path, {collision::GrayRule::kLuminance, collision::AlphaRule::kOverWhite});
-  } catch (const collision::ImageDecodeError& e) {
+    img = core::readImageFile(path, {core::GrayRule::kLuminance, core::AlphaRule::kOverWhite});
+  } catch (const core::ImageDecodeError& e) {
     throw InputError(path, 0, e.problem(), e.expected());
   }
   ShapeRaster r;

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::formation {
 
-using collision::Vec2;
+using core::Vec2;
 
 struct ShapeRaster {
   int width = 0;
@@ -24,7 +24,7 @@ struct ShapeRaster {
 };
 
 // Reads a P2/P5 PGM or a PNG (any bit depth / colour type; alpha composited on white): a pixel is
-// black when its luminance is below half the maximum. Throws collision::InputError naming the file
+// black when its luminance is below half the maximum. Throws core::InputError naming the file
 // (missing, unreadable, not an image, no black pixel, too large).
 ShapeRaster loadShapeImage(const std::string& path);
 

@@ -12,7 +12,7 @@ foreach(t ${fuzz_targets})
   target_compile_definitions(${t} PRIVATE SWARMFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${t} PRIVATE -fsanitize=fuzzer)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${t} PRIVATE swarmform_sim swarmform_planners swarmform_formation swarmform_collision
+  target_link_libraries(${t} PRIVATE swarmform_benchmark swarmform_sim swarmform_planners swarmform_formation swarmform_collision ${SWARMFORM_PLANNER_STARTUP}
                         yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 endforeach()
 target_link_libraries(fuzz_positions_csv PRIVATE CLI11::CLI11)

@@ -15,8 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = fuzz::writeFile("positions.csv", data, size);
   for (const std::optional<double>& t : {std::optional<double>{}, std::optional<double>{1.0}}) {
     fuzz::expectOnlyInputErrors([&] {
-      const std::vector<collision::Vec2> pos = apps::readPositions(path, t);
-      for (const collision::Vec2& p : pos) {
+      const std::vector<core::Vec2> pos = apps::readPositions(path, t);
+      for (const core::Vec2& p : pos) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) __builtin_trap();  // the parser promises finite values
       }
     });

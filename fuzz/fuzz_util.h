@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the libFuzzer targets: a per-process scratch folder, writing the input to a file there,
-// and the one rule every target applies: bad input may throw collision::InputError,
+// and the one rule every target applies: bad input may throw core::InputError,
 // std::invalid_argument or std::runtime_error (the CLI turns these into exit code 2); anything else
 // (a crash, a sanitizer report, a leak, another exception, a hang) is a finding.
 #include <unistd.h>
@@ -15,9 +15,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "collision/error.h"
+#include "core/error.h"
 
 namespace swarmform::fuzz {
+using namespace swarmform::core;
 
 // A fresh folder under $TMPDIR (or /tmp), one per fuzzing process, removed at exit.
 inline const std::filesystem::path& scratchDir() {
@@ -71,7 +72,7 @@ template <class F>
 void expectOnlyInputErrors(F&& body) {
   try {
     body();
-  } catch (const collision::InputError&) {
+  } catch (const core::InputError&) {
   } catch (const std::invalid_argument&) {
   } catch (const std::runtime_error&) {
   }

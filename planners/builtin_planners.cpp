@@ -6,7 +6,6 @@ namespace swarmform::planners {
 void registerBuiltinPlanners(PlannerRegistry& registry) {
   registerGridAStarPlanner(registry);
   registerStraightPlanner(registry);
-  registerOmplPlanners(registry);
 }
 
 }  // namespace swarmform::planners

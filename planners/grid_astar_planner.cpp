@@ -61,7 +61,7 @@ GridAStarPlanner::GridAStarPlanner(const PlanningSpace& space, GridAStarPlannerO
                                   " cells exceeds max_cells " + std::to_string(options_.max_cells));
     return;
   }
-  const collision::Bounds& b = space_.bounds;
+  const core::Bounds& b = space_.bounds;
   if (!(b.width() > 0.0) || !(b.height() > 0.0)) throw std::invalid_argument("grid_astar: empty map bounds");
   if (!(options_.resolution > 0.0)) throw std::invalid_argument("grid_astar: resolution must be > 0");
   const double cells = std::ceil(b.width() / options_.resolution) * std::ceil(b.height() / options_.resolution);
@@ -118,7 +118,7 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) {
   const auto t0 = Clock::now();
   PlanResult r;
   last_cells_.clear();
-  const collision::Bounds& b = space_.bounds;
+  const core::Bounds& b = space_.bounds;
   const bool world_mode = space_.world != nullptr;
   const double clearance = std::max(0.0, req.clearance);
 
@@ -258,7 +258,7 @@ class StraightPlanner : public Planner {
   void clear() override {}
 
  private:
-  collision::Bounds bounds_;
+  core::Bounds bounds_;
 };
 
 }  // namespace

@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "collision/occupancy_grid.h"
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::planners {
 
 using collision::GridCell;
 using collision::OccupancyGrid;
-using collision::Vec2;
+using core::Vec2;
 
 // Returns the indices of the kept waypoints (always the first and the last). From each kept
 // waypoint i it extends the shortcut to j = i+1, i+2, ... while visible(i, j) holds and keeps the

@@ -7,12 +7,12 @@
 #include <istream>
 #include <sstream>
 
-#include "collision/error.h"
-#include "collision/parse_number.h"
+#include "core/error.h"
+#include "core/parse_number.h"
 
 namespace swarmform::planners {
 
-using collision::InputError;
+using core::InputError;
 
 namespace {
 
@@ -54,7 +54,7 @@ long parseLong(const std::string& text, const std::string& file, int line, const
 
 double parseDouble(const std::string& text, const std::string& file, int line, const std::string& what) {
   double v = 0.0;
-  if (!collision::parseFiniteNumber(text, v)) throw InputError(file, line, what + " '" + text + "' is not a number");
+  if (!core::parseFiniteNumber(text, v)) throw InputError(file, line, what + " '" + text + "' is not a number");
   return v;
 }
 

@@ -18,7 +18,7 @@ using collision::OccupancyGrid;
 inline constexpr long long kMaxMovingAiCells = 100'000'000;
 
 // `type octile`, `height H`, `width W`, `map`, then H rows of W characters: '.', 'G', 'S' free;
-// '@', 'O', 'T', 'W' blocked. Throws collision::InputError ("file:line: ...") on anything else.
+// '@', 'O', 'T', 'W' blocked. Throws core::InputError ("file:line: ...") on anything else.
 OccupancyGrid parseMovingAiMap(std::istream& in, const std::string& file);
 OccupancyGrid loadMovingAiMap(const std::string& path);
 

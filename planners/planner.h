@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "collision/occupancy_grid.h"
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::collision {
 class ObstacleWorld;
@@ -18,7 +18,7 @@ class ObstacleWorld;
 
 namespace swarmform::planners {
 
-using collision::Vec2;
+using core::Vec2;
 
 enum class PlanStatus {
   kExact,          // a path that reaches the goal
@@ -40,7 +40,7 @@ inline bool solved(PlanStatus s) { return s == PlanStatus::kExact || s == PlanSt
 struct PlanningSpace {
   const collision::ObstacleWorld* world = nullptr;  // not owned; outlives the planner
   const collision::OccupancyGrid* grid = nullptr;   // not owned; outlives the planner
-  collision::Bounds bounds;
+  core::Bounds bounds;
 };
 
 struct PlanRequest {

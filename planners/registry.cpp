@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "collision/parse_number.h"
+#include "core/parse_number.h"
 
 namespace swarmform::planners {
 
@@ -62,7 +62,7 @@ const std::string& Params::text(const std::string& name) const {
 
 double Params::real(const std::string& name) const {
   double v = 0.0;
-  if (!collision::parseFiniteNumber(text(name), v))
+  if (!core::parseFiniteNumber(text(name), v))
     throw std::invalid_argument("planner parameter '" + name + "' = '" + text(name) + "' is not a real number");
   return v;
 }
@@ -138,7 +138,7 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
     switch (spec.kind) {
       case ParamKind::kReal: {
         double v = 0.0;
-        if (!collision::parseFiniteNumber(value, v)) throw std::invalid_argument(head + "is not a real number");
+        if (!core::parseFiniteNumber(value, v)) throw std::invalid_argument(head + "is not a real number");
         if (v < spec.min || v > spec.max)
           throw std::invalid_argument(head + "is out of range [" + formatNumber(spec.min) + ", " +
                                       formatNumber(spec.max) + "]");

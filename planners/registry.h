@@ -90,10 +90,9 @@ class PlannerRegistry {
   std::map<std::string, PlannerType> types_;
 };
 
-// Registers the built-in planners (grid_astar, straight, the OMPL adapters). Called by instance().
+// Registers the core's planners (grid_astar, straight). Called by instance(). Planner libraries above
+// the core (planners/ompl/) are registered by the executable that links them.
 void registerBuiltinPlanners(PlannerRegistry& registry);
-// Defined in planners/ompl/: registers every OMPL adapter.
-void registerOmplPlanners(PlannerRegistry& registry);
 
 // Run-time plugins: loads a shared library and calls its entry point
 //   extern "C" int swarmform_register_planners(swarmform::planners::PlannerRegistry* registry);

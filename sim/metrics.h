@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/neighbours.h"
 #include "formation/shape_layers.h"
 
@@ -25,7 +25,7 @@ class ObstacleWorld;
 
 namespace swarmform::sim {
 
-using collision::Vec2;
+using core::Vec2;
 
 // Mean of the poses: centre = arithmetic mean, heading = circular mean (atan2 of mean sin, cos).
 // When every pose is the same, that pose exactly (no rounding drift).

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "planners/planner.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 
 namespace swarmform::sim {
@@ -17,7 +17,7 @@ inline planners::PlanRequest planRequest(const Scenario& s, std::uint64_t seed) 
   req.goal = s.goal;
   req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : 2.0 * s.agents.r_avoid;
   req.time_budget_s = s.planner.time_budget_s;
-  req.seed = streamSeed(seed, Stream::kPlanner);
+  req.seed = core::streamSeed(seed, core::Stream::kPlanner);
   return req;
 }
 

@@ -4,11 +4,11 @@
 #include <cstddef>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
 namespace swarmform::sim {
 
-using collision::Vec2;
+using core::Vec2;
 
 // A polyline parametrised by arc length s in [0, length()]. Zero-length segments are dropped.
 class PathReference {

@@ -10,13 +10,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 
 namespace swarmform::sim {
 
-using collision::InputError;
+using core::InputError;
 
 std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llround(duration / dt)); }
 

@@ -1,21 +1,21 @@
 #pragma once
 // A scenario: everything one run needs, read from YAML (schema and defaults: docs/scenario.md).
 // loadScenario() validates everything it can before anything big is allocated, so bad input is one
-// line "file:line: what is wrong (expected ...)" (collision::InputError) and never a crash later.
+// line "file:line: what is wrong (expected ...)" (core::InputError) and never a crash later.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "collision/obstacle.h"
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/controller.h"
 #include "formation/shape_raster.h"
 #include "planners/registry.h"
 
 namespace swarmform::sim {
 
-using collision::Vec2;
+using core::Vec2;
 
 // Initial placement of the agents around `center` (default: the scenario's start).
 struct PlacementSpec {
@@ -75,7 +75,7 @@ struct Scenario {
   std::string name = "scenario";
   std::uint64_t seed = 1;  // master seed; every random stream derives from it (see sim/rng.h)
 
-  collision::Bounds bounds{0.0, 0.0, 50.0, 50.0};  // map: {bounds: [min_x, min_y, max_x, max_y]} (m)
+  core::Bounds bounds{0.0, 0.0, 50.0, 50.0};  // map: {bounds: [min_x, min_y, max_x, max_y]} (m)
   std::vector<collision::Obstacle> obstacles;
   Vec2 start{10.0, 10.0};
   Vec2 goal{40.0, 40.0};
@@ -106,7 +106,7 @@ inline constexpr std::size_t kMaxSteps = 100'000'000;
 
 // Reads and validates a scenario file. `overrides` are "dotted.key=value" strings (--set), applied to
 // the YAML tree before validation; value is parsed as YAML ("[1, 2]" is a list). Throws
-// collision::InputError (one line, file:line) on any bad input.
+// core::InputError (one line, file:line) on any bad input.
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 // The same from YAML text (`file` is used for messages and `base_dir` for relative paths).
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,

@@ -12,16 +12,16 @@
 #include <stdexcept>
 #include <thread>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/world.h"
 #include "formation/negotiation.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 
 namespace swarmform::sim {
 
-using collision::InputError;
+using core::InputError;
 
 namespace {
 
@@ -35,7 +35,7 @@ std::string fmt(double v) {
 // closer than d, so each cell holds at most one point and a check looks at 5 x 5 cells.
 class PoissonGrid {
  public:
-  PoissonGrid(collision::Bounds region, double d) : region_(region), d_(d) {
+  PoissonGrid(core::Bounds region, double d) : region_(region), d_(d) {
     cell_ = d / std::numbers::sqrt2;
     w_ = static_cast<std::size_t>(std::floor(region.width() / cell_)) + 1;
     h_ = static_cast<std::size_t>(std::floor(region.height() / cell_)) + 1;
@@ -62,7 +62,7 @@ class PoissonGrid {
   long cellY(Vec2 p) const {
     return std::clamp(static_cast<long>((p.y - region_.min_y) / cell_), 0L, static_cast<long>(h_) - 1);
   }
-  collision::Bounds region_;
+  core::Bounds region_;
   double d_, cell_;
   std::size_t w_, h_;
   std::vector<int> cells_;
@@ -120,9 +120,9 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
   Vec2 size = pl.size;
   if (!(size.x > 0.0 && size.y > 0.0)) size = Vec2{1.6 * d * sq, 1.6 * d * sq};
   const bool disc = pl.type == "disc";
-  const collision::Bounds region =
-      disc ? collision::Bounds{pl.center.x - radius, pl.center.y - radius, pl.center.x + radius, pl.center.y + radius}
-           : collision::Bounds{pl.center.x - size.x / 2, pl.center.y - size.y / 2, pl.center.x + size.x / 2,
+  const core::Bounds region =
+      disc ? core::Bounds{pl.center.x - radius, pl.center.y - radius, pl.center.x + radius, pl.center.y + radius}
+           : core::Bounds{pl.center.x - size.x / 2, pl.center.y - size.y / 2, pl.center.x + size.x / 2,
                                pl.center.y + size.y / 2};
   // Refuse regions absurdly larger than needed before allocating the grid.
   if (region.width() / d * region.height() / d > 64.0 * static_cast<double>(n) + 1e6) {
@@ -131,7 +131,7 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
                      "a region at most a few times the area the agents need");
   }
   PoissonGrid grid(region, d);
-  std::mt19937_64 rng(streamSeed(s.seed, Stream::kPlacement));
+  std::mt19937_64 rng(core::streamSeed(s.seed, core::Stream::kPlacement));
   const std::size_t max_draws = 1000 + 200 * n;
   std::size_t draws = 0;
   while (pts.size() < n) {
@@ -144,11 +144,11 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
     }
     Vec2 p;
     if (disc) {
-      const double r = radius * std::sqrt(uniform01(rng));
-      const double a = 2.0 * std::numbers::pi * uniform01(rng);
+      const double r = radius * std::sqrt(core::uniform01(rng));
+      const double a = 2.0 * std::numbers::pi * core::uniform01(rng);
       p = pl.center + Vec2{r * std::cos(a), r * std::sin(a)};
     } else {
-      p = Vec2{uniform(rng, region.min_x, region.max_x), uniform(rng, region.min_y, region.max_y)};
+      p = Vec2{core::uniform(rng, region.min_x, region.max_x), core::uniform(rng, region.min_y, region.max_y)};
     }
     if (!inMap(p) || !grid.fits(p, pts) || !clearOfObstacles(p)) {
       ++rejected;
@@ -308,8 +308,8 @@ Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world,
 
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  std::mt19937_64 rng(streamSeed(s.seed, Stream::kInformed));
-  shuffle(std::span<std::uint32_t>(order), rng);
+  std::mt19937_64 rng(core::streamSeed(s.seed, core::Stream::kInformed));
+  core::shuffle(std::span<std::uint32_t>(order), rng);
   informed_ = formation::chooseInformed(n, s.informed_fraction, order);
 
   pool_ = std::make_unique<Pool>(threads);

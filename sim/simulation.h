@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/controller.h"
 #include "formation/neighbours.h"
 #include "formation/shape_layers.h"

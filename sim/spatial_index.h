@@ -7,12 +7,12 @@
 #include <span>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/neighbours.h"
 
 namespace swarmform::sim {
 
-using collision::Vec2;
+using core::Vec2;
 
 class SpatialIndex {
  public:

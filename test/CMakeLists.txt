@@ -3,12 +3,21 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 set(SWARMFORM_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 # Each suite links only the library it tests (and what that pulls in), so suites build independently.
+# Suites that run planners by id also get the planner libraries (registered before main()).
+set(test_libs_core swarmform_core)
 set(test_libs_collision swarmform_collision)
-set(test_libs_planners swarmform_planners)
+set(test_libs_planners swarmform_planners ${SWARMFORM_PLANNER_STARTUP})
+set(test_libs_planners_ompl swarmform_planners ${SWARMFORM_PLANNER_STARTUP})
 set(test_libs_formation swarmform_formation)
-set(test_libs_sim swarmform_sim)
-set(test_libs_apps swarmform_sim)
-foreach(suite collision planners formation sim apps)
+set(test_libs_sim swarmform_sim ${SWARMFORM_PLANNER_STARTUP})
+set(test_libs_report swarmform_report ${SWARMFORM_PLANNER_STARTUP})
+set(test_libs_benchmark swarmform_benchmark ${SWARMFORM_PLANNER_STARTUP})
+set(test_libs_apps swarmform_benchmark ${SWARMFORM_PLANNER_STARTUP})
+set(test_suites core collision planners formation sim report benchmark apps)
+if(SWARMFORM_WITH_OMPL)
+  list(APPEND test_suites planners_ompl)
+endif()
+foreach(suite ${test_suites})
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*_test.cpp)
   if(suite_sources)
     add_executable(test_${suite} ${suite_sources})
@@ -33,3 +42,10 @@ if(TARGET test_planners AND swarmform_test_plugins)
   add_dependencies(test_planners ${swarmform_test_plugins})
 endif()
 # --- end ompl helper block ---
+
+# The layering: the whole tree passes, and deliberately wrong includes fail with their file:line.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering.tree COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+         --root ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.rejects_wrong_includes COMMAND ${Python3_EXECUTABLE}
+         ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_test.py)

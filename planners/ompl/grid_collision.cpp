@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-namespace swarmform::planners {
+namespace swarmform::ompl_planners {
 
 using collision::OccupancyGrid;
-using collision::Vec2;
+using core::Vec2;
 
 namespace {
 
@@ -121,4 +121,4 @@ bool gridDiscFree(const OccupancyGrid& grid, Vec2 p, double clearance) {
   return gridSegmentFree(grid, p, p, clearance);
 }
 
-}  // namespace swarmform::planners
+}  // namespace swarmform::ompl_planners

@@ -9,14 +9,14 @@
 //    or a corner (the "supercover" of the segment is free), so a path never slips between two
 //    diagonally blocked cells.
 #include "collision/occupancy_grid.h"
-#include "collision/vec2.h"
+#include "core/vec2.h"
 
-namespace swarmform::planners {
+namespace swarmform::ompl_planners {
 
-bool gridDiscFree(const collision::OccupancyGrid& grid, collision::Vec2 p, double clearance);
-bool gridSegmentFree(const collision::OccupancyGrid& grid, collision::Vec2 a, collision::Vec2 b, double clearance);
+bool gridDiscFree(const collision::OccupancyGrid& grid, core::Vec2 p, double clearance);
+bool gridSegmentFree(const collision::OccupancyGrid& grid, core::Vec2 a, core::Vec2 b, double clearance);
 
 // Distance from segment a-b to the closed axis-aligned box [lo, hi] (0 when they touch or overlap).
-double segmentBoxDistance(collision::Vec2 a, collision::Vec2 b, collision::Vec2 lo, collision::Vec2 hi);
+double segmentBoxDistance(core::Vec2 a, core::Vec2 b, core::Vec2 lo, core::Vec2 hi);
 
-}  // namespace swarmform::planners
+}  // namespace swarmform::ompl_planners

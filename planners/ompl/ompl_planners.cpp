@@ -55,9 +55,12 @@
 
 #include "collision/world.h"
 #include "planners/ompl/grid_collision.h"
+#include "planners/ompl/ompl_planners.h"
 #include "planners/registry.h"
 
-namespace swarmform::planners {
+namespace swarmform::ompl_planners {
+
+using namespace swarmform::planners;  // the adapters implement the planners core interface
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -89,7 +92,7 @@ std::uint_fast32_t omplSeed(std::uint64_t seed) {
 struct CollisionModel {
   const collision::ObstacleWorld* world = nullptr;
   const collision::OccupancyGrid* grid = nullptr;
-  collision::Bounds bounds;
+  core::Bounds bounds;
   double clearance = 0.0;
 
   bool pointFree(Vec2 p) const {
@@ -529,7 +532,7 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
 
 // Applies the parameters to a throwaway planner (and sets it up) so that a value OMPL refuses, or a
 // combination it throws on, fails when the planner is made, not in the middle of a run.
-void checkOmplParams(const std::string& id, const AdapterConfig& config, const collision::Bounds& b) {
+void checkOmplParams(const std::string& id, const AdapterConfig& config, const core::Bounds& b) {
   std::lock_guard<std::mutex> lock(omplMutex());  // creates OMPL RNGs; every plan() re-seeds anyway
   silenceOmpl();
   try {
@@ -757,6 +760,7 @@ std::vector<TypeDef> typeDefs() {
 void registerOmplPlanners(PlannerRegistry& registry) {
   silenceOmpl();
   for (TypeDef& def : typeDefs()) {
+    if (registry.find(def.id) != nullptr) continue;
     PlannerType type;
     type.type = def.id;
     type.description = def.description;
@@ -803,4 +807,4 @@ void registerOmplPlanners(PlannerRegistry& registry) {
   }
 }
 
-}  // namespace swarmform::planners
+}  // namespace swarmform::ompl_planners

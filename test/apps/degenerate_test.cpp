@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "cli_runner.h"
-#include "collision/error.h"
+#include "core/error.h"
 #include "planners/movingai.h"
-#include "sim/bench_config.h"
+#include "benchmark/sweep_config.h"
 #include "sim/sim_fixtures.h"
 #include "test/common/png_bytes.h"
 
@@ -254,7 +254,7 @@ TEST_F(Degenerate, AMillionByMillionImageHeaderIsRefused) {
 TEST_F(Degenerate, AMovingAiHeaderClaimingABillionCellsIsRefused) {
   // Through the planners' parser (benchmark maps) ...
   std::istringstream in("type octile\nheight 100000\nwidth 10000\nmap\n....\n");
-  EXPECT_THROW(swarmform::planners::parseMovingAiMap(in, "huge.map"), swarmform::collision::InputError);
+  EXPECT_THROW(swarmform::planners::parseMovingAiMap(in, "huge.map"), swarmform::core::InputError);
   // ... and as an obstacle map in a scenario.
   writeText(dir / "huge.map", "type octile\nheight 31623\nwidth 31623\nmap\n....\n");
   expectOneLineError(run("--set 'obstacles=[{type: movingai_map, file: huge.map}]'"), "^error: .*huge.map:[23]: ");
@@ -267,8 +267,8 @@ TEST_F(Degenerate, AbsurdStepCountsAndShapeRastersAreRefused) {
 }
 
 TEST(Limits, SeedListsBeyondTheLimitAreRefused) {
-  EXPECT_THROW(swarmform::sim::parseSeedList("1-1000000000"), swarmform::collision::InputError);
-  EXPECT_EQ(swarmform::sim::parseSeedList("1-3,7").size(), 4u);
+  EXPECT_THROW(swarmform::benchmark::parseSeedList("1-1000000000"), swarmform::core::InputError);
+  EXPECT_EQ(swarmform::benchmark::parseSeedList("1-3,7").size(), 4u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <vector>
 
 namespace swarmform::collision {
+using namespace swarmform::core;
 namespace {
 
 bool overlaps(const Bounds& b, double x0, double y0, double x1, double y1) {

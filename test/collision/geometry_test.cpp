@@ -6,11 +6,12 @@
 #include <initializer_list>
 #include <string>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 
 namespace swarmform::collision {
+using namespace swarmform::core;
 namespace {
 
 const std::string kDir = std::string(SWARMFORM_TEST_DATA) + "/collision";

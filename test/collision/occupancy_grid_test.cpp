@@ -3,12 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <stdexcept>
 
+#include "collision/builder_util.h"
 #include "collision/world.h"
 
 namespace swarmform::collision {
+using namespace swarmform::core;
 namespace {
 
 Obstacle circle(Vec2 c, double r) {
@@ -20,6 +26,17 @@ Obstacle box(double x0, double y0, double x1, double y1) {
   Obstacle o;
   o.convex_pieces.push_back({{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
   return o;
+}
+
+// The occupancy reader decodes with the occupancy gray rule (mean of RGB), as the core decoder does.
+TEST(Grid, OccupancyReaderDecodesLikeTheCoreDecoder) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("swarmform_occupancy_reader_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "a.pgm").string();
+  std::ofstream(file, std::ios::binary) << "P2 2 1 10 5 10\n";
+  EXPECT_EQ(build::readGrayImage(file).pixels, (std::vector<std::uint8_t>{128, 255}));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Grid, CellOfAndCentre) {

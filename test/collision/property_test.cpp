@@ -12,6 +12,7 @@
 #include "collision/world.h"
 
 namespace swarmform::collision {
+using namespace swarmform::core;
 namespace {
 
 const std::string kDir = std::string(SWARMFORM_TEST_DATA) + "/collision";

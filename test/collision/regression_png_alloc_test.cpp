@@ -13,11 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/geometry_registry.h"
 #include "test/common/png_bytes.h"
 
 namespace swarmform::collision {
+using namespace swarmform::core;
 namespace {
 
 TEST(RegressionPngAlloc, HeaderOnlyOccupancyPngIsRefusedBeforeAllocating) {

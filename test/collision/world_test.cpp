@@ -9,6 +9,7 @@
 #include <thread>
 
 namespace swarmform::collision {
+using namespace swarmform::core;
 namespace {
 
 Obstacle circle(Vec2 c, double r) {

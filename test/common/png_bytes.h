@@ -5,6 +5,7 @@
 #include <string>
 
 namespace swarmform::test {
+using namespace swarmform::core;
 
 inline std::string be32(std::uint32_t v) {
   return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};

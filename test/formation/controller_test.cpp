@@ -15,7 +15,7 @@
 #include "formation/shape_raster.h"
 
 namespace sf = swarmform::formation;
-using swarmform::collision::Vec2;
+using swarmform::core::Vec2;
 
 namespace {
 

@@ -10,6 +10,7 @@
 #include "formation/negotiation.h"
 
 namespace swarmform::formation {
+using namespace swarmform::core;
 namespace {
 
 TEST(NegotiationStepPair, SameBitsAsTwoSingleSteps) {

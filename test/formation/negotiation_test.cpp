@@ -12,7 +12,7 @@
 #include "formation/neighbours.h"
 
 namespace sf = swarmform::formation;
-using swarmform::collision::Vec2;
+using swarmform::core::Vec2;
 
 namespace {
 

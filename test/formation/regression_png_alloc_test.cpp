@@ -9,11 +9,12 @@
 #include <fstream>
 #include <string>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "formation/shape_raster.h"
 #include "test/common/png_bytes.h"
 
 namespace swarmform::formation {
+using namespace swarmform::core;
 namespace {
 
 // Signature, IHDR (w x h, 8-bit gray), an empty IDAT, IEND: 57 bytes.
@@ -29,7 +30,7 @@ TEST(RegressionPngAlloc, HeaderOnlyPngIsRefusedBeforeAllocating) {
   try {
     loadShapeImage(p.string());
     FAIL() << "a header-only PNG loaded";
-  } catch (const collision::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("truncated PNG: 20000 x 20000 pixels in a 57-byte file"), std::string::npos) << what;
   }

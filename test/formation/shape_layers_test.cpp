@@ -8,10 +8,10 @@
 #include <random>
 #include <vector>
 
-#include "collision/error.h"
+#include "core/error.h"
 
 namespace sf = swarmform::formation;
-using swarmform::collision::Vec2;
+using swarmform::core::Vec2;
 
 namespace {
 
@@ -87,7 +87,7 @@ TEST(Layers, PaddingAndBand) {
 }
 
 TEST(Layers, NoBlackCellThrows) {
-  EXPECT_THROW(sf::ShapeLayers(raster(2, 2, {0, 0, 0, 0}), 3, 10, 1.5), swarmform::collision::InputError);
+  EXPECT_THROW(sf::ShapeLayers(raster(2, 2, {0, 0, 0, 0}), 3, 10, 1.5), swarmform::core::InputError);
 }
 
 TEST(Eq3, CellSideByHand) {
@@ -175,7 +175,7 @@ TEST(CellLookup, PaddingKeepsTheCentreOnTheSameBlackCells) {
     int black = 0;
     for (double x = -4; x <= 4; x += 0.05)
       for (double y = -4; y <= 4; y += 0.05) {
-        const Vec2 p = pose.center + swarmform::collision::rotate({x, y}, pose.heading);
+        const Vec2 p = pose.center + swarmform::core::rotate({x, y}, pose.heading);
         const auto ca = a.cellOf(pose, p), cb = b.cellOf(pose, p);
         EXPECT_EQ(cb.col, ca.col + 5);
         EXPECT_EQ(cb.row, ca.row + 5);

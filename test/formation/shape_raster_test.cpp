@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "test/common/png_bytes.h"
 
 namespace sf = swarmform::formation;
-using swarmform::collision::InputError;
-using swarmform::collision::Vec2;
+using swarmform::core::InputError;
+using swarmform::core::Vec2;
 
 namespace {
 

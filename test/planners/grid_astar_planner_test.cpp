@@ -8,6 +8,7 @@
 #include "collision/world.h"
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 using collision::Circle;

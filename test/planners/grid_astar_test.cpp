@@ -12,6 +12,7 @@
 #include <vector>
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 OccupancyGrid makeGrid(int w, int h, const std::vector<std::string>& rows_top_first = {}) {

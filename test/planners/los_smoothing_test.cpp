@@ -11,6 +11,7 @@
 #include "planners/grid_astar.h"
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 OccupancyGrid randomGrid(std::mt19937_64& rng, int w, int h, double density) {

@@ -7,11 +7,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "planners/grid_astar.h"
 #include "planners/registry.h"
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 const std::string kDir = std::string(SWARMFORM_TEST_DATA) + "/movingai/";
@@ -20,7 +21,7 @@ std::string mapError(const std::string& text) {
   std::istringstream in(text);
   try {
     parseMovingAiMap(in, "m.map");
-  } catch (const collision::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no error for:\n" << text;
@@ -31,7 +32,7 @@ std::string scenError(const std::string& text) {
   std::istringstream in(text);
   try {
     parseMovingAiScenario(in, "s.scen");
-  } catch (const collision::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no error for:\n" << text;
@@ -134,7 +135,7 @@ TEST(MovingAi, MapErrorsNameTheLine) {
   // Refused before allocating 10^12 cells.
   EXPECT_NE(mapError("type octile\nheight 1000000\nwidth 1000000\nmap\n").find("is too large"), std::string::npos);
   EXPECT_EQ(mapError(""), "m.map:1: the file ends before the 'type' line (expected 'type ...')");
-  EXPECT_THROW(loadMovingAiMap(kDir + "no_such.map"), collision::InputError);
+  EXPECT_THROW(loadMovingAiMap(kDir + "no_such.map"), core::InputError);
 }
 
 TEST(MovingAi, CrLfAccepted) {

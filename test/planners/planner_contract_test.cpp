@@ -13,6 +13,7 @@
 #include "planners/registry.h"
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 using collision::Circle;
@@ -59,7 +60,7 @@ Obstacle circle(double x, double y, double r) {
   return o;
 }
 
-constexpr collision::Bounds kBounds{0, 0, 20, 20};
+constexpr core::Bounds kBounds{0, 0, 20, 20};
 constexpr double kClearance = 0.3;
 constexpr double kSlack = 1.0;  // s beyond the budget a plan may take (generous; not a speed test)
 

@@ -10,6 +10,7 @@
 #include "planners/registry.h"
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 const std::string kExample = SWARMFORM_BINARY_DIR "/examples/libexample_plugin.so";

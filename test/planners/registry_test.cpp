@@ -9,6 +9,7 @@
 #include "collision/world.h"
 
 namespace swarmform::planners {
+using namespace swarmform::core;
 namespace {
 
 std::string validateError(const std::string& type, const ParamValues& values) {

@@ -11,6 +11,7 @@
 #include "sim/simulation.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
 using Param = std::tuple<std::string, std::string>;  // scenario name, planner instance id

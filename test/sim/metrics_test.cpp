@@ -10,6 +10,7 @@
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
 using formation::Pose;
@@ -66,7 +67,7 @@ TEST_F(SmallLayout, RotatedPoseUsesTheLayerFrame) {
   ShapeScorer scorer(layers, 1.0);
   const Vec2 local = at(5, 3) - pose.center;
   // The same cell seen through a layer turned by 90 degrees sits at the rotated offset.
-  std::vector<Vec2> p{turned.center + collision::rotate(local, std::numbers::pi / 2)};
+  std::vector<Vec2> p{turned.center + core::rotate(local, std::numbers::pi / 2)};
   EXPECT_DOUBLE_EQ(scorer.coverage(turned, p), 0.5);
   EXPECT_DOUBLE_EQ(scorer.entering(turned, p), 1.0);
   // Unrotated position under the turned layer is not in the black block any more.

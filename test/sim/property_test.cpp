@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/world.h"
 #include "formation/shape_raster.h"
 #include "planners/registry.h"
@@ -34,9 +34,10 @@
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
-using collision::Vec2;
+using core::Vec2;
 
 bool sanitizerBuild() {
   const char* v = std::getenv("SWARMFORM_SANITIZER_BUILD");
@@ -255,7 +256,7 @@ TEST(PropertyTest, RandomScenariosKeepEveryInvariant) {
     Scenario s;
     try {
       s = loadScenarioFromString(k.yaml, k.label, dir.string());
-    } catch (const collision::InputError& e) {
+    } catch (const core::InputError& e) {
       // Only an over-full random placement may be refused; anything else is a generator bug.
       ADD_FAILURE() << k.label << " refused: " << e.what() << "\n" << k.yaml;
       continue;
@@ -263,7 +264,7 @@ TEST(PropertyTest, RandomScenariosKeepEveryInvariant) {
     Checked r;
     try {
       r = checkRun(s, k.label);
-    } catch (const collision::InputError& e) {
+    } catch (const core::InputError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find("placement"), std::string::npos) << k.label << ": " << what;
       ++refused;
@@ -294,7 +295,7 @@ TEST(PropertyTest, SameSeedSameBytes) {
     try {
       a = runScenario(s);
       b = runScenario(s);
-    } catch (const collision::InputError&) {
+    } catch (const core::InputError&) {
       continue;  // an over-full placement, refused the same way twice
     }
     ASSERT_EQ(a.record_pos.size(), b.record_pos.size()) << k.label;

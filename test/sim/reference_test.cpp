@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
 // (0,0) -> (3,0) -> (3,4): length 7, a corner at s = 3.

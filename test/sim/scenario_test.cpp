@@ -4,13 +4,14 @@
 
 #include <regex>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
-using collision::InputError;
+using core::InputError;
 
 class ScenarioTest : public ::testing::Test {
  protected:

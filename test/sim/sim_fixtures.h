@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "collision/vec2.h"
+#include "core/vec2.h"
 #include "formation/neighbours.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::test {
+using namespace swarmform::core;
 
 // Every j != i within distance r of i, ascending: the O(N^2) reference for the neighbour index.
-inline formation::Neighbours bruteForceNeighbours(const std::vector<collision::Vec2>& p, double r) {
+inline formation::Neighbours bruteForceNeighbours(const std::vector<core::Vec2>& p, double r) {
   formation::Neighbours nb;
   nb.offset.assign(p.size() + 1, 0);
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -15,13 +15,14 @@
 #include "collision/world.h"
 #include "formation/shape_layers.h"
 #include "sim/metrics.h"
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/spatial_index.h"
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
 void expectSameAsBruteForce(SpatialIndex& index, const std::vector<Vec2>& p, double r, const std::string& what) {

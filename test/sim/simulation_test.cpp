@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "collision/error.h"
+#include "core/error.h"
 #include "collision/world.h"
-#include "sim/outputs.h"
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
 class SimulationTest : public ::testing::Test {
@@ -48,7 +48,7 @@ TEST_F(SimulationTest, PlacementKeepsDistancesAndIsDeterministic) {
   try {
     placeAgents(tight, world);
     ADD_FAILURE() << "no error";
-  } catch (const collision::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("mini.yaml:10: swarm.placement (disc): cannot place 40 agents", 0), 0u)
         << e.what();
   }
@@ -98,30 +98,6 @@ TEST_F(SimulationTest, NegotiationTracksTheReference) {
   for (const Vec2& e : sim.estimates()) EXPECT_LT(distance(e, {20, 8}), 0.3);
   EXPECT_NEAR(pose.heading, 0.5, 0.05);
   for (const Vec2& t : sim.targets()) EXPECT_EQ(t, (Vec2{20, 8}));  // carrots clamp at the goal
-}
-
-TEST_F(SimulationTest, SameSeedSameBytes) {
-  const Scenario s = load();
-  const RunResult a = runScenario(s), b = runScenario(s);
-  EXPECT_EQ(a.record_pos, b.record_pos);
-  EXPECT_EQ(a.record_vel, b.record_vel);
-  ASSERT_EQ(a.metrics.size(), 11u);  // t = 0, 0.1, ..., 1.0
-  EXPECT_DOUBLE_EQ(a.metrics.back().t, 1.0);
-  const std::filesystem::path da = dir / "run_a", db = dir / "run_b";
-  OutputOptions no_fig;
-  no_fig.figures = false;
-  writeRunOutputs(da.string(), s, a, no_fig);
-  writeRunOutputs(db.string(), s, b, no_fig);
-  for (const char* f : {"metrics.csv", "trajectories.csv", "path.csv"}) {
-    std::ifstream fa(da / f, std::ios::binary), fb(db / f, std::ios::binary);
-    const std::string ta((std::istreambuf_iterator<char>(fa)), {}), tb((std::istreambuf_iterator<char>(fb)), {});
-    EXPECT_FALSE(ta.empty());
-    EXPECT_EQ(ta, tb) << f;
-  }
-  std::ifstream m(da / "metrics.csv");
-  std::string header;
-  std::getline(m, header);
-  EXPECT_EQ(header, "t,coverage,entering,uniformity,polarisation,min_separation");
 }
 
 TEST_F(SimulationTest, NoPathIsAResultNotAnException) {

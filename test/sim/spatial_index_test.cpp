@@ -5,10 +5,11 @@
 #include <cmath>
 #include <random>
 
-#include "sim/rng.h"
+#include "core/rng.h"
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
+using namespace swarmform::core;
 namespace {
 
 TEST(SpatialIndex, EqualsBruteForceOnRandomSwarms) {

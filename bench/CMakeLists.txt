@@ -1,8 +1,0 @@
-# Google Benchmark targets: performance targets live here, never in timed unit tests.
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-foreach(src ${BENCH_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE swarmform_sim swarmform_planners swarmform_formation swarmform_collision
-                        benchmark::benchmark Threads::Threads)
-endforeach()

@@ -1,0 +1,151 @@
+// The benchmark's one link to the simulator: a scenario + planner instance + seed -> runScenario ->
+// one runs.csv row. Everything else in bench_* depends only on RunRow.
+#include <cmath>
+#include <optional>
+
+#include "core/error.h"
+#include "collision/world.h"
+#include "benchmark/sweep_runner.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace swarmform::benchmark {
+
+using sim::MetricsRow;
+using sim::RunOptions;
+using sim::RunResult;
+using sim::RunSummary;
+using sim::Scenario;
+using sim::loadScenario;
+using sim::runScenario;
+using core::Vec2;
+
+namespace {
+
+using core::InputError;
+
+// The scenario as the benchmark runs it: file + overrides, then seed, duration and planner instance.
+Scenario benchScenario(const BenchConfig& config, const RunSpec& spec) {
+  const BenchScenario& bs = config.scenarios.at(spec.scenario);
+  const BenchPlanner& bp = config.planners.at(spec.planner);
+  Scenario s = loadScenario(bs.file, bs.overrides);
+  s.seed = spec.seed;
+  if (bs.time_limit_s > 0.0) s.duration = bs.time_limit_s;
+  s.planner.id = bp.id;
+  s.planner.type = bp.type;
+  s.planner.params = bp.params;
+  if (bp.time_budget_s > 0.0) s.planner.time_budget_s = bp.time_budget_s;
+  s.success.entering = bs.success.entering;
+  s.success.coverage = bs.success.coverage.value_or(0.0);
+  s.success.within_s = bs.success.within_s;
+  return s;
+}
+
+// First recorded time (<= within) at which `get` reaches `threshold`; nullopt when never.
+template <typename Get>
+std::optional<double> firstReach(const std::vector<MetricsRow>& rows, double threshold, double within, Get get) {
+  for (const MetricsRow& m : rows) {
+    if (m.t > within + 1e-9) break;
+    if (get(m) >= threshold) return m.t;
+  }
+  return std::nullopt;
+}
+
+// The adapter: RunResult -> RunRow (figures, success rule, progress samples).
+void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, RunRow& row) {
+  const RunSummary& sum = rr.summary;
+  row.plan_status = std::string(planners::toString(rr.plan.status));
+  const bool planned = planners::solved(rr.plan.status) && !rr.plan.path.empty();
+  if (!planned && !rr.plan.message.empty()) row.error = rr.plan.message;
+
+  row.fig[kPlanTime] = rr.plan.time_s;
+  if (planned) {
+    collision::ObstacleWorld world;
+    for (const collision::Obstacle& o : s.obstacles) world.add(o);
+    const PathMetrics pm = computePathMetrics(rr.plan.path, &world);
+    row.fig[kPathLength] = pm.length;
+    row.fig[kClearance] = pm.clearance;  // inf without obstacles (written "inf")
+    row.fig[kWaypoints] = static_cast<double>(pm.waypoints);
+    row.fig[kSmoothness] = pm.smoothness;
+  }
+  row.fig[kTEnter95] = sum.t_enter95_s ? *sum.t_enter95_s : kNaN;
+  row.fig[kTCover95] = sum.t_cover95_s ? *sum.t_cover95_s : kNaN;
+  row.fig[kFinalCoverage] = sum.final_coverage;
+  row.fig[kFinalEntering] = sum.final_entering;
+  row.fig[kFinalUniformity] = sum.final_uniformity;
+  row.fig[kCollisions] = static_cast<double>(sum.collisions);
+  row.fig[kMinSeparation] = sum.min_separation_m;
+  row.fig[kSimWall] = sum.wall_time_s;
+
+  // Transit: first recorded time the swarm's centroid is within r_sense of the goal.
+  if (planned && rr.n > 0) {
+    for (std::size_t k = 0; k < rr.record_t.size(); ++k) {
+      Vec2 c{};
+      for (std::size_t i = 0; i < rr.n; ++i) c += rr.record_pos[k * rr.n + i];
+      c = c / static_cast<double>(rr.n);
+      if (distance(c, s.goal) <= s.agents.r_sense) {
+        row.fig[kTransit] = rr.record_t[k];
+        break;
+      }
+    }
+  }
+
+  // Success rule (exact per-step times for the 0.95 thresholds, recorded rows otherwise).
+  const SuccessRule& rule = bs.success;
+  const double within = rule.within_s > 0.0 ? rule.within_s : s.duration;
+  auto reached = [&](double threshold, const std::optional<double>& t95, auto get) {
+    if (std::abs(threshold - 0.95) < 1e-12) return t95.has_value() && *t95 <= within + 1e-9;
+    return firstReach(rr.metrics, threshold, within, get).has_value();
+  };
+  bool ok = planned && !sum.cancelled;
+  ok = ok && reached(rule.entering, sum.t_enter95_s, [](const MetricsRow& m) { return m.entering; });
+  if (rule.coverage)
+    ok = ok && reached(*rule.coverage, sum.t_cover95_s, [](const MetricsRow& m) { return m.coverage; });
+  if (rule.max_collisions) ok = ok && static_cast<long>(sum.collisions) <= *rule.max_collisions;
+  row.success = ok;
+
+  // Progress samples for the OMPL log: about every 0.5 s of simulated time, and the last state.
+  double next_t = 0.0;
+  for (std::size_t k = 0; k < rr.metrics.size(); ++k) {
+    const MetricsRow& m = rr.metrics[k];
+    if (m.t + 1e-9 >= next_t || k + 1 == rr.metrics.size()) {
+      if (row.progress.empty() || m.t > row.progress.back()[0]) row.progress.push_back({m.t, m.entering, m.coverage});
+      next_t = m.t + 0.5;
+    }
+  }
+}
+
+}  // namespace
+
+void validateScenarios(BenchConfig& config) {
+  for (BenchScenario& bs : config.scenarios) {
+    const Scenario s = loadScenario(bs.file, bs.overrides);
+    if (bs.time_limit_s <= 0.0) bs.time_limit_s = s.duration;
+    if (bs.time_limit_s < s.dt)
+      throw InputError(config.file, bs.line, "scenario '" + bs.name + "': time_limit_s is shorter than one step dt");
+    if (bs.success.within_s <= 0.0) bs.success.within_s = bs.time_limit_s;
+    if (bs.success.within_s > bs.time_limit_s + 1e-9)
+      throw InputError(config.file, bs.line, "scenario '" + bs.name + "': success.within_s is past the time limit",
+                       "within_s <= time_limit_s");
+  }
+}
+
+RunRow executePipelineRun(const BenchConfig& config, const RunSpec& spec, const std::atomic<bool>& cancel) {
+  RunRow row = blankRow(config, spec);
+  const Scenario s = benchScenario(config, spec);
+  RunOptions options;
+  options.threads = 1;  // the sweep runs one scenario per core
+  options.record_trajectories = true;
+  options.record_metrics = true;
+  options.metrics_every_step = true;
+  options.cancel = &cancel;
+  const RunResult rr = runScenario(s, options);
+  fillRow(config.scenarios.at(spec.scenario), s, rr, row);
+  if (rr.summary.cancelled || rr.plan.status == planners::PlanStatus::kCancelled) {
+    row.status = "timeout";
+    row.success = false;
+  }
+  return row;
+}
+
+}  // namespace swarmform::benchmark

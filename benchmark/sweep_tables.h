@@ -1,0 +1,63 @@
+#pragma once
+// The benchmark's tables and figures, computed from runs.csv rows alone (so `bench merge` rebuilds
+// them from shard folders): summary.csv / summary.md / summary.json per scenario x planner, box plots
+// and success-rate bars (PNG), the OMPL benchmark log results.log (ompl_log.h), and bench.json (the
+// resolved config, which merge needs to order and label everything).
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "benchmark/sweep_config.h"
+#include "benchmark/sweep_runner.h"
+
+namespace swarmform::benchmark {
+
+// Median and quartiles (linear interpolation, Hyndman-Fan type 7) over the runs where a figure exists.
+struct FigureSummary {
+  std::size_t n = 0;
+  double median = kNaN, q1 = kNaN, q3 = kNaN;
+  double iqr() const { return q3 - q1; }
+};
+FigureSummary summariseValues(std::vector<double> values);  // NaN values ignored
+
+struct SummaryRow {
+  std::string scenario, planner, planner_type, planner_params;
+  std::size_t runs = 0, successes = 0, errors = 0, timeouts = 0, solved = 0;  // solved: plan found
+  double success_rate = kNaN;                                                 // successes / runs
+  std::array<FigureSummary, kFigureCount> fig;
+  bool best_success = false;              // highest success rate in its scenario
+  std::array<bool, kFigureCount> best{};  // best median in its scenario (direction per figureInfo)
+};
+
+// One row per scenario x planner in config order. Rows of unknown scenarios/planners are ignored.
+// "Best" is marked only where at least two planners of the scenario have a value; ties are all marked.
+std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<RunRow>& rows);
+
+void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& summary);
+void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary,
+                          std::size_t expected_runs, std::size_t present_runs);
+void writeSummaryJson(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary);
+
+// bench.json: the resolved config (scenario names, files, time limits, success rules; planner ids,
+// types, parameters; seeds; wall limit) and the version.
+void writeBenchMeta(const std::string& path, const BenchConfig& config);
+// Throws core::InputError on a missing or malformed file.
+BenchConfig readBenchMeta(const std::string& path);
+
+struct ReportOptions {
+  bool plots = true;
+};
+// Writes summary.{csv,md,json}, plots/*.png, results.log and bench.json into out_dir.
+// `expected_runs`: the size of the full sweep (for "N of M runs present" in summary.md).
+void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, const std::string& out_dir,
+                  std::size_t expected_runs, const ReportOptions& options = {});
+
+// `bench merge`: reads runs.csv (+ progress.csv) and bench.json of every dir, checks that the configs
+// agree, keeps one row per run index (the first dir that has it), and writes runs.csv, progress.csv and
+// every report into out_dir. Returns the merged rows; `missing` gets the number of runs of the sweep no
+// dir had. Throws core::InputError (unreadable dir, different configs).
+std::vector<RunRow> mergeBenchDirs(const std::vector<std::string>& dirs, const std::string& out_dir,
+                                   std::size_t& missing, const ReportOptions& options = {});
+
+}  // namespace swarmform::benchmark

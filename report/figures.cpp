@@ -1,0 +1,415 @@
+#include "report/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "report/plot.h"
+
+namespace swarmform::report {
+
+
+using core::Bounds;
+using core::Vec2;
+
+namespace {
+
+// Map figure layout: the map on the left, a column on the right for the legend (and the zoom inset).
+constexpr PixelRect kMapArea{95.0, 95.0, 760.0, 810.0};
+
+void grow(Bounds& b, bool& any, Vec2 p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+  if (!any) {
+    b = {p.x, p.y, p.x, p.y};
+    any = true;
+    return;
+  }
+  b.min_x = std::min(b.min_x, p.x);
+  b.min_y = std::min(b.min_y, p.y);
+  b.max_x = std::max(b.max_x, p.x);
+  b.max_y = std::max(b.max_y, p.y);
+}
+
+Bounds effectiveBounds(const FigureData& d) {
+  if (d.bounds.width() > 0.0 && d.bounds.height() > 0.0) return d.bounds;
+  Bounds b;
+  bool any = false;
+  for (const auto& o : d.obstacles) {
+    for (const auto& c : o.circles) {
+      grow(b, any, c.center - Vec2{c.radius, c.radius});
+      grow(b, any, c.center + Vec2{c.radius, c.radius});
+    }
+    for (const auto& p : o.convex_pieces)
+      for (const auto& v : p.vertices) grow(b, any, v);
+    for (const auto& r : o.outline)
+      for (const auto& v : r) grow(b, any, v);
+  }
+  for (const auto& v : d.path) grow(b, any, v);
+  if (d.has_start) grow(b, any, d.start);
+  if (d.has_goal) grow(b, any, d.goal);
+  for (const auto& t : d.trajectories)
+    for (const auto& v : t) grow(b, any, v);
+  for (const auto& v : d.final_positions) grow(b, any, v);
+  for (const auto& c : d.shape_cells)
+    for (const auto& v : c) grow(b, any, v);
+  if (!any) return {0.0, 0.0, 1.0, 1.0};
+  const double m = 0.05 * std::max({b.width(), b.height(), 1.0});
+  return {b.min_x - m, b.min_y - m, b.max_x + m, b.max_y + m};
+}
+
+Axes mapAxes(const FigureData& d) {
+  const Bounds b = effectiveBounds(d);
+  return Axes(kMapArea, b.min_x, b.max_x, b.min_y, b.max_y, /*equal_aspect=*/true);
+}
+
+double pointSize(const FigureData& d, const Bounds& b) {
+  return d.point_obstacle_size > 0.0 ? d.point_obstacle_size : 0.012 * std::max(b.width(), b.height());
+}
+
+// Obstacles: convex pieces as one union, discs, point obstacles as squares, outline rings stroked.
+void drawObstacles(PlotCanvas& c, const Axes& ax, const FigureData& d, Color fill, Color edge) {
+  const Bounds b = effectiveBounds(d);
+  const double half = pointSize(d, b) / 2.0;
+  std::vector<std::vector<Vec2>> pieces;
+  for (const auto& o : d.obstacles) {
+    for (const auto& p : o.convex_pieces) pieces.push_back(p.vertices);
+    for (const auto& ci : o.circles) {
+      if (ci.radius <= 0.0) {
+        const Vec2 m = ci.center;
+        pieces.push_back(
+            {{m.x - half, m.y - half}, {m.x + half, m.y - half}, {m.x + half, m.y + half}, {m.x - half, m.y + half}});
+      }
+    }
+  }
+  c.fillPolygons(ax, pieces, fill);
+  for (const auto& o : d.obstacles) {
+    for (const auto& ci : o.circles)
+      if (ci.radius > 0.0) c.fillDisc(ax, ci.center, ci.radius, fill, edge, 1.0);
+    for (const auto& ring : o.outline) {
+      if (ring.size() < 2) continue;
+      std::vector<Vec2> closed = ring;
+      closed.push_back(ring.front());
+      c.drawPolyline(ax, closed, LineStyle{edge, 1.2, false});
+    }
+  }
+}
+
+bool hasObstacles(const FigureData& d) {
+  for (const auto& o : d.obstacles)
+    if (!o.circles.empty() || !o.convex_pieces.empty() || !o.outline.empty()) return true;
+  return false;
+}
+
+double pathLength(const std::vector<Vec2>& p) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) s += core::distance(p[i - 1], p[i]);
+  return s;
+}
+
+std::string fmt(const char* f, double a) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
+}
+std::string fmt2(const char* f, double a, double b) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+std::string withTitle(const std::string& head, const std::string& title) {
+  return title.empty() ? head : head + ": " + title;
+}
+
+// Evenly spread indices: all of them when n <= k, else k of them including the first and last.
+std::vector<std::size_t> spread(std::size_t n, std::size_t k) {
+  std::vector<std::size_t> idx;
+  if (n <= k) {
+    for (std::size_t i = 0; i < n; ++i) idx.push_back(i);
+    return idx;
+  }
+  for (std::size_t j = 0; j < k; ++j) idx.push_back(j * (n - 1) / (k - 1));
+  return idx;
+}
+
+std::vector<Vec2> decimate(const std::vector<Vec2>& t, std::size_t k) {
+  if (t.size() <= k) return t;
+  std::vector<Vec2> out;
+  out.reserve(k);
+  for (std::size_t i : spread(t.size(), k)) out.push_back(t[i]);
+  return out;
+}
+
+const LineStyle kPathStyle{colors::kBlue, 2.8, false};
+
+// Metrics figure, top panel: time range from the samples, rates on [-0.03, 1.05] so 0 and 1 stay
+// clear of the frame.
+Axes metricsRateAxes(const FigureData& d) {
+  double t0 = 0.0, t1 = 1.0;
+  if (!d.t.empty()) {
+    t0 = std::numeric_limits<double>::infinity();
+    t1 = -t0;
+    for (double v : d.t) {
+      if (std::isfinite(v)) {
+        t0 = std::min(t0, v);
+        t1 = std::max(t1, v);
+      }
+    }
+    if (!(t1 > t0)) {
+      t0 = std::isfinite(t0) ? t0 : 0.0;
+      t1 = t0 + 1.0;
+    }
+  }
+  const double left = 110.0, right = 40.0;
+  return Axes(PixelRect{left, 100.0, kMetricsFigureWidth - left - right, 390.0}, t0, t1, -0.03, 1.05);
+}
+
+}  // namespace
+
+Vec2 mapFigurePixel(const FigureData& data, Vec2 p) { return mapAxes(data).toPixel(p); }
+Vec2 metricsFigurePixel(const FigureData& data, double t, double rate) {
+  return metricsRateAxes(data).toPixel({t, rate});
+}
+
+void drawPathFigure(const FigureData& d, const std::string& png_path) {
+  PlotCanvas c(kMapFigureWidth, kMapFigureHeight);
+  const Axes ax = mapAxes(d);
+  c.drawTitle(withTitle("Global path", d.title), d.subtitle);
+  AxisOptions opt;
+  opt.x_label = "x (m)";
+  opt.y_label = "y (m)";
+  c.drawAxes(ax, opt);
+  const Color obstacle_fill{0.08, 0.08, 0.08, 1.0};
+  drawObstacles(c, ax, d, obstacle_fill, colors::kBlack);
+  std::vector<LegendEntry> legend;
+  if (hasObstacles(d))
+    legend.push_back({.label = "obstacles", .color = obstacle_fill, .has_fill = true, .fill = obstacle_fill});
+  if (d.path.size() >= 2) {
+    c.drawPolyline(ax, d.path, kPathStyle);
+    for (const Vec2& v : d.path) c.drawMarker(ax, v, Marker::kCircle, 6.0, colors::kBlue, colors::kWhite, 0.8);
+    legend.push_back({.label = fmt("planned path (%.1f m)", pathLength(d.path)),
+                      .color = colors::kBlue,
+                      .line_width_px = kPathStyle.width_px});
+  } else {
+    c.drawText(ax.area().x + ax.area().w / 2.0, ax.area().y + 30.0, "no path", 22.0, colors::kRed, TextAlign::kCenter,
+               0.0, true);
+  }
+  if (d.has_start) {
+    c.drawMarker(ax, d.start, Marker::kCircle, 16.0, colors::kGreen, colors::kBlack, 1.2);
+    legend.push_back({.label = fmt2("start (%g, %g)", d.start.x, d.start.y),
+                      .color = colors::kGreen,
+                      .has_marker = true,
+                      .marker_px = 14.0});
+  }
+  if (d.has_goal) {
+    c.drawMarker(ax, d.goal, Marker::kCircle, 16.0, colors::kRed, colors::kBlack, 1.2);
+    legend.push_back({.label = fmt2("goal (%g, %g)", d.goal.x, d.goal.y),
+                      .color = colors::kRed,
+                      .has_marker = true,
+                      .marker_px = 14.0});
+  }
+  c.drawLegend(ax, legend, LegendPos::kOutsideRight);
+  c.write(png_path);
+}
+
+void drawTrajectoriesFigure(const FigureData& d, const std::string& png_path) {
+  PlotCanvas c(kMapFigureWidth, kMapFigureHeight);
+  const Axes ax = mapAxes(d);
+  c.drawTitle(withTitle("Agent trajectories and final formation", d.title), d.subtitle);
+  AxisOptions opt;
+  opt.x_label = "x (m)";
+  opt.y_label = "y (m)";
+  c.drawAxes(ax, opt);
+
+  const Color cell_fill{0.80, 0.80, 0.80, 1.0};
+  const Color obstacle_fill{0.85, 0.12, 0.10, 1.0};
+  const Color path_color{0.12, 0.12, 0.20, 1.0};
+  std::vector<std::vector<Vec2>> cells;
+  cells.reserve(d.shape_cells.size());
+  for (const auto& q : d.shape_cells) cells.push_back({q[0], q[1], q[2], q[3]});
+  c.fillPolygons(ax, cells, cell_fill);
+  drawObstacles(c, ax, d, obstacle_fill, Color{0.5, 0.0, 0.0, 1.0});
+  const LineStyle path_style{path_color, 1.8, true};
+
+  const std::size_t n_traj = d.trajectories.size();
+  const std::vector<std::size_t> drawn = spread(n_traj, kMaxDrawnTrajectories);
+  const double traj_width = n_traj > 100 ? 0.7 : 1.4;
+  for (std::size_t i : drawn) {
+    Color col = distinctColor(i, n_traj);
+    col.a = n_traj > 100 ? 0.6 : 0.9;
+    c.drawPolyline(ax, decimate(d.trajectories[i], kMaxTrajectoryPoints), LineStyle{col, traj_width, false});
+  }
+
+  const std::size_t n_fin = d.final_positions.size();
+  const bool discs = n_fin <= kMaxDiscAgents;
+  auto drawFinal = [&](const Axes& a) {
+    if (discs) {
+      for (std::size_t i = 0; i < n_fin; ++i) {
+        const Color col = distinctColor(i, std::max(n_fin, n_traj));
+        c.fillDisc(a, d.final_positions[i], d.body_radius, col, colors::kBlack, 0.8);
+      }
+    } else {
+      const double r = std::clamp(d.body_radius * a.scaleX(), 0.6, 3.0);
+      c.drawDots(a, d.final_positions, r, Color{0.1, 0.1, 0.1, 0.8});
+    }
+  };
+  // The path on top of the trajectories, so one can judge how closely the swarm followed it.
+  if (d.path.size() >= 2) c.drawPolyline(ax, d.path, path_style);
+  drawFinal(ax);
+  if (d.has_start) c.drawMarker(ax, d.start, Marker::kCircle, 12.0, colors::kGreen, colors::kBlack, 1.0);
+  if (d.has_goal) c.drawMarker(ax, d.goal, Marker::kCross, 12.0, colors::kBlack, colors::kBlack, 2.0);
+
+  std::vector<LegendEntry> legend;
+  if (hasObstacles(d))
+    legend.push_back({.label = "obstacles", .color = obstacle_fill, .has_fill = true, .fill = obstacle_fill});
+  if (d.path.size() >= 2)
+    legend.push_back({.label = "planned path", .color = path_color, .line_width_px = 1.6, .dashed = true});
+  if (!cells.empty())
+    legend.push_back({.label = "target shape cells", .color = cell_fill, .has_fill = true, .fill = cell_fill});
+  if (n_traj > 0) {
+    const std::string lab = drawn.size() < n_traj
+                                ? fmt2("trajectories (%.0f of %.0f)", double(drawn.size()), double(n_traj))
+                                : fmt("trajectories (%.0f agents)", double(n_traj));
+    legend.push_back({.label = lab, .color = distinctColor(0, n_traj), .line_width_px = 1.6});
+  }
+  if (n_fin > 0)
+    legend.push_back(
+        {.label = "final positions", .color = Color{0.3, 0.3, 0.3, 1}, .has_marker = true, .marker_px = 10.0});
+  if (d.has_start) legend.push_back({.label = "start", .color = colors::kGreen, .has_marker = true, .marker_px = 11.0});
+  if (d.has_goal)
+    legend.push_back(
+        {.label = "goal", .color = colors::kBlack, .has_marker = true, .marker = Marker::kCross, .marker_px = 11.0});
+  c.drawLegend(ax, legend, LegendPos::kOutsideRight);
+
+  // Zoom inset on the final formation, when it is small on the map.
+  Bounds z;
+  bool any = false;
+  for (const auto& q : d.shape_cells)
+    for (const auto& v : q) grow(z, any, v);
+  if (discs)
+    for (const auto& v : d.final_positions) grow(z, any, v);
+  const Bounds mb = effectiveBounds(d);
+  if (any && std::max(z.width(), z.height()) < 0.4 * std::max(mb.width(), mb.height())) {
+    const double side = std::max({z.width(), z.height(), 4.0 * d.body_radius, 1e-3}) * 1.12;
+    const Vec2 mid{(z.min_x + z.max_x) / 2.0, (z.min_y + z.max_y) / 2.0};
+    const Bounds zb{mid.x - side / 2, mid.y - side / 2, mid.x + side / 2, mid.y + side / 2};
+    const double ix = kMapArea.x + kMapArea.w + 75.0;
+    const double iw = kMapFigureWidth - ix - 20.0;
+    const double iy = ax.area().y + ax.area().h - iw - 45.0;
+    if (iw > 120.0 && iy > 340.0) {
+      const Axes inset(PixelRect{ix, iy, iw, iw}, zb.min_x, zb.max_x, zb.min_y, zb.max_y, true);
+      c.drawText(ix + iw / 2.0, iy - 16.0, "final formation (zoom)", 16.0, colors::kBlack, TextAlign::kCenter, 0.0,
+                 true);
+      AxisOptions io;
+      io.x_ticks = 4;
+      io.y_ticks = 4;
+      io.grid = false;
+      c.drawAxes(inset, io);
+      c.fillPolygons(inset, cells, cell_fill);
+      drawObstacles(c, inset, d, obstacle_fill, Color{0.5, 0.0, 0.0, 1.0});
+      drawFinal(inset);
+      // Mark the zoomed region on the map.
+      c.drawPolyline(ax,
+                     {{zb.min_x, zb.min_y},
+                      {zb.max_x, zb.min_y},
+                      {zb.max_x, zb.max_y},
+                      {zb.min_x, zb.max_y},
+                      {zb.min_x, zb.min_y}},
+                     LineStyle{Color{0.35, 0.35, 0.35, 1.0}, 1.0, true});
+    }
+  }
+  c.write(png_path);
+}
+
+void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
+  PlotCanvas c(kMetricsFigureWidth, kMetricsFigureHeight);
+  c.drawTitle(withTitle("Formation metrics over time", d.title), d.subtitle);
+  const std::size_t n = d.t.size();
+  const Axes top = metricsRateAxes(d);
+  const double t0 = top.x0(), t1 = top.x1();
+  const Axes bottom(PixelRect{top.area().x, 590.0, top.area().w, 300.0}, t0, t1, 0.0, 1.0);
+
+  AxisOptions to;
+  to.y_label = "coverage / entering rate";
+  to.y_ticks = 6;
+  to.x_ticks = 9;
+  c.drawAxes(top, to);
+  c.drawPolyline(top, {{t0, 0.95}, {t1, 0.95}}, LineStyle{Color{0.55, 0.55, 0.55, 1.0}, 1.0, true});
+  c.drawText(top.area().x + top.area().w - 6.0, top.toPixelY(0.95) + 12.0, "0.95", 14.0, Color{0.4, 0.4, 0.4, 1.0},
+             TextAlign::kRight);
+
+  auto series = [&](const std::vector<double>& ys) {
+    std::vector<Vec2> pts;
+    const std::size_t m = std::min(n, ys.size());
+    pts.reserve(m);
+    for (std::size_t i = 0; i < m; ++i) pts.push_back({d.t[i], ys[i]});
+    return pts;
+  };
+  auto firstIndex = [&](const std::vector<double>& ys) -> std::size_t {
+    const std::size_t m = std::min(n, ys.size());
+    for (std::size_t i = 0; i < m; ++i)
+      if (ys[i] >= 0.95) return i;
+    return n;
+  };
+  auto firstReach = [&](const std::vector<double>& ys) -> std::string {
+    const std::size_t i = firstIndex(ys);
+    return i < n ? fmt(" (>= 0.95 at %.2f s)", d.t[i]) : std::string(" (never >= 0.95)");
+  };
+  const Color cov_col = paletteColor(0), ent_col = paletteColor(1), uni_col = paletteColor(2);
+  const auto cov = series(d.coverage), ent = series(d.entering), uni = series(d.uniformity);
+  // Thin verticals where each rate first reaches 0.95 (the t_cover95 / t_enter95 of summary.json).
+  for (const auto& [ys, col] : {std::pair{&d.coverage, cov_col}, std::pair{&d.entering, ent_col}}) {
+    const std::size_t i = firstIndex(*ys);
+    if (i < n)
+      c.drawPolyline(top, {{d.t[i], -0.03}, {d.t[i], 0.95}}, LineStyle{Color{col.r, col.g, col.b, 0.7}, 1.0, true});
+  }
+  c.drawPolyline(top, cov, LineStyle{cov_col, 2.6, false});
+  c.drawPolyline(top, ent, LineStyle{ent_col, 2.6, true});
+  std::vector<LegendEntry> legend;
+  if (!cov.empty())
+    legend.push_back({.label = "coverage rate" + firstReach(d.coverage), .color = cov_col, .line_width_px = 2.6});
+  if (!ent.empty())
+    legend.push_back(
+        {.label = "entering rate" + firstReach(d.entering), .color = ent_col, .line_width_px = 2.6, .dashed = true});
+  std::vector<Vec2> avoid = cov;
+  avoid.insert(avoid.end(), ent.begin(), ent.end());
+  c.drawLegend(top, legend, LegendPos::kBest, avoid);
+
+  // Uniformity: its own panel (its scale, m^2, is unrelated to the rates').
+  double umax = 0.0;
+  for (const Vec2& p : uni)
+    if (std::isfinite(p.y)) umax = std::max(umax, p.y);
+  double ulo = 0.0, uhi = umax > 0.0 ? umax * 1.05 : 1.0;
+  niceRange(ulo, uhi, 6);
+  const Axes ub(bottom.area(), t0, t1, ulo, uhi);
+  AxisOptions bo;
+  bo.x_label = "time t (s)";
+  bo.y_label = "uniformity (m\xc2\xb2)";
+  bo.x_ticks = 9;
+  c.drawAxes(ub, bo);
+  c.drawPolyline(ub, uni, LineStyle{uni_col, 2.4, false});
+  if (!uni.empty()) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "uniformity, lower is better (final %.3g m\xc2\xb2)", uni.back().y);
+    c.drawLegend(ub, {{.label = buf, .color = uni_col, .line_width_px = 2.4}}, LegendPos::kBest, uni);
+  }
+  if (n == 0) {
+    c.drawText(top.area().x + top.area().w / 2.0, top.area().y + top.area().h / 2.0, "no metric samples", 22.0,
+               colors::kGray, TextAlign::kCenter);
+  }
+  c.write(png_path);
+}
+
+void drawRunFigures(const FigureData& data, const std::string& dir, bool also_svg) {
+  const std::string base = dir.empty() ? std::string(".") : dir;
+  const std::string stem = base + (base.back() == '/' ? "" : "/");
+  for (const char* ext : {".png", ".svg"}) {
+    if (std::string(ext) == ".svg" && !also_svg) break;
+    drawPathFigure(data, stem + "fig_path" + ext);
+    drawTrajectoriesFigure(data, stem + "fig_trajectories" + ext);
+    drawMetricsFigure(data, stem + "fig_metrics" + ext);
+  }
+}
+
+}  // namespace swarmform::report

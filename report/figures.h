@@ -1,0 +1,70 @@
+#pragma once
+// The paper's three figures (§4, Figs. 2-4) from plain data, so the simulator, the CLI and tests can
+// all draw them without sharing any simulator type. Drawn with sim/plot.h (Cairo); PNG output,
+// deterministic (same data, same bytes).
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "collision/obstacle.h"
+#include "core/vec2.h"
+
+namespace swarmform::report {
+
+struct FigureData {
+  // Map extent (metres). Width or height <= 0: taken from everything drawn.
+  core::Bounds bounds;
+  // Drawn from convex_pieces (filled), circles (filled discs; radius 0 = point obstacle, drawn as a
+  // filled square of side point_obstacle_size) and outline rings (edge lines).
+  std::vector<collision::Obstacle> obstacles;
+  // Side of the square drawn for a point obstacle, metres; <= 0: 1.2% of the larger map side.
+  double point_obstacle_size = 0.0;
+  std::vector<core::Vec2> path;  // planned path (empty = none, e.g. planning failed)
+  core::Vec2 start, goal;
+  bool has_start = true, has_goal = true;
+  // Per-agent trajectories (each a sequence of positions). Long ones are decimated for drawing.
+  std::vector<std::vector<core::Vec2>> trajectories;
+  std::vector<core::Vec2> final_positions;  // drawn as discs of body_radius (to scale)
+  double body_radius = 0.2;
+  // The target shape's black cells at the layer's final pose (corner quads in world coordinates).
+  std::vector<std::array<core::Vec2, 4>> shape_cells;
+  // Metric series (same length as t; shorter series are drawn up to their length).
+  std::vector<double> t, coverage, entering, uniformity;
+  std::string title;     // e.g. "paper: snowflake, 30 agents"
+  std::string subtitle;  // e.g. "seed 1 | planner astar8 | controller discrete_layers"
+};
+
+// Limits that keep drawing fast for huge swarms: at most this many trajectories are drawn (evenly
+// chosen agents), each with at most kMaxTrajectoryPoints vertices; above kMaxDiscAgents final
+// positions are drawn as small fixed-size dots instead of discs to scale.
+inline constexpr std::size_t kMaxDrawnTrajectories = 500;
+inline constexpr std::size_t kMaxTrajectoryPoints = 2000;
+inline constexpr std::size_t kMaxDiscAgents = 5000;
+
+// Paper Fig. 2: the obstacles (black), the planned path (blue), start (green dot), goal (red dot);
+// axes in metres, equal aspect.
+void drawPathFigure(const FigureData& data, const std::string& png_path);
+// Paper Fig. 3: the obstacles (red), the path (thin dashed), each agent's trajectory in its own colour,
+// the shape's black cells (light gray) and the final formation (agent discs to scale) over them.
+void drawTrajectoriesFigure(const FigureData& data, const std::string& png_path);
+// Paper Fig. 4: coverage and entering rates (top panel, 0..1) and uniformity (bottom panel) vs time.
+void drawMetricsFigure(const FigureData& data, const std::string& png_path);
+// Each draw* function writes an SVG instead of a PNG when png_path ends in ".svg".
+// Writes dir/fig_path.png, dir/fig_trajectories.png, dir/fig_metrics.png (dir must exist), and with
+// also_svg the same three as .svg (vector, for papers).
+void drawRunFigures(const FigureData& data, const std::string& dir, bool also_svg = false);
+
+// Image size of the two map figures and of the metrics figure (pixels).
+inline constexpr int kMapFigureWidth = 1200, kMapFigureHeight = 1000;
+inline constexpr int kMetricsFigureWidth = 1200, kMetricsFigureHeight = 1000;
+
+// Where a data point lands in the PNG of drawPathFigure / drawTrajectoriesFigure (pixels, y down);
+// for tests and for anyone annotating the figure afterwards.
+core::Vec2 mapFigurePixel(const FigureData& data, core::Vec2 p);
+// Where (t, rate) lands in the top (coverage / entering) panel of drawMetricsFigure's PNG.
+core::Vec2 metricsFigurePixel(const FigureData& data, double t, double rate);
+
+// Errors: a PNG that cannot be written throws std::runtime_error with one line naming the file.
+
+}  // namespace swarmform::report

@@ -1,0 +1,28 @@
+#pragma once
+// Writes a run's files (DESIGN §6): summary.json (provenance: seed, scenario, version; the summary
+// figures), metrics.csv, trajectories.csv, path.csv, and the three figures (sim/figures.h).
+// CSV numbers have fixed precision, so the same seed gives the same bytes; wall times appear only in
+// summary.json.
+#include <string>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace swarmform::report {
+
+struct OutputOptions {
+  bool figures = true;
+};
+
+// Creates `dir` (and parents). Throws std::runtime_error with a one-line message naming the file on
+// an I/O failure.
+void writeRunOutputs(const std::string& dir, const sim::Scenario& scenario, const sim::RunResult& result,
+                     const OutputOptions& options = {});
+
+// The summary.json document as text (also used by tests and the CLI).
+std::string summaryJson(const sim::Scenario& scenario, const sim::RunResult& result);
+
+// "%.6f" with "-0.000000" printed as "0.000000" (so the bytes never depend on the sign of zero).
+std::string fixed6(double v);
+
+}  // namespace swarmform::report
