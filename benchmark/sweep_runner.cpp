@@ -525,6 +525,9 @@ SweepResult runSweep(const BenchConfig& config, const SweepOptions& options, con
     }
   };
 
+  // Own threads, not core::ThreadPool: that pool blocks its caller in run() and chunks an index range,
+  // while here each worker holds one whole run with its own cancel flag and this thread stays free
+  // to report progress and be the wall-limit watchdog.
   std::vector<std::thread> threads;
   if (!pending.empty())
     for (int j = 0; j < jobs; ++j) threads.emplace_back(worker, j);

@@ -5,12 +5,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <mutex>
 #include <numbers>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "core/error.h"
 #include "collision/world.h"
@@ -18,6 +16,7 @@
 #include "planners/registry.h"
 #include "sim/plan_request.h"
 #include "core/rng.h"
+#include "core/thread_pool.h"
 
 namespace swarmform::sim {
 
@@ -166,111 +165,6 @@ std::string resolvedPlacement(const Scenario& s) {
   return s.controller == "shape_assembly" ? "travel" : "goal";
 }
 
-// A fixed set of worker threads; run() splits [0, n) into contiguous chunks and returns when all are
-// done. Which thread computes a chunk never changes a result (each agent's command depends only on
-// the snapshot), so any thread count gives the same bits.
-// - Fewer than kMinParallel agents run inline on the calling thread: a hand-off costs more than it
-//   saves (the paper scenario's 30 agents took 78 ms on 2 threads vs 34 ms on 1 with a
-//   condition-variable wake-up per step).
-// - Chunks are claimed from one atomic ticket by every thread, the caller included: a worker that
-//   is descheduled (the cores are shared) or still waking up simply claims nothing, so 2 threads
-//   are not held up by a slow one beyond the chunk it is already computing.
-// - A waiting thread spins briefly (in a run the next step comes within microseconds) before it
-//   blocks in std::atomic::wait (a futex), so an idle pool costs no CPU.
-struct Simulation::Pool {
-  // Below this many agents the split does not pay (sim_step_bench BM_PaperRun, N = 30 split into
-  // chunks of 8 on 2 threads: at best 5% faster on an idle machine while a second core spins, and
-  // several times slower when another process holds that core); N = 300 gains 1.4-1.8x.
-  static constexpr std::size_t kMinParallel = 128;
-  static constexpr std::size_t kMinChunk = 32;  // agents per claim
-  static constexpr int kSpins = 4000;           // ~0.1 ms of pause instructions before blocking
-
-  explicit Pool(int threads) : count(std::max(1, threads)) {
-    for (int k = 1; k < count; ++k) workers.emplace_back([this] { loop(); });
-  }
-  ~Pool() {
-    stop.store(true, std::memory_order_relaxed);
-    generation.fetch_add(1, std::memory_order_release);
-    generation.notify_all();
-    for (std::thread& t : workers) t.join();
-  }
-  static void pause() {
-#if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#endif
-  }
-  void run(std::size_t n, const std::function<void(std::size_t, std::size_t)>& f) {
-    if (count == 1 || n < kMinParallel || n >= (std::size_t{1} << 31)) {
-      f(0, n);
-      return;
-    }
-    job = &f;
-    total = n;
-    chunk = std::max(kMinChunk, (n + 4 * static_cast<std::size_t>(count) - 1) / (4 * static_cast<std::size_t>(count)));
-    chunks = static_cast<std::uint32_t>((n + chunk - 1) / chunk);
-    error = nullptr;
-    done.store(0, std::memory_order_relaxed);
-    ticket.store(static_cast<std::uint64_t>(chunks) << 32, std::memory_order_release);
-    generation.fetch_add(1, std::memory_order_release);
-    generation.notify_all();
-    work();
-    for (int k = 0; k < kSpins && done.load(std::memory_order_acquire) != chunks; ++k) pause();
-    for (std::uint32_t d = done.load(std::memory_order_acquire); d != chunks; d = done.load(std::memory_order_acquire))
-      done.wait(d, std::memory_order_acquire);
-    job = nullptr;
-    if (error) std::rethrow_exception(error);
-  }
-  // Claims and computes chunks until none is left. The ticket holds (chunks << 32 | next): a thread
-  // reads the job only after claiming a chunk, and run() cannot start the next job before that chunk
-  // is done, so a late thread never sees a half-written job.
-  void work() {
-    for (;;) {
-      std::uint64_t t = ticket.load(std::memory_order_acquire);
-      do {
-        if ((t & 0xffffffffu) >= (t >> 32)) return;
-      } while (!ticket.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel, std::memory_order_acquire));
-      const std::size_t b = static_cast<std::size_t>(t & 0xffffffffu) * chunk;
-      const std::size_t e = std::min(total, b + chunk);
-      try {
-        (*job)(b, e);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-      if (done.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(t >> 32)) done.notify_one();
-    }
-  }
-  void loop() {
-    std::uint32_t seen = 0;
-    for (;;) {
-      std::uint32_t g = generation.load(std::memory_order_acquire);
-      for (int s = 0; s < kSpins && g == seen; ++s) {
-        pause();
-        g = generation.load(std::memory_order_acquire);
-      }
-      while (g == seen) {
-        generation.wait(seen, std::memory_order_acquire);
-        g = generation.load(std::memory_order_acquire);
-      }
-      seen = g;
-      if (stop.load(std::memory_order_relaxed)) return;
-      work();
-    }
-  }
-
-  int count;
-  std::vector<std::thread> workers;
-  // The job: written by run() before the ticket is published, read only by a thread holding a chunk.
-  const std::function<void(std::size_t, std::size_t)>* job = nullptr;
-  std::size_t total = 0, chunk = 1;
-  std::uint32_t chunks = 0;
-  std::atomic<std::uint64_t> ticket{0};
-  std::atomic<std::uint32_t> done{0}, generation{0};
-  std::atomic<bool> stop{false};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-};
-
 Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
                        int threads)
     : scenario_(&s), world_(&world), path_(path), dt_(s.dt), safety_(&world, s.agents.body_radius) {
@@ -312,7 +206,7 @@ Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world,
   core::shuffle(std::span<std::uint32_t>(order), rng);
   informed_ = formation::chooseInformed(n, s.informed_fraction, order);
 
-  pool_ = std::make_unique<Pool>(threads);
+  pool_ = std::make_unique<core::ThreadPool>(threads);
   refreshLayerPoses();
   for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
   rebuildNeighbours();

@@ -21,6 +21,9 @@
 #include "sim/scenario.h"
 #include "sim/spatial_index.h"
 
+namespace swarmform::core {
+class ThreadPool;
+}
 namespace swarmform::collision {
 class ObstacleWorld;
 }
@@ -104,8 +107,7 @@ class Simulation {
   SpatialIndex index_;
   SafetyMonitor safety_;
   std::unique_ptr<ShapeScorer> scorer_;
-  struct Pool;
-  std::unique_ptr<Pool> pool_;
+  std::unique_ptr<core::ThreadPool> pool_;  // the per-step loops over agents
 };
 
 struct RunOptions {
