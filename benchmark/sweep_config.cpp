@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/parse_number.h"
+#include "core/yaml_read.h"
 
 namespace swarmform::benchmark {
 
@@ -19,8 +20,6 @@ namespace {
 
 using core::InputError;
 namespace fs = std::filesystem;
-
-int lineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
 std::string formatSeconds(double v) {
   std::ostringstream os;
@@ -48,7 +47,7 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& problem, const std::string& expected = "") const {
-    throw InputError(file_, lineOf(node), problem, expected);
+    throw InputError(file_, core::yamlLine(node), problem, expected);
   }
 
   void requireMap(const YAML::Node& node, const std::string& what) const {
@@ -116,7 +115,7 @@ std::vector<std::string> readOverrides(const Reader& r, const YAML::Node& node) 
 }
 
 std::vector<std::uint64_t> readSeeds(const Reader& r, const YAML::Node& node) {
-  if (node.IsScalar()) return parseSeedList(node.Scalar(), r.file(), lineOf(node));
+  if (node.IsScalar()) return parseSeedList(node.Scalar(), r.file(), core::yamlLine(node));
   if (!node.IsSequence() || node.size() == 0) r.fail(node, "'seeds' is not a non-empty list", "[1, 2, 3] or \"1-5\"");
   std::string joined;
   for (const auto& item : node) {
@@ -125,7 +124,7 @@ std::vector<std::uint64_t> readSeeds(const Reader& r, const YAML::Node& node) {
     if (!parseUnsigned(s, v) || v == 0) r.fail(item, "seed '" + s + "' is not a positive integer");
     joined += (joined.empty() ? "" : ",") + s;
   }
-  return parseSeedList(joined, r.file(), lineOf(node));
+  return parseSeedList(joined, r.file(), core::yamlLine(node));
 }
 
 }  // namespace
@@ -199,7 +198,7 @@ BenchConfig loadBenchConfig(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+    throw core::yamlSyntaxError(path, e);
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
@@ -225,7 +224,7 @@ BenchConfig loadBenchConfig(const std::string& path) {
   for (const auto& kv : planners) {
     BenchPlanner p;
     p.id = kv.first.Scalar();
-    p.line = lineOf(kv.first);
+    p.line = core::yamlLine(kv.first);
     const YAML::Node spec = kv.second;
     if (spec.IsScalar()) {
       p.type = spec.Scalar();  // shorthand `astar: grid_astar`
@@ -261,7 +260,7 @@ BenchConfig loadBenchConfig(const std::string& path) {
     r.fail(scenarios, "'scenarios' is not a non-empty list", "- file: scenario.yaml");
   for (const auto& entry : scenarios) {
     BenchScenario s;
-    s.line = lineOf(entry);
+    s.line = core::yamlLine(entry);
     // (Never assign one YAML::Node to another: yaml-cpp's operator= rewrites the referenced node.)
     if (!entry.IsScalar()) {
       r.requireMap(entry, "a scenario entry");

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "collision/geometry2d.h"
+#include "core/yaml_read.h"
 
 namespace swarmform::collision::build {
 
@@ -44,10 +45,7 @@ std::string prefixOf(const GeometrySource& source) {
 TypeScope::TypeScope(const std::string& type) : previous_(current_type) { current_type = type; }
 TypeScope::~TypeScope() { current_type = previous_; }
 
-int lineOf(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return m.line >= 0 ? m.line + 1 : 0;
-}
+int lineOf(const YAML::Node& node) { return core::yamlLine(node); }
 
 void fail(const YAML::Node& at, const GeometrySource& source, const std::string& problem, const std::string& expected) {
   const std::string prefix = prefixOf(source);
@@ -87,14 +85,16 @@ YAML::Node required(const YAML::Node& node, const char* key, const GeometrySourc
 
 double toNumber(const YAML::Node& v, const std::string& what, int fallback_line, const GeometrySource& source) {
   double d = 0.0;
-  if (!v.IsScalar()) failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
-  try {
-    d = v.as<double>();
-  } catch (const YAML::Exception&) {
-    failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
+  switch (core::readYamlNumber(v, d)) {
+    case core::YamlNumber::kOk:
+      return d;
+    case core::YamlNumber::kNotFinite:
+      failAt(v, fallback_line, source, what + " is " + describe(v), "a finite number");
+    case core::YamlNumber::kNotScalar:
+    case core::YamlNumber::kNotNumber:
+      break;
   }
-  if (!std::isfinite(d)) failAt(v, fallback_line, source, what + " is " + describe(v), "a finite number");
-  return d;
+  failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
 }
 }  // namespace
 

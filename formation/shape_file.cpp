@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/yaml_read.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::formation {
@@ -16,7 +17,7 @@ using core::InputError;
 
 namespace {
 
-int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+int lineOf(const YAML::Node& n) { return core::yamlLine(n); }
 
 std::vector<Vec2> readRing(const YAML::Node& node, const std::string& path, const std::string& what) {
   if (!node.IsSequence()) throw InputError(path, lineOf(node), what + " is not a list of points", "[[x, y], ...]");
@@ -48,7 +49,7 @@ ShapeRaster loadShapeFile(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+    throw core::yamlSyntaxError(path, e);
   } catch (const YAML::Exception& e) {
     throw InputError(path, 0, std::string("cannot read shape file: ") + e.what());
   }
