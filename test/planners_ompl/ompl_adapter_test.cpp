@@ -14,6 +14,7 @@
 #include "collision/world.h"
 #include "planners/ompl/grid_collision.h"
 #include "planners/ompl/ompl_planners.h"
+#include "planners/ompl/type_table.h"
 #include "planners/registry.h"
 
 namespace swarmform::ompl_planners {
@@ -156,7 +157,14 @@ TEST_P(EachOmplPlanner, InvalidStartAndGoal) {
   EXPECT_FALSE(r.message.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(OmplAdapters, EachOmplPlanner, ::testing::ValuesIn(kOmplTypes),
+// Every row of the type table (a planner added as a row gets these tests without listing it here).
+std::vector<std::string> tableIds() {
+  std::vector<std::string> ids;
+  for (const OmplPlannerType& row : omplPlannerTypes()) ids.push_back(row.id);
+  return ids;
+}
+
+INSTANTIATE_TEST_SUITE_P(OmplAdapters, EachOmplPlanner, ::testing::ValuesIn(tableIds()),
                          [](const auto& info) { return info.param; });
 
 // A goal enclosed by a ring of points 0.5 m apart (at clearance 0.3 the ring is closed).
