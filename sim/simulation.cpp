@@ -172,11 +172,7 @@ Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world,
   lookahead_ = s.reference.speed * s.dt * s.reference.lookahead_steps;
   mode_ = resolvedPlacement(s);
   travel_ = mode_ == "travel";
-  try {
-    layers_ = formation::ShapeLayers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
-  } catch (const InputError&) {
-    throw;
-  }
+  layers_ = formation::ShapeLayers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
   formation::AgentParams agents = s.agents;
   agents.dt = s.dt;
   try {
