@@ -49,3 +49,15 @@ add_test(NAME layering.tree COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/
          --root ${PROJECT_SOURCE_DIR})
 add_test(NAME layering.rejects_wrong_includes COMMAND ${Python3_EXECUTABLE}
          ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_test.py)
+
+# Docs as tests (issue 13): every shell command of README.md and docs/*.md runs against this build;
+# the harness itself must catch broken commands; stated facts agree with the code.
+if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
+  add_test(NAME docs.commands COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_commands.py
+           --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(docs.commands PROPERTIES TIMEOUT 900)
+  add_test(NAME docs.harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.py
+           --build ${PROJECT_BINARY_DIR})
+  add_test(NAME docs.facts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_facts_test.py
+           --build ${PROJECT_BINARY_DIR})
+endif()
