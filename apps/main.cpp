@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "apps/commands.h"
+#include "apps/parse_error.h"
 #include "planners/registry.h"
 #if SWARMFORM_WITH_OMPL
 #include "planners/ompl/ompl_planners.h"
@@ -25,9 +28,13 @@ int main(int argc, char** argv) {
                "self-organise into a shape (shape discrete layers). Run `swarmform SUBCOMMAND --help`."};
   app.set_version_flag("--version", SWARMFORM_VERSION);
   app.require_subcommand(1);
+  // Global options are accepted before or after the subcommand (git-style): an option a subcommand
+  // does not know falls through to the app.
+  app.fallthrough();
   GlobalOptions global;
   app.add_option("--plugin", global.plugins,
-                 "Shared library registering more planners (repeatable); see README \"Planner plugins\"")
+                 "Shared library registering more planners (repeatable; before or after the subcommand); see "
+                 "docs/plugins.md")
       ->type_name("PATH.so");
 
   std::vector<Command> commands = {addRunCommand(app), addScoreCommand(app), addPlanCommand(app),
@@ -35,8 +42,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; real parse errors exit 2 with CLI11's one-line message.
-    return app.exit(e) == 0 ? 0 : kExitBadInput;
+    // --help and --version exit 0 (CLI11 prints them); real parse errors exit 2 with one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "error: %s\n",
+                 describeParseError(e, app, std::vector<std::string>(argv + 1, argv + argc)).c_str());
+    return kExitBadInput;
   }
   try {
 #if SWARMFORM_WITH_OMPL
