@@ -225,12 +225,13 @@ int planScen(const PlanArgs& a) {
     out << i << "," << p.start_x << "," << p.start_y << "," << p.goal_x << "," << p.goal_y << "," << fmt(p.optimal)
         << "," << fmt(r.length) << "," << planners::toString(r.status) << "," << fmt(r.time_s, 6) << "\n";
   }
+  // The CSV holds only the header and one row per problem (csv.DictReader and pandas read every line
+  // as a row); the summary is for the person watching, on stderr.
   std::ostringstream summary;
-  summary << "# matched " << matched << "/" << problems.size()
+  summary << "matched " << matched << "/" << problems.size()
           << " optimal lengths (tolerance 1e-4 + 1e-5*optimal); unexpected failures " << unexpected << "; planner "
           << type << "; map " << map_path << "; total plan time " << fmt(total_time, 3) << " s";
-  out << summary.str() << "\n";
-  if (!a.out.empty()) std::cout << summary.str().substr(2) << "\n";
+  std::cerr << summary.str() << "\n";
   return unexpected == 0 ? 0 : 1;
 }
 
@@ -251,7 +252,8 @@ Command addPlanCommand(CLI::App& app) {
   sub->add_option("--goal", args->goal, "Goal cell on --map, like --start")->type_name("X,Y");
   sub->add_option("--scen", args->scen,
                   "MovingAI .scen problem list: solves each, writes CSV "
-                  "index,start_x,start_y,goal_x,goal_y,optimal,length,status,time_s and a last '# matched' line. "
+                  "index,start_x,start_y,goal_x,goal_y,optimal,length,status,time_s (one row per problem; the "
+                  "'matched M/N optimal lengths' summary goes to stderr). "
                   "The map is --map or the one the file names (looked up beside it). smooth=false is forced "
                   "unless --set smooth=... is given, because the optimum is the raw octile length")
       ->type_name("FILE.scen");

@@ -1,9 +1,12 @@
-// swarmform score: the shape metrics of DESIGN §4.2 for positions from any source (a recorded run,
+// swarmform score: the shape metrics of docs/metrics.md for positions from any source (a recorded run,
 // another simulator), as one JSON object.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -60,8 +63,12 @@ std::vector<std::string> splitCsv(const std::string& line) {
 // Positions from a CSV with a header naming x and y (other columns ignored). With a `t` column,
 // only the rows at `time` (default: the last time in the file) are used, so trajectories.csv works.
 std::vector<Vec2> readPositions(const std::string& path, std::optional<double> time) {
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the positions file", "a CSV file with a header row containing x,y");
+  if (!in) {
+    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
+    throw InputError(path, 0, "cannot open the positions file" + reason, "a CSV file with a header row containing x,y");
+  }
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;
@@ -123,12 +130,21 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
   } else if (time) {
     throw InputError(path, header_line, "--time given but the header has no 't' column", "a t column");
   }
+  const auto at = [&](double t) { return std::abs(t - pick) <= 1e-9 * std::max(1.0, std::abs(pick)); };
+  if (ct >= 0 && time && std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return at(r.t); })) {
+    // A time printed by `run` (t_enter95 is an exact per-step crossing) is usually between recorded
+    // rows: score the nearest recorded time and say so, rather than refuse.
+    double nearest = rows.front().t;
+    for (const Row& r : rows)
+      if (std::abs(r.t - pick) < std::abs(nearest - pick)) nearest = r.t;
+    std::fprintf(stderr, "note: %s has no rows at t = %g; scoring the nearest recorded time t = %g\n", path.c_str(),
+                 pick, nearest);
+    pick = nearest;
+  }
   std::vector<Vec2> out;
   for (const Row& r : rows) {
-    if (ct < 0 || std::abs(r.t - pick) <= 1e-9 * std::max(1.0, std::abs(pick))) out.push_back(r.p);
+    if (ct < 0 || at(r.t)) out.push_back(r.p);
   }
-  if (out.empty())
-    throw InputError(path, 0, "no row has t = " + std::to_string(pick), "a time present in the t column");
   return out;
 }
 
@@ -166,7 +182,7 @@ Command addScoreCommand(CLI::App& app) {
   auto args = std::make_shared<ScoreArgs>();
   CLI::App* cmd = app.add_subcommand(
       "score",
-      "Score agent positions against a shape (DESIGN §4.2): prints one JSON object with coverage, entering,\n"
+      "Score agent positions against a shape (metrics: docs/metrics.md): prints one JSON object with coverage, entering,\n"
       "uniformity and cell_size_m. The layer's cell side follows eq. 3 from --agents and --r-avoid.");
   cmd->add_option("--shape", args->shape,
                   "Shape file: P2/P5 PGM or PNG (dark pixels are the shape) or a polygon .yaml (data/shapes/)")
@@ -185,7 +201,9 @@ Command addScoreCommand(CLI::App& app) {
   cmd->add_option("--r-sense", args->r_sense,
                   "Sensing radius r_sense in metres (default 2.5): uniformity's neighbours");
   cmd->add_option("--K", args->K, "Gray levels K of eq. 1 (default 30)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--time", args->time, "With a t column: score the rows at this time (s)");
+  cmd->add_option("--time", args->time,
+                  "With a t column: score the rows at this time (s); a time between recorded rows scores the "
+                  "nearest recorded time (with a note on stderr)");
   return {cmd, [args, cmd](const GlobalOptions&) {
             args->time_given = cmd->count("--time") > 0;
             return scoreCommand(*args);

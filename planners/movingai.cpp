@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <istream>
 #include <sstream>
@@ -56,6 +57,11 @@ double parseDouble(const std::string& text, const std::string& file, int line, c
   double v = 0.0;
   if (!core::parseFiniteNumber(text, v)) throw InputError(file, line, what + " '" + text + "' is not a number");
   return v;
+}
+
+// Why an ifstream failed to open, from errno: " (No such file or directory)".
+std::string openReason() {
+  return errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : std::string();
 }
 
 }  // namespace
@@ -122,8 +128,9 @@ OccupancyGrid parseMovingAiMap(std::istream& in, const std::string& file) {
 }
 
 OccupancyGrid loadMovingAiMap(const std::string& path) {
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the map file");
+  if (!in) throw InputError(path, 0, "cannot open the map file" + openReason());
   return parseMovingAiMap(in, path);
 }
 
@@ -184,8 +191,9 @@ std::vector<MovingAiProblem> parseMovingAiScenario(std::istream& in, const std::
 }
 
 std::vector<MovingAiProblem> loadMovingAiScenario(const std::string& path) {
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the scenario file");
+  if (!in) throw InputError(path, 0, "cannot open the scenario file" + openReason());
   return parseMovingAiScenario(in, path);
 }
 

@@ -8,9 +8,15 @@ and block the straight line between them.
   warehouse.pgm    ROS map_server image (100 x 100 px at 0.5 m) of shelf rows, with warehouse.yaml
   rooms64.map      MovingAI octile map, 64 x 64 cells (use resolution 0.78125 for 50 m): four rooms
                    with wide doorways
+  rooms64.map.scen MovingAI problems on rooms64.map (for `swarmform plan --scen`): 16 start/goal pairs
+                   drawn from the free cells with a fixed linear congruential sequence, optimal octile
+                   lengths from this file's own Dijkstra search (8-connected, diagonal sqrt(2), no
+                   corner cutting: a diagonal move needs both orthogonal neighbours free)
 Run: python3 data/maps/make_maps.py  (writes next to itself)
 """
+import heapq
 import json
+import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -92,9 +98,50 @@ def rooms():
         f.write("type octile\nheight %d\nwidth %d\nmap\n" % (n, n))
         for row in g:
             f.write("".join(row) + "\n")
+    return g
+
+
+def octile_lengths(g, sx, sy):
+    """Dijkstra from (column sx, row sy) over the free cells ('.'): {(x, y): length}."""
+    h, w = len(g), len(g[0])
+    free = lambda x, y: 0 <= x < w and 0 <= y < h and g[y][x] == "."
+    dist = {(sx, sy): 0.0}
+    heap = [(0.0, sx, sy)]
+    while heap:
+        d, x, y = heapq.heappop(heap)
+        if d > dist[(x, y)]:
+            continue
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                if (dx, dy) == (0, 0) or not free(x + dx, y + dy):
+                    continue
+                if dx and dy and not (free(x + dx, y) and free(x, y + dy)):
+                    continue  # no corner cutting
+                nd = d + (math.sqrt(2.0) if dx and dy else 1.0)
+                if nd < dist.get((x + dx, y + dy), math.inf):
+                    dist[(x + dx, y + dy)] = nd
+                    heapq.heappush(heap, (nd, x + dx, y + dy))
+    return dist
+
+
+def rooms_scen(g, count=16):
+    free = [(x, y) for y in range(len(g)) for x in range(len(g[0])) if g[y][x] == "."]
+    state = 2026
+
+    def draw():
+        nonlocal state
+        state = (state * 6364136223846793005 + 1442695040888963407) % (1 << 64)
+        return free[(state >> 33) % len(free)]
+    with open(os.path.join(HERE, "rooms64.map.scen"), "w") as f:
+        f.write("version 1\n")
+        for _ in range(count):
+            (sx, sy), (gx, gy) = draw(), draw()
+            opt = octile_lengths(g, sx, sy)[(gx, gy)]
+            f.write("%d\trooms64.map\t%d\t%d\t%d\t%d\t%d\t%d\t%.8f\n"
+                    % (int(opt // 4), len(g[0]), len(g), sx, sy, gx, gy, opt))
 
 
 if __name__ == "__main__":
     campus()
     warehouse()
-    rooms()
+    rooms_scen(rooms())
