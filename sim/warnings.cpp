@@ -1,5 +1,7 @@
 #include "sim/warnings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "formation/shape_layers.h"
@@ -12,6 +14,42 @@ std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
+}
+
+// The black cells whose square is not inside the map when the layer sits at the goal with the
+// scenario's heading (where it ends in both placement modes), by the cell lookup of
+// docs/controllers.md read backwards: cell (col, row) has its centre at
+// ((col - (ceil(W/2) - 1)) l, (H - ceil(H/2) - row) l) in the layer frame.
+std::string outsideWarning(const Scenario& s, double l) {
+  const formation::ShapeRaster& r = s.shape.raster;
+  const int c0 = (r.width + 1) / 2 - 1, r0 = r.height - (r.height + 1) / 2;
+  const double ch = std::cos(s.shape.heading), sh = std::sin(s.shape.heading);
+  std::size_t outside = 0;
+  double worst = 0.0;  // how far the farthest corner is outside, m
+  for (int row = 0; row < r.height; ++row) {
+    for (int col = 0; col < r.width; ++col) {
+      if (!r.isBlack(col, row)) continue;
+      const double x = (col - c0) * l, y = (r0 - row) * l;
+      bool out = false;
+      for (const double dx : {-0.5 * l, 0.5 * l}) {
+        for (const double dy : {-0.5 * l, 0.5 * l}) {
+          const double px = s.goal.x + ch * (x + dx) - sh * (y + dy);
+          const double py = s.goal.y + sh * (x + dx) + ch * (y + dy);
+          const double beyond = std::max({s.bounds.min_x - px, px - s.bounds.max_x, s.bounds.min_y - py,
+                                          py - s.bounds.max_y});
+          if (beyond > 1e-9) {
+            out = true;
+            worst = std::max(worst, beyond);
+          }
+        }
+      }
+      outside += out ? 1 : 0;
+    }
+  }
+  if (outside == 0) return {};
+  return "the formation placed at the goal (" + num(s.goal.x) + ", " + num(s.goal.y) + ") sticks out of the map by up to " +
+         num(worst) + " m: " + std::to_string(outside) + " of " + std::to_string(r.blackCount()) +
+         " black cells lie outside it and cannot be reached (move the goal inward)";
 }
 
 }  // namespace
@@ -32,6 +70,8 @@ std::vector<std::string> scenarioWarnings(const Scenario& s) {
       out.push_back("the formation (" + num(w) + " x " + num(h) + " m for " + std::to_string(s.n) +
                     " agents, eq. 3) is larger than the map (" + num(s.bounds.width()) + " x " +
                     num(s.bounds.height()) + " m): part of the shape cannot be reached");
+    } else if (const std::string w = outsideWarning(s, l); !w.empty()) {
+      out.push_back(w);
     }
   }
   return out;

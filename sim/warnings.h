@@ -11,7 +11,8 @@ namespace swarmform::sim {
 
 // From the scenario alone: a time step too large for the speed (v_max * dt > r_avoid / 2: an agent
 // crosses half its avoidance radius in one step, so eq. 17 reacts too late), and a formation (raster
-// size times the eq. 3 cell side) wider or taller than the map.
+// size times the eq. 3 cell side) wider or taller than the map, or one that fits but, placed at the
+// goal, sticks out of the map (black cells outside it).
 std::vector<std::string> scenarioWarnings(const Scenario& scenario);
 
 // From a finished run: agents that overlapped at t = 0 (the placement allowed it).
