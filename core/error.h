@@ -1,5 +1,5 @@
 #pragma once
-// The one error type for bad input anywhere in swarmform (DESIGN §6).
+// The one error type for bad input anywhere in swarmform (docs/reliability.md).
 // what() is a single line: "file:line: what is wrong (expected ...)". The CLI prints it and exits 2.
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Seeded random streams (DESIGN §6): one master seed per run, one independent stream per purpose.
+// Seeded random streams (docs/scenario.md, "Random streams"): one master seed per run, one independent stream per purpose.
 // stream seed = splitmix64(master ^ purpose constant); each stream is a std::mt19937_64. The draws
 // below use only the engine's raw 64-bit output (standardised), never std::*_distribution (whose
 // algorithms differ between standard libraries), so the same seed gives the same numbers everywhere.

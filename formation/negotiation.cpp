@@ -1,4 +1,4 @@
-// Dynamic negotiation (paper eqs. 10-13) with informed agents (DESIGN §4.4).
+// Dynamic negotiation (paper eqs. 10-13) with informed agents (docs/controllers.md).
 #include "formation/negotiation.h"
 
 #include <algorithm>

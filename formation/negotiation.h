@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic negotiation of the formation centre (paper §3.2, eqs. 4-13; DESIGN §4.4).
+// Dynamic negotiation of the formation centre (paper §3.2, eqs. 4-13; docs/controllers.md).
 // The communication graph is the sensing graph (agents within r_sense): a_ij = 1 for neighbours.
 #include <cstddef>
 #include <cstdint>
@@ -34,7 +34,7 @@ void consensusStepAngle(std::span<const double> x, const Neighbours& graph, doub
 // Wraps an angle to (-pi, pi].
 double wrapAngle(double a);
 
-// One negotiation step with informed agents (DESIGN §4.4): everyone runs eq. 10; an informed agent
+// One negotiation step with informed agents (docs/controllers.md): everyone runs eq. 10; an informed agent
 // also moves its estimate toward the reference: x_i += gain * (reference - x_i) (gain in [0, 1]).
 // Applied in that order (eq. 10 first, then the pull on the result), so each new estimate is a convex
 // combination of old estimates and the reference: no overshoot for any gain in [0, 1].

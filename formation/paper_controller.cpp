@@ -1,4 +1,4 @@
-// The paper's motion law (eqs. 14-18) read as DESIGN §4.4 says. See docs/controllers.md.
+// The paper's motion law (eqs. 14-18) as docs/controllers.md reads it.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -116,7 +116,7 @@ class PaperController final : public Controller {
       // Eq. 14: entering, toward the predicted centre P_c,i(k+m), magnitude c1 delta_i.
       Vec2 v = (c1_ * delta_i) * (view.target[i] - p).normalized();
 
-      // Eqs. 15-16 (DESIGN §4.4 reading): weight 1 - delta' with delta' raised by the neighbours'
+      // Eqs. 15-16 (docs/controllers.md reading): weight 1 - delta' with delta' raised by the neighbours'
       // pheromone; only inside the gray band (the factor 1 - delta_i).
       if (delta_i < 1.0 && c2_ > 0.0) {
         const Vec2 e = local - layers_.cellCenterLocal(cell.col, cell.row);  // agent - own cell centre

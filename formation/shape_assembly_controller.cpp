@@ -1,4 +1,4 @@
-// The published shape-assembly controller (Sun et al., Nat. Commun. 14:3476, 2023) as DESIGN §4.3
+// The published shape-assembly controller (Sun et al., Nat. Commun. 14:3476, 2023) as docs/controllers.md
 // describes it. See docs/controllers.md.
 #include <algorithm>
 #include <array>

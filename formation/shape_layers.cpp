@@ -1,5 +1,5 @@
 // Shape discrete layers: eq. 1 gray band (as a chessboard distance transform), eq. 3 cell side,
-// and the cell lookup of DESIGN §4.1.
+// and the cell lookup of docs/controllers.md.
 #include "formation/shape_layers.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Shape discrete layers (paper §3.1, DESIGN §4.1): the padded raster with gray values delta in [0,1]
+// Shape discrete layers (paper §3.1, docs/controllers.md): the padded raster with gray values delta in [0,1]
 // from eq. 1's iteration, the physical cell side l from eq. 3, and the cell lookup for a pose.
 #include <cmath>
 #include <cstddef>
@@ -71,7 +71,7 @@ class ShapeLayers {
   }
   bool isBlack(int col, int row) const { return padded_.isBlack(col, row); }
 
-  // DESIGN §4.1: (x, y) = R(-theta)(p - c); col = round(x/l) + ceil(W/2) - 1,
+  // docs/controllers.md: (x, y) = R(-theta)(p - c); col = round(x/l) + ceil(W/2) - 1,
   // row = H - ceil(H/2) - round(y/l), rounding half away from zero.
   CellIndex cellOf(const Pose& pose, Vec2 p) const;
   CellIndex cellOf(const LayerFrame& frame, Vec2 p) const { return cellOfLocal(frame.toLocal(p)); }

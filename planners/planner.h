@@ -1,5 +1,5 @@
 #pragma once
-// The global-planner interface (DESIGN §3): a small interface, capabilities as data, failures as a
+// The global-planner interface (docs/architecture.md): a small interface, capabilities as data, failures as a
 // status enum, a time budget and a cancellation flag passed in, clear() to start fresh.
 // The formation controller consumes PlanResult::path, whoever produced it.
 #include <atomic>

@@ -1,5 +1,5 @@
 #pragma once
-// Name -> factory registry of global planners (DESIGN §3), with metadata as data:
+// Name -> factory registry of global planners (docs/architecture.md), with metadata as data:
 // type id, one-line description, capabilities, declared parameters with defaults and ranges.
 // Instances (id -> type + parameter values) are separate from types, so one type can run twice
 // with different parameters in one benchmark.

@@ -1,5 +1,5 @@
 #pragma once
-// Writes a run's files (DESIGN §6): summary.json (provenance: seed, scenario, version; the summary
+// Writes a run's files (docs/scenario.md, "Outputs"): summary.json (provenance: seed, scenario, version; the summary
 // figures), metrics.csv, trajectories.csv, path.csv, and the three figures (sim/figures.h).
 // CSV numbers have fixed precision, so the same seed gives the same bytes; wall times appear only in
 // summary.json.

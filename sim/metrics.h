@@ -1,5 +1,5 @@
 #pragma once
-// The metrics of DESIGN §4.2, computed every step. Shape metrics use the formation pose = mean of
+// The metrics of docs/metrics.md, computed every step. Shape metrics use the formation pose = mean of
 // the agents' layer-pose estimates, the layer's cell side l, r_avoid and r_sense.
 //   coverage   = |black cells marked| / |black cells|, where every agent whose cell is inside the
 //                (padded) raster marks the square of +-floor(r_avoid / l) cells around its cell;

@@ -1,5 +1,5 @@
 #pragma once
-// The formation reference (DESIGN §4.4): a point moving along the planned path (a polyline) at a
+// The formation reference (docs/controllers.md): a point moving along the planned path (a polyline) at a
 // constant speed, with arc-length lookups for the carrot P_c,i(k+m) of eq. 14.
 #include <cstddef>
 #include <vector>

@@ -45,7 +45,7 @@ struct ShapeSpec {
   formation::ShapeRaster raster;  // loaded/rasterised by loadScenario
 };
 
-// The formation reference moving along the planned path (DESIGN §4.4).
+// The formation reference moving along the planned path (docs/controllers.md).
 struct ReferenceSpec {
   double speed = -1.0;              // m/s along the path (arc length per second); < 0: swarm.v_max
   int lookahead_steps = 100;        // m of eq. 14: the carrot is speed * dt * m metres ahead on the path
@@ -100,7 +100,7 @@ struct Scenario {
   std::size_t steps() const;  // round(duration / dt)
 };
 
-// Refused before allocating anything (DESIGN §6: "N absurdly large").
+// Refused before allocating anything (docs/reliability.md, "limits").
 inline constexpr std::size_t kMaxAgents = 10'000'000;
 inline constexpr std::size_t kMaxSteps = 100'000'000;
 

@@ -1,5 +1,5 @@
 #pragma once
-// The step loop (DESIGN §3, two phases like RVO2): from one snapshot, (1) neighbours through the
+// The step loop (docs/architecture.md, two phases like RVO2): from one snapshot, (1) neighbours through the
 // spatial index, the negotiation step, carrots, every agent's command (optionally on T threads over
 // disjoint ranges, identical results for any T); then (2) p += v dt for every agent.
 // runScenario() assembles a whole run: world, plan, placement, steps, metrics, recording, summary.
@@ -27,7 +27,7 @@ class ObstacleWorld;
 
 namespace swarmform::sim {
 
-// Initial positions (DESIGN §6: seeded by the placement stream). Every agent keeps
+// Initial positions (seeded by the placement stream, docs/scenario.md "Random streams"). Every agent keeps
 // placement.min_distance from the others, max(body_radius, min_distance / 2) from obstacles and stays
 // inside the map; random placements resample a rejected point (deterministically), and `resamples`
 // (if given) receives how many draws were rejected. Throws InputError (scenario file, swarm.placement)
@@ -40,7 +40,7 @@ std::vector<Vec2> placeAgents(const Scenario& scenario, const collision::Obstacl
 // carrot input, so its layer rides on the reference).
 std::string resolvedPlacement(const Scenario& scenario);
 
-// Shape metrics of one state (DESIGN §4.2).
+// Shape metrics of one state (docs/metrics.md).
 struct StateMetrics {
   double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
 };

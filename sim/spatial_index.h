@@ -1,5 +1,5 @@
 #pragma once
-// Neighbour search through a uniform grid (cell list) rebuilt every step (DESIGN §3, like RVO2's
+// Neighbour search through a uniform grid (cell list) rebuilt every step (docs/architecture.md, like RVO2's
 // k-d tree role): agents are counting-sorted into square cells of side >= radius over the swarm's
 // bounding box, and each agent scans its 3 x 3 block of cells. O(N + pairs) per rebuild, never
 // O(N^2); all buffers are reused, so nothing is allocated once the sizes have been seen.

@@ -1,4 +1,4 @@
-# The paper's experiment (DESIGN §5, see paper.yaml) with another shape: the letter A with its counter (data/shapes/letter_a.yaml).
+# The paper's experiment (see paper.yaml) with another shape: the letter A with its counter (data/shapes/letter_a.yaml).
 # Same map, obstacles, A* path, swarm and gains as paper.yaml. Schema: docs/scenario.md.
 name: letter
 seed: 1

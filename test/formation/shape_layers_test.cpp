@@ -1,4 +1,4 @@
-// Eq. 1 (gray iteration) and its distance-transform form, eq. 3, padding, the cell lookup of DESIGN §4.1.
+// Eq. 1 (gray iteration) and its distance-transform form, eq. 3, padding, the cell lookup of docs/controllers.md.
 #include "formation/shape_layers.h"
 
 #include <gtest/gtest.h>

@@ -135,7 +135,7 @@ TEST_F(SimulationTest, SwarmFormsTheShapeNearTheGoal) {
 namespace swarmform::sim {
 namespace {
 
-// The bundled paper scenario (DESIGN §5) with both controllers, one seed each: the targets.
+// The bundled paper scenario (README, "The paper's experiment") with both controllers, one seed each: the targets.
 TEST(PaperScenario, FormsTheSnowflakeAfterFollowingThePath) {
   const std::string file = SWARMFORM_SOURCE_DIR "/data/scenarios/paper.yaml";
   for (const char* controller : {"paper", "shape_assembly"}) {

@@ -1,4 +1,4 @@
-# The paper's experiment (DESIGN §5): a 50 m x 50 m map, 10 point obstacles in a band across the
+# The paper's experiment (README, "The paper's experiment"): a 50 m x 50 m map, 10 point obstacles in a band across the
 # straight line from the start to the goal, grid A* from (10, 10) to (40, 40), 30 agents starting
 # around the start, the snowflake formed at the goal. Schema: docs/scenario.md.
 name: paper

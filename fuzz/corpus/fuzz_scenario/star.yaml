@@ -1,4 +1,4 @@
-# The paper's experiment (DESIGN §5, see paper.yaml) with another shape: the five-pointed star (data/shapes/star.yaml).
+# The paper's experiment (see paper.yaml) with another shape: the five-pointed star (data/shapes/star.yaml).
 # Same map, obstacles, A* path, swarm and gains as paper.yaml. Schema: docs/scenario.md.
 name: star
 seed: 1
