@@ -1,8 +1,9 @@
 # The bundled benchmark suite: `swarmform bench` with no CONFIG runs this (docs/bench.md).
 # 6 scenarios x every registered planner x 5 seeds, the whole pipeline per run (plan, then the swarm).
-# Budgets are small so the suite finishes in a few minutes on 2 cores. The OMPL planners stop at
-# their max_iterations (default 5000: ~0.1-0.3 s here) well before the 1 s budget, which keeps every
-# run reproducible from its seed; the budget only binds on a heavily loaded machine.
+# Budgets are small so the suite finishes in a few minutes on 2 cores. The OMPL planners stop by
+# their own iteration counts (improve_iterations after the first solution, e.g. 1000 for RRT*;
+# ~0.1-0.3 s here; max_iterations defaults to 0 = no cap) well before the 1 s budget, which keeps
+# every run reproducible from its seed; the budget only binds on a heavily loaded machine.
 name: default
 seeds: "1-5"
 wall_limit_s: 60
