@@ -22,6 +22,7 @@
 #include "planners/movingai.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
+#include "sim/run_setup.h"
 #include "core/rng.h"
 #include "sim/scenario.h"
 
@@ -118,17 +119,12 @@ std::unique_ptr<planners::Planner> makePlanner(const std::string& type, const pl
 }
 
 int planScenario(const PlanArgs& a) {
-  sim::Scenario s = sim::loadScenario(a.scenario, a.sets);
-  if (!a.planner.empty()) sim::selectPlanner(s, a.planner);
-  collision::ObstacleWorld world;
-  for (const collision::Obstacle& o : s.obstacles) world.add(o);
-  planners::PlanningSpace space{&world, nullptr, s.bounds};
-  std::unique_ptr<planners::Planner> planner;
-  try {
-    planner = makePlanner(s.planner.type, s.planner.params, space);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(s.file, 0, "planner '" + s.planner.id + "': " + e.what());
-  }
+  sim::ScenarioEdit edit;
+  if (!a.planner.empty()) edit = [&a](sim::Scenario& s) { sim::selectPlanner(s, a.planner); };
+  const sim::RunSetup setup = sim::loadRunSetup(a.scenario, a.sets, edit);
+  const sim::Scenario& s = setup.scenario;
+  planners::PlanningSpace space{setup.world.get(), nullptr, s.bounds};
+  const std::unique_ptr<planners::Planner> planner = sim::makePlanner(setup, space);
   // The same request `swarmform run` makes, so the path here is the path of the run.
   const planners::PlanRequest req = sim::planRequest(s, a.seed_given ? a.seed : s.seed);
   const PlanResult r = planner->plan(req);

@@ -8,6 +8,7 @@
 
 #include "apps/commands.h"
 #include "report/outputs.h"
+#include "sim/run_setup.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/warnings.h"
@@ -41,11 +42,12 @@ int runCommand(const RunArgs& a) {
   if (a.seed >= 0) overrides.push_back("seed=" + std::to_string(a.seed));
   if (!a.planner.empty()) overrides.push_back("planner.id=" + a.planner);
   if (!a.controller.empty()) overrides.push_back("controller.name=" + a.controller);
-  const sim::Scenario scenario = sim::loadScenario(a.scenario, overrides);
+  const sim::RunSetup setup = sim::loadRunSetup(a.scenario, overrides);
+  const sim::Scenario& scenario = setup.scenario;
   sim::RunOptions options;
   options.threads = a.threads;
   for (const std::string& w : sim::scenarioWarnings(scenario)) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  const sim::RunResult result = sim::runScenario(scenario, options);
+  const sim::RunResult result = sim::runScenario(setup, options);
   for (const std::string& w : sim::runWarnings(scenario, result)) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
   report::OutputOptions out_options;

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "collision/world.h"
 #include "benchmark/sweep_runner.h"
+#include "sim/run_setup.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
@@ -24,21 +25,21 @@ namespace {
 
 using core::InputError;
 
-// The scenario as the benchmark runs it: file + overrides, then seed, duration and planner instance.
-Scenario benchScenario(const BenchConfig& config, const RunSpec& spec) {
+// The run as the benchmark runs it: file + overrides, then seed, duration and planner instance.
+sim::RunSetup benchSetup(const BenchConfig& config, const RunSpec& spec) {
   const BenchScenario& bs = config.scenarios.at(spec.scenario);
   const BenchPlanner& bp = config.planners.at(spec.planner);
-  Scenario s = loadScenario(bs.file, bs.overrides);
-  s.seed = spec.seed;
-  if (bs.time_limit_s > 0.0) s.duration = bs.time_limit_s;
-  s.planner.id = bp.id;
-  s.planner.type = bp.type;
-  s.planner.params = bp.params;
-  if (bp.time_budget_s > 0.0) s.planner.time_budget_s = bp.time_budget_s;
-  s.success.entering = bs.success.entering;
-  s.success.coverage = bs.success.coverage.value_or(0.0);
-  s.success.within_s = bs.success.within_s;
-  return s;
+  return sim::loadRunSetup(bs.file, bs.overrides, [&](Scenario& s) {
+    s.seed = spec.seed;
+    if (bs.time_limit_s > 0.0) s.duration = bs.time_limit_s;
+    s.planner.id = bp.id;
+    s.planner.type = bp.type;
+    s.planner.params = bp.params;
+    if (bp.time_budget_s > 0.0) s.planner.time_budget_s = bp.time_budget_s;
+    s.success.entering = bs.success.entering;
+    s.success.coverage = bs.success.coverage.value_or(0.0);
+    s.success.within_s = bs.success.within_s;
+  });
 }
 
 // First recorded time (<= within) at which `get` reaches `threshold`; nullopt when never.
@@ -52,7 +53,8 @@ std::optional<double> firstReach(const std::vector<MetricsRow>& rows, double thr
 }
 
 // The adapter: RunResult -> RunRow (figures, success rule, progress samples).
-void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, RunRow& row) {
+void fillRow(const BenchScenario& bs, const sim::RunSetup& setup, const RunResult& rr, RunRow& row) {
+  const Scenario& s = setup.scenario;
   const RunSummary& sum = rr.summary;
   row.plan_status = std::string(planners::toString(rr.plan.status));
   const bool planned = planners::solved(rr.plan.status) && !rr.plan.path.empty();
@@ -60,9 +62,7 @@ void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, Ru
 
   row.fig[kPlanTime] = rr.plan.time_s;
   if (planned) {
-    collision::ObstacleWorld world;
-    for (const collision::Obstacle& o : s.obstacles) world.add(o);
-    const PathMetrics pm = computePathMetrics(rr.plan.path, &world);
+    const PathMetrics pm = computePathMetrics(rr.plan.path, setup.world.get());
     row.fig[kPathLength] = pm.length;
     row.fig[kClearance] = pm.clearance;  // inf without obstacles (written "inf")
     row.fig[kWaypoints] = static_cast<double>(pm.waypoints);
@@ -132,15 +132,15 @@ void validateScenarios(BenchConfig& config) {
 
 RunRow executePipelineRun(const BenchConfig& config, const RunSpec& spec, const std::atomic<bool>& cancel) {
   RunRow row = blankRow(config, spec);
-  const Scenario s = benchScenario(config, spec);
+  const sim::RunSetup setup = benchSetup(config, spec);
   RunOptions options;
   options.threads = 1;  // the sweep runs one scenario per core
   options.record_trajectories = true;
   options.record_metrics = true;
   options.metrics_every_step = true;
   options.cancel = &cancel;
-  const RunResult rr = runScenario(s, options);
-  fillRow(config.scenarios.at(spec.scenario), s, rr, row);
+  const RunResult rr = runScenario(setup, options);
+  fillRow(config.scenarios.at(spec.scenario), setup, rr, row);
   if (rr.summary.cancelled || rr.plan.status == planners::PlanStatus::kCancelled) {
     row.status = "timeout";
     row.success = false;

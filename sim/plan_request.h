@@ -9,13 +9,13 @@
 
 namespace swarmform::sim {
 
-// start -> goal, the scenario's clearance (default 2 r_avoid: about the swarm's radius), its time
+// start -> goal, the scenario's clearance (planClearance: default 2 r_avoid), its time
 // budget, and the planner's seed stream of `seed` (normally the scenario's).
 inline planners::PlanRequest planRequest(const Scenario& s, std::uint64_t seed) {
   planners::PlanRequest req;
   req.start = s.start;
   req.goal = s.goal;
-  req.clearance = s.planner.clearance >= 0.0 ? s.planner.clearance : 2.0 * s.agents.r_avoid;
+  req.clearance = planClearance(s);
   req.time_budget_s = s.planner.time_budget_s;
   req.seed = core::streamSeed(seed, core::Stream::kPlanner);
   return req;

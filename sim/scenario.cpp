@@ -5,8 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -209,16 +207,9 @@ std::string resolvePath(const std::string& base_dir, const std::string& p) {
   return (fs::path(base_dir) / path).lexically_normal().string();
 }
 
-// Each plugin library is loaded once per process.
-void loadPluginOnce(const std::string& path) {
-  static std::mutex mutex;
-  static std::set<std::string> loaded;
-  std::lock_guard<std::mutex> lock(mutex);
-  std::error_code ec;
-  const std::string key = std::filesystem::weakly_canonical(path, ec).string();
-  if (loaded.count(key)) return;
-  planners::loadPlannerPlugin(path, planners::PlannerRegistry::instance());
-  loaded.insert(key);
+PluginLoader& pluginLoader() {
+  static PluginLoader loader;
+  return loader;
 }
 
 void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
@@ -407,13 +398,19 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
 
 // Builds the layers and the controller once, so bad gain values (ranges checked by the controller)
 // and unusable shapes are input errors now, not exceptions in the middle of a run.
-void checkControllerBuilds(const Reader& r, const YAML::Node& root, const Scenario& s) {
+// They are kept in `parts` (when given) for the run.
+void checkControllerBuilds(const Reader& r, const YAML::Node& root, const Scenario& s, ScenarioParts* parts) {
   const YAML::Node c = root["controller"];
   try {
-    const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+    auto layers = std::make_shared<const formation::ShapeLayers>(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
     formation::AgentParams agents = s.agents;
     agents.dt = s.dt;
-    (void)formation::makeController(s.controller, s.gains, layers, agents);
+    std::shared_ptr<const formation::Controller> controller =
+        formation::makeController(s.controller, s.gains, *layers, agents);
+    if (parts) {
+      parts->layers = std::move(layers);
+      parts->controller = std::move(controller);
+    }
   } catch (const InputError& e) {
     r.fail(root["shape"], "shape", std::string("shape: ") + e.what());
   } catch (const std::exception& e) {
@@ -496,7 +493,7 @@ void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
   selectPlanner(s, ps.id);
 }
 
-Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
+Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, ScenarioParts* parts) {
   if (!root.IsDefined() || root.IsNull()) throw InputError(r.file(), 0, "the scenario is empty", "a YAML mapping");
   r.requireMap(root, "");
   r.checkKeys(root, "",
@@ -558,7 +555,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
     for (std::size_t i = 0; i < plugins.size(); ++i) {
       const std::string path = resolvePath(s.base_dir, r.text(plugins[i], "plugins[" + std::to_string(i) + "]"));
       try {
-        loadPluginOnce(path);
+        if (pluginLoader()) pluginLoader()(path);
       } catch (const std::exception& e) {
         r.fail(plugins[i], "plugins", e.what(), "a swarmform planner plugin library");
       }
@@ -570,7 +567,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
   parseShape(r, root, s);
   parseController(r, root, s);
   parsePlanner(r, root, s);
-  checkControllerBuilds(r, root, s);
+  checkControllerBuilds(r, root, s, parts);
 
   // reference
   const YAML::Node ref = root["reference"];
@@ -597,7 +594,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
     }
   }
   if (s.reference.speed < 0.0) s.reference.speed = s.agents.v_max;
-  if (s.planner.clearance < 0.0) s.planner.clearance = 2.0 * s.agents.r_avoid;
+  s.planner.clearance = planClearance(s);
   // success
   const YAML::Node suc = root["success"];
   if (suc.IsDefined() && !suc.IsNull()) {
@@ -624,7 +621,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
       }
     }
   }
-  collision::ObstacleWorld world;
+  auto world_ptr = std::make_shared<collision::ObstacleWorld>();
+  collision::ObstacleWorld& world = *world_ptr;
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     try {
       world.add(s.obstacles[i]);
@@ -652,11 +650,12 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s) {
   const bool has_center = swarm_node.IsDefined() && swarm_node.IsMap() && swarm_node["placement"].IsDefined() &&
                           swarm_node["placement"].IsMap() && swarm_node["placement"]["center"].IsDefined();
   if (!has_center) s.placement.center = s.start;
+  if (parts) parts->world = std::move(world_ptr);
   return s;
 }
 
 Scenario loadFromNode(YAML::Node root, const std::string& file, const std::string& base_dir,
-                      const std::vector<std::string>& overrides) {
+                      const std::vector<std::string>& overrides, ScenarioParts* parts) {
   std::vector<std::pair<std::string, std::string>> applied;
   for (const std::string& kv : overrides) applied.push_back(applyOverride(root, kv));
   Reader reader(file, applied);
@@ -664,7 +663,7 @@ Scenario loadFromNode(YAML::Node root, const std::string& file, const std::strin
   s.file = file;
   s.base_dir = base_dir;
   try {
-    return parseRoot(root, reader, std::move(s));
+    return parseRoot(root, reader, std::move(s), parts);
   } catch (const InputError&) {
     throw;
   } catch (const YAML::Exception& e) {
@@ -696,25 +695,27 @@ void selectPlanner(Scenario& s, const std::string& id) {
   throw InputError(s.file, 0, problem, expected);
 }
 
+void setPluginLoader(PluginLoader loader) { pluginLoader() = std::move(loader); }
+
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
-                                const std::vector<std::string>& overrides) {
+                                const std::vector<std::string>& overrides, ScenarioParts* parts) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + e.msg, "a YAML mapping");
   }
-  return loadFromNode(root, file, base_dir, overrides);
+  return loadFromNode(root, file, base_dir, overrides, parts);
 }
 
-Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, ScenarioParts* parts) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the scenario file", "a readable YAML file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, 0, "cannot read the scenario file", "a readable YAML file");
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return loadScenarioFromString(text.str(), path, base, overrides);
+  return loadScenarioFromString(text.str(), path, base, overrides, parts);
 }
 
 }  // namespace swarmform::sim

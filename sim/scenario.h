@@ -4,6 +4,8 @@
 // line "file:line: what is wrong (expected ...)" (core::InputError) and never a crash later.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,10 @@
 #include "formation/controller.h"
 #include "formation/shape_raster.h"
 #include "planners/registry.h"
+
+namespace swarmform::collision {
+class ObstacleWorld;
+}
 
 namespace swarmform::sim {
 
@@ -57,7 +63,7 @@ struct PlannerSpec {
   std::string id = "astar";      // an instance id from `instances`, or a planner type id with defaults
   std::string type;              // resolved type
   planners::ParamValues params;  // resolved instance parameters (defaults come from the type)
-  double clearance = -1.0;       // m, every path point keeps it from obstacles; < 0: 2 r_avoid
+  double clearance = -1.0;       // m, every path point keeps it from obstacles; < 0: planClearance()
   double time_budget_s = 5.0;
   // All instances declared by the scenario (id -> type + params), for the benchmark.
   std::vector<planners::PlannerInstance> instances;
@@ -94,23 +100,49 @@ struct Scenario {
   formation::Gains gains;  // only the ones given; the controller fills defaults
   ReferenceSpec reference;
   PlannerSpec planner;
-  std::vector<std::string> plugins;  // resolved paths of planner plugins (loaded by loadScenario)
+  std::vector<std::string> plugins;  // resolved paths of planner plugins (loaded through setPluginLoader's hook)
   SuccessSpec success;
 
   std::size_t steps() const;  // round(duration / dt)
 };
 
+// The clearance the planner must keep: planner.clearance, or 2 r_avoid (about the swarm's radius)
+// when the scenario gives none. The one place that fallback is written.
+inline double planClearance(const Scenario& s) {
+  return s.planner.clearance >= 0.0 ? s.planner.clearance : 2.0 * s.agents.r_avoid;
+}
+
 // Refused before allocating anything (DESIGN §6: "N absurdly large").
 inline constexpr std::size_t kMaxAgents = 10'000'000;
 inline constexpr std::size_t kMaxSteps = 100'000'000;
 
+// What validating a scenario builds on the way (the obstacle world for the start/goal checks, the shape
+// layers and the controller to check the shape and the gains), handed out so a run does not build it
+// again (sim/run_setup.h).
+struct ScenarioParts {
+  std::shared_ptr<const collision::ObstacleWorld> world;
+  std::shared_ptr<const formation::ShapeLayers> layers;
+  std::shared_ptr<const formation::Controller> controller;
+};
+
+// How a scenario's `plugins:` entries are loaded. The loader itself loads no library: it resolves each
+// path against the scenario's folder, records it in Scenario::plugins and hands it to this hook, in
+// file order, before it reads the planner section (whose instances may name a plugin's types). The
+// executables install one (apps/plugins.cpp: each library once per process); without a hook the paths
+// are only recorded. What the hook throws becomes the entry's "file:line: ..." error. Install it
+// before loading scenarios on several threads.
+using PluginLoader = std::function<void(const std::string& path)>;
+void setPluginLoader(PluginLoader loader);
+
 // Reads and validates a scenario file. `overrides` are "dotted.key=value" strings (--set), applied to
 // the YAML tree before validation; value is parsed as YAML ("[1, 2]" is a list). Throws
-// core::InputError (one line, file:line) on any bad input.
-Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// core::InputError (one line, file:line) on any bad input. `parts`, when given, receives what the
+// validation built.
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                      ScenarioParts* parts = nullptr);
 // The same from YAML text (`file` is used for messages and `base_dir` for relative paths).
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
-                                const std::vector<std::string>& overrides = {});
+                                const std::vector<std::string>& overrides = {}, ScenarioParts* parts = nullptr);
 
 // Applies the (already validated) planner id: instance or type. Throws InputError listing valid ids.
 void selectPlanner(Scenario& scenario, const std::string& id);

@@ -17,6 +17,7 @@
 #include "formation/negotiation.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
+#include "sim/run_setup.h"
 #include "core/rng.h"
 
 namespace swarmform::sim {
@@ -271,28 +272,80 @@ struct Simulation::Pool {
   std::exception_ptr error;
 };
 
-Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
-                       int threads)
-    : scenario_(&s), world_(&world), path_(path), dt_(s.dt), safety_(&world, s.agents.body_radius) {
-  motion_.speed = s.reference.speed;
-  lookahead_ = s.reference.speed * s.dt * s.reference.lookahead_steps;
-  mode_ = resolvedPlacement(s);
-  travel_ = mode_ == "travel";
+SwarmOptions swarmOptions(const Scenario& s, int threads) {
+  SwarmOptions o;
+  o.reference_speed = s.reference.speed;
+  o.lookahead_steps = s.reference.lookahead_steps;
+  o.informed_gain = s.reference.informed_gain;
+  o.consensus_fraction = s.reference.consensus_fraction;
+  o.travel = resolvedPlacement(s) == "travel";
+  o.goal = s.goal;
+  o.heading = s.shape.heading;
+  std::vector<std::uint32_t> order(s.n);
+  for (std::size_t i = 0; i < s.n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::mt19937_64 rng(core::streamSeed(s.seed, core::Stream::kInformed));
+  core::shuffle(std::span<std::uint32_t>(order), rng);
+  o.informed = formation::chooseInformed(s.n, s.informed_fraction, order);
+  o.threads = threads;
+  return o;
+}
+
+struct Simulation::FromScenario {
+  formation::AgentParams agents;
+  std::shared_ptr<const formation::ShapeLayers> layers;
+  std::shared_ptr<const formation::Controller> controller;
+  std::vector<Vec2> positions;
+  std::size_t resamples = 0;
+  SwarmOptions options;
+};
+
+Simulation::FromScenario Simulation::fromScenario(const Scenario& s, const collision::ObstacleWorld& world,
+                                                  int threads) {
+  FromScenario p;
+  p.layers = std::make_shared<const formation::ShapeLayers>(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+  p.agents = s.agents;
+  p.agents.dt = s.dt;
   try {
-    layers_ = formation::ShapeLayers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
-  } catch (const InputError&) {
-    throw;
-  }
-  formation::AgentParams agents = s.agents;
-  agents.dt = s.dt;
-  try {
-    controller_ = formation::makeController(s.controller, s.gains, layers_, agents);
+    p.controller = formation::makeController(s.controller, s.gains, *p.layers, p.agents);
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, std::string("controller: ") + e.what());
   }
-  scorer_ = std::make_unique<ShapeScorer>(layers_, s.agents.r_avoid);
+  p.positions = placeAgents(s, world, &p.resamples);
+  p.options = swarmOptions(s, threads);
+  return p;
+}
 
-  pos_ = placeAgents(s, world, &resamples_);
+Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
+                       int threads)
+    : Simulation(fromScenario(s, world, threads), world, path) {}
+
+Simulation::Simulation(FromScenario p, const collision::ObstacleWorld& world, const std::vector<Vec2>& path)
+    : Simulation(p.agents, std::move(p.positions), world, path, std::move(p.layers), std::move(p.controller),
+                 std::move(p.options)) {
+  resamples_ = p.resamples;
+}
+
+Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> positions,
+                       const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
+                       std::shared_ptr<const formation::ShapeLayers> layers,
+                       std::shared_ptr<const formation::Controller> controller, SwarmOptions options)
+    : agents_(agents),
+      options_(std::move(options)),
+      world_(&world),
+      path_(path),
+      dt_(agents.dt),
+      layers_(std::move(layers)),
+      controller_(std::move(controller)),
+      safety_(&world, agents.body_radius) {
+  if (!layers_ || !controller_) throw std::invalid_argument("Simulation: layers and controller are required");
+  if (!(dt_ > 0.0)) throw std::invalid_argument("Simulation: agents.dt must be positive");
+  motion_.speed = options_.reference_speed;
+  lookahead_ = options_.reference_speed * dt_ * options_.lookahead_steps;
+  travel_ = options_.travel;
+  mode_ = travel_ ? "travel" : "goal";
+  scorer_ = std::make_unique<ShapeScorer>(*layers_, agents_.r_avoid);
+
+  pos_ = std::move(positions);
   const std::size_t n = pos_.size();
   vel_.assign(n, Vec2{});
   cmd_.assign(n, Vec2{});
@@ -300,19 +353,16 @@ Simulation::Simulation(const Scenario& s, const collision::ObstacleWorld& world,
   est_next_.assign(n, Vec2{});
   west_.assign(n, Vec2{});
   west_next_.assign(n, Vec2{});
-  head_.assign(n, travel_ ? 0.0 : s.shape.heading);
+  head_.assign(n, travel_ ? 0.0 : options_.heading);
   head_next_.assign(n, 0.0);
   target_.assign(n, Vec2{});
   ref_vel_.assign(n, Vec2{});
   pose_.assign(n, formation::Pose{});
 
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
-  std::mt19937_64 rng(core::streamSeed(s.seed, core::Stream::kInformed));
-  core::shuffle(std::span<std::uint32_t>(order), rng);
-  informed_ = formation::chooseInformed(n, s.informed_fraction, order);
+  informed_ = options_.informed.empty() ? std::vector<std::uint8_t>(n, 1) : options_.informed;
+  if (informed_.size() != n) throw std::invalid_argument("Simulation: one informed flag per agent is required");
 
-  pool_ = std::make_unique<Pool>(threads);
+  pool_ = std::make_unique<Pool>(options_.threads);
   refreshLayerPoses();
   for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
   rebuildNeighbours();
@@ -339,14 +389,14 @@ void Simulation::refreshLayerPoses() {
     for (std::size_t i = 0; i < n; ++i) pose_[i] = {est_[i], head_[i]};
     ref_vel_ = west_;
   } else {
-    for (std::size_t i = 0; i < n; ++i) pose_[i] = {scenario_->goal, scenario_->shape.heading};
+    for (std::size_t i = 0; i < n; ++i) pose_[i] = {options_.goal, options_.heading};
     // The layer is still: its velocity is zero for every agent.
   }
 }
 
 void Simulation::rebuildNeighbours() {
-  index_.build(pos_, scenario_->agents.r_sense, nb_);
-  safety_.update(pos_, nb_, scenario_->agents.r_sense);
+  index_.build(pos_, agents_.r_sense, nb_);
+  safety_.update(pos_, nb_, agents_.r_sense);
 }
 
 void Simulation::computeAll() {
@@ -366,13 +416,13 @@ void Simulation::computeAll() {
 
 void Simulation::advance() {
   const std::size_t n = pos_.size();
-  const Scenario& s = *scenario_;
+  const SwarmOptions& o = options_;
   // Negotiation (eqs. 10-13 with informed agents): everyone runs consensus on the reference
   // position and velocity estimates; informed agents also pull toward the true reference. Each
   // position estimate then advances by its velocity estimate (dynamic consensus: without this, an
   // uninformed agent that loses its neighbours would keep a frozen estimate).
-  const double eps = formation::consensusStepSize(nb_, s.reference.consensus_fraction);
-  const double gain = s.reference.informed_gain;
+  const double eps = formation::consensusStepSize(nb_, o.consensus_fraction);
+  const double gain = o.informed_gain;
   // Per agent (its estimates, then its carrot from the new position estimate), on the pool: each
   // agent reads only the old estimates, so the ranges are independent.
   const Vec2 ref_pos = referencePosition(), ref_vel = referenceVelocity();
@@ -388,7 +438,7 @@ void Simulation::advance() {
   est_.swap(est_next_);
   west_.swap(west_next_);
   if (travel_) {
-    formation::negotiationStepAngle(head_, nb_, eps, informed_, s.shape.heading, gain, head_next_);
+    formation::negotiationStepAngle(head_, nb_, eps, informed_, o.heading, gain, head_next_);
     head_.swap(head_next_);
   }
   refreshLayerPoses();
@@ -409,13 +459,18 @@ StateMetrics Simulation::evaluate() {
   scorer_->score(pose, pos_, m.coverage, m.entering);
   // The safety monitor already has each agent's nearest sensed neighbour for this state (nb_ is
   // symmetric), so this equals uniformity(pos_, nb_, r_sense) without a second pass over the lists.
-  m.uniformity = uniformityFromNearest(safety_.nearestSquared(), scenario_->agents.r_sense, uniformity_scratch_);
+  m.uniformity = uniformityFromNearest(safety_.nearestSquared(), agents_.r_sense, uniformity_scratch_);
   m.polarisation = polarisation(vel_);
   m.min_separation = safety_.lastMinSeparation();
   return m;
 }
 
-RunResult runScenario(const Scenario& s, const RunOptions& options) {
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  return runScenario(makeRunSetup(scenario), options);
+}
+
+RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
+  const Scenario& s = setup.scenario;
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   result.seed = s.seed;
@@ -425,8 +480,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   result.controller = s.controller;
   result.n = s.n;
 
-  collision::ObstacleWorld world;
-  for (const collision::Obstacle& o : s.obstacles) world.add(o);
+  const collision::ObstacleWorld& world = *setup.world;
 
   // Plan.
   planners::PlanningSpace space;
@@ -435,24 +489,24 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
   {
     planners::PlanRequest req = planRequest(s, s.seed);
     req.cancel = options.cancel;
-    std::unique_ptr<planners::Planner> planner;
-    try {
-      planner = planners::PlannerRegistry::instance().create(s.planner.type, s.planner.params, space);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(s.file, 0, std::string("planner '") + s.planner.id + "': " + e.what());
-    }
-    result.plan = planner->plan(req);
+    result.plan = makePlanner(setup, space)->plan(req);
   }
   const bool planned = planners::solved(result.plan.status) && !result.plan.path.empty();
   // Without a path the swarm has no reference: the initial state is recorded and nothing moves.
   const std::vector<Vec2> path = planned ? result.plan.path : std::vector<Vec2>{s.start};
 
-  Simulation sim(s, world, path, options.threads);
+  // The scenario layer: the parts of the Simulation from the setup and the placement.
+  std::size_t resamples = 0;
+  std::vector<Vec2> positions = placeAgents(s, world, &resamples);
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  Simulation sim(agents, std::move(positions), world, path, setup.layers, setup.controller,
+                 swarmOptions(s, options.threads));
   const std::size_t n = sim.size();
   const std::size_t steps = planned ? s.steps() : 0;
   RunSummary& sum = result.summary;
   sum.initial_overlaps = sim.safety().currentContacts();
-  sum.placement_resamples = sim.placementResamples();
+  sum.placement_resamples = resamples;
   sum.placement_mode = sim.placementMode();
   sum.cell_side_m = sim.layers().cellSide();
   std::size_t informed = 0;

@@ -2,7 +2,10 @@
 // The step loop (DESIGN §3, two phases like RVO2): from one snapshot, (1) neighbours through the
 // spatial index, the negotiation step, carrots, every agent's command (optionally on T threads over
 // disjoint ranges, identical results for any T); then (2) p += v dt for every agent.
-// runScenario() assembles a whole run: world, plan, placement, steps, metrics, recording, summary.
+// A Simulation is built from explicit parts (agents, positions, world, path, layers, controller), so a
+// library user needs no scenario file; runScenario() is the scenario layer on top: it takes a validated
+// setup (sim/run_setup.h), plans, places the agents, builds the parts and runs the steps with metrics,
+// recording and the summary.
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +30,8 @@ class ObstacleWorld;
 
 namespace swarmform::sim {
 
+struct RunSetup;  // sim/run_setup.h
+
 // Initial positions (DESIGN §6: seeded by the placement stream). Every agent keeps
 // placement.min_distance from the others, max(body_radius, min_distance / 2) from obstacles and stays
 // inside the map; random placements resample a rejected point (deterministically), and `resamples`
@@ -40,6 +45,25 @@ std::vector<Vec2> placeAgents(const Scenario& scenario, const collision::Obstacl
 // carrot input, so its layer rides on the reference).
 std::string resolvedPlacement(const Scenario& scenario);
 
+// What a Simulation needs besides its parts: the formation reference and where the layer sits.
+struct SwarmOptions {
+  double reference_speed = 1.0;     // m/s along the path
+  int lookahead_steps = 100;        // the carrot is reference_speed * dt * lookahead_steps ahead
+  double informed_gain = 0.1;       // per step: an informed agent's estimate x += gain * (ref - x)
+  double consensus_fraction = 0.9;  // eps = fraction / (d_max + 1)
+  // false: the layer waits at `goal` with `heading`; true: it rides on each agent's reference estimate
+  // and its heading is negotiated toward `heading`.
+  bool travel = false;
+  Vec2 goal;
+  double heading = 0.0;  // rad
+  std::vector<std::uint8_t> informed;  // per agent (1: knows the true reference); empty: every agent
+  int threads = 1;                     // >= 1; results are identical for any count
+};
+
+// The scenario's options: its reference section, resolvedPlacement, goal and heading, and
+// ceil(N * informed_fraction) informed agents chosen by the seed's informed stream.
+SwarmOptions swarmOptions(const Scenario& scenario, int threads = 1);
+
 // Shape metrics of one state (DESIGN §4.2).
 struct StateMetrics {
   double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
@@ -47,6 +71,13 @@ struct StateMetrics {
 
 class Simulation {
  public:
+  // From parts (RVO2-style): agent i starts at positions[i] (at rest, its reference estimate there);
+  // `controller` was made for `layers` and `agents` (formation::makeController); agents.dt is the step.
+  // `world` must outlive the simulation; `path` has at least one point.
+  Simulation(const formation::AgentParams& agents, std::vector<Vec2> positions, const collision::ObstacleWorld& world,
+             const std::vector<Vec2>& path, std::shared_ptr<const formation::ShapeLayers> layers,
+             std::shared_ptr<const formation::Controller> controller, SwarmOptions options = {});
+  // From a scenario: its layers, controller, placement (placeAgents) and swarmOptions.
   // `world` and `path` (at least one point) must outlive the simulation. threads >= 1.
   Simulation(const Scenario& scenario, const collision::ObstacleWorld& world, const std::vector<Vec2>& path,
              int threads = 1);
@@ -69,7 +100,7 @@ class Simulation {
   const std::vector<Vec2>& targets() const { return target_; }
   const std::vector<std::uint8_t>& informed() const { return informed_; }
   const formation::Neighbours& neighbours() const { return nb_; }
-  const formation::ShapeLayers& layers() const { return layers_; }
+  const formation::ShapeLayers& layers() const { return *layers_; }
   const PathReference& path() const { return path_; }
   const SafetyMonitor& safety() const { return safety_; }
   formation::Pose formationPose() const { return meanPose(pose_); }
@@ -82,11 +113,15 @@ class Simulation {
   const std::string& placementMode() const { return mode_; }
 
  private:
+  struct FromScenario;  // the parts the scenario constructor builds
+  Simulation(FromScenario parts, const collision::ObstacleWorld& world, const std::vector<Vec2>& path);
+  static FromScenario fromScenario(const Scenario& s, const collision::ObstacleWorld& world, int threads);
   void refreshLayerPoses();
   void rebuildNeighbours();
   void computeAll();
 
-  const Scenario* scenario_;
+  formation::AgentParams agents_;
+  SwarmOptions options_;
   const collision::ObstacleWorld* world_;
   PathReference path_;
   ReferenceMotion motion_;
@@ -94,8 +129,8 @@ class Simulation {
   bool travel_ = false;
   std::string mode_;
   std::size_t step_ = 0, resamples_ = 0;
-  formation::ShapeLayers layers_;
-  std::unique_ptr<formation::Controller> controller_;
+  std::shared_ptr<const formation::ShapeLayers> layers_;
+  std::shared_ptr<const formation::Controller> controller_;
   std::vector<Vec2> pos_, vel_, cmd_, est_, est_next_, west_, west_next_, target_, ref_vel_;
   std::vector<double> head_, head_next_, uniformity_scratch_;
   std::vector<formation::Pose> pose_;
@@ -158,9 +193,12 @@ struct RunResult {
   RunSummary summary;
 };
 
-// Builds the world, plans (the scenario's planner, seeded by the planner stream), places the agents
-// and runs the steps. A failed plan is not an exception: plan.status says why, no step is run and
-// the initial state is recorded. Throws InputError for bad input found late (placement).
+// Plans (the setup's planner, seeded by the planner stream), places the agents and runs the steps on
+// the setup's world, layers and controller. A failed plan is not an exception: plan.status says why,
+// no step is run and the initial state is recorded. Throws InputError for bad input found late
+// (placement).
+RunResult runScenario(const RunSetup& setup, const RunOptions& options = {});
+// The same for an in-memory scenario: makeRunSetup(scenario), then the run.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options = {});
 
 }  // namespace swarmform::sim

@@ -1,0 +1,85 @@
+#include "sim/run_setup.h"
+
+#include <stdexcept>
+
+#include "collision/world.h"
+#include "core/error.h"
+
+namespace swarmform::sim {
+
+using core::InputError;
+
+namespace {
+
+// Once per setup: the planner instance's values against its type (unknown type, unknown or bad value).
+planners::Params validatedPlannerParams(const Scenario& s) {
+  try {
+    return planners::PlannerRegistry::instance().validate(s.planner.type, s.planner.params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, std::string("planner '") + s.planner.id + "': " + e.what());
+  }
+}
+
+// What the world, layers and controller were built from (obstacles by count: an edit has no reason to
+// touch them at all).
+bool sameBuildInputs(const Scenario& a, const Scenario& b) {
+  const formation::AgentParams &x = a.agents, &y = b.agents;
+  return a.n == b.n && a.dt == b.dt && x.body_radius == y.body_radius && x.r_avoid == y.r_avoid &&
+         x.r_sense == y.r_sense && x.v_max == y.v_max && a.controller == b.controller && a.gains == b.gains &&
+         a.shape.K == b.shape.K && a.shape.raster.width == b.shape.raster.width &&
+         a.shape.raster.height == b.shape.raster.height && a.shape.raster.black == b.shape.raster.black &&
+         a.obstacles.size() == b.obstacles.size();
+}
+
+}  // namespace
+
+RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& overrides, const ScenarioEdit& edit) {
+  ScenarioParts parts;
+  RunSetup setup;
+  setup.scenario = loadScenario(path, overrides, &parts);
+  if (edit) {
+    const Scenario before = setup.scenario;
+    edit(setup.scenario);
+    if (!sameBuildInputs(before, setup.scenario))
+      throw std::logic_error("loadRunSetup: the edit changed what the world, layers or controller were built from");
+  }
+  setup.world = std::move(parts.world);
+  setup.layers = std::move(parts.layers);
+  setup.controller = std::move(parts.controller);
+  setup.planner_params = validatedPlannerParams(setup.scenario);
+  return setup;
+}
+
+RunSetup makeRunSetup(Scenario scenario) {
+  RunSetup setup;
+  setup.scenario = std::move(scenario);
+  const Scenario& s = setup.scenario;
+  auto world = std::make_shared<collision::ObstacleWorld>();
+  for (const collision::Obstacle& o : s.obstacles) world->add(o);
+  setup.world = std::move(world);
+  // The order a run met these errors in before: planner, then layers, then controller.
+  setup.planner_params = validatedPlannerParams(s);
+  auto layers = std::make_shared<const formation::ShapeLayers>(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  try {
+    setup.controller = formation::makeController(s.controller, s.gains, *layers, agents);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, std::string("controller: ") + e.what());
+  }
+  setup.layers = std::move(layers);
+  return setup;
+}
+
+std::unique_ptr<planners::Planner> makePlanner(const RunSetup& setup, const planners::PlanningSpace& space) {
+  const Scenario& s = setup.scenario;
+  const planners::PlannerType* type = planners::PlannerRegistry::instance().find(s.planner.type);
+  if (type == nullptr || !type->factory) throw std::logic_error("planner type '" + s.planner.type + "' has no factory");
+  try {
+    return type->factory(space, setup.planner_params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.file, 0, std::string("planner '") + s.planner.id + "': " + e.what());
+  }
+}
+
+}  // namespace swarmform::sim
