@@ -11,8 +11,16 @@ using core::InputError;
 
 namespace {
 
-// Once per setup: the planner instance's values against its type (unknown type, unknown or bad value).
+// The planner instance's values checked against its type (unknown type, unknown or bad value): by the
+// loader for a declared instance the scenario still selects unchanged, else here.
 planners::Params validatedPlannerParams(const Scenario& s) {
+  const PlannerSpec& ps = s.planner;
+  const auto checked = ps.validated.find(ps.id);
+  if (checked != ps.validated.end()) {
+    for (const planners::PlannerInstance& inst : ps.instances) {
+      if (inst.id == ps.id && inst.type == ps.type && inst.params == ps.params) return checked->second;
+    }
+  }
   try {
     return planners::PlannerRegistry::instance().validate(s.planner.type, s.planner.params);
   } catch (const std::invalid_argument& e) {

@@ -471,7 +471,7 @@ void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
                  "one of: " + joined(reg.typeIds()));
         }
         try {
-          reg.validate(pi.type, pi.params);
+          ps.validated[id] = reg.validate(pi.type, pi.params);
         } catch (const std::invalid_argument& e) {
           r.fail(body, path, path + ": " + e.what());
         }

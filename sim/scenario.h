@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,9 @@ struct PlannerSpec {
   double time_budget_s = 5.0;
   // All instances declared by the scenario (id -> type + params), for the benchmark.
   std::vector<planners::PlannerInstance> instances;
+  // id -> the validated parameters (defaults filled in) of each declared instance, kept by the loader
+  // so the run does not validate them again.
+  std::map<std::string, planners::Params> validated;
 };
 
 struct SuccessSpec {

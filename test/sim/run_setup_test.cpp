@@ -43,6 +43,26 @@ TEST_F(RunSetupTest, HoldsTheBuiltPartsOfTheScenario) {
   EXPECT_EQ(setup.planner_params.values().size(), type->params.size());
 }
 
+TEST_F(RunSetupTest, ADeclaredInstanceIsValidatedByTheLoaderOnly) {
+  const RunSetup setup =
+      loadRunSetup(file(), {"planner.instances={fine: {type: grid_astar, resolution: 0.25}}", "planner.id=fine"});
+  const auto& validated = setup.scenario.planner.validated;
+  ASSERT_EQ(validated.count("fine"), 1u);
+  EXPECT_EQ(validated.at("fine").text("resolution"), "0.25");
+  EXPECT_EQ(setup.planner_params.values(), validated.at("fine").values());
+  // Not validated again: a marked entry in the loader's table is what the setup takes.
+  Scenario marked = setup.scenario;
+  marked.planner.validated["fine"] = planners::Params(planners::ParamValues{{"marker", "1"}});
+  EXPECT_EQ(makeRunSetup(marked).planner_params.values().count("marker"), 1u);
+  // Another planner chosen by an edit is validated (the table is for the declared values only).
+  marked.planner.params["resolution"] = "0.5";
+  EXPECT_EQ(makeRunSetup(marked).planner_params.values().count("marker"), 0u);
+  // The built-in `astar` instance was not declared: the setup validates it (defaults).
+  const RunSetup plain = loadRunSetup(file());
+  EXPECT_EQ(plain.scenario.planner.validated.count("astar"), 0u);
+  EXPECT_FALSE(plain.planner_params.values().empty());
+}
+
 TEST_F(RunSetupTest, AnEditChoosesThePlannerBeforeItIsValidated) {
   const RunSetup setup = loadRunSetup(file(), {}, [](Scenario& s) { selectPlanner(s, "straight"); });
   EXPECT_EQ(setup.scenario.planner.type, "straight");
