@@ -55,7 +55,7 @@ struct SwarmOptions {
   // and its heading is negotiated toward `heading`.
   bool travel = false;
   Vec2 goal;
-  double heading = 0.0;  // rad
+  double heading = 0.0;                // rad
   std::vector<std::uint8_t> informed;  // per agent (1: knows the true reference); empty: every agent
   int threads = 1;                     // >= 1; results are identical for any count
 };
@@ -109,7 +109,7 @@ class Simulation {
   Vec2 referenceVelocity() const;
   bool referenceArrived() const;
   Vec2 centroid() const;
-  std::size_t placementResamples() const { return resamples_; }
+  std::size_t placementResamples() const { return resamples_; }  // scenario constructor's placement; 0 from parts
   const std::string& placementMode() const { return mode_; }
 
  private:

@@ -31,8 +31,8 @@ TEST(PluginCli, AScenarioPluginNamedTwiceLoadsOnce) {
   const CliResult plan = run("--plugin '" + kExample + "' plan '" + (dir / "two.yaml").string() + "'");
   EXPECT_EQ(plan.code, 0) << plan.err;
   EXPECT_NE(plan.out.find("vis (example_visibility)"), std::string::npos) << plan.out;
-  const CliResult go = run("run '" + (dir / "two.yaml").string() + "' --quiet --no-figures --out '" +
-                           (dir / "out").string() + "'");
+  const CliResult go =
+      run("run '" + (dir / "two.yaml").string() + "' --quiet --no-figures --out '" + (dir / "out").string() + "'");
   EXPECT_EQ(go.code, 0) << go.err;
 }
 
@@ -40,8 +40,8 @@ TEST(PluginCli, APluginThatCannotLoadIsAnInputError) {
   const fs::path dir = swarmform::test::tempDir("plugin_cli_bad");
   swarmform::test::writeText(dir / "bad.yaml", swarmform::test::minimalScenario(dir) + "plugins: [absent.so]\n");
   for (const char* command : {"plan", "run"}) {
-    const CliResult r = run(std::string(command) + " '" + (dir / "bad.yaml").string() + "' --out '" +
-                            (dir / "out").string() + "'");
+    const CliResult r =
+        run(std::string(command) + " '" + (dir / "bad.yaml").string() + "' --out '" + (dir / "out").string() + "'");
     EXPECT_EQ(r.code, 2) << command;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(std::regex_search(r.err, std::regex("^error: .*bad\\.yaml:18: plugin .*absent\\.so: cannot load")))

@@ -108,8 +108,8 @@ TEST_F(RunSetupTest, TheLoaderRecordsPluginPathsAndHandsThemToTheHook) {
     loadScenarioFromString(text, "p.yaml", dir.string());
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "p.yaml:18: plugin " + plain.plugins[0] +
-                                         ": cannot load (expected a swarmform planner plugin library)");
+    EXPECT_EQ(std::string(e.what()),
+              "p.yaml:18: plugin " + plain.plugins[0] + ": cannot load (expected a swarmform planner plugin library)");
   }
 }
 
