@@ -487,8 +487,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& options) {
     if (!record) return;
     const double t = static_cast<double>(k) * s.dt;
     if (options.record_metrics) {
-      result.metrics.push_back(
-          {t, last.coverage, last.entering, last.uniformity, last.polarisation, last.min_separation});
+      result.metrics.push_back({last, t});
     }
     if (options.record_trajectories) {
       result.record_t.push_back(t);

@@ -16,6 +16,7 @@
 #include "formation/neighbours.h"
 #include "formation/shape_layers.h"
 #include "planners/planner.h"
+#include "sim/metric_table.h"
 #include "sim/metrics.h"
 #include "sim/reference.h"
 #include "sim/scenario.h"
@@ -39,11 +40,6 @@ std::vector<Vec2> placeAgents(const Scenario& scenario, const collision::Obstacl
 // paper law steers by the carrot, so its layer waits at the goal; the shape-assembly law has no
 // carrot input, so its layer rides on the reference).
 std::string resolvedPlacement(const Scenario& scenario);
-
-// Shape metrics of one state (DESIGN §4.2).
-struct StateMetrics {
-  double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
-};
 
 class Simulation {
  public:
@@ -117,9 +113,9 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;  // stops the run early (summary.cancelled)
 };
 
-struct MetricsRow {
+// One row of metrics.csv: the step metrics (sim/metric_table.h) at time t.
+struct MetricsRow : StateMetrics {
   double t = 0.0;
-  double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
 };
 
 struct RunSummary {
