@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/parse_number.h"
 #include "formation/shape_layers.h"
@@ -42,18 +43,11 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
+// The fields of one CSV line, each trimmed.
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(trim(cur));
+  core::splitCsvLine(line, out);
+  for (std::string& f : out) f = trim(f);
   return out;
 }
 

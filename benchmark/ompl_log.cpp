@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -11,11 +13,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include "benchmark/runs_csv.h"
+#include "core/csv.h"
+
 namespace swarmform::benchmark {
 
 namespace {
 
 namespace fs = std::filesystem;
+using core::formatNumber;
 
 // Fixed enum orders (the integer stored in SQLite is the position).
 const std::vector<std::string> kPlanStatus = {"exact",        "approximate", "timeout",   "invalid_start",
@@ -47,35 +53,45 @@ struct Property {
   std::function<std::string(const RunRow&)> value;
 };
 
+// The figures with an OMPL property (sim/metric_table.h), then the run's other properties, in
+// name order as the OMPL log has always listed them; the scenario enum last.
 std::vector<Property> runProperties(const std::vector<std::string>& scenario_enum) {
-  std::vector<Property> props = {
-      {"collisions INTEGER", [](const RunRow& r) { return integerText(r.fig[kCollisions]); }},
-      {"final_coverage REAL", [](const RunRow& r) { return formatNumber(r.fig[kFinalCoverage]); }},
-      {"final_entering REAL", [](const RunRow& r) { return formatNumber(r.fig[kFinalEntering]); }},
-      {"final_uniformity REAL", [](const RunRow& r) { return formatNumber(r.fig[kFinalUniformity]); }},
-      {"min_separation REAL", [](const RunRow& r) { return formatNumber(r.fig[kMinSeparation]); }},
-      {"run_status ENUM", [](const RunRow& r) { return enumIndex(kRunStatus, r.status); }},
-      {"seed INTEGER", [](const RunRow& r) { return std::to_string(r.seed); }},
-      {"sim_wall_time REAL", [](const RunRow& r) { return formatNumber(r.fig[kSimWall]); }},
-      {"solution_clearance REAL", [](const RunRow& r) { return formatNumber(r.fig[kClearance]); }},
-      {"solution_length REAL", [](const RunRow& r) { return formatNumber(r.fig[kPathLength]); }},
-      {"solution_smoothness REAL", [](const RunRow& r) { return formatNumber(r.fig[kSmoothness]); }},
-      {"solution_waypoints INTEGER", [](const RunRow& r) { return integerText(r.fig[kWaypoints]); }},
-      {"solved BOOLEAN",
-       [](const RunRow& r) { return boolText(r.plan_status == "exact" || r.plan_status == "approximate"); }},
-      {"status ENUM",
-       [](const RunRow& r) { return enumIndex(kPlanStatus, r.plan_status.empty() ? "none" : r.plan_status); }},
-      {"success BOOLEAN", [](const RunRow& r) { return boolText(r.success); }},
-      {"t_cover95 REAL", [](const RunRow& r) { return formatNumber(r.fig[kTCover95]); }},
-      {"t_enter95 REAL", [](const RunRow& r) { return formatNumber(r.fig[kTEnter95]); }},
-      {"time REAL", [](const RunRow& r) { return formatNumber(r.fig[kPlanTime]); }},
-      {"transit_time REAL", [](const RunRow& r) { return formatNumber(r.fig[kTransit]); }},
-  };
+  std::vector<Property> props;
+  for (RunFigure f : runsCsvFigures()) {
+    const sim::RunFigureInfo& info = sim::runFigures()[f];
+    if (!info.ompl_property) continue;
+    if (info.kind == sim::FigureKind::kInteger)
+      props.push_back(
+          {std::string(info.ompl_property) + " INTEGER", [f](const RunRow& r) { return integerText(r.fig[f]); }});
+    else
+      props.push_back(
+          {std::string(info.ompl_property) + " REAL", [f](const RunRow& r) { return formatNumber(r.fig[f]); }});
+  }
+  props.push_back({"run_status ENUM", [](const RunRow& r) { return enumIndex(kRunStatus, r.status); }});
+  props.push_back({"seed INTEGER", [](const RunRow& r) { return std::to_string(r.seed); }});
+  props.push_back({"solved BOOLEAN", [](const RunRow& r) {
+                     return boolText(r.plan_status == "exact" || r.plan_status == "approximate");
+                   }});
+  props.push_back({"status ENUM", [](const RunRow& r) {
+                     return enumIndex(kPlanStatus, r.plan_status.empty() ? "none" : r.plan_status);
+                   }});
+  props.push_back({"success BOOLEAN", [](const RunRow& r) { return boolText(r.success); }});
+  std::sort(props.begin(), props.end(), [](const Property& a, const Property& b) { return a.name < b.name; });
   if (!scenario_enum.empty())
     props.push_back(
         {"scenario ENUM", [scenario_enum](const RunRow& r) { return enumIndex(scenario_enum, r.scenario); }});
   return props;
 }
+
+}  // namespace
+
+std::vector<std::string> omplRunPropertyNames(const std::vector<std::string>& scenario_enum) {
+  std::vector<std::string> names;
+  for (const Property& p : runProperties(scenario_enum)) names.push_back(p.name);
+  return names;
+}
+
+namespace {
 
 std::string hostName() {
   char buf[256] = {0};

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "benchmark/run_row.h"
 #include "benchmark/sweep_config.h"
-#include "benchmark/sweep_runner.h"
 
 namespace swarmform::benchmark {
 
@@ -23,6 +23,11 @@ std::string omplLogText(const std::string& experiment, const BenchConfig& config
                         bool scenario_property);
 // Writes out_dir/results.log and out_dir/ompl/<scenario>.log. Throws std::runtime_error on I/O errors.
 void writeOmplLogs(const std::string& out_dir, const BenchConfig& config, const std::vector<RunRow>& rows);
+
+// The "name TYPE" lines of the run properties, in the log's order: the run figures with an OMPL
+// property (sim/metric_table.h) and the fixed ones (seed, status, ...); "scenario ENUM" last when
+// `scenario_enum` is not empty.
+std::vector<std::string> omplRunPropertyNames(const std::vector<std::string>& scenario_enum);
 
 // A file-name-safe version of a name ([A-Za-z0-9_.-], others -> '_').
 std::string safeFileName(const std::string& name);

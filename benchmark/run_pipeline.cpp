@@ -3,22 +3,21 @@
 #include <cmath>
 #include <optional>
 
-#include "core/error.h"
-#include "collision/world.h"
 #include "benchmark/sweep_runner.h"
+#include "core/error.h"
+#include "sim/metric_table.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
 namespace swarmform::benchmark {
 
+using sim::loadScenario;
 using sim::MetricsRow;
 using sim::RunOptions;
 using sim::RunResult;
+using sim::runScenario;
 using sim::RunSummary;
 using sim::Scenario;
-using sim::loadScenario;
-using sim::runScenario;
-using core::Vec2;
 
 namespace {
 
@@ -55,40 +54,12 @@ std::optional<double> firstReach(const std::vector<MetricsRow>& rows, double thr
 void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, RunRow& row) {
   const RunSummary& sum = rr.summary;
   row.plan_status = std::string(planners::toString(rr.plan.status));
-  const bool planned = planners::solved(rr.plan.status) && !rr.plan.path.empty();
+  sim::RunFigureInputs inputs(s, rr);
+  const bool planned = inputs.planned();
   if (!planned && !rr.plan.message.empty()) row.error = rr.plan.message;
 
-  row.fig[kPlanTime] = rr.plan.time_s;
-  if (planned) {
-    collision::ObstacleWorld world;
-    for (const collision::Obstacle& o : s.obstacles) world.add(o);
-    const PathMetrics pm = computePathMetrics(rr.plan.path, &world);
-    row.fig[kPathLength] = pm.length;
-    row.fig[kClearance] = pm.clearance;  // inf without obstacles (written "inf")
-    row.fig[kWaypoints] = static_cast<double>(pm.waypoints);
-    row.fig[kSmoothness] = pm.smoothness;
-  }
-  row.fig[kTEnter95] = sum.t_enter95_s ? *sum.t_enter95_s : kNaN;
-  row.fig[kTCover95] = sum.t_cover95_s ? *sum.t_cover95_s : kNaN;
-  row.fig[kFinalCoverage] = sum.final_coverage;
-  row.fig[kFinalEntering] = sum.final_entering;
-  row.fig[kFinalUniformity] = sum.final_uniformity;
-  row.fig[kCollisions] = static_cast<double>(sum.collisions);
-  row.fig[kMinSeparation] = sum.min_separation_m;
-  row.fig[kSimWall] = sum.wall_time_s;
-
-  // Transit: first recorded time the swarm's centroid is within r_sense of the goal.
-  if (planned && rr.n > 0) {
-    for (std::size_t k = 0; k < rr.record_t.size(); ++k) {
-      Vec2 c{};
-      for (std::size_t i = 0; i < rr.n; ++i) c += rr.record_pos[k * rr.n + i];
-      c = c / static_cast<double>(rr.n);
-      if (distance(c, s.goal) <= s.agents.r_sense) {
-        row.fig[kTransit] = rr.record_t[k];
-        break;
-      }
-    }
-  }
+  const auto& figures = sim::runFigures();
+  for (std::size_t f = 0; f < kFigureCount; ++f) row.fig[f] = figures[f].compute(inputs);
 
   // Success rule (exact per-step times for the 0.95 thresholds, recorded rows otherwise).
   const SuccessRule& rule = bs.success;

@@ -59,7 +59,7 @@ struct BenchConfig {
 // (through the registry), existing scenario files, a valid seed list, unique ids and names.
 // Throws core::InputError ("file:line: what is wrong (expected ...)").
 // Scenario files are only checked for existence here; loading them is the runner's validation step
-// (validateScenarios in bench_runner.h).
+// (validateScenarios in sweep_runner.h).
 BenchConfig loadBenchConfig(const std::string& path);
 
 // "1,2,5", "1-5", "1-3,10,20-22": ascending or not, but unique positive integers. Throws InputError

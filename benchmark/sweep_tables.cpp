@@ -10,15 +10,18 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/error.h"
 #include "benchmark/ompl_log.h"
+#include "benchmark/runs_csv.h"
+#include "core/csv.h"
+#include "core/error.h"
 #include "report/plot.h"
 
 namespace swarmform::benchmark {
 
-
 namespace {
 
+using core::csvField;
+using core::formatNumber;
 using core::InputError;
 using nlohmann::json;
 using report::drawBarChart;
@@ -105,7 +108,7 @@ FigureSummary summariseValues(std::vector<double> values) {
 
 std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<RunRow>& rows) {
   std::vector<SummaryRow> out;
-  const auto& info = figureInfo();
+  const auto& info = sim::runFigures();
   for (const auto& s : config.scenarios) {
     const std::size_t first = out.size();
     for (const auto& p : config.planners) {
@@ -122,11 +125,11 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
         row.errors += r.status == "error" ? 1 : 0;
         row.timeouts += r.status == "timeout" ? 1 : 0;
         row.solved += (r.plan_status == "exact" || r.plan_status == "approximate") ? 1 : 0;
-        for (std::size_t f = 0; f < kFigureCount; ++f)
+        for (RunFigure f : runsCsvFigures())
           if (std::isfinite(r.fig[f])) values[f].push_back(r.fig[f]);
       }
       if (row.runs > 0) row.success_rate = static_cast<double>(row.successes) / static_cast<double>(row.runs);
-      for (std::size_t f = 0; f < kFigureCount; ++f) row.fig[f] = summariseValues(values[f]);
+      for (RunFigure f : runsCsvFigures()) row.fig[f] = summariseValues(values[f]);
       out.push_back(std::move(row));
     }
     // Best per column within the scenario.
@@ -146,32 +149,26 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
       }
     };
     mark([](const SummaryRow& r) { return r.success_rate; }, true, [](SummaryRow& r) { r.best_success = true; });
-    for (std::size_t f = 0; f < kFigureCount; ++f)
-      mark([f](const SummaryRow& r) { return r.fig[f].median; }, info[f].higher_is_better,
+    for (RunFigure f : runsCsvFigures())
+      mark([f](const SummaryRow& r) { return r.fig[f].median; }, info[f].better == sim::Better::kHigher,
            [f](SummaryRow& r) { r.best[f] = true; });
   }
   return out;
 }
 
 void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& summary) {
-  const auto& info = figureInfo();
+  const auto& info = sim::runFigures();
   std::ostringstream out;
   out << "scenario,planner,planner_type,planner_params,runs,successes,success_rate,solved,errors,timeouts";
-  for (std::size_t f = 0; f < kFigureCount; ++f)
+  for (RunFigure f : runsCsvFigures())
     out << "," << info[f].column << "_median," << info[f].column << "_iqr," << info[f].column << "_n";
   out << ",best\n";
-  auto field = [](const std::string& s) {
-    if (s.find_first_of(",\"") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
   for (const auto& r : summary) {
-    out << field(r.scenario) << "," << field(r.planner) << "," << field(r.planner_type) << ","
-        << field(r.planner_params) << "," << r.runs << "," << r.successes << "," << formatNumber(r.success_rate) << ","
-        << r.solved << "," << r.errors << "," << r.timeouts;
+    out << csvField(r.scenario) << "," << csvField(r.planner) << "," << csvField(r.planner_type) << ","
+        << csvField(r.planner_params) << "," << r.runs << "," << r.successes << "," << formatNumber(r.success_rate)
+        << "," << r.solved << "," << r.errors << "," << r.timeouts;
     std::string best = r.best_success ? "success_rate" : "";
-    for (std::size_t f = 0; f < kFigureCount; ++f) {
+    for (RunFigure f : runsCsvFigures()) {
       out << "," << formatNumber(r.fig[f].median) << "," << formatNumber(r.fig[f].iqr()) << "," << r.fig[f].n;
       if (r.best[f]) {
         if (!best.empty()) best += ';';
@@ -185,7 +182,7 @@ void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& sum
 
 void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary,
                           std::size_t expected_runs, std::size_t present_runs) {
-  const auto& info = figureInfo();
+  const auto& info = sim::runFigures();
   std::ostringstream out;
   out << "# Benchmark `" << config.name << "` (swarmform " << SWARMFORM_VERSION << ")\n\n";
   out << present_runs << " of " << expected_runs << " runs: " << config.scenarios.size()
@@ -217,9 +214,9 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
     out << "`" << fs::path(s.file).filename().string() << "`, simulated " << formatNumber(s.time_limit_s)
         << " s, success: " << s.success.describe() << ".\n\n";
     out << "| planner | type | success |";
-    for (std::size_t f = 0; f < kFigureCount; ++f) out << " " << info[f].label << " |";
+    for (RunFigure f : runsCsvFigures()) out << " " << info[f].label << " |";
     out << "\n|---|---|---|";
-    for (std::size_t f = 0; f < kFigureCount; ++f) out << "---|";
+    for (std::size_t i = 0; i < runsCsvFigures().size(); ++i) out << "---|";
     out << "\n";
     for (const auto& r : summary) {
       if (r.scenario != s.name) continue;
@@ -229,9 +226,9 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
       if (r.errors + r.timeouts > 0)
         succ += ", " + std::to_string(r.errors) + " err, " + std::to_string(r.timeouts) + " t/o";
       out << "| " << r.planner << " | " << r.planner_type << " | " << succ << " |";
-      for (std::size_t f = 0; f < kFigureCount; ++f) {
+      for (RunFigure f : runsCsvFigures()) {
         const FigureSummary& fs = r.fig[f];
-        std::string cell = fs.n == 0 ? "-" : shortNumber(fs.median, info[f].integer);
+        std::string cell = fs.n == 0 ? "-" : shortNumber(fs.median, info[f].kind == sim::FigureKind::kInteger);
         // An IQR at rounding-noise level (1e-16 between identical runs) prints as 0.
         const double iqr = std::abs(fs.iqr()) <= 1e-9 * std::max(1.0, std::abs(fs.median)) ? 0.0 : fs.iqr();
         if (fs.n > 1) cell += " (" + shortNumber(iqr, false) + ")";
@@ -246,7 +243,7 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
 }
 
 void writeSummaryJson(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary) {
-  const auto& info = figureInfo();
+  const auto& info = sim::runFigures();
   json j;
   j["version"] = SWARMFORM_VERSION;
   j["bench"] = config.name;
@@ -259,7 +256,7 @@ void writeSummaryJson(const std::string& path, const BenchConfig& config, const 
       json figs = json::object();
       json best = json::array();
       if (r.best_success) best.push_back("success_rate");
-      for (std::size_t f = 0; f < kFigureCount; ++f) {
+      for (RunFigure f : runsCsvFigures()) {
         figs[info[f].column] = figureJson(r.fig[f]);
         if (r.best[f]) best.push_back(info[f].column);
       }
@@ -341,8 +338,10 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
   const fs::path plots = dir / "plots";
   std::error_code ec;
   fs::create_directories(plots, ec);
-  const auto& info = figureInfo();
-  const std::vector<Figure> boxed = {kPlanTime, kPathLength, kTEnter95};
+  const auto& info = sim::runFigures();
+  std::vector<RunFigure> boxed;
+  for (RunFigure f : runsCsvFigures())
+    if (info[f].box_plot) boxed.push_back(f);
   for (const auto& s : config.scenarios) {
     std::vector<std::string> labels;
     std::vector<double> rates;
@@ -356,15 +355,15 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
         if (r.scenario != s.name || r.planner != p.id) continue;
         ++n;
         ok += r.success ? 1 : 0;
-        for (Figure f : boxed) v[f].push_back(r.fig[f]);
+        for (RunFigure f : boxed) v[f].push_back(r.fig[f]);
       }
       any = any || n > 0;
       rates.push_back(n ? static_cast<double>(ok) / static_cast<double>(n) : 0.0);
-      for (Figure f : boxed) values[f].push_back(std::move(v[f]));
+      for (RunFigure f : boxed) values[f].push_back(std::move(v[f]));
     }
     if (!any) continue;
     const std::string stem = safeFileName(s.name);
-    for (Figure f : boxed) {
+    for (RunFigure f : boxed) {
       std::string column = info[f].column;
       const std::string name = column.substr(0, column.rfind('_'));  // drop the unit suffix
       drawBoxPlot((plots / (stem + "_" + name + ".png")).string(), s.name + ": " + info[f].label + " per planner",

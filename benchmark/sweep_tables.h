@@ -27,7 +27,7 @@ struct SummaryRow {
   double success_rate = kNaN;                                                 // successes / runs
   std::array<FigureSummary, kFigureCount> fig;
   bool best_success = false;              // highest success rate in its scenario
-  std::array<bool, kFigureCount> best{};  // best median in its scenario (direction per figureInfo)
+  std::array<bool, kFigureCount> best{};  // best median in its scenario (direction per sim::runFigures())
 };
 
 // One row per scenario x planner in config order. Rows of unknown scenarios/planners are ignored.

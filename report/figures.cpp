@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/csv.h"
 #include "report/plot.h"
 
 namespace swarmform::report {
-
 
 using core::Bounds;
 using core::Vec2;
@@ -330,8 +330,18 @@ void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
   const double t0 = top.x0(), t1 = top.x1();
   const Axes bottom(PixelRect{top.area().x, 590.0, top.area().w, 300.0}, t0, t1, 0.0, 1.0);
 
+  // The panels' metrics in table order; colours follow that order over both panels.
+  const auto& table = sim::stepMetrics();
+  std::vector<std::size_t> rates, scaled;
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    if (table[k].panel == sim::Panel::kRates) rates.push_back(k);
+    if (table[k].panel == sim::Panel::kOwnScale) scaled.push_back(k);
+  }
+  std::vector<std::string> rate_labels;
+  for (std::size_t k : rates) rate_labels.push_back(table[k].label);
+
   AxisOptions to;
-  to.y_label = "coverage / entering rate";
+  to.y_label = core::joined(rate_labels, " / ") + " rate";
   to.y_ticks = 6;
   to.x_ticks = 9;
   c.drawAxes(top, to);
@@ -356,44 +366,63 @@ void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
     const std::size_t i = firstIndex(ys);
     return i < n ? fmt(" (>= 0.95 at %.2f s)", d.t[i]) : std::string(" (never >= 0.95)");
   };
-  const Color cov_col = paletteColor(0), ent_col = paletteColor(1), uni_col = paletteColor(2);
-  const auto cov = series(d.coverage), ent = series(d.entering), uni = series(d.uniformity);
+  // Rates alternate solid and dashed lines, so two that coincide stay distinguishable.
+  std::vector<std::vector<Vec2>> rate_pts;
+  for (std::size_t j = 0; j < rates.size(); ++j) rate_pts.push_back(series(d.series[rates[j]]));
   // Thin verticals where each rate first reaches 0.95 (the t_cover95 / t_enter95 of summary.json).
-  for (const auto& [ys, col] : {std::pair{&d.coverage, cov_col}, std::pair{&d.entering, ent_col}}) {
-    const std::size_t i = firstIndex(*ys);
+  for (std::size_t j = 0; j < rates.size(); ++j) {
+    const Color col = paletteColor(j);
+    const std::size_t i = firstIndex(d.series[rates[j]]);
     if (i < n)
       c.drawPolyline(top, {{d.t[i], -0.03}, {d.t[i], 0.95}}, LineStyle{Color{col.r, col.g, col.b, 0.7}, 1.0, true});
   }
-  c.drawPolyline(top, cov, LineStyle{cov_col, 2.6, false});
-  c.drawPolyline(top, ent, LineStyle{ent_col, 2.6, true});
+  for (std::size_t j = 0; j < rates.size(); ++j)
+    c.drawPolyline(top, rate_pts[j], LineStyle{paletteColor(j), 2.6, j % 2 == 1});
   std::vector<LegendEntry> legend;
-  if (!cov.empty())
-    legend.push_back({.label = "coverage rate" + firstReach(d.coverage), .color = cov_col, .line_width_px = 2.6});
-  if (!ent.empty())
-    legend.push_back(
-        {.label = "entering rate" + firstReach(d.entering), .color = ent_col, .line_width_px = 2.6, .dashed = true});
-  std::vector<Vec2> avoid = cov;
-  avoid.insert(avoid.end(), ent.begin(), ent.end());
+  for (std::size_t j = 0; j < rates.size(); ++j)
+    if (!rate_pts[j].empty())
+      legend.push_back({.label = std::string(table[rates[j]].label) + " rate" + firstReach(d.series[rates[j]]),
+                        .color = paletteColor(j),
+                        .line_width_px = 2.6,
+                        .dashed = j % 2 == 1});
+  std::vector<Vec2> avoid;
+  for (const auto& pts : rate_pts) avoid.insert(avoid.end(), pts.begin(), pts.end());
   c.drawLegend(top, legend, LegendPos::kBest, avoid);
 
-  // Uniformity: its own panel (its scale, m^2, is unrelated to the rates').
+  // The bottom panel: metrics on their own scale (uniformity's, m^2, is unrelated to the rates').
+  std::vector<std::vector<Vec2>> scaled_pts;
+  for (std::size_t k : scaled) scaled_pts.push_back(series(d.series[k]));
   double umax = 0.0;
-  for (const Vec2& p : uni)
-    if (std::isfinite(p.y)) umax = std::max(umax, p.y);
+  for (const auto& pts : scaled_pts)
+    for (const Vec2& p : pts)
+      if (std::isfinite(p.y)) umax = std::max(umax, p.y);
   double ulo = 0.0, uhi = umax > 0.0 ? umax * 1.05 : 1.0;
   niceRange(ulo, uhi, 6);
   const Axes ub(bottom.area(), t0, t1, ulo, uhi);
+  std::vector<std::string> scaled_labels;
+  for (std::size_t k : scaled) scaled_labels.push_back(table[k].label);
   AxisOptions bo;
   bo.x_label = "time t (s)";
-  bo.y_label = "uniformity (m\xc2\xb2)";
+  bo.y_label = core::joined(scaled_labels, " / ");
+  if (!scaled.empty() && table[scaled.front()].unit[0] != '\0')
+    bo.y_label += std::string(" (") + table[scaled.front()].unit + ")";
   bo.x_ticks = 9;
   c.drawAxes(ub, bo);
-  c.drawPolyline(ub, uni, LineStyle{uni_col, 2.4, false});
-  if (!uni.empty()) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "uniformity, lower is better (final %.3g m\xc2\xb2)", uni.back().y);
-    c.drawLegend(ub, {{.label = buf, .color = uni_col, .line_width_px = 2.4}}, LegendPos::kBest, uni);
+  std::vector<LegendEntry> scaled_legend;
+  std::vector<Vec2> scaled_avoid;
+  for (std::size_t j = 0; j < scaled.size(); ++j) {
+    const sim::StepMetricInfo& m = table[scaled[j]];
+    const Color col = paletteColor(rates.size() + j);
+    const std::vector<Vec2>& pts = scaled_pts[j];
+    c.drawPolyline(ub, pts, LineStyle{col, 2.4, false});
+    if (pts.empty()) continue;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s, %s is better (final %.3g%s%s)", m.label,
+                  m.better == sim::Better::kLower ? "lower" : "higher", pts.back().y, m.unit[0] ? " " : "", m.unit);
+    scaled_legend.push_back({.label = buf, .color = col, .line_width_px = 2.4});
+    scaled_avoid.insert(scaled_avoid.end(), pts.begin(), pts.end());
   }
+  if (!scaled_legend.empty()) c.drawLegend(ub, scaled_legend, LegendPos::kBest, scaled_avoid);
   if (n == 0) {
     c.drawText(top.area().x + top.area().w / 2.0, top.area().y + top.area().h / 2.0, "no metric samples", 22.0,
                colors::kGray, TextAlign::kCenter);

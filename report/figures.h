@@ -1,7 +1,7 @@
 #pragma once
 // The paper's three figures (§4, Figs. 2-4) from plain data, so the simulator, the CLI and tests can
-// all draw them without sharing any simulator type. Drawn with sim/plot.h (Cairo); PNG output,
-// deterministic (same data, same bytes).
+// all draw them without sharing any simulator type but the metric table's descriptors. Drawn with sim/plot.h (Cairo);
+// PNG output, deterministic (same data, same bytes).
 #include <array>
 #include <cstddef>
 #include <string>
@@ -9,6 +9,7 @@
 
 #include "collision/obstacle.h"
 #include "core/vec2.h"
+#include "sim/metric_table.h"
 
 namespace swarmform::report {
 
@@ -29,8 +30,10 @@ struct FigureData {
   double body_radius = 0.2;
   // The target shape's black cells at the layer's final pose (corner quads in world coordinates).
   std::vector<std::array<core::Vec2, 4>> shape_cells;
-  // Metric series (same length as t; shorter series are drawn up to their length).
-  std::vector<double> t, coverage, entering, uniformity;
+  // Step-metric series, indexed by sim::StepMetric (same length as t; shorter series are drawn up to
+  // their length). fig_metrics draws those whose table entry names a panel.
+  std::vector<double> t;
+  std::array<std::vector<double>, sim::kStepMetricCount> series;
   std::string title;     // e.g. "paper: snowflake, 30 agents"
   std::string subtitle;  // e.g. "seed 1 | planner astar8 | controller discrete_layers"
 };
@@ -48,7 +51,8 @@ void drawPathFigure(const FigureData& data, const std::string& png_path);
 // Paper Fig. 3: the obstacles (red), the path (thin dashed), each agent's trajectory in its own colour,
 // the shape's black cells (light gray) and the final formation (agent discs to scale) over them.
 void drawTrajectoriesFigure(const FigureData& data, const std::string& png_path);
-// Paper Fig. 4: coverage and entering rates (top panel, 0..1) and uniformity (bottom panel) vs time.
+// Paper Fig. 4: the step metrics vs time, by their table panel: the rates (coverage, entering) on
+// 0..1 in the top panel, the metrics on their own scale (uniformity) in the bottom one.
 void drawMetricsFigure(const FigureData& data, const std::string& png_path);
 // Each draw* function writes an SVG instead of a PNG when png_path ends in ".svg".
 // Writes dir/fig_path.png, dir/fig_trajectories.png, dir/fig_metrics.png (dir must exist), and with

@@ -1,7 +1,6 @@
 #include "report/outputs.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,46 +9,21 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/csv.h"
 #include "formation/shape_layers.h"
 #include "report/figures.h"
+#include "sim/metric_table.h"
 
 namespace swarmform::report {
 
+using core::appendFixed;
+using core::Vec2;
 using sim::MetricsRow;
 using sim::RunResult;
 using sim::RunSummary;
 using sim::Scenario;
-using core::Vec2;
 
 namespace {
-
-// printf("%.*f") in the C locale (std::to_chars is specified to give exactly its characters), without
-// stdio's per-call overhead: the CSV writers format millions of numbers.
-void appendFixed(std::string& out, double v, int decimals) {
-  if (!std::isfinite(v)) {
-    out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-    return;
-  }
-  char small[64];
-  std::string large;  // |v| >= 1e40 or so (never in practice: the map is bounded)
-  char* first = small;
-  auto res = std::to_chars(small, small + sizeof small, v, std::chars_format::fixed, decimals);
-  if (res.ec != std::errc()) {
-    large.resize(400 + static_cast<std::size_t>(std::max(decimals, 0)));
-    first = large.data();
-    res = std::to_chars(first, first + large.size(), v, std::chars_format::fixed, decimals);
-  }
-  const auto len = static_cast<std::size_t>(res.ptr - first);
-  if (len > 0 && first[0] == '-') {  // "-0.000000" -> "0.000000"
-    bool zero = true;
-    for (std::size_t i = 1; i < len; ++i) zero = zero && (first[i] == '0' || first[i] == '.');
-    if (zero) {
-      out.append(first + 1, len - 1);
-      return;
-    }
-  }
-  out.append(first, len);
-}
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -59,8 +33,19 @@ void writeFile(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "' (disk full?)");
 }
 
-nlohmann::json number(double v) {
-  if (!std::isfinite(v)) return nullptr;  // JSON has no inf/nan (e.g. clearance without obstacles)
+// A run figure as summary.json has always written it: counts as integers, times k dt rounded to the
+// microsecond (so 11.45 does not print as 11.450000000000001), null for a missing or infinite value
+// (JSON has no inf/nan, e.g. the obstacle clearance without obstacles).
+nlohmann::json summaryValue(const sim::RunFigureInfo& info, double v) {
+  if (!std::isfinite(v)) return nullptr;
+  switch (info.kind) {
+    case sim::FigureKind::kInteger:
+      return static_cast<std::uint64_t>(v);
+    case sim::FigureKind::kTime:
+      return std::round(v * 1e6) / 1e6;
+    case sim::FigureKind::kReal:
+      break;
+  }
   return v;
 }
 
@@ -99,28 +84,13 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
                {"expansions", r.plan.expansions},
                {"waypoints", r.plan.path.size()},
                {"message", r.plan.message}};
-  j["final"] = {{"coverage", sum.final_coverage},
-                {"entering", sum.final_entering},
-                {"uniformity", sum.final_uniformity},
-                {"polarisation", sum.final_polarisation}};
-  // Times are k dt: rounded to the microsecond so 11.45 does not print as 11.450000000000001.
-  auto time = [](const std::optional<double>& t) { return t ? json(std::round(*t * 1e6) / 1e6) : json(nullptr); };
-  j["t_enter95_s"] = time(sum.t_enter95_s);
-  j["t_cover95_s"] = time(sum.t_cover95_s);
-  j["collisions"] = sum.collisions;
-  j["agent_collisions"] = sum.agent_collisions;
-  j["obstacle_collisions"] = sum.obstacle_collisions;
-  j["max_simultaneous_contacts"] = sum.max_simultaneous_contacts;
-  j["initial_overlaps"] = sum.initial_overlaps;
-  j["min_separation_m"] = number(sum.min_separation_m);
-  j["min_obstacle_clearance_m"] = number(sum.min_obstacle_clearance_m);
-  j["path_tracking_error_m"] = sum.path_tracking_error_m;
-  j["path_tracking_max_m"] = sum.path_tracking_max_m;
   j["success"] = sum.success;
   j["cancelled"] = sum.cancelled;
   j["placement_resamples"] = sum.placement_resamples;
-  j["wall_time_s"] = sum.wall_time_s;
-  j["sim_time_s"] = sum.sim_time_s;
+  // The run figures with a summary key (sim/metric_table.h).
+  sim::RunFigureInputs inputs(s, r);
+  for (const sim::RunFigureInfo& info : sim::runFigures())
+    if (info.summary_key) j[json::json_pointer(info.summary_key)] = summaryValue(info, info.compute(inputs));
   return j.dump(2) + "\n";
 }
 
@@ -133,12 +103,15 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
 
   writeFile(root / "summary.json", summaryJson(s, r));
 
-  std::string csv = "t,coverage,entering,uniformity,polarisation,min_separation\n";
-  for (const MetricsRow& m : r.metrics) {
-    appendFixed(csv, m.t, 6);
-    for (double v : {m.coverage, m.entering, m.uniformity, m.polarisation, m.min_separation}) {
+  const auto& steps = sim::stepMetrics();
+  std::string csv = "t";
+  for (const sim::StepMetricInfo& m : steps) csv += std::string(",") + m.column;
+  csv += '\n';
+  for (const MetricsRow& row : r.metrics) {
+    appendFixed(csv, row.t, 6);
+    for (const sim::StepMetricInfo& m : steps) {
       csv += ',';
-      appendFixed(csv, v, 6);
+      appendFixed(csv, row.*m.value, 6);
     }
     csv += '\n';
   }
@@ -197,11 +170,9 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
       fig.shape_cells.push_back({c - ax - ay, c + ax - ay, c + ax + ay, c - ax + ay});
     }
   }
-  for (const MetricsRow& m : r.metrics) {
-    fig.t.push_back(m.t);
-    fig.coverage.push_back(m.coverage);
-    fig.entering.push_back(m.entering);
-    fig.uniformity.push_back(m.uniformity);
+  for (const MetricsRow& row : r.metrics) {
+    fig.t.push_back(row.t);
+    for (std::size_t k = 0; k < sim::kStepMetricCount; ++k) fig.series[k].push_back(row.*steps[k].value);
   }
   fig.title = s.name + ": " + std::to_string(r.n) + " agents";
   fig.subtitle = "seed " + std::to_string(r.seed) + " | planner " + r.planner_id + " | controller " + r.controller +

@@ -1,8 +1,9 @@
 #pragma once
 // Writes a run's files (DESIGN §6): summary.json (provenance: seed, scenario, version; the summary
-// figures), metrics.csv, trajectories.csv, path.csv, and the three figures (sim/figures.h).
+// figures), metrics.csv, trajectories.csv, path.csv, and the three figures (report/figures.h).
 // CSV numbers have fixed precision, so the same seed gives the same bytes; wall times appear only in
-// summary.json.
+// summary.json. metrics.csv's columns and summary.json's metric fields come from the metric tables
+// (sim/metric_table.h).
 #include <string>
 
 #include "sim/scenario.h"

@@ -15,11 +15,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/error.h"
-#include "collision/world.h"
-#include "planners/registry.h"
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_tables.h"
+#include "collision/world.h"
+#include "core/error.h"
+#include "planners/registry.h"
 
 namespace swarmform::benchmark {
 using namespace swarmform::core;
@@ -55,7 +55,7 @@ std::string withoutTiming(const std::vector<RunRow>& rows) {
   std::string s;
   for (RunRow r : rows) {
     for (std::size_t f = 0; f < kFigureCount; ++f)
-      if (figureInfo()[f].wall_clock) r.fig[f] = kNaN;
+      if (sim::runFigures()[f].wall_clock) r.fig[f] = kNaN;
     s += toCsvLine(r) + "\n";
   }
   return s;
@@ -154,32 +154,6 @@ TEST(BenchConfig, ResolvesTimeLimitAndSuccessWindow) {
   EXPECT_DOUBLE_EQ(c.scenarios[0].success.within_s, 6.0);
   EXPECT_EQ(c.scenarios[0].success.describe(), "entering>=0.95 by 6s");
   fs::remove_all(dir);
-}
-
-// ---- Path metrics ------------------------------------------------------------------------------------
-
-TEST(BenchPathMetrics, HandCheckedValues) {
-  collision::ObstacleWorld world;
-  collision::Obstacle o;
-  o.type = "circle";
-  o.circles.push_back({{1.5, 2.0}, 0.5});
-  world.add(o);
-  // L-shaped path: segment (0,0)-(3,0) is 2 - 0.5 = 1.5 from the disc, (3,0)-(3,4) is 1.5 - 0.5 = 1.0.
-  const PathMetrics m = computePathMetrics({{0, 0}, {3, 0}, {3, 4}}, &world);
-  EXPECT_DOUBLE_EQ(m.length, 7.0);
-  EXPECT_EQ(m.waypoints, 3u);
-  EXPECT_NEAR(m.smoothness, std::numbers::pi / 2, 1e-12);
-  EXPECT_NEAR(m.clearance, 1.0, 1e-6);
-  // The minimum lies inside a segment, not at a vertex: (0,2.6)-(3,2.6) passes 0.6 - 0.5 = 0.1 above.
-  EXPECT_NEAR(computePathMetrics({{0, 2.6}, {3, 2.6}}, &world).clearance, 0.1, 1e-6);
-  // Zig-zag: +90 then -90 degrees -> pi in total; a repeated vertex adds nothing.
-  EXPECT_NEAR(computePathMetrics({{0, 0}, {1, 0}, {1, 0}, {1, 1}, {2, 1}}, nullptr).smoothness, std::numbers::pi,
-              1e-12);
-  // Through the disc: the deepest sample is the centre line, 0.5 inside.
-  EXPECT_NEAR(computePathMetrics({{0, 2}, {3, 2}}, &world).clearance, -0.5, 1e-9);
-  // No obstacles: infinite clearance.
-  EXPECT_TRUE(std::isinf(computePathMetrics({{0, 0}, {1, 1}}, nullptr).clearance));
-  EXPECT_EQ(computePathMetrics({}, &world).waypoints, 0u);
 }
 
 // ---- CSV -----------------------------------------------------------------------------------------

@@ -98,10 +98,10 @@ FigureData demo() {
   for (int i = 0; i <= 1000; ++i) {
     const double t = 0.02 * i;
     d.t.push_back(t);
-    d.coverage.push_back(1.0 / (1.0 + std::exp(-2.0 * (t - 8.0))));
-    d.entering.push_back(1.0 / (1.0 + std::exp(-2.5 * (t - 7.5))));
-    d.uniformity.push_back(0.4 + 5.0 * std::exp(-std::pow((t - 8.0) / 2.5, 2)) +
-                           1.5 * std::pow(std::sin(3.0 * t), 2) * std::exp(-t / 6.0));
+    d.series[sim::kStepCoverage].push_back(1.0 / (1.0 + std::exp(-2.0 * (t - 8.0))));
+    d.series[sim::kStepEntering].push_back(1.0 / (1.0 + std::exp(-2.5 * (t - 7.5))));
+    d.series[sim::kStepUniformity].push_back(0.4 + 5.0 * std::exp(-std::pow((t - 8.0) / 2.5, 2)) +
+                                             1.5 * std::pow(std::sin(3.0 * t), 2) * std::exp(-t / 6.0));
   }
   d.title = "demo: snowflake, 30 agents";
   d.subtitle = "seed 1 | planner astar8 | controller discrete_layers";
@@ -197,8 +197,8 @@ TEST(Figures, MetricsFigureDrawsThreeCurves) {
   EXPECT_GT(countNear(img, paletteColor(1), 0.1), 800u);   // entering (dashed)
   EXPECT_GT(countNear(img, paletteColor(2), 0.1), 1500u);  // uniformity
   // At t = 8 s coverage is 0.5 and entering 0.78: each curve is where the transform puts it.
-  for (const auto& [rate, col] :
-       {std::pair{d.coverage[400], paletteColor(0)}, std::pair{d.entering[400], paletteColor(1)}}) {
+  for (const auto& [rate, col] : {std::pair{d.series[sim::kStepCoverage][400], paletteColor(0)},
+                                  std::pair{d.series[sim::kStepEntering][400], paletteColor(1)}}) {
     const Vec2 p = metricsFigurePixel(d, 8.0, rate);
     bool hit = false;  // the dashed line may have a gap right there: look one dash length along it
     for (int dy = -12; dy <= 12 && !hit; ++dy)
@@ -265,8 +265,8 @@ TEST(Figures, EmptyAndDegenerateDataStillDraw) {
   // Bounds from content; NaN samples break the curve instead of poisoning it.
   FigureData e = demo();
   e.bounds = {};
-  e.coverage[500] = std::nan("");
-  e.uniformity.resize(10);
+  e.series[sim::kStepCoverage][500] = std::nan("");
+  e.series[sim::kStepUniformity].resize(10);
   drawRunFigures(e, dir);
   const Vec2 p = mapFigurePixel(e, e.start);
   EXPECT_GT(p.x, 90.0);

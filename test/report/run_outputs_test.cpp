@@ -1,14 +1,16 @@
 // A run's CSV outputs: the same seed gives the same bytes, and metrics.csv has the documented columns.
-#include "report/outputs.h"
-
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 
-#include "sim/sim_fixtures.h"
+#include "report/outputs.h"
+#include "sim/metric_table.h"
 #include "sim/scenario.h"
+#include "sim/sim_fixtures.h"
 #include "sim/simulation.h"
 
 namespace swarmform::report {
@@ -48,6 +50,46 @@ TEST_F(RunOutputsTest, SameSeedSameBytes) {
   std::string header;
   std::getline(m, header);
   EXPECT_EQ(header, "t,coverage,entering,uniformity,polarisation,min_separation");
+}
+
+// metrics.csv's columns and summary.json's metric fields are the metric tables' (sim/metric_table.h).
+TEST_F(RunOutputsTest, MetricColumnsAndFieldsComeFromTheTables) {
+  const Scenario s = load();
+  const RunResult r = runScenario(s);
+  const std::filesystem::path d = dir / "run_table";
+  OutputOptions no_fig;
+  no_fig.figures = false;
+  writeRunOutputs(d.string(), s, r, no_fig);
+  std::ifstream m(d / "metrics.csv");
+  std::string header, row;
+  std::getline(m, header);
+  std::getline(m, row);
+  std::string expected = "t";
+  for (const StepMetricInfo& info : stepMetrics()) expected += std::string(",") + info.column;
+  EXPECT_EQ(header, expected);
+  // The first row holds each metric's value of the first state, in the table's column order.
+  std::string want = fixed6(r.metrics[0].t);
+  for (const StepMetricInfo& info : stepMetrics()) {
+    want += ',';
+    want += fixed6(r.metrics[0].*info.value);
+  }
+  EXPECT_EQ(row, want);
+
+  const nlohmann::json j = nlohmann::json::parse(summaryJson(s, r));
+  RunFigureInputs in(s, r);
+  for (const RunFigureInfo& info : runFigures()) {
+    if (!info.summary_key) continue;
+    const nlohmann::json::json_pointer key(info.summary_key);
+    ASSERT_TRUE(j.contains(key)) << info.summary_key;
+    const double v = info.compute(in);
+    if (!std::isfinite(v))
+      EXPECT_TRUE(j[key].is_null()) << info.summary_key;
+    else if (info.kind == FigureKind::kInteger)
+      EXPECT_EQ(j[key].get<std::uint64_t>(), static_cast<std::uint64_t>(v)) << info.summary_key;
+    else
+      EXPECT_NEAR(j[key].get<double>(), v, 1e-6) << info.summary_key;
+  }
+  EXPECT_EQ(j["final"].size(), 4u);  // coverage, entering, uniformity, polarisation
 }
 
 }  // namespace

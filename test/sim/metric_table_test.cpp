@@ -64,7 +64,9 @@ TEST(MetricTable, RunFigureRulesHold) {
       EXPECT_TRUE(properties.insert(info.ompl_property).second);
       EXPECT_NE(info.column, nullptr) << "the OMPL log is rebuilt from runs.csv";
     }
-    if (info.box_plot) EXPECT_NE(info.column, nullptr) << "box plots are drawn from runs.csv";
+    if (info.box_plot) {
+      EXPECT_NE(info.column, nullptr) << "box plots are drawn from runs.csv";
+    }
     EXPECT_TRUE(info.column || info.summary_key) << "written nowhere";
   }
   EXPECT_EQ(std::string(table[kTransit].column), "transit_s");

@@ -1,0 +1,189 @@
+#include "benchmark/runs_csv.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "core/csv.h"
+#include "core/error.h"
+
+namespace swarmform::benchmark {
+
+namespace {
+
+using core::csvField;
+using core::formatNumber;
+using core::InputError;
+using core::splitCsvLine;
+namespace fs = std::filesystem;
+
+// The identification columns before the figures, in file order.
+const std::vector<std::string> kLeading = {"run",      "seed",    "planner", "planner_type", "planner_params",
+                                           "scenario", "version", "status",  "plan_status"};
+// runs.csv has kept the success column right after the path figures since its first version.
+constexpr RunFigure kSuccessAfter = kSmoothness;
+
+double parseNumberField(const std::string& s, const std::string& path, int line, const std::string& column) {
+  if (s.empty()) return kNaN;
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size())
+    throw InputError(path, line, "column '" + column + "' = '" + s + "' is not a number");
+  return v;
+}
+
+// Writes `text` to path + ".tmp", then renames it over `path` (readers never see half a file).
+template <typename Write>
+void replaceFile(const std::string& path, const char* what, Write write) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, 0, std::string("cannot write ") + what);
+    write(out);
+    if (!out) throw InputError(path, 0, std::string("cannot write ") + what);
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  return s;
+}
+
+const std::vector<RunFigure>& runsCsvFigures() {
+  static const std::vector<RunFigure> figures = [] {
+    std::vector<RunFigure> out;
+    const auto& info = sim::runFigures();
+    for (std::size_t f = 0; f < kFigureCount; ++f)
+      if (info[f].column) out.push_back(static_cast<RunFigure>(f));
+    return out;
+  }();
+  return figures;
+}
+
+std::vector<std::string> runColumns() {
+  std::vector<std::string> cols = kLeading;
+  for (RunFigure f : runsCsvFigures()) {
+    cols.push_back(sim::runFigures()[f].column);
+    if (f == kSuccessAfter) cols.push_back("success");
+  }
+  cols.push_back("error");
+  return cols;
+}
+
+std::string runCsvHeader() { return core::joined(runColumns(), ","); }
+
+std::string toCsvLine(const RunRow& r) {
+  std::string s = std::to_string(r.run) + "," + std::to_string(r.seed) + "," + csvField(r.planner) + "," +
+                  csvField(r.planner_type) + "," + csvField(r.planner_params) + "," + csvField(r.scenario) + "," +
+                  csvField(r.version) + "," + csvField(r.status) + "," + csvField(r.plan_status);
+  for (RunFigure f : runsCsvFigures()) {
+    s += ',';
+    s += formatNumber(r.fig[f]);
+    if (f == kSuccessAfter) s += r.success ? ",1" : ",0";
+  }
+  s += ',';
+  s += csvField(oneLine(r.error));
+  return s;
+}
+
+std::vector<RunRow> readRunsCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot read runs.csv");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path, 1, "empty file", "the runs.csv header");
+  std::vector<std::string> header;
+  splitCsvLine(line, header);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
+  for (const auto& c : runColumns())
+    if (index.count(c) == 0) throw InputError(path, 1, "missing column '" + c + "'", runCsvHeader());
+  std::vector<RunRow> rows;
+  std::vector<std::string> f;
+  int lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line == "\r") continue;
+    if (!splitCsvLine(line, f) || f.size() != header.size())
+      throw InputError(path, lineno, "malformed row (" + std::to_string(f.size()) + " fields)",
+                       std::to_string(header.size()) + " fields");
+    auto get = [&](const std::string& c) -> const std::string& { return f[index[c]]; };
+    RunRow r;
+    const double run = parseNumberField(get("run"), path, lineno, "run");
+    const double seed = parseNumberField(get("seed"), path, lineno, "seed");
+    if (!(run >= 0) || !(seed >= 0)) throw InputError(path, lineno, "missing run or seed");
+    r.run = static_cast<std::size_t>(run);
+    r.seed = std::strtoull(get("seed").c_str(), nullptr, 10);
+    r.planner = get("planner");
+    r.planner_type = get("planner_type");
+    r.planner_params = get("planner_params");
+    r.scenario = get("scenario");
+    r.version = get("version");
+    r.status = get("status");
+    r.plan_status = get("plan_status");
+    r.success = get("success") == "1" || get("success") == "true";
+    for (RunFigure k : runsCsvFigures()) {
+      const char* column = sim::runFigures()[k].column;
+      r.fig[k] = parseNumberField(get(column), path, lineno, column);
+    }
+    r.error = get("error");
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+void writeRunsCsv(const std::string& path, const std::vector<RunRow>& rows) {
+  replaceFile(path, "runs.csv", [&](std::ofstream& out) {
+    out << runCsvHeader() << "\n";
+    for (const auto& r : rows) out << toCsvLine(r) << "\n";
+  });
+}
+
+std::string progressCsvLines(const RunRow& row) {
+  std::string s;
+  for (const auto& p : row.progress)
+    s +=
+        std::to_string(row.run) + "," + formatNumber(p[0]) + "," + formatNumber(p[1]) + "," + formatNumber(p[2]) + "\n";
+  return s;
+}
+
+void writeProgressCsv(const std::string& path, const std::vector<RunRow>& rows) {
+  replaceFile(path, "progress.csv", [&](std::ofstream& out) {
+    out << "run,t,entering,coverage\n";
+    for (const auto& r : rows) out << progressCsvLines(r);
+  });
+}
+
+void readProgressCsv(const std::string& path, std::vector<RunRow>& rows) {
+  std::ifstream in(path);
+  if (!in) return;  // optional
+  std::map<std::size_t, std::size_t> by_run;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    by_run[rows[i].run] = i;
+    rows[i].progress.clear();
+  }
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> f;
+  int lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    if (!splitCsvLine(line, f) || f.size() != 4)
+      throw InputError(path, lineno, "malformed row", "run,t,entering,coverage");
+    const auto run = static_cast<std::size_t>(parseNumberField(f[0], path, lineno, "run"));
+    const auto it = by_run.find(run);
+    if (it == by_run.end()) continue;
+    rows[it->second].progress.push_back({parseNumberField(f[1], path, lineno, "t"),
+                                         parseNumberField(f[2], path, lineno, "entering"),
+                                         parseNumberField(f[3], path, lineno, "coverage")});
+  }
+}
+
+}  // namespace swarmform::benchmark

@@ -1,0 +1,142 @@
+// Adding a run figure is one table entry and its compute function (sim/metric_table.h): runs.csv,
+// the OMPL log's run properties, summary.csv / summary.md / summary.json all take their metric
+// columns from the table, in its order. Each output is rebuilt here from the table alone and compared;
+// the literal headers pin today's bytes.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "benchmark/ompl_log.h"
+#include "benchmark/runs_csv.h"
+#include "benchmark/sweep_tables.h"
+#include "core/csv.h"
+#include "sim/metric_table.h"
+
+namespace swarmform::benchmark {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> tableColumns() {
+  std::vector<std::string> out;
+  for (const sim::RunFigureInfo& f : sim::runFigures())
+    if (f.column) out.push_back(f.column);
+  return out;
+}
+
+std::string firstLine(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+BenchConfig oneByOne() {
+  BenchConfig c;
+  c.name = "t";
+  c.seeds = {1};
+  BenchScenario s;
+  s.name = "s";
+  s.file = "s.yaml";
+  c.scenarios = {s};
+  BenchPlanner p;
+  p.id = "p";
+  p.type = "grid_astar";
+  c.planners = {p};
+  return c;
+}
+
+TEST(MetricOutputs, RunsCsvColumnsAreTheTable) {
+  EXPECT_EQ(runsCsvFigures().size(), tableColumns().size());
+  std::vector<std::string> expected = {"run",      "seed",    "planner", "planner_type", "planner_params",
+                                       "scenario", "version", "status",  "plan_status"};
+  for (RunFigure f : runsCsvFigures()) {
+    expected.push_back(sim::runFigures()[f].column);
+    if (f == kSmoothness) expected.push_back("success");
+  }
+  expected.push_back("error");
+  EXPECT_EQ(runColumns(), expected);
+  EXPECT_EQ(runCsvHeader(),
+            "run,seed,planner,planner_type,planner_params,scenario,version,status,plan_status,plan_time_s,"
+            "path_length_m,path_clearance_m,waypoints,smoothness_rad,success,t_enter95_s,t_cover95_s,final_coverage,"
+            "final_entering,final_uniformity,collisions,min_separation_m,transit_s,sim_wall_s,error");
+  // A row has one field per column, and each figure lands in its own column.
+  RunRow r;
+  for (RunFigure f : runsCsvFigures()) r.fig[f] = 100.0 + static_cast<double>(f);
+  std::vector<std::string> fields;
+  ASSERT_TRUE(core::splitCsvLine(toCsvLine(r), fields));
+  ASSERT_EQ(fields.size(), expected.size());
+  for (RunFigure f : runsCsvFigures()) {
+    const auto at = std::find(expected.begin(), expected.end(), sim::runFigures()[f].column) - expected.begin();
+    EXPECT_EQ(fields[static_cast<std::size_t>(at)], core::formatNumber(100.0 + static_cast<double>(f)));
+  }
+}
+
+TEST(MetricOutputs, OmplRunPropertiesAreTheTableAndTheFixedOnes) {
+  std::vector<std::string> expected = {"run_status ENUM", "seed INTEGER", "solved BOOLEAN", "status ENUM",
+                                       "success BOOLEAN"};
+  for (const sim::RunFigureInfo& f : sim::runFigures())
+    if (f.ompl_property)
+      expected.push_back(std::string(f.ompl_property) + (f.kind == sim::FigureKind::kInteger ? " INTEGER" : " REAL"));
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(omplRunPropertyNames({}), expected);
+  expected.push_back("scenario ENUM");
+  EXPECT_EQ(omplRunPropertyNames({"a", "b"}), expected);
+  EXPECT_EQ(core::joined(omplRunPropertyNames({}), "|"),
+            "collisions INTEGER|final_coverage REAL|final_entering REAL|final_uniformity REAL|min_separation REAL|"
+            "run_status ENUM|seed INTEGER|sim_wall_time REAL|solution_clearance REAL|solution_length REAL|"
+            "solution_smoothness REAL|solution_waypoints INTEGER|solved BOOLEAN|status ENUM|success BOOLEAN|"
+            "t_cover95 REAL|t_enter95 REAL|time REAL|transit_time REAL");
+  // The log lists them, and every run line has one value per property.
+  const BenchConfig c = oneByOne();
+  RunRow r;
+  r.scenario = "s";
+  r.planner = "p";
+  const std::string log = omplLogText("t", c, {r}, false);
+  std::ostringstream block;
+  block << omplRunPropertyNames({}).size() << " properties for each run\n";
+  for (const auto& name : omplRunPropertyNames({})) block << name << "\n";
+  EXPECT_NE(log.find(block.str()), std::string::npos) << log;
+}
+
+TEST(MetricOutputs, SweepTablesHaveOneColumnPerTableFigure) {
+  const fs::path dir = fs::temp_directory_path() / ("swarmform_metric_outputs_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const BenchConfig c = oneByOne();
+  RunRow r;
+  r.scenario = "s";
+  r.planner = "p";
+  const std::vector<SummaryRow> summary = summarise(c, {r});
+
+  writeSummaryCsv((dir / "summary.csv").string(), summary);
+  std::string csv = "scenario,planner,planner_type,planner_params,runs,successes,success_rate,solved,errors,timeouts";
+  for (const auto& col : tableColumns()) csv += "," + col + "_median," + col + "_iqr," + col + "_n";
+  EXPECT_EQ(firstLine(dir / "summary.csv"), csv + ",best");
+
+  writeSummaryMarkdown((dir / "summary.md").string(), c, summary, 1, 1);
+  std::string md = "| planner | type | success |";
+  for (RunFigure f : runsCsvFigures()) md += std::string(" ") + sim::runFigures()[f].label + " |";
+  std::ifstream in(dir / "summary.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find(md + "\n"), std::string::npos) << text.str();
+
+  writeSummaryJson((dir / "summary.json").string(), c, summary);
+  std::ifstream js(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j["scenarios"][0]["planners"][0]["figures"].items()) keys.push_back(k);
+  std::vector<std::string> columns = tableColumns();
+  std::sort(columns.begin(), columns.end());
+  EXPECT_EQ(keys, columns);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swarmform::benchmark
