@@ -210,12 +210,15 @@ std::string omplLogText(const std::string& experiment, const BenchConfig& config
     bool any_progress = false;
     for (const RunRow* r : runs) any_progress = any_progress || !r->progress.empty();
     if (any_progress) {
-      out << "3 progress properties for each run\n";
-      out << "time REAL\nentering REAL\ncoverage REAL\n";
+      out << 1 + sim::kProgressMetrics.size() << " progress properties for each run\n";
+      out << "time REAL\n";
+      for (sim::StepMetric m : sim::kProgressMetrics) out << sim::stepMetrics()[m].column << " REAL\n";
       out << runs.size() << " runs\n";
       for (const RunRow* r : runs) {
-        for (const auto& s : r->progress)
-          out << formatNumber(s[0]) << "," << formatNumber(s[1]) << "," << formatNumber(s[2]) << ",;";
+        for (const ProgressSample& sample : r->progress) {
+          for (double v : sample) out << formatNumber(v) << ",";
+          out << ";";
+        }
         out << "\n";
       }
     }

@@ -80,7 +80,12 @@ void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, Ru
   for (std::size_t k = 0; k < rr.metrics.size(); ++k) {
     const MetricsRow& m = rr.metrics[k];
     if (m.t + 1e-9 >= next_t || k + 1 == rr.metrics.size()) {
-      if (row.progress.empty() || m.t > row.progress.back()[0]) row.progress.push_back({m.t, m.entering, m.coverage});
+      if (row.progress.empty() || m.t > row.progress.back()[0]) {
+        ProgressSample p{m.t};
+        for (std::size_t j = 0; j < sim::kProgressMetrics.size(); ++j)
+          p[1 + j] = m.*sim::stepMetrics()[sim::kProgressMetrics[j]].value;
+        row.progress.push_back(p);
+      }
       next_t = m.t + 0.5;
     }
   }

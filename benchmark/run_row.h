@@ -18,6 +18,8 @@ inline constexpr std::size_t kFigureCount = sim::kRunFigureCount;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+using ProgressSample = std::array<double, 1 + sim::kProgressMetrics.size()>;  // t, then kProgressMetrics
+
 struct RunRow {
   std::size_t run = 0;  // index in the full (unsharded) sweep
   std::uint64_t seed = 0;
@@ -31,9 +33,9 @@ struct RunRow {
   bool success = false;                  // by the scenario's success rule
   std::array<double, kFigureCount> fig;  // NaN = not available; only runsCsvFigures() are kept in runs.csv
   std::string error;                     // one line, for status error/timeout (and failed plans' message)
-  // Sampled metric curve (t, entering, coverage) for the OMPL log's progress properties; kept in
-  // progress.csv, not runs.csv.
-  std::vector<std::array<double, 3>> progress;
+  // Sampled metric curve (t, then sim::kProgressMetrics) for the OMPL log's progress properties; kept
+  // in progress.csv, not runs.csv.
+  std::vector<ProgressSample> progress;
 
   RunRow() { fig.fill(kNaN); }
 };

@@ -145,17 +145,28 @@ void writeRunsCsv(const std::string& path, const std::vector<RunRow>& rows) {
   });
 }
 
+std::string progressCsvHeader() {
+  std::string s = "run,t";
+  for (sim::StepMetric m : sim::kProgressMetrics) s += std::string(",") + sim::stepMetrics()[m].column;
+  return s;
+}
+
 std::string progressCsvLines(const RunRow& row) {
   std::string s;
-  for (const auto& p : row.progress)
-    s +=
-        std::to_string(row.run) + "," + formatNumber(p[0]) + "," + formatNumber(p[1]) + "," + formatNumber(p[2]) + "\n";
+  for (const ProgressSample& p : row.progress) {
+    s += std::to_string(row.run);
+    for (double v : p) {
+      s += ',';
+      s += formatNumber(v);
+    }
+    s += "\n";
+  }
   return s;
 }
 
 void writeProgressCsv(const std::string& path, const std::vector<RunRow>& rows) {
   replaceFile(path, "progress.csv", [&](std::ofstream& out) {
-    out << "run,t,entering,coverage\n";
+    out << progressCsvHeader() << "\n";
     for (const auto& r : rows) out << progressCsvLines(r);
   });
 }
@@ -168,6 +179,8 @@ void readProgressCsv(const std::string& path, std::vector<RunRow>& rows) {
     by_run[rows[i].run] = i;
     rows[i].progress.clear();
   }
+  std::vector<std::string> columns;
+  core::splitCsvLine(progressCsvHeader(), columns);
   std::string line;
   std::getline(in, line);
   std::vector<std::string> f;
@@ -175,14 +188,14 @@ void readProgressCsv(const std::string& path, std::vector<RunRow>& rows) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
-    if (!splitCsvLine(line, f) || f.size() != 4)
-      throw InputError(path, lineno, "malformed row", "run,t,entering,coverage");
+    if (!splitCsvLine(line, f) || f.size() != columns.size())
+      throw InputError(path, lineno, "malformed row", progressCsvHeader());
     const auto run = static_cast<std::size_t>(parseNumberField(f[0], path, lineno, "run"));
     const auto it = by_run.find(run);
     if (it == by_run.end()) continue;
-    rows[it->second].progress.push_back({parseNumberField(f[1], path, lineno, "t"),
-                                         parseNumberField(f[2], path, lineno, "entering"),
-                                         parseNumberField(f[3], path, lineno, "coverage")});
+    ProgressSample p;
+    for (std::size_t k = 0; k < p.size(); ++k) p[k] = parseNumberField(f[1 + k], path, lineno, columns[1 + k]);
+    rows[it->second].progress.push_back(p);
   }
 }
 

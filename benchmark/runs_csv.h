@@ -24,7 +24,9 @@ void writeRunsCsv(const std::string& path, const std::vector<RunRow>& rows);
 // The error column's form of a message: line breaks and tabs as spaces.
 std::string oneLine(std::string s);
 
-// progress.csv: run,t,entering,coverage. readProgressCsv fills rows[i].progress by run index.
+// progress.csv: run,t, then the columns of sim::kProgressMetrics (run,t,entering,coverage).
+// readProgressCsv fills rows[i].progress by run index.
+std::string progressCsvHeader();
 void writeProgressCsv(const std::string& path, const std::vector<RunRow>& rows);
 void readProgressCsv(const std::string& path, std::vector<RunRow>& rows);
 // The progress.csv lines of one row (each ending in '\n'), for appending as runs complete.

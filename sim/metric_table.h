@@ -56,6 +56,10 @@ struct StepMetricInfo {
 // Indexed by StepMetric, in metrics.csv column order.
 const std::array<StepMetricInfo, kStepMetricCount>& stepMetrics();
 
+// The step metrics a sweep samples into each run's progress curve (progress.csv after run,t; the OMPL
+// log's progress properties after time), in that column order.
+inline constexpr std::array<StepMetric, 2> kProgressMetrics = {kStepEntering, kStepCoverage};
+
 // ---- Run figures -------------------------------------------------------------------------------------
 
 enum RunFigure : std::size_t {

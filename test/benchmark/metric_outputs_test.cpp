@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "benchmark/ompl_log.h"
@@ -136,6 +137,56 @@ TEST(MetricOutputs, SweepTablesHaveOneColumnPerTableFigure) {
   std::sort(columns.begin(), columns.end());
   EXPECT_EQ(keys, columns);
   fs::remove_all(dir);
+}
+
+// The tables are the only place that names a run figure: no writer in sim/, report/ or benchmark/
+// spells a figure's column, summary key or OMPL property as a string literal of its own.
+TEST(MetricOutputs, OnlyTheTableNamesRunFigures) {
+  const fs::path root(SWARMFORM_SOURCE_DIR);
+  std::vector<std::string> names;
+  for (const sim::RunFigureInfo& f : sim::runFigures()) {
+    if (f.column) names.push_back(f.column);
+    if (f.ompl_property) names.push_back(f.ompl_property);
+    // Top-level summary keys (a nested key's leaf, e.g. final's "coverage", is also a success-rule key).
+    if (f.summary_key && std::string(f.summary_key).rfind('/') == 0) names.push_back(f.summary_key + 1);
+  }
+  // summary.json's plan.waypoints is the plan record's vertex count, written with the plan.
+  const std::set<std::pair<std::string, std::string>> allowed = {{"report/outputs.cpp", "waypoints"}};
+  std::size_t scanned = 0;
+  for (const char* dir : {"sim", "report", "benchmark"}) {
+    for (const auto& entry : fs::directory_iterator(root / dir)) {
+      const std::string rel = std::string(dir) + "/" + entry.path().filename().string();
+      const std::string ext = entry.path().extension().string();
+      if ((ext != ".cpp" && ext != ".h") || rel == "sim/metric_table.cpp") continue;
+      std::ifstream in(entry.path());
+      std::stringstream text;
+      text << in.rdbuf();
+      ++scanned;
+      for (const auto& name : names) {
+        if (allowed.count({rel, name})) continue;
+        EXPECT_EQ(text.str().find("\"" + name + "\""), std::string::npos) << rel << " names \"" << name << "\"";
+      }
+    }
+  }
+  EXPECT_GT(scanned, 20u);
+}
+
+TEST(MetricOutputs, ProgressColumnsAreTheTables) {
+  std::string header = "run,t";
+  for (sim::StepMetric m : sim::kProgressMetrics) header += std::string(",") + sim::stepMetrics()[m].column;
+  EXPECT_EQ(progressCsvHeader(), header);
+  EXPECT_EQ(progressCsvHeader(), "run,t,entering,coverage");
+  RunRow r;
+  r.run = 7;
+  r.progress = {{0.5, 0.25, 0.125}};
+  EXPECT_EQ(progressCsvLines(r), "7,0.5,0.25,0.125\n");
+  r.scenario = "s";
+  r.planner = "p";
+  const std::string log = omplLogText("t", oneByOne(), {r}, false);
+  EXPECT_NE(log.find("3 progress properties for each run\ntime REAL\nentering REAL\ncoverage REAL\n1 runs\n"
+                     "0.5,0.25,0.125,;\n"),
+            std::string::npos)
+      << log;
 }
 
 }  // namespace
