@@ -3,23 +3,22 @@
 #include <cmath>
 #include <optional>
 
-#include "core/error.h"
-#include "collision/world.h"
 #include "benchmark/sweep_runner.h"
+#include "core/error.h"
+#include "sim/metric_table.h"
 #include "sim/run_setup.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
 namespace swarmform::benchmark {
 
+using sim::loadScenario;
 using sim::MetricsRow;
 using sim::RunOptions;
 using sim::RunResult;
+using sim::runScenario;
 using sim::RunSummary;
 using sim::Scenario;
-using sim::loadScenario;
-using sim::runScenario;
-using core::Vec2;
 
 namespace {
 
@@ -57,38 +56,12 @@ void fillRow(const BenchScenario& bs, const sim::RunSetup& setup, const RunResul
   const Scenario& s = setup.scenario;
   const RunSummary& sum = rr.summary;
   row.plan_status = std::string(planners::toString(rr.plan.status));
-  const bool planned = planners::solved(rr.plan.status) && !rr.plan.path.empty();
+  sim::RunFigureInputs inputs(s, rr, setup.world.get());
+  const bool planned = inputs.planned();
   if (!planned && !rr.plan.message.empty()) row.error = rr.plan.message;
 
-  row.fig[kPlanTime] = rr.plan.time_s;
-  if (planned) {
-    const PathMetrics pm = computePathMetrics(rr.plan.path, setup.world.get());
-    row.fig[kPathLength] = pm.length;
-    row.fig[kClearance] = pm.clearance;  // inf without obstacles (written "inf")
-    row.fig[kWaypoints] = static_cast<double>(pm.waypoints);
-    row.fig[kSmoothness] = pm.smoothness;
-  }
-  row.fig[kTEnter95] = sum.t_enter95_s ? *sum.t_enter95_s : kNaN;
-  row.fig[kTCover95] = sum.t_cover95_s ? *sum.t_cover95_s : kNaN;
-  row.fig[kFinalCoverage] = sum.final_coverage;
-  row.fig[kFinalEntering] = sum.final_entering;
-  row.fig[kFinalUniformity] = sum.final_uniformity;
-  row.fig[kCollisions] = static_cast<double>(sum.collisions);
-  row.fig[kMinSeparation] = sum.min_separation_m;
-  row.fig[kSimWall] = sum.wall_time_s;
-
-  // Transit: first recorded time the swarm's centroid is within r_sense of the goal.
-  if (planned && rr.n > 0) {
-    for (std::size_t k = 0; k < rr.record_t.size(); ++k) {
-      Vec2 c{};
-      for (std::size_t i = 0; i < rr.n; ++i) c += rr.record_pos[k * rr.n + i];
-      c = c / static_cast<double>(rr.n);
-      if (distance(c, s.goal) <= s.agents.r_sense) {
-        row.fig[kTransit] = rr.record_t[k];
-        break;
-      }
-    }
-  }
+  const auto& figures = sim::runFigures();
+  for (std::size_t f = 0; f < kFigureCount; ++f) row.fig[f] = figures[f].compute(inputs);
 
   // Success rule (exact per-step times for the 0.95 thresholds, recorded rows otherwise).
   const SuccessRule& rule = bs.success;
@@ -109,7 +82,12 @@ void fillRow(const BenchScenario& bs, const sim::RunSetup& setup, const RunResul
   for (std::size_t k = 0; k < rr.metrics.size(); ++k) {
     const MetricsRow& m = rr.metrics[k];
     if (m.t + 1e-9 >= next_t || k + 1 == rr.metrics.size()) {
-      if (row.progress.empty() || m.t > row.progress.back()[0]) row.progress.push_back({m.t, m.entering, m.coverage});
+      if (row.progress.empty() || m.t > row.progress.back()[0]) {
+        ProgressSample p{m.t};
+        for (std::size_t j = 0; j < sim::kProgressMetrics.size(); ++j)
+          p[1 + j] = m.*sim::stepMetrics()[sim::kProgressMetrics[j]].value;
+        row.progress.push_back(p);
+      }
       next_t = m.t + 0.5;
     }
   }

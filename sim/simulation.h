@@ -19,6 +19,7 @@
 #include "formation/neighbours.h"
 #include "formation/shape_layers.h"
 #include "planners/planner.h"
+#include "sim/metric_table.h"
 #include "sim/metrics.h"
 #include "sim/reference.h"
 #include "sim/scenario.h"
@@ -66,11 +67,6 @@ struct SwarmOptions {
 // The scenario's options: its reference section, resolvedPlacement, goal and heading, and
 // ceil(N * informed_fraction) informed agents chosen by the seed's informed stream.
 SwarmOptions swarmOptions(const Scenario& scenario, int threads = 1);
-
-// Shape metrics of one state (docs/metrics.md).
-struct StateMetrics {
-  double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
-};
 
 class Simulation {
  public:
@@ -154,9 +150,9 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;  // stops the run early (summary.cancelled)
 };
 
-struct MetricsRow {
+// One row of metrics.csv: the step metrics (sim/metric_table.h) at time t.
+struct MetricsRow : StateMetrics {
   double t = 0.0;
-  double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
 };
 
 struct RunSummary {
