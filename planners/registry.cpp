@@ -3,9 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
+#include "core/param_spec.h"
 #include "core/parse_number.h"
 
 namespace swarmform::planners {
@@ -42,12 +42,6 @@ bool parseBool(const std::string& text, bool& out) {
     return true;
   }
   return false;
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
 }
 
 }  // namespace
@@ -97,6 +91,12 @@ void PlannerRegistry::add(PlannerType type) {
   if (type.type.empty()) throw std::logic_error("planner registry: empty planner type id");
   if (types_.count(type.type) != 0)
     throw std::logic_error("planner registry: duplicate planner type '" + type.type + "'");
+  for (const ParamSpec& spec : type.params) {
+    if (spec.kind != ParamKind::kReal && spec.kind != ParamKind::kInt && spec.kind != ParamKind::kBool &&
+        spec.kind != ParamKind::kEnum)
+      throw std::logic_error("planner registry: parameter '" + spec.name + "' of '" + type.type + "' has kind " +
+                             core::kindName(spec.kind) + " (planners take real, int, bool or enum)");
+  }
   std::string name = type.type;
   types_.emplace(std::move(name), std::move(type));
 }
@@ -140,16 +140,16 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
         double v = 0.0;
         if (!core::parseFiniteNumber(value, v)) throw std::invalid_argument(head + "is not a real number");
         if (v < spec.min || v > spec.max)
-          throw std::invalid_argument(head + "is out of range [" + formatNumber(spec.min) + ", " +
-                                      formatNumber(spec.max) + "]");
+          throw std::invalid_argument(head + "is out of range [" + core::formatNumber(spec.min) + ", " +
+                                      core::formatNumber(spec.max) + "]");
         break;
       }
       case ParamKind::kInt: {
         long v = 0;
         if (!parseInt(value, v)) throw std::invalid_argument(head + "is not an integer");
         if (static_cast<double>(v) < spec.min || static_cast<double>(v) > spec.max)
-          throw std::invalid_argument(head + "is out of range [" + formatNumber(spec.min) + ", " +
-                                      formatNumber(spec.max) + "]");
+          throw std::invalid_argument(head + "is out of range [" + core::formatNumber(spec.min) + ", " +
+                                      core::formatNumber(spec.max) + "]");
         break;
       }
       case ParamKind::kBool: {
@@ -164,6 +164,12 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
         if (!ok) throw std::invalid_argument(head + "is not one of " + joined(spec.choices, "|"));
         break;
       }
+      case ParamKind::kPoint:
+      case ParamKind::kPoints:
+      case ParamKind::kList:
+      case ParamKind::kText:
+        throw std::logic_error(where + "parameter '" + spec.name + "' has a kind planners do not support (" +
+                               core::kindName(spec.kind) + ")");
     }
     out.emplace(spec.name, std::move(value));
   }

@@ -10,21 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "core/param_spec.h"
 #include "planners/planner.h"
 
 namespace swarmform::planners {
 
-enum class ParamKind { kReal, kInt, kBool, kEnum };
-
-struct ParamSpec {
-  std::string name;         // the OMPL name for OMPL planners, e.g. "range", "goal_bias"
-  ParamKind kind = ParamKind::kReal;
-  std::string default_value;  // as text, e.g. "0.05", "8", "true", "octile"
-  double min = 0.0;         // inclusive range for kReal / kInt
-  double max = 0.0;
-  std::vector<std::string> choices;  // for kEnum
-  std::string description;  // one line, including the trade-off it controls
-};
+// The one parameter description (core/param_spec.h); `name` is the OMPL name for OMPL planners,
+// e.g. "range", "goal_bias". Planners use the kinds kReal, kInt, kBool and kEnum.
+using ParamKind = core::ParamKind;
+using ParamSpec = core::ParamSpec;
 
 struct Capabilities {
   bool optimizing = false;     // improves path cost with more time

@@ -83,7 +83,7 @@ TEST(PlannerRegistry, AddAndCreate) {
   PlannerRegistry reg;
   PlannerType t;
   t.type = "dummy";
-  t.params = {{"k", ParamKind::kInt, "3", 1, 5, {}, "a knob"}};
+  t.params = {{"k", ParamKind::kInt, "3", 1, 5, {}, "a knob", ""}};
   long seen = 0;
   t.factory = [&seen](const PlanningSpace&, const Params& p) -> std::unique_ptr<Planner> {
     seen = p.integer("k");
