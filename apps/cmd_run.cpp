@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "formation/controller.h"
 #include "report/outputs.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -94,7 +95,11 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_option("--planner", args->planner,
                   "Planner instance id from planner.instances, or a planner type id with its defaults "
                   "(`swarmform list` shows them)");
-  cmd->add_option("--controller", args->controller, "Formation controller: paper (default) or shape_assembly");
+  std::string controllers;  // from the registry: "paper (default) or shape_assembly"
+  for (const auto& t : formation::controllerTypes())
+    controllers += (controllers.empty() ? "" : " or ") + t.name +
+                   (t.name == formation::defaultControllerName() ? " (default)" : "");
+  cmd->add_option("--controller", args->controller, "Formation controller: " + controllers);
   cmd->add_option("--out", args->out, "Output folder (default out/<scenario name>); created if missing");
   cmd->add_option("--set", args->sets,
                   "Override a scenario key before validation, dotted path = YAML value; repeatable. "

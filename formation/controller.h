@@ -3,6 +3,7 @@
 // two-phase step: every command from the same snapshot, then the simulator integrates), so it can
 // run on disjoint agent ranges in parallel with identical results.
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
@@ -10,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/param_spec.h"
 #include "core/vec2.h"
 #include "formation/neighbours.h"
 #include "formation/shape_layers.h"
@@ -44,14 +46,9 @@ struct SwarmView {
   const collision::ObstacleWorld* world = nullptr;  // may be null (no obstacles)
 };
 
-// Gains by name (e.g. "c1", "lambda"); each controller declares its own with defaults.
+// Gains by name (e.g. "c1", "lambda"); each controller declares its own (core::ParamSpec, kind
+// kReal, with a default, an inclusive range and a unit).
 using Gains = std::map<std::string, double>;
-
-struct GainSpec {
-  std::string name;
-  double default_value = 0.0;
-  std::string description;  // one line: what it does and the trade-off
-};
 
 class Controller {
  public:
@@ -63,17 +60,59 @@ class Controller {
                                std::span<Vec2> out) const = 0;
 };
 
+// Builds a controller from the full gain set (every declared gain present and in range).
+using ControllerFactory = std::function<std::unique_ptr<Controller>(const Gains& gains, const ShapeLayers& layers,
+                                                                    const AgentParams& agents)>;
+
 struct ControllerType {
-  std::string name;         // "paper" (default), "shape_assembly"
+  std::string name;         // the `controller: name:` of a scenario and --controller
   std::string description;  // one line
-  std::vector<GainSpec> gains;
+  std::vector<core::ParamSpec> params;  // the gains
+  ControllerFactory factory;
+  // The shape-layer placement `shape.placement: auto` resolves to with this controller: "goal" (the
+  // layer waits at the goal) or "travel" (the layer rides on the reference from the start).
+  std::string placement = "goal";
 };
 
-// The selectable controllers, their gains and defaults.
+// Name -> controller type, like the planner and geometry registries. A new controller is one file
+// defining `register<Name>Controller(ControllerRegistry&)` plus one line in builtin_controllers.cpp.
+class ControllerRegistry {
+ public:
+  // The process-wide registry, holding the built-in controllers after first use.
+  static ControllerRegistry& instance();
+
+  // Throws std::logic_error on an empty or duplicate name, a missing factory, a gain that is not kReal
+  // or whose default is not a number in its range, or an unknown placement.
+  void add(ControllerType type);
+  // nullptr when unknown.
+  const ControllerType* find(const std::string& name) const;
+  // In registration order; the first one is the default.
+  const std::vector<ControllerType>& all() const { return types_; }
+  const std::string& defaultName() const;
+  // "paper, shape_assembly" (registration order) for error messages.
+  std::string nameList(const char* separator = ", ") const;
+
+  // The full gain set: defaults filled in, `gains` checked. Throws std::invalid_argument with one
+  // line: unknown controller (listing the valid names), unknown gain (listing the declared ones), a
+  // value that is not finite or outside the gain's range (naming the gain and the range).
+  Gains validate(const std::string& name, const Gains& gains) const;
+  // validate(), agent and layer checks, then the factory.
+  std::unique_ptr<Controller> create(const std::string& name, const Gains& gains, const ShapeLayers& layers,
+                                     const AgentParams& agents) const;
+
+ private:
+  std::vector<ControllerType> types_;
+};
+
+// Registers the built-in controllers (builtin_controllers.cpp). Called by instance().
+void registerBuiltinControllers(ControllerRegistry& registry);
+
+// Shorthands for ControllerRegistry::instance().all() / .create().
 const std::vector<ControllerType>& controllerTypes();
-// Throws std::invalid_argument (one line listing valid names / gains) on an unknown name or gain.
 std::unique_ptr<Controller> makeController(const std::string& name, const Gains& gains, const ShapeLayers& layers,
                                            const AgentParams& agents);
+// The default controller's name (the first registered).
+const std::string& defaultControllerName();
 
 // Speed saturation: v scaled down to |v| = v_max when faster.
 inline Vec2 saturate(Vec2 v, double v_max) {

@@ -266,10 +266,20 @@ void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::ui
   }
 }
 
-std::unique_ptr<Controller> makePaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a);
-std::unique_ptr<Controller> makeShapeAssemblyController(const Gains& g, const ShapeLayers& layers,
-                                                        const AgentParams& a);
-const std::vector<GainSpec>& paperGainSpecs();
-const std::vector<GainSpec>& shapeAssemblyGainSpecs();
+// A gain declaration: kReal with its default (as text), inclusive range [lo, hi] ((lo, hi] when
+// lo_exclusive) and unit.
+inline core::ParamSpec gain(std::string name, std::string default_value, double lo, double hi, std::string unit,
+                            std::string description, bool lo_exclusive = false) {
+  core::ParamSpec p;
+  p.name = std::move(name);
+  p.kind = core::ParamKind::kReal;
+  p.default_value = std::move(default_value);
+  p.min = lo;
+  p.max = hi;
+  p.description = std::move(description);
+  p.unit = std::move(unit);
+  p.min_exclusive = lo_exclusive;
+  return p;
+}
 
 }  // namespace swarmform::formation::detail

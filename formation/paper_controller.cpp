@@ -13,27 +13,6 @@
 
 namespace swarmform::formation::detail {
 
-const std::vector<GainSpec>& paperGainSpecs() {
-  static const std::vector<GainSpec> specs = {
-      {"c1", 50.0,
-       "entering gain (m/s at delta = 1; eq. 14, times the cell's delta, then saturated at v_max): high so the pull "
-       "stays strong (c1/K) in the last gray rings; far out it saturates at v_max"},
-      {"c2", 4.0, "exploration speed (m/s) inside the gray band (eq. 16, times 1 - delta): filling the arms vs jitter"},
-      {"c3", 25.0, "avoidance gain (1/s) (eq. 17): speed per metre of intrusion into r_avoid; larger = safer, stiffer"},
-      {"lambda", 0.4, "pheromone strength (eq. 15): how much a neighbour lightens the cells around it (0 = none)"},
-      {"window", 0.0, "exploration window radius M_op (m); 0 = r_sense. Larger = sees farther free cells, costs more"},
-      {"exp_soft", 0.2,
-       "exploration soft normalisation: below this weighted imbalance |sum w (q-p)| / sum w |q-p| the unit vector of "
-       "eq. 16 shrinks linearly (0 = the printed unit vector; avoids jitter in symmetric surroundings)"},
-      {"max_window_cells", 16.0, "window radius cap in cells; larger windows are sampled every k cells (bounds cost)"},
-      {"safety", 1.0,
-       "1 = safety filter on (not in the paper): limits the closing speed toward any agent/obstacle within one "
-       "step of contact so bodies never overlap; 0 = the bare law"},
-      {"safety_gap", 0.02, "gap (m) the safety filter keeps between bodies (and body and obstacle)"},
-  };
-  return specs;
-}
-
 namespace {
 
 // (int)ceil(x) and (int)floor(x) for |x| < 2^31 without the libm-compatible sequences: truncation
@@ -255,8 +234,43 @@ class PaperController final : public Controller {
 
 }  // namespace
 
-std::unique_ptr<Controller> makePaperController(const Gains& g, const ShapeLayers& layers, const AgentParams& a) {
-  return std::make_unique<PaperController>(g, layers, a);
+}  // namespace swarmform::formation::detail
+
+namespace swarmform::formation {
+
+void registerPaperController(ControllerRegistry& registry) {
+  using detail::gain;
+  ControllerType t;
+  t.name = "paper";
+  t.description =
+      "the paper's law (eqs. 14-18): entering toward the predicted centre + pheromone exploration + avoidance";
+  t.params = {
+      gain("c1", "50", 0, 1000, "m/s",
+           "entering gain (m/s at delta = 1; eq. 14, times the cell's delta, then saturated at v_max): high so the "
+           "pull stays strong (c1/K) in the last gray rings; far out it saturates at v_max"),
+      gain("c2", "4", 0, 100, "m/s",
+           "exploration speed (m/s) inside the gray band (eq. 16, times 1 - delta): filling the arms vs jitter"),
+      gain("c3", "25", 0, 1000, "1/s",
+           "avoidance gain (1/s) (eq. 17): speed per metre of intrusion into r_avoid; larger = safer, stiffer"),
+      gain("lambda", "0.4", 0, 10, "",
+           "pheromone strength (eq. 15): how much a neighbour lightens the cells around it (0 = none)"),
+      gain("window", "0", 0, 100, "m",
+           "exploration window radius M_op (m); 0 = r_sense. Larger = sees farther free cells, costs more"),
+      gain("exp_soft", "0.2", 0, 1, "",
+           "exploration soft normalisation: below this weighted imbalance |sum w (q-p)| / sum w |q-p| the unit "
+           "vector of eq. 16 shrinks linearly (0 = the printed unit vector; avoids jitter in symmetric surroundings)"),
+      gain("max_window_cells", "16", 1, 1000, "cells",
+           "window radius cap in cells; larger windows are sampled every k cells (bounds cost)"),
+      gain("safety", "1", 0, 1, "",
+           "1 = safety filter on (not in the paper): limits the closing speed toward any agent/obstacle within one "
+           "step of contact so bodies never overlap; 0 = the bare law"),
+      gain("safety_gap", "0.02", 0, 1, "m", "gap (m) the safety filter keeps between bodies (and body and obstacle)"),
+  };
+  t.factory = [](const Gains& g, const ShapeLayers& layers, const AgentParams& a) -> std::unique_ptr<Controller> {
+    return std::make_unique<detail::PaperController>(g, layers, a);
+  };
+  t.placement = "goal";  // the layer waits at the goal; agents enter it as they arrive
+  registry.add(std::move(t));
 }
 
-}  // namespace swarmform::formation::detail
+}  // namespace swarmform::formation

@@ -15,25 +15,6 @@
 
 namespace swarmform::formation::detail {
 
-const std::vector<GainSpec>& shapeAssemblyGainSpecs() {
-  static const std::vector<GainSpec> specs = {
-      {"c_e", 10.0, "entering gain (m/s at delta = 1) toward the nearest darker cell; faster entry vs overshoot"},
-      {"c_ref", 1.0, "weight of the reference-velocity feed-forward cdot_i in the entering term (1 = published)"},
-      {"c_all", 5.0, "exploration gain (1/s) toward the weighted mean of all black cells in view (cohesion)"},
-      {"c_free", 15.0, "exploration gain (1/s) toward the weighted mean of unoccupied black cells (spreading)"},
-      {"c_rep", 25.0, "repulsion gain (m/s) of (r_avoid/d - 1) per neighbour or obstacle point within r_avoid"},
-      {"c_align", 1.0, "velocity alignment gain on mean_j(v_j - v_i) over the sensed neighbours"},
-      {"lag", 0.1, "first-order lag weight per 0.01 s: v <- a u + (1 - a) v, a = lag dt / 0.01 (clipped to 1)"},
-      {"window", 0.0, "exploration radius r_w (m) of the cosine weight; 0 = r_sense"},
-      {"safety", 1.0,
-       "1 = safety filter on (not in the published law): limits the closing speed toward any agent/obstacle within "
-       "one step of contact so bodies never overlap; 0 = the bare law"},
-      {"safety_gap", 0.02, "gap (m) the safety filter keeps between bodies (and body and obstacle)"},
-      {"max_window_cells", 16.0, "window radius cap in cells; larger windows are sampled every k cells (bounds cost)"},
-  };
-  return specs;
-}
-
 namespace {
 
 // Exact Euclidean nearest-feature transform (Felzenszwalb-Huttenlocher, with arg tracking): for
@@ -280,9 +261,46 @@ class ShapeAssemblyController final : public Controller {
 
 }  // namespace
 
-std::unique_ptr<Controller> makeShapeAssemblyController(const Gains& g, const ShapeLayers& layers,
-                                                        const AgentParams& a) {
-  return std::make_unique<ShapeAssemblyController>(g, layers, a);
+}  // namespace swarmform::formation::detail
+
+namespace swarmform::formation {
+
+void registerShapeAssemblyController(ControllerRegistry& registry) {
+  using detail::gain;
+  ControllerType t;
+  t.name = "shape_assembly";
+  t.description =
+      "Sun et al. 2023 shape assembly: entering to darker cells + exploration to free black cells + interaction, "
+      "first-order lag";
+  t.params = {
+      gain("c_e", "10", 0, 1000, "m/s",
+           "entering gain (m/s at delta = 1) toward the nearest darker cell; faster entry vs overshoot"),
+      gain("c_ref", "1", 0, 10, "",
+           "weight of the reference-velocity feed-forward cdot_i in the entering term (1 = published)"),
+      gain("c_all", "5", 0, 1000, "1/s",
+           "exploration gain (1/s) toward the weighted mean of all black cells in view (cohesion)"),
+      gain("c_free", "15", 0, 1000, "1/s",
+           "exploration gain (1/s) toward the weighted mean of unoccupied black cells (spreading)"),
+      gain("c_rep", "25", 0, 1000, "m/s",
+           "repulsion gain (m/s) of (r_avoid/d - 1) per neighbour or obstacle point within r_avoid"),
+      gain("c_align", "1", 0, 100, "", "velocity alignment gain on mean_j(v_j - v_i) over the sensed neighbours"),
+      gain("lag", "0.1", 0, 1, "",
+           "first-order lag weight per 0.01 s: v <- a u + (1 - a) v, a = lag dt / 0.01 (clipped to 1)",
+           /*lo_exclusive=*/true),
+      gain("window", "0", 0, 100, "m", "exploration radius r_w (m) of the cosine weight; 0 = r_sense"),
+      gain("safety", "1", 0, 1, "",
+           "1 = safety filter on (not in the published law): limits the closing speed toward any agent/obstacle "
+           "within one step of contact so bodies never overlap; 0 = the bare law"),
+      gain("safety_gap", "0.02", 0, 1, "m", "gap (m) the safety filter keeps between bodies (and body and obstacle)"),
+      gain("max_window_cells", "16", 1, 1000, "cells",
+           "window radius cap in cells; larger windows are sampled every k cells (bounds cost)"),
+  };
+  t.factory = [](const Gains& g, const ShapeLayers& layers, const AgentParams& a) -> std::unique_ptr<Controller> {
+    return std::make_unique<detail::ShapeAssemblyController>(g, layers, a);
+  };
+  // The published law assembles while moving: the layer travels on the reference from the start.
+  t.placement = "travel";
+  registry.add(std::move(t));
 }
 
-}  // namespace swarmform::formation::detail
+}  // namespace swarmform::formation

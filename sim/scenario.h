@@ -90,7 +90,7 @@ struct Scenario {
   int record_every = 10;   // steps between recorded rows (metrics.csv, trajectories.csv)
 
   ShapeSpec shape;
-  std::string controller = "paper";
+  std::string controller = formation::defaultControllerName();
   formation::Gains gains;  // only the ones given; the controller fills defaults
   ReferenceSpec reference;
   PlannerSpec planner;

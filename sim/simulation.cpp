@@ -163,7 +163,9 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
 
 std::string resolvedPlacement(const Scenario& s) {
   if (s.shape.placement != "auto") return s.shape.placement;
-  return s.controller == "shape_assembly" ? "travel" : "goal";
+  // Each controller says where its layer belongs (formation::ControllerType::placement).
+  const formation::ControllerType* type = formation::ControllerRegistry::instance().find(s.controller);
+  return type ? type->placement : "goal";
 }
 
 // A fixed set of worker threads; run() splits [0, n) into contiguous chunks and returns when all are

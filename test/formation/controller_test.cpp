@@ -89,7 +89,7 @@ TEST(Registry, NamesGainsAndErrors) {
   EXPECT_EQ(types[1].name, "shape_assembly");
   for (const auto& t : types) {
     EXPECT_FALSE(t.description.empty());
-    for (const auto& g : t.gains) EXPECT_FALSE(g.description.empty()) << g.name;
+    for (const auto& g : t.params) EXPECT_FALSE(g.description.empty()) << g.name;
   }
   const sf::AgentParams a;
   auto c = sf::makeController("paper", {}, dotLayers(), a);
