@@ -1,16 +1,12 @@
 #include "collision/builder_util.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/error.h"
 #include "collision/geometry2d.h"
 
 namespace swarmform::collision::build {
@@ -18,145 +14,28 @@ namespace swarmform::collision::build {
 using core::AlphaRule;
 using core::GrayImage;
 using core::GrayRule;
-using core::InputError;
 using core::Vec2;
 using core::readImageFile;
 
-namespace {
-
-std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  return "a mapping";
+core::ParamSpec key(std::string name, core::ParamKind kind, std::string default_value, std::string unit,
+                    std::string description) {
+  core::ParamSpec p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.default_value = std::move(default_value);
+  p.unit = std::move(unit);
+  p.description = std::move(description);
+  return p;
 }
 
-thread_local std::string current_type;
-
-std::string prefixOf(const GeometrySource& source) {
-  std::string prefix = source.name;
-  if (!current_type.empty()) prefix += (prefix.empty() ? "" : " ") + std::string("(") + current_type + ")";
-  return prefix;
-}
-
-}  // namespace
-
-TypeScope::TypeScope(const std::string& type) : previous_(current_type) { current_type = type; }
-TypeScope::~TypeScope() { current_type = previous_; }
-
-int lineOf(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return m.line >= 0 ? m.line + 1 : 0;
-}
-
-void fail(const YAML::Node& at, const GeometrySource& source, const std::string& problem, const std::string& expected) {
-  const std::string prefix = prefixOf(source);
-  throw InputError(source.file, lineOf(at), prefix.empty() ? problem : prefix + ": " + problem, expected);
-}
-
-namespace {
-[[noreturn]] void failAt(const YAML::Node& at, int fallback_line, const GeometrySource& source,
-                         const std::string& problem, const std::string& expected) {
-  const std::string prefix = prefixOf(source);
-  const int line = lineOf(at) > 0 ? lineOf(at) : fallback_line;
-  throw InputError(source.file, line, prefix.empty() ? problem : prefix + ": " + problem, expected);
-}
-}  // namespace
-
-void checkKeys(const YAML::Node& node, const GeometrySource& source, std::initializer_list<const char*> allowed) {
-  if (!node.IsMap()) fail(node, source, "obstacle entry is " + describe(node), "a mapping with a 'type' key");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.Scalar();
-    if (key == "type" || key == "name" || key == "label") continue;
-    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) != allowed.end())
-      continue;
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    failAt(kv.first, lineOf(node), source, "unknown key '" + key + "'", "one of: " + list);
-  }
-}
-
-bool has(const YAML::Node& node, const char* key) { return node.IsMap() && node[key].IsDefined(); }
-
-namespace {
-YAML::Node required(const YAML::Node& node, const char* key, const GeometrySource& source,
-                    const std::string& expected) {
-  if (!has(node, key)) fail(node, source, std::string("missing key '") + key + "'", expected);
-  return node[key];
-}
-
-double toNumber(const YAML::Node& v, const std::string& what, int fallback_line, const GeometrySource& source) {
-  double d = 0.0;
-  if (!v.IsScalar()) failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
-  try {
-    d = v.as<double>();
-  } catch (const YAML::Exception&) {
-    failAt(v, fallback_line, source, what + " is " + describe(v), "a number");
-  }
-  if (!std::isfinite(d)) failAt(v, fallback_line, source, what + " is " + describe(v), "a finite number");
-  return d;
-}
-}  // namespace
-
-double number(const YAML::Node& node, const char* key, const GeometrySource& source) {
-  return toNumber(required(node, key, source, std::string(key) + ": a number"), std::string("'") + key + "'",
-                  lineOf(node), source);
-}
-
-double number(const YAML::Node& node, const char* key, const GeometrySource& source, double fallback) {
-  if (!has(node, key)) return fallback;
-  return toNumber(node[key], std::string("'") + key + "'", lineOf(node), source);
-}
-
-double numberValue(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
-  return toNumber(value, what, 0, source);
-}
-
-bool boolean(const YAML::Node& node, const char* key, const GeometrySource& source, bool fallback) {
-  if (!has(node, key)) return fallback;
-  const YAML::Node v = node[key];
-  try {
-    if (v.IsScalar()) return v.as<bool>();
-  } catch (const YAML::Exception&) {
-  }
-  // ROS map yaml files write negate as 0/1.
-  if (v.IsScalar() && (v.Scalar() == "0" || v.Scalar() == "1")) return v.Scalar() == "1";
-  failAt(v, lineOf(node), source, std::string("'") + key + "' is " + describe(v), "true or false");
-}
-
-std::string string(const YAML::Node& node, const char* key, const GeometrySource& source) {
-  const YAML::Node v = required(node, key, source, std::string(key) + ": a string");
-  if (!v.IsScalar() || v.Scalar().empty())
-    failAt(v, lineOf(node), source, std::string("'") + key + "' is " + describe(v), "a non-empty string");
-  return v.Scalar();
-}
-
-Vec2 vec2(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
-  if (!value.IsSequence() || value.size() != 2) fail(value, source, what + " is " + describe(value), "[x, y]");
-  return {toNumber(value[0], what + "[0]", lineOf(value), source),
-          toNumber(value[1], what + "[1]", lineOf(value), source)};
-}
-
-Vec2 vec2(const YAML::Node& node, const char* key, const GeometrySource& source) {
-  const YAML::Node v = required(node, key, source, std::string(key) + ": [x, y]");
-  if (!v.IsSequence() || v.size() != 2)
-    failAt(v, lineOf(node), source, std::string("'") + key + "' is " + describe(v), "[x, y]");
-  return vec2(v, std::string("'") + key + "'", source);
-}
-
-std::vector<Vec2> points(const YAML::Node& value, const std::string& what, const GeometrySource& source) {
-  if (!value.IsSequence()) fail(value, source, what + " is " + describe(value), "a list of [x, y]");
-  std::vector<Vec2> pts;
-  pts.reserve(value.size());
-  for (std::size_t i = 0; i < value.size(); ++i)
-    pts.push_back(vec2(value[i], what + "[" + std::to_string(i) + "]", source));
-  return pts;
-}
-
-std::string resolve(const GeometrySource& source, const std::string& path) {
-  std::filesystem::path p(path);
-  if (p.is_absolute() || source.base_dir.empty()) return p.string();
-  return (std::filesystem::path(source.base_dir) / p).lexically_normal().string();
+core::ParamSpec realKey(std::string name, std::string default_value, double lo, double hi, std::string unit,
+                        std::string description, bool lo_exclusive) {
+  core::ParamSpec p = key(std::move(name), core::ParamKind::kReal, std::move(default_value), std::move(unit),
+                          std::move(description));
+  p.min = lo;
+  p.max = hi;
+  p.min_exclusive = lo_exclusive;
+  return p;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,60 +1,27 @@
 #pragma once
-// Helpers shared by the geometry builders (internal to collision/): reading YAML keys with
-// "file:line" errors, resolving paths, splitting polygons into convex pieces, merging occupied
-// raster cells into rectangles, reading occupancy images.
+// Helpers shared by the geometry builders (internal to collision/): declaring keys, splitting
+// polygons into convex pieces, merging occupied raster cells into rectangles, reading occupancy
+// images. Builders read their entry through collision/entry_reader.h.
 #include <cstdint>
-#include <initializer_list>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "collision/geometry_registry.h"
-#include "core/image_decode.h"
 #include "collision/obstacle.h"
+#include "core/image_decode.h"
+#include "core/param_spec.h"
 #include "core/vec2.h"
-
-namespace YAML {
-class Node;
-}
 
 namespace swarmform::collision::build {
 
-// While alive, errors thrown through fail() name this obstacle type ("obstacles[3] (circle): ...").
-// buildObstacles sets it around each builder call.
-class TypeScope {
- public:
-  explicit TypeScope(const std::string& type);
-  ~TypeScope();
-  TypeScope(const TypeScope&) = delete;
-  TypeScope& operator=(const TypeScope&) = delete;
-
- private:
-  std::string previous_;
-};
-
-// Throws InputError(source.file, line of `at`, "<source.name> (<type>): problem", expected).
-[[noreturn]] void fail(const YAML::Node& at, const GeometrySource& source, const std::string& problem,
-                       const std::string& expected = "");
-// 1-based line of a node (0 when it has none).
-int lineOf(const YAML::Node& node);
-// Rejects keys other than `allowed` (plus type, name, label).
-void checkKeys(const YAML::Node& node, const GeometrySource& source, std::initializer_list<const char*> allowed);
-// Whether the mapping has `key`.
-bool has(const YAML::Node& node, const char* key);
-// Required / optional finite numbers.
-double number(const YAML::Node& node, const char* key, const GeometrySource& source);
-double number(const YAML::Node& node, const char* key, const GeometrySource& source, double fallback);
-// A scalar node that must hold a finite number; `what` names it in the error.
-double numberValue(const YAML::Node& value, const std::string& what, const GeometrySource& source);
-bool boolean(const YAML::Node& node, const char* key, const GeometrySource& source, bool fallback);
-std::string string(const YAML::Node& node, const char* key, const GeometrySource& source);
-// [x, y] at node[key].
-core::Vec2 vec2(const YAML::Node& node, const char* key, const GeometrySource& source);
-// A [x, y] sequence node.
-core::Vec2 vec2(const YAML::Node& value, const std::string& what, const GeometrySource& source);
-// [[x, y], ...] at a node.
-std::vector<core::Vec2> points(const YAML::Node& value, const std::string& what, const GeometrySource& source);
-// Relative paths resolve against source.base_dir.
-std::string resolve(const GeometrySource& source, const std::string& path);
+// Key declarations for GeometryInfo::params. An empty default_value marks a required key.
+core::ParamSpec key(std::string name, core::ParamKind kind, std::string default_value, std::string unit,
+                    std::string description);
+// A kReal key with the inclusive range [lo, hi] ((lo, hi] when lo_exclusive); +-infinity for open ends.
+core::ParamSpec realKey(std::string name, std::string default_value, double lo, double hi, std::string unit,
+                        std::string description, bool lo_exclusive = false);
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A polygon (outer ring + holes, any orientation) as convex pieces whose union is the polygon.
 // Throws std::invalid_argument naming the problem (fewer than 3 vertices, NaN, zero area, a

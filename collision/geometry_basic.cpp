@@ -1,33 +1,35 @@
 // point, circle, box: the primitive obstacle geometries.
-#include <yaml-cpp/yaml.h>
-
 #include "collision/builder_util.h"
 #include "collision/geometry_registry.h"
 
 namespace swarmform::collision {
 
+using core::ParamKind;
 using core::Vec2;
 using core::rotate;
 
 void registerPointGeometry(GeometryRegistry& registry) {
-  registry.add({"point", "a point obstacle (a disc of radius 0; agents keep their own radius from it)",
-                "position: [x, y]", [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"position"});
+  registry.add({"point",
+                "a point obstacle (a disc of radius 0; agents keep their own radius from it)",
+                {build::key("position", ParamKind::kPoint, "", "m", "where the point is")},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   Obstacle ob;
-                  ob.circles.push_back({build::vec2(node, "position", src), 0.0});
+                  ob.circles.push_back({entry.point("position"), 0.0});
                   out.push_back(std::move(ob));
                 }});
 }
 
 void registerCircleGeometry(GeometryRegistry& registry) {
-  registry.add({"circle", "a disc", "center: [x, y], radius: m (>= 0)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"center", "radius"});
-                  const Vec2 c = build::vec2(node, "center", src);
-                  const double r = build::number(node, "radius", src);
+  registry.add({"circle",
+                "a disc",
+                {build::key("center", ParamKind::kPoint, "", "m", "centre of the disc"),
+                 build::realKey("radius", "", 0.0, build::kInf, "m", "radius of the disc")},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  const Vec2 c = entry.point("center");
+                  const double r = entry.number("radius");
                   if (r < 0.0)
-                    build::fail(node["radius"], src, "radius " + node["radius"].Scalar() + " is negative",
-                                "a number >= 0");
+                    entry.fail("radius", "radius " + entry.scalar("radius").value_or("") + " is negative",
+                               "a number >= 0");
                   Obstacle ob;
                   ob.circles.push_back({c, r});
                   out.push_back(std::move(ob));
@@ -35,15 +37,17 @@ void registerCircleGeometry(GeometryRegistry& registry) {
 }
 
 void registerBoxGeometry(GeometryRegistry& registry) {
-  registry.add({"box", "a rectangle, axis-aligned or rotated by angle about its centre",
-                "center: [x, y], size: [w, h] (> 0), angle: rad (default 0)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"center", "size", "angle"});
-                  const Vec2 c = build::vec2(node, "center", src);
-                  const Vec2 s = build::vec2(node, "size", src);
-                  if (!(s.x > 0.0) || !(s.y > 0.0))
-                    build::fail(node["size"], src, "size has a side <= 0", "[w, h] with w, h > 0");
-                  const double a = build::number(node, "angle", src, 0.0);
+  registry.add({"box",
+                "a rectangle, axis-aligned or rotated by angle about its centre",
+                {build::key("center", ParamKind::kPoint, "", "m", "centre of the rectangle"),
+                 build::key("size", ParamKind::kPoint, "", "m", "[w, h], both > 0: side lengths before the rotation"),
+                 build::realKey("angle", "0", -build::kInf, build::kInf, "rad",
+                                "rotation about the centre, counter-clockwise")},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  const Vec2 c = entry.point("center");
+                  const Vec2 s = entry.point("size");
+                  if (!(s.x > 0.0) || !(s.y > 0.0)) entry.fail("size", "size has a side <= 0", "[w, h] with w, h > 0");
+                  const double a = entry.number("angle", 0.0);
                   const Vec2 hx = rotate({0.5 * s.x, 0.0}, a), hy = rotate({0.0, 0.5 * s.y}, a);
                   Obstacle ob;
                   ob.convex_pieces.push_back({{c - hx - hy, c + hx - hy, c + hx + hy, c - hx + hy}});

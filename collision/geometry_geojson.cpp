@@ -1,8 +1,6 @@
 // geojson: obstacles from a GeoJSON FeatureCollection. Coordinates are read as planar metres (x, y);
 // no map projection is applied. Polygon / MultiPolygon (holes allowed), LineString with a `width`
 // property (a thick wall), Point with a `radius` property (default 0). One obstacle per feature.
-#include <yaml-cpp/yaml.h>
-
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -119,13 +117,15 @@ std::string featureLabel(const json& f, std::size_t index) {
 }  // namespace
 
 void registerGeojsonGeometry(GeometryRegistry& registry) {
-  registry.add({"geojson", "obstacles from a GeoJSON FeatureCollection (planar x, y in metres)",
-                "file: x.geojson (Polygon, MultiPolygon, LineString + width property, Point + radius property)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"file"});
-                  const std::string path = build::resolve(src, build::string(node, "file", src));
+  registry.add({"geojson",
+                "obstacles from a GeoJSON FeatureCollection (planar x, y in metres)",
+                {build::key("file", core::ParamKind::kText, "", "",
+                            "x.geojson: Polygon, MultiPolygon, LineString + width property, Point + radius property")},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  const GeometrySource& src = entry.source();
+                  const std::string path = entry.resolve(entry.text("file"));
                   const std::string from =
-                      " (referenced from " + src.file + ":" + std::to_string(build::lineOf(node)) + ")";
+                      " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")";
                   std::ifstream in(path);
                   if (!in) throw InputError(path, 0, "cannot open the GeoJSON file" + from);
                   json doc;

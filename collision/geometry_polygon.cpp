@@ -1,6 +1,4 @@
 // polygon (convex, simple non-convex, with holes) and polyline (a thick wall).
-#include <yaml-cpp/yaml.h>
-
 #include <stdexcept>
 
 #include "collision/builder_util.h"
@@ -8,29 +6,24 @@
 
 namespace swarmform::collision {
 
+using core::ParamKind;
 using core::Vec2;
 
 void registerPolygonGeometry(GeometryRegistry& registry) {
-  registry.add({"polygon", "a simple polygon, convex or not, optionally with holes (split into convex pieces)",
-                "vertices: [[x, y], ...] (>= 3), holes: [[[x, y], ...], ...] (optional)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"vertices", "holes"});
-                  if (!build::has(node, "vertices"))
-                    build::fail(node, src, "missing key 'vertices'", "vertices: [[x, y], ...]");
-                  const std::vector<Vec2> outer = build::points(node["vertices"], "'vertices'", src);
+  registry.add({"polygon",
+                "a simple polygon, convex or not, optionally with holes (split into convex pieces)",
+                {build::key("vertices", ParamKind::kPoints, "", "m", "the outer ring, >= 3 vertices, any orientation"),
+                 build::key("holes", ParamKind::kList, "", "m",
+                            "[[[x, y], ...], ...]: rings of free space inside the outer ring (none by default)")},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  const std::vector<Vec2> outer = entry.points("vertices");
                   std::vector<std::vector<Vec2>> holes;
-                  if (build::has(node, "holes")) {
-                    const YAML::Node h = node["holes"];
-                    if (!h.IsSequence()) build::fail(h, src, "'holes' is not a list", "holes: [[[x, y], ...], ...]");
-                    for (std::size_t i = 0; i < h.size(); ++i)
-                      holes.push_back(build::points(h[i], "holes[" + std::to_string(i) + "]", src));
-                  }
+                  if (entry.has("holes")) holes = entry.pointLists("holes");
                   Obstacle ob;
                   try {
                     ob.convex_pieces = build::decomposePolygon(outer, holes);
                   } catch (const std::invalid_argument& e) {
-                    build::fail(node["vertices"], src, e.what(),
-                                "a simple polygon with >= 3 vertices and non-zero area");
+                    entry.fail("vertices", e.what(), "a simple polygon with >= 3 vertices and non-zero area");
                   }
                   ob.outline.push_back(outer);
                   for (auto& hole : holes) ob.outline.push_back(std::move(hole));
@@ -39,19 +32,18 @@ void registerPolygonGeometry(GeometryRegistry& registry) {
 }
 
 void registerPolylineGeometry(GeometryRegistry& registry) {
-  registry.add({"polyline", "a wall of a given thickness along a polyline (flat ends, round joints)",
-                "points: [[x, y], ...] (>= 2), width: m (> 0)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"points", "width"});
-                  if (!build::has(node, "points"))
-                    build::fail(node, src, "missing key 'points'", "points: [[x, y], ...]");
-                  const std::vector<Vec2> pts = build::points(node["points"], "'points'", src);
-                  const double w = build::number(node, "width", src);
+  registry.add({"polyline",
+                "a wall of a given thickness along a polyline (flat ends, round joints)",
+                {build::key("points", ParamKind::kPoints, "", "m", "the wall's centre line, >= 2 distinct points"),
+                 build::realKey("width", "", 0.0, build::kInf, "m", "wall thickness", /*lo_exclusive=*/true)},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  const std::vector<Vec2> pts = entry.points("points");
+                  const double w = entry.number("width");
                   Obstacle ob;
                   try {
                     build::thickPolyline(pts, w, ob);
                   } catch (const std::invalid_argument& e) {
-                    build::fail(node, src, e.what(), "points: >= 2 distinct [x, y], width > 0");
+                    entry.fail("", e.what(), "points: >= 2 distinct [x, y], width > 0");
                   }
                   out.push_back(std::move(ob));
                 }});

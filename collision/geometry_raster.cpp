@@ -1,9 +1,7 @@
 // Obstacles from raster maps: occupancy_image (an image + ROS map_server parameters inline), ros_map
 // (a ROS map_server YAML file) and movingai_map (a MovingAI benchmark .map). Occupied pixels are merged
 // into rectangles (greedy maximal), one obstacle per 8-connected blob.
-#include <yaml-cpp/yaml.h>
-
-#include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -30,40 +28,56 @@ struct MapParams {
   bool unknown_occupied = false;
 };
 
-// Reads the map_server keys of `node`; the image path resolves against `src.base_dir`.
-MapParams readParams(const YAML::Node& node, const GeometrySource& src, const char* image_key) {
+// Reads the map_server keys of `entry`; the image path resolves against the entry's base_dir.
+MapParams readParams(const EntryReader& entry, const char* image_key) {
   MapParams p;
-  p.image = build::resolve(src, build::string(node, image_key, src));
-  p.resolution = build::number(node, "resolution", src);
-  if (!(p.resolution > 0.0)) build::fail(node["resolution"], src, "resolution must be > 0", "metres per pixel > 0");
-  if (build::has(node, "origin")) {
-    const YAML::Node o = node["origin"];
-    if (!o.IsSequence() || (o.size() != 2 && o.size() != 3))
-      build::fail(o, src, "'origin' is not [x, y] or [x, y, yaw]", "origin: [x, y, yaw]");
+  p.image = entry.resolve(entry.text(image_key));
+  p.resolution = entry.number("resolution");
+  if (!(p.resolution > 0.0)) entry.fail("resolution", "resolution must be > 0", "metres per pixel > 0");
+  if (entry.has("origin")) {
+    const long n = entry.listSize("origin");
+    if (n != 2 && n != 3) entry.fail("origin", "'origin' is not [x, y] or [x, y, yaw]", "origin: [x, y, yaw]");
     std::vector<double> v;
-    for (std::size_t i = 0; i < o.size(); ++i)
-      v.push_back(build::numberValue(o[i], "origin[" + std::to_string(i) + "]", src));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+      v.push_back(entry.numberAt("origin", i, "origin[" + std::to_string(i) + "]"));
     p.origin = {v[0], v[1]};
     if (v.size() == 3) p.yaw = v[2];
   }
-  p.occupied_thresh = build::number(node, "occupied_thresh", src, 0.65);
-  p.free_thresh = build::number(node, "free_thresh", src, 0.196);
+  p.occupied_thresh = entry.number("occupied_thresh", 0.65);
+  p.free_thresh = entry.number("free_thresh", 0.196);
   if (p.occupied_thresh < 0.0 || p.occupied_thresh > 1.0 || p.free_thresh < 0.0 || p.free_thresh > p.occupied_thresh)
-    build::fail(node, src, "thresholds out of order", "0 <= free_thresh <= occupied_thresh <= 1");
-  p.negate = build::boolean(node, "negate", src, false);
-  p.unknown_occupied = build::boolean(node, "unknown_occupied", src, false);
+    entry.fail("", "thresholds out of order", "0 <= free_thresh <= occupied_thresh <= 1");
+  p.negate = entry.boolean("negate", false);
+  p.unknown_occupied = entry.boolean("unknown_occupied", false);
   return p;
 }
 
-void buildFromParams(const YAML::Node& node, const GeometrySource& src, const MapParams& p, const std::string& type,
+// The map_server keys, shared by occupancy_image (inline) and the file a ros_map names.
+std::vector<core::ParamSpec> mapServerKeys(const char* image_doc) {
+  using core::ParamKind;
+  return {
+      build::key("image", ParamKind::kText, "", "", image_doc),
+      build::realKey("resolution", "", 0.0, build::kInf, "m/pixel", "pixel side", /*lo_exclusive=*/true),
+      build::key("origin", ParamKind::kList, "[0, 0, 0]", "m, m, rad",
+                 "[x, y] or [x, y, yaw]: pose of the lower-left pixel's lower-left corner"),
+      build::realKey("occupied_thresh", "0.65", 0.0, 1.0, "",
+                     "a pixel is occupied when its occupancy p exceeds this (p = (255 - v) / 255)"),
+      build::realKey("free_thresh", "0.196", 0.0, 1.0, "",
+                     "below this a pixel is free; between the two it is unknown (<= occupied_thresh)"),
+      build::key("negate", ParamKind::kBool, "false", "", "p = v / 255 instead (0/1 accepted)"),
+  };
+}
+
+void buildFromParams(const EntryReader& entry, const MapParams& p, const std::string& type,
                      std::vector<Obstacle>& out) {
+  const GeometrySource& src = entry.source();
   build::GrayImage img;
   try {
     img = build::readGrayImage(p.image);
   } catch (const std::runtime_error& e) {
     throw InputError(
         p.image, 0,
-        std::string(e.what()) + " (referenced from " + src.file + ":" + std::to_string(build::lineOf(node)) + ")",
+        std::string(e.what()) + " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")",
         "a readable P2/P5 PGM or PNG image");
   }
   std::vector<std::uint8_t> occ(img.pixels.size());
@@ -80,58 +94,54 @@ void buildFromParams(const YAML::Node& node, const GeometrySource& src, const Ma
 }  // namespace
 
 void registerOccupancyImageGeometry(GeometryRegistry& registry) {
-  registry.add({"occupancy_image", "an occupancy-grid image (PGM/PNG) in the ROS map_server convention",
-                "image: file, resolution: m/pixel, origin: [x, y, yaw] (lower-left pixel), occupied_thresh (0.65), "
-                "free_thresh (0.196), negate (false), unknown_occupied (false)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src,
-                                   {"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate",
-                                    "unknown_occupied", "mode"});
-                  buildFromParams(node, src, readParams(node, src, "image"), "occupancy_image", out);
+  using core::ParamKind;
+  std::vector<core::ParamSpec> keys = mapServerKeys("the image file (PGM/PNG)");
+  keys.push_back(build::key("unknown_occupied", ParamKind::kBool, "false", "", "unknown pixels count as occupied"));
+  keys.push_back(build::key("mode", ParamKind::kText, "", "", "map_server's mode; accepted and ignored (trinary reading)"));
+  registry.add({"occupancy_image", "an occupancy-grid image (PGM/PNG) in the ROS map_server convention", keys,
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  buildFromParams(entry, readParams(entry, "image"), "occupancy_image", out);
                 }});
 }
 
 void registerRosMapGeometry(GeometryRegistry& registry) {
-  registry.add({"ros_map", "a ROS map_server map: a YAML file naming an image and its parameters",
-                "file: map.yaml (its keys: image, resolution, origin, occupied_thresh, free_thresh, negate)",
-                [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-                  build::checkKeys(node, src, {"file", "unknown_occupied"});
-                  const std::string path = build::resolve(src, build::string(node, "file", src));
-                  YAML::Node map;
-                  try {
-                    map = YAML::LoadFile(path);
-                  } catch (const YAML::BadFile&) {
-                    throw InputError(path, 0,
-                                     "cannot open the ROS map file (referenced from " + src.file + ":" +
-                                         std::to_string(build::lineOf(node)) + ")");
-                  } catch (const YAML::Exception& e) {
-                    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
-                  }
-                  GeometrySource inner{path, std::filesystem::path(path).parent_path().string(), src.name};
-                  build::checkKeys(
-                      map, inner,
-                      {"image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode"});
-                  MapParams p = readParams(map, inner, "image");
-                  p.unknown_occupied = build::boolean(node, "unknown_occupied", src, false);
-                  buildFromParams(map, inner, p, "ros_map", out);
+  using core::ParamKind;
+  registry.add({"ros_map",
+                "a ROS map_server map: a YAML file naming an image and its parameters",
+                {build::key("file", ParamKind::kText, "", "",
+                            "map.yaml (its keys: image, resolution, origin, occupied_thresh, free_thresh, negate)"),
+                 build::key("unknown_occupied", ParamKind::kBool, "false", "", "unknown pixels count as occupied")},
+                [](const EntryReader& entry, std::vector<Obstacle>& out) {
+                  const std::string path = entry.resolve(entry.text("file"));
+                  const std::unique_ptr<EntryReader> map = entry.openFile(path, "ROS map file");
+                  std::vector<std::string> map_keys;
+                  for (const core::ParamSpec& k : mapServerKeys("")) map_keys.push_back(k.name);
+                  map_keys.push_back("mode");
+                  map->checkKeys(map_keys);
+                  MapParams p = readParams(*map, "image");
+                  p.unknown_occupied = entry.boolean("unknown_occupied", false);
+                  buildFromParams(*map, p, "ros_map", out);
                 }});
 }
 
 void registerMovingAiMapGeometry(GeometryRegistry& registry) {
   registry.add(
-      {"movingai_map", "a MovingAI benchmark grid map (.map, type octile); '@OTW' blocked, '.GS' free",
-       "file: x.map, resolution: m/cell (default 1), origin: [x, y] (default [0, 0])",
-       [](const YAML::Node& node, const GeometrySource& src, std::vector<Obstacle>& out) {
-         build::checkKeys(node, src, {"file", "resolution", "origin"});
-         const std::string path = build::resolve(src, build::string(node, "file", src));
-         const double res = build::number(node, "resolution", src, 1.0);
-         if (!(res > 0.0)) build::fail(node["resolution"], src, "resolution must be > 0", "metres per cell > 0");
-         const Vec2 origin = build::has(node, "origin") ? build::vec2(node, "origin", src) : Vec2{};
+      {"movingai_map",
+       "a MovingAI benchmark grid map (.map, type octile); '@OTW' blocked, '.GS' free",
+       {build::key("file", core::ParamKind::kText, "", "", "x.map"),
+        build::realKey("resolution", "1", 0.0, build::kInf, "m/cell", "cell side", /*lo_exclusive=*/true),
+        build::key("origin", core::ParamKind::kPoint, "[0, 0]", "m", "position of the lower-left cell's corner")},
+       [](const EntryReader& entry, std::vector<Obstacle>& out) {
+         const GeometrySource& src = entry.source();
+         const std::string path = entry.resolve(entry.text("file"));
+         const double res = entry.number("resolution", 1.0);
+         if (!(res > 0.0)) entry.fail("resolution", "resolution must be > 0", "metres per cell > 0");
+         const Vec2 origin = entry.has("origin") ? entry.point("origin") : Vec2{};
          std::ifstream in(path);
          if (!in)
            throw InputError(path, 0,
                             "cannot open the MovingAI map (referenced from " + src.file + ":" +
-                                std::to_string(build::lineOf(node)) + ")");
+                                std::to_string(entry.line()) + ")");
          int line_no = 0;
          std::string line;
          auto header = [&](const std::string& key) -> std::string {

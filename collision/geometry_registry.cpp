@@ -1,10 +1,7 @@
 #include "collision/geometry_registry.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <stdexcept>
 
-#include "collision/builder_util.h"
 #include "core/error.h"
 
 namespace swarmform::collision {
@@ -40,27 +37,29 @@ std::string GeometryRegistry::typeList() const {
   return s;
 }
 
-void buildObstacles(const YAML::Node& node, const GeometrySource& source, std::vector<Obstacle>& out) {
+void buildObstacles(EntryReader& entry, std::vector<Obstacle>& out) {
   const GeometryRegistry& registry = GeometryRegistry::instance();
+  const GeometrySource& source = entry.source();
   const std::string label = source.name.empty() ? std::string("obstacle") : source.name;
-  if (!node.IsMap())
-    throw InputError(source.file, build::lineOf(node), label + " is not a mapping",
+  if (!entry.isMapping())
+    throw InputError(source.file, entry.line(), label + " is not a mapping",
                      "a mapping with 'type': one of " + registry.typeList());
-  const YAML::Node type = node["type"];
+  if (!entry.has("type"))
+    throw InputError(source.file, entry.line(), label + ": missing key 'type'", "one of " + registry.typeList());
+  const std::optional<std::string> type = entry.scalar("type");
   if (!type)
-    throw InputError(source.file, build::lineOf(node), label + ": missing key 'type'", "one of " + registry.typeList());
-  if (!type.IsScalar())
-    throw InputError(source.file, build::lineOf(type), label + ": 'type' is not a string",
+    throw InputError(source.file, entry.line("type"), label + ": 'type' is not a string",
                      "one of " + registry.typeList());
-  const GeometryInfo* info = registry.find(type.Scalar());
+  const GeometryInfo* info = registry.find(*type);
   if (!info)
-    throw InputError(source.file, build::lineOf(type), label + ": unknown obstacle type '" + type.Scalar() + "'",
+    throw InputError(source.file, entry.line("type"), label + ": unknown obstacle type '" + *type + "'",
                      "one of " + registry.typeList());
   const std::size_t first = out.size();
-  {
-    const build::TypeScope scope(info->type);
-    info->build(node, source, out);
-  }
+  entry.setType(info->type);
+  std::vector<std::string> keys;
+  for (const core::ParamSpec& p : info->params) keys.push_back(p.name);
+  entry.checkKeys(keys);
+  info->build(entry, out);
   for (std::size_t i = first; i < out.size(); ++i) {
     if (out[i].type.empty()) out[i].type = info->type;
     if (out[i].name.empty()) out[i].name = label;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "formation/shape_raster.h"
 #include "fuzz/fuzz_util.h"
 

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "collision/world.h"
 
 namespace swarmform::sim {
@@ -390,7 +391,7 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
     if (!g.IsDefined() || g.IsNull()) return;
     r.requireMap(g, path);
     std::vector<std::string> gain_names;
-    for (const formation::GainSpec& spec : t.gains) gain_names.push_back(spec.name);
+    for (const core::ParamSpec& spec : t.params) gain_names.push_back(spec.name);
     r.checkKeys(g, path, gain_names);
     for (auto it = g.begin(); it != g.end(); ++it) {
       const std::string key = it->first.Scalar();

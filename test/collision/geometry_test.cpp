@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "collision/world.h"
 
 namespace swarmform::collision {
@@ -48,7 +49,7 @@ TEST(Registry, BuiltinsAndDuplicates) {
     const GeometryInfo* info = r.find(t);
     ASSERT_NE(info, nullptr) << t;
     EXPECT_FALSE(info->description.empty());
-    EXPECT_FALSE(info->keys.empty());
+    EXPECT_FALSE(info->params.empty());
   }
   EXPECT_EQ(r.find("blob"), nullptr);
   EXPECT_NE(r.typeList().find("box, circle, ellipse"), std::string::npos) << r.typeList();

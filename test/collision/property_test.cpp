@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "collision/occupancy_grid.h"
 #include "collision/world.h"
 

@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "test/common/png_bytes.h"
 
 namespace swarmform::collision {

@@ -1,0 +1,25 @@
+#include "collision/entry_reader.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace swarmform::collision {
+
+std::string EntryReader::prefixed(const std::string& problem) const {
+  std::string prefix = source_.name;
+  if (!type_.empty()) prefix += (prefix.empty() ? "" : " ") + std::string("(") + type_ + ")";
+  return prefix.empty() ? problem : prefix + ": " + problem;
+}
+
+void EntryReader::fail(const std::string& key, const std::string& problem, const std::string& expected) const {
+  throw core::InputError(source_.file, line(key), prefixed(problem), expected);
+}
+
+std::string EntryReader::resolve(const std::string& path) const {
+  std::filesystem::path p(path);
+  if (p.is_absolute() || source_.base_dir.empty()) return p.string();
+  return (std::filesystem::path(source_.base_dir) / p).lexically_normal().string();
+}
+
+}  // namespace swarmform::collision
