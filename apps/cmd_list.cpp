@@ -1,15 +1,16 @@
 // swarmform list planners|geometries|controllers: what the registries hold, with parameters,
-// defaults and ranges, so a scenario can be written without reading the source.
+// defaults, ranges and units, so a scenario can be written without reading the source.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "apps/commands.h"
 #include "collision/geometry_registry.h"
+#include "core/param_spec.h"
 #include "formation/controller.h"
 #include "planners/registry.h"
 
@@ -19,40 +20,33 @@ namespace {
 
 const char* kTopics = "planners, geometries, controllers";
 
-std::string kindName(planners::ParamKind k) {
-  switch (k) {
-    case planners::ParamKind::kReal:
-      return "real";
-    case planners::ParamKind::kInt:
-      return "int";
-    case planners::ParamKind::kBool:
-      return "bool";
-    case planners::ParamKind::kEnum:
-      return "enum";
-  }
-  return "?";
+// "  name (kind, default D, [min, max], unit U): description"; "required" for a key without default.
+std::string paramLine(const core::ParamSpec& p) {
+  std::string s = "  " + p.name + " (" + core::kindName(p.kind) + ", ";
+  s += p.default_value.empty() ? std::string("required") : "default " + p.default_value;
+  const std::string range = core::rangeText(p);
+  if (!range.empty()) s += ", " + range;
+  if (!p.unit.empty()) s += ", unit " + p.unit;
+  return s + "): " + p.description;
 }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-std::string range(const planners::ParamSpec& p) {
-  switch (p.kind) {
-    case planners::ParamKind::kReal:
-    case planners::ParamKind::kInt:
-      return "[" + num(p.min) + ", " + num(p.max) + "]";
-    case planners::ParamKind::kBool:
-      return "true|false";
-    case planners::ParamKind::kEnum: {
-      std::string s;
-      for (const auto& c : p.choices) s += (s.empty() ? "" : "|") + c;
-      return s;
+nlohmann::json paramsJson(const std::vector<core::ParamSpec>& specs) {
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : specs) {
+    nlohmann::json pj = {{"name", p.name},
+                         {"kind", core::kindName(p.kind)},
+                         {"default", p.default_value},
+                         {"description", p.description},
+                         {"unit", p.unit}};
+    if (core::hasRange(p)) {
+      pj["min"] = p.min;
+      pj["max"] = p.max;
+      if (p.min_exclusive) pj["min_exclusive"] = true;
     }
+    if (p.kind == core::ParamKind::kEnum) pj["choices"] = p.choices;
+    params.push_back(pj);
   }
-  return "";
+  return params;
 }
 
 std::string capabilities(const planners::Capabilities& c) {
@@ -71,17 +65,6 @@ void listPlanners(bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& [id, t] : all) {
-      nlohmann::json params = nlohmann::json::array();
-      for (const auto& p : t.params) {
-        nlohmann::json pj = {
-            {"name", p.name}, {"kind", kindName(p.kind)}, {"default", p.default_value}, {"description", p.description}};
-        if (p.kind == planners::ParamKind::kReal || p.kind == planners::ParamKind::kInt) {
-          pj["min"] = p.min;
-          pj["max"] = p.max;
-        }
-        if (p.kind == planners::ParamKind::kEnum) pj["choices"] = p.choices;
-        params.push_back(pj);
-      }
       j.push_back({{"id", id},
                    {"type", t.type},
                    {"description", t.description},
@@ -89,7 +72,7 @@ void listPlanners(bool json) {
                     {{"optimizing", t.capabilities.optimizing},
                      {"anytime", t.capabilities.anytime},
                      {"deterministic", t.capabilities.deterministic}}},
-                   {"params", params}});
+                   {"params", paramsJson(t.params)}});
     }
     std::cout << j.dump(2) << "\n";
     return;
@@ -101,24 +84,45 @@ void listPlanners(bool json) {
               << id << "  (type " << t.type << ")\n  " << t.description
               << "\n  capabilities: " << capabilities(t.capabilities) << "\n";
     if (t.params.empty()) std::cout << "  parameters: none\n";
-    for (const auto& p : t.params)
-      std::cout << "  " << p.name << " (" << kindName(p.kind) << ", default " << p.default_value << ", " << range(p)
-                << "): " << p.description << "\n";
+    for (const auto& p : t.params) std::cout << paramLine(p) << "\n";
   }
 }
 
-void listGeometries() {
-  std::cout << "Obstacle geometries (the `type:` of an obstacle entry):\n";
-  for (const auto& [type, g] : collision::GeometryRegistry::instance().all())
-    std::cout << "\n" << type << "\n  " << g.description << "\n  keys: " << g.keys << "\n";
+void listGeometries(bool json) {
+  const auto& all = collision::GeometryRegistry::instance().all();
+  if (json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& [type, g] : all)
+      j.push_back({{"type", type}, {"description", g.description}, {"params", paramsJson(g.params)}});
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "Obstacle geometries (the `type:` of an obstacle entry; every entry may also carry `name:`):\n";
+  for (const auto& [type, g] : all) {
+    std::cout << "\n" << type << "\n  " << g.description << "\n";
+    for (const auto& p : g.params) std::cout << paramLine(p) << "\n";
+  }
 }
 
-void listControllers() {
+void listControllers(bool json) {
+  const auto& all = formation::controllerTypes();
+  if (json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& c : all)
+      j.push_back({{"name", c.name},
+                   {"description", c.description},
+                   {"default", c.name == formation::defaultControllerName()},
+                   {"placement", c.placement},
+                   {"params", paramsJson(c.params)}});
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
   std::cout << "Formation controllers (`controller:` in a scenario or --controller):\n";
-  for (const auto& c : formation::controllerTypes()) {
-    std::cout << "\n" << c.name << "\n  " << c.description << "\n";
-    for (const auto& g : c.gains)
-      std::cout << "  " << g.name << " (default " << num(g.default_value) << "): " << g.description << "\n";
+  for (const auto& c : all) {
+    std::cout << "\n"
+              << c.name << (c.name == formation::defaultControllerName() ? "  (default)" : "") << "\n  "
+              << c.description << "\n  shape placement when `auto`: " << c.placement << "\n";
+    for (const auto& p : c.params) std::cout << paramLine(p) << "\n";
   }
 }
 
@@ -131,14 +135,14 @@ Command addListCommand(CLI::App& app) {
                                      "List what can be selected by name: planners (types, capabilities, "
                                      "parameters with defaults and ranges), geometries, controllers");
   sub->add_option("topic", *topic, std::string("What to list: ") + kTopics)->required()->type_name("TOPIC");
-  sub->add_flag("--json", *json, "planners: print the registry as JSON");
+  sub->add_flag("--json", *json, "print the registry as JSON");
   return Command{sub, [topic, json](const GlobalOptions&) -> int {
                    if (*topic == "planners") {
                      listPlanners(*json);
                    } else if (*topic == "geometries") {
-                     listGeometries();
+                     listGeometries(*json);
                    } else if (*topic == "controllers") {
-                     listControllers();
+                     listControllers(*json);
                    } else {
                      throw std::invalid_argument("list: unknown topic '" + *topic + "' (valid: " + kTopics + ")");
                    }
