@@ -14,8 +14,8 @@ namespace swarmform::collision::build {
 using core::AlphaRule;
 using core::GrayImage;
 using core::GrayRule;
-using core::Vec2;
 using core::readImageFile;
+using core::Vec2;
 
 core::ParamSpec key(std::string name, core::ParamKind kind, std::string default_value, std::string unit,
                     std::string description) {
@@ -30,8 +30,8 @@ core::ParamSpec key(std::string name, core::ParamKind kind, std::string default_
 
 core::ParamSpec realKey(std::string name, std::string default_value, double lo, double hi, std::string unit,
                         std::string description, bool lo_exclusive) {
-  core::ParamSpec p = key(std::move(name), core::ParamKind::kReal, std::move(default_value), std::move(unit),
-                          std::move(description));
+  core::ParamSpec p =
+      key(std::move(name), core::ParamKind::kReal, std::move(default_value), std::move(unit), std::move(description));
   p.min = lo;
   p.max = hi;
   p.min_exclusive = lo_exclusive;

@@ -8,7 +8,8 @@ namespace swarmform::collision {
 
 std::string EntryReader::prefixed(const std::string& problem) const {
   std::string prefix = source_.name;
-  if (!type_.empty()) prefix += (prefix.empty() ? "" : " ") + std::string("(") + type_ + ")";
+  // append() rather than operator+ chains: GCC 12 reports a false -Wrestrict on those.
+  if (!type_.empty()) prefix.append(prefix.empty() ? "" : " ").append("(").append(type_).append(")");
   return prefix.empty() ? problem : prefix + ": " + problem;
 }
 

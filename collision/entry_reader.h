@@ -45,8 +45,8 @@ class EntryReader {
   virtual double number(const std::string& key) const = 0;
   virtual double number(const std::string& key, double fallback) const = 0;
   virtual bool boolean(const std::string& key, bool fallback) const = 0;
-  virtual std::string text(const std::string& key) const = 0;  // a non-empty string
-  virtual core::Vec2 point(const std::string& key) const = 0;  // [x, y]
+  virtual std::string text(const std::string& key) const = 0;                                 // a non-empty string
+  virtual core::Vec2 point(const std::string& key) const = 0;                                 // [x, y]
   virtual std::vector<core::Vec2> points(const std::string& key) const = 0;                   // [[x, y], ...]
   virtual std::vector<std::vector<core::Vec2>> pointLists(const std::string& key) const = 0;  // [[[x, y], ...], ...]
   // Elements of the list at `key`, -1 when the value is not a list.

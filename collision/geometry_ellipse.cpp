@@ -31,23 +31,22 @@ std::vector<Vec2> ellipsePolygon(Vec2 c, double a, double b, double angle, doubl
 }
 
 void registerEllipseGeometry(GeometryRegistry& registry) {
-  registry.add({"ellipse",
-                "an ellipse (a circumscribed polygon, outward error <= 1% of the smaller radius)",
-                {build::key("center", core::ParamKind::kPoint, "", "m", "centre of the ellipse"),
-                 build::key("radii", core::ParamKind::kPoint, "", "m", "[a, b], both > 0: the semi-axes along x and y"),
-                 build::realKey("angle", "0", -build::kInf, build::kInf, "rad",
-                                "rotation about the centre, counter-clockwise")},
-                [](const EntryReader& entry, std::vector<Obstacle>& out) {
-                  const Vec2 c = entry.point("center");
-                  const Vec2 r = entry.point("radii");
-                  if (!(r.x > 0.0) || !(r.y > 0.0))
-                    entry.fail("radii", "a radius is <= 0", "radii: [a, b] with a, b > 0");
-                  const double angle = entry.number("angle", 0.0);
-                  Obstacle ob;
-                  ob.convex_pieces.push_back({ellipsePolygon(c, r.x, r.y, angle, 0.01)});
-                  ob.outline.push_back(ob.convex_pieces.back().vertices);
-                  out.push_back(std::move(ob));
-                }});
+  registry.add(
+      {"ellipse",
+       "an ellipse (a circumscribed polygon, outward error <= 1% of the smaller radius)",
+       {build::key("center", core::ParamKind::kPoint, "", "m", "centre of the ellipse"),
+        build::key("radii", core::ParamKind::kPoint, "", "m", "[a, b], both > 0: the semi-axes along x and y"),
+        build::realKey("angle", "0", -build::kInf, build::kInf, "rad", "rotation about the centre, counter-clockwise")},
+       [](const EntryReader& entry, std::vector<Obstacle>& out) {
+         const Vec2 c = entry.point("center");
+         const Vec2 r = entry.point("radii");
+         if (!(r.x > 0.0) || !(r.y > 0.0)) entry.fail("radii", "a radius is <= 0", "radii: [a, b] with a, b > 0");
+         const double angle = entry.number("angle", 0.0);
+         Obstacle ob;
+         ob.convex_pieces.push_back({ellipsePolygon(c, r.x, r.y, angle, 0.01)});
+         ob.outline.push_back(ob.convex_pieces.back().vertices);
+         out.push_back(std::move(ob));
+       }});
 }
 
 }  // namespace swarmform::collision

@@ -124,8 +124,7 @@ void registerGeojsonGeometry(GeometryRegistry& registry) {
                 [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   const GeometrySource& src = entry.source();
                   const std::string path = entry.resolve(entry.text("file"));
-                  const std::string from =
-                      " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")";
+                  const std::string from = " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")";
                   std::ifstream in(path);
                   if (!in) throw InputError(path, 0, "cannot open the GeoJSON file" + from);
                   json doc;

@@ -1,14 +1,14 @@
 // Obstacles from raster maps: occupancy_image (an image + ROS map_server parameters inline), ros_map
 // (a ROS map_server YAML file) and movingai_map (a MovingAI benchmark .map). Occupied pixels are merged
 // into rectangles (greedy maximal), one obstacle per 8-connected blob.
-#include <memory>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "collision/builder_util.h"
-#include "core/error.h"
 #include "collision/geometry_registry.h"
+#include "core/error.h"
 
 namespace swarmform::collision {
 
@@ -75,10 +75,9 @@ void buildFromParams(const EntryReader& entry, const MapParams& p, const std::st
   try {
     img = build::readGrayImage(p.image);
   } catch (const std::runtime_error& e) {
-    throw InputError(
-        p.image, 0,
-        std::string(e.what()) + " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")",
-        "a readable P2/P5 PGM or PNG image");
+    throw InputError(p.image, 0,
+                     std::string(e.what()) + " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")",
+                     "a readable P2/P5 PGM or PNG image");
   }
   std::vector<std::uint8_t> occ(img.pixels.size());
   for (std::size_t i = 0; i < occ.size(); ++i) {
@@ -97,7 +96,8 @@ void registerOccupancyImageGeometry(GeometryRegistry& registry) {
   using core::ParamKind;
   std::vector<core::ParamSpec> keys = mapServerKeys("the image file (PGM/PNG)");
   keys.push_back(build::key("unknown_occupied", ParamKind::kBool, "false", "", "unknown pixels count as occupied"));
-  keys.push_back(build::key("mode", ParamKind::kText, "", "", "map_server's mode; accepted and ignored (trinary reading)"));
+  keys.push_back(
+      build::key("mode", ParamKind::kText, "", "", "map_server's mode; accepted and ignored (trinary reading)"));
   registry.add({"occupancy_image", "an occupancy-grid image (PGM/PNG) in the ROS map_server convention", keys,
                 [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   buildFromParams(entry, readParams(entry, "image"), "occupancy_image", out);
@@ -139,9 +139,9 @@ void registerMovingAiMapGeometry(GeometryRegistry& registry) {
          const Vec2 origin = entry.has("origin") ? entry.point("origin") : Vec2{};
          std::ifstream in(path);
          if (!in)
-           throw InputError(path, 0,
-                            "cannot open the MovingAI map (referenced from " + src.file + ":" +
-                                std::to_string(entry.line()) + ")");
+           throw InputError(
+               path, 0,
+               "cannot open the MovingAI map (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")");
          int line_no = 0;
          std::string line;
          auto header = [&](const std::string& key) -> std::string {

@@ -111,9 +111,9 @@ class YamlEntryReader final : public EntryReader {
     try {
       doc = YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
-      throw InputError(path, 0,
-                       "cannot open the " + what + " (referenced from " + source().file + ":" +
-                           std::to_string(lineOf(node_)) + ")");
+      throw InputError(
+          path, 0,
+          "cannot open the " + what + " (referenced from " + source().file + ":" + std::to_string(lineOf(node_)) + ")");
     } catch (const YAML::Exception& e) {
       throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
     }

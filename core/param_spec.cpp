@@ -43,8 +43,7 @@ std::string formatNumber(double value) {
 std::string rangeText(const ParamSpec& spec) {
   switch (spec.kind) {
     case ParamKind::kReal:
-    case ParamKind::kInt:
-    {
+    case ParamKind::kInt: {
       // append() rather than operator+ chains: GCC 12 reports a false -Wrestrict on those.
       std::string s(spec.min_exclusive ? "(" : "[");
       s.append(formatNumber(spec.min)).append(", ").append(formatNumber(spec.max)).append("]");

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "collision/geometry_registry.h"
-#include "collision/yaml_entry_reader.h"
 #include "collision/world.h"
+#include "collision/yaml_entry_reader.h"
 #include "fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

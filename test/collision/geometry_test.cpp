@@ -6,10 +6,10 @@
 #include <initializer_list>
 #include <string>
 
-#include "core/error.h"
 #include "collision/geometry_registry.h"
-#include "collision/yaml_entry_reader.h"
 #include "collision/world.h"
+#include "collision/yaml_entry_reader.h"
+#include "core/error.h"
 
 namespace swarmform::collision {
 using namespace swarmform::core;

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "collision/geometry_registry.h"
-#include "collision/yaml_entry_reader.h"
 #include "collision/occupancy_grid.h"
 #include "collision/world.h"
+#include "collision/yaml_entry_reader.h"
 
 namespace swarmform::collision {
 using namespace swarmform::core;

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "core/error.h"
 #include "collision/geometry_registry.h"
 #include "collision/yaml_entry_reader.h"
+#include "core/error.h"
 #include "test/common/png_bytes.h"
 
 namespace swarmform::collision {

@@ -28,7 +28,7 @@ TEST(ParamSpec, RangeTextAndMembership) {
 }
 
 TEST(ParamSpec, KindsWithoutARange) {
-  ParamSpec e{"conn", ParamKind::kEnum, "8", 0, 0, {"4", "8"}, "d"};
+  ParamSpec e{"conn", ParamKind::kEnum, "8", 0, 0, {"4", "8"}, "d", ""};
   EXPECT_EQ(rangeText(e), "4|8");
   EXPECT_TRUE(inRange(e, 99.0));
   EXPECT_FALSE(hasRange(e));

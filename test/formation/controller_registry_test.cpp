@@ -59,7 +59,8 @@ TEST(ControllerRegistry, PlacementIsTheControllers) {
 
 TEST(ControllerRegistry, OutOfRangeGainNamesTheGainAndTheRange) {
   EXPECT_EQ(errorOf("paper", {{"c1", -1}}), "gain 'c1' of controller 'paper' = -1 is out of range [0, 1000]");
-  EXPECT_EQ(errorOf("paper", {{"exp_soft", 1.5}}), "gain 'exp_soft' of controller 'paper' = 1.5 is out of range [0, 1]");
+  EXPECT_EQ(errorOf("paper", {{"exp_soft", 1.5}}),
+            "gain 'exp_soft' of controller 'paper' = 1.5 is out of range [0, 1]");
   EXPECT_EQ(errorOf("shape_assembly", {{"lag", 0}}),
             "gain 'lag' of controller 'shape_assembly' = 0 is out of range (0, 1]");
   EXPECT_EQ(errorOf("nope", {}), "unknown controller 'nope' (valid: paper, shape_assembly)");
