@@ -10,10 +10,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/error.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 #include "collision/yaml_entry_reader.h"
-#include "core/error.h"
 
 namespace swarmform::sim {
 
