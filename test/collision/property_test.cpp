@@ -10,6 +10,7 @@
 #include "collision/geometry_registry.h"
 #include "collision/occupancy_grid.h"
 #include "collision/world.h"
+#include "collision/yaml_entry_reader.h"
 
 namespace swarmform::collision {
 using namespace swarmform::core;
