@@ -34,7 +34,7 @@ bool inRange(const ParamSpec& spec, double value) {
   return above_min && value <= spec.max;
 }
 
-std::string formatNumber(double value) {
+std::string messageNumber(double value) {
   std::ostringstream os;
   os << value;
   return os.str();
@@ -46,7 +46,7 @@ std::string rangeText(const ParamSpec& spec) {
     case ParamKind::kInt: {
       // append() rather than operator+ chains: GCC 12 reports a false -Wrestrict on those.
       std::string s(spec.min_exclusive ? "(" : "[");
-      s.append(formatNumber(spec.min)).append(", ").append(formatNumber(spec.max)).append("]");
+      s.append(messageNumber(spec.min)).append(", ").append(messageNumber(spec.max)).append("]");
       return s;
     }
     case ParamKind::kBool:

@@ -41,7 +41,8 @@ bool inRange(const ParamSpec& spec, double value);
 // The range for messages and listings: "[0, 1000]", "(0, 1]", "[0, inf]"; "true|false" for kBool,
 // "a|b" for kEnum, "" for the others (their description says what shape they take).
 std::string rangeText(const ParamSpec& spec);
-// A number as `std::ostream <<` prints it ("0.05", "1e+06", "inf").
-std::string formatNumber(double value);
+// A number for an error message or a listing, as `std::ostream <<` prints it ("0.05", "1e+06", "inf").
+// (CSV outputs use core::formatNumber, %.9g.)
+std::string messageNumber(double value);
 
 }  // namespace swarmform::core

@@ -74,7 +74,7 @@ Gains ControllerRegistry::validate(const std::string& name, const Gains& gains) 
     if (!std::isfinite(value))
       throw std::invalid_argument("gain '" + key + "' of controller '" + name + "' is not finite");
     if (!core::inRange(*spec, value))
-      throw std::invalid_argument("gain '" + key + "' of controller '" + name + "' = " + core::formatNumber(value) +
+      throw std::invalid_argument("gain '" + key + "' of controller '" + name + "' = " + core::messageNumber(value) +
                                   " is out of range " + core::rangeText(*spec));
     full[key] = value;
   }

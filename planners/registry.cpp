@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "core/csv.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
 
@@ -12,14 +13,7 @@ namespace swarmform::planners {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& items, const char* sep = ", ") {
-  std::string s;
-  for (const auto& item : items) {
-    if (!s.empty()) s += sep;
-    s += item;
-  }
-  return s;
-}
+std::string joined(const std::vector<std::string>& items, const char* sep = ", ") { return core::joined(items, sep); }
 
 // Full-string numeric parses: "1.5x" or "" are errors, not 1.5 / 0.
 bool parseInt(const std::string& text, long& out) {
@@ -140,16 +134,16 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
         double v = 0.0;
         if (!core::parseFiniteNumber(value, v)) throw std::invalid_argument(head + "is not a real number");
         if (v < spec.min || v > spec.max)
-          throw std::invalid_argument(head + "is out of range [" + core::formatNumber(spec.min) + ", " +
-                                      core::formatNumber(spec.max) + "]");
+          throw std::invalid_argument(head + "is out of range [" + core::messageNumber(spec.min) + ", " +
+                                      core::messageNumber(spec.max) + "]");
         break;
       }
       case ParamKind::kInt: {
         long v = 0;
         if (!parseInt(value, v)) throw std::invalid_argument(head + "is not an integer");
         if (static_cast<double>(v) < spec.min || static_cast<double>(v) > spec.max)
-          throw std::invalid_argument(head + "is out of range [" + core::formatNumber(spec.min) + ", " +
-                                      core::formatNumber(spec.max) + "]");
+          throw std::invalid_argument(head + "is out of range [" + core::messageNumber(spec.min) + ", " +
+                                      core::messageNumber(spec.max) + "]");
         break;
       }
       case ParamKind::kBool: {

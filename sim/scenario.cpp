@@ -8,7 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/csv.h"
 #include "core/error.h"
+#include "core/param_spec.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 #include "collision/yaml_entry_reader.h"
@@ -21,17 +23,8 @@ std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llrou
 
 namespace {
 
-std::string joined(const std::vector<std::string>& items) {
-  std::string s;
-  for (const std::string& item : items) s += (s.empty() ? "" : ", ") + item;
-  return s;
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string joined(const std::vector<std::string>& items) { return core::joined(items, ", "); }
+std::string formatNumber(double v) { return core::messageNumber(v); }
 
 // Reads the YAML tree with the dotted key path of every node, for "file:line: key ..." messages.
 class Reader {
