@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "collision/world.h"
+#include "benchmark/run_pipeline.h"
 #include "benchmark/sweep_runner.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -50,6 +51,8 @@ std::optional<double> firstReach(const std::vector<MetricsRow>& rows, double thr
   }
   return std::nullopt;
 }
+
+}  // namespace
 
 // The adapter: RunResult -> RunRow (figures, success rule, progress samples).
 void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, RunRow& row) {
@@ -114,8 +117,6 @@ void fillRow(const BenchScenario& bs, const Scenario& s, const RunResult& rr, Ru
     }
   }
 }
-
-}  // namespace
 
 void validateScenarios(BenchConfig& config) {
   for (BenchScenario& bs : config.scenarios) {

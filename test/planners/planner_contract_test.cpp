@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -62,7 +63,46 @@ Obstacle circle(double x, double y, double r) {
 
 constexpr core::Bounds kBounds{0, 0, 20, 20};
 constexpr double kClearance = 0.3;
-constexpr double kSlack = 1.0;  // s beyond the budget a plan may take (generous; not a speed test)
+
+// How long plan() may take for a budget: the budget itself once more (a planner checks its clock
+// between steps, and a step may be long) plus a fixed 0.25 s for set-up and tear-down. It scales with
+// the budget, so a planner that runs 0.9 s on a 0.05 s budget fails. Checked on the calling thread's
+// CPU time (a planner that ignores its budget keeps computing; a busy machine only stretches the wall
+// clock; helper threads such as PRM's solution checker are not counted) and, with 2 s more for
+// machine load, on the wall clock (a planner that waits).
+double allowedTime(double budget_s) { return 2.0 * budget_s + 0.25; }
+constexpr double kLoadAllowance = 2.0;
+
+// Empty when plan() kept to its budget, else why not.
+std::string budgetOverrun(double budget_s, double wall_s, double cpu_s) {
+  const double allowed = allowedTime(budget_s);
+  if (cpu_s > allowed)
+    return "used " + std::to_string(cpu_s) + " s of CPU on a " + std::to_string(budget_s) + " s budget (allowed " +
+           std::to_string(allowed) + " s)";
+  if (wall_s > allowed + kLoadAllowance)
+    return "took " + std::to_string(wall_s) + " s on a " + std::to_string(budget_s) + " s budget";
+  return "";
+}
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Timed {
+  PlanResult result;
+  double wall_s = 0.0, cpu_s = 0.0;
+};
+Timed measure(Planner& p, const PlanRequest& req) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = threadCpuSeconds();
+  Timed t;
+  t.result = p.plan(req);
+  t.cpu_s = threadCpuSeconds() - c0;
+  t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return t;
+}
 
 // Three walls in a zig-zag plus round clutter: the straight line is blocked, a path exists.
 void buildCluttered(ObstacleWorld& w) {
@@ -100,13 +140,11 @@ class PlannerContract : public ::testing::TestWithParam<std::string> {
   }
   // plan() with a wall clock around it; checks the time bound every call.
   PlanResult timedPlan(Planner& p, const PlanRequest& req) {
-    const auto t0 = std::chrono::steady_clock::now();
-    PlanResult r = p.plan(req);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LE(wall, req.time_budget_s + kSlack) << GetParam() << " overran its budget";
-    EXPECT_LE(r.time_s, wall + 1e-3);
-    EXPECT_GE(r.time_s, 0.0);
-    return r;
+    Timed t = measure(p, req);
+    EXPECT_EQ(budgetOverrun(req.time_budget_s, t.wall_s, t.cpu_s), "") << GetParam() << " overran its budget";
+    EXPECT_LE(t.result.time_s, t.wall_s + 1e-3);
+    EXPECT_GE(t.result.time_s, 0.0);
+    return std::move(t.result);
   }
   void expectValidSolution(const PlanResult& r, const PlanRequest& req, const ObstacleWorld& world) {
     ASSERT_EQ(r.status, PlanStatus::kExact) << GetParam() << ": " << r.message;
@@ -231,6 +269,40 @@ TEST_P(PlannerContract, ClearThenPlanAgain) {
   // And another query on the cleared planner.
   const PlanRequest other = request({18.5, 1.5}, {1.5, 18.5}, 10.0, 9);
   expectValidSolution(timedPlan(*p, other), other, world);
+}
+
+// The budget check itself: a planner that ignores a 0.05 s budget and computes for 0.6 s is flagged;
+// one that stops at its budget passes.
+class SpinningPlanner : public Planner {
+ public:
+  explicit SpinningPlanner(bool honour) : honour_(honour) {}
+  PlanResult plan(const PlanRequest& req) override {
+    const double stop = honour_ ? req.time_budget_s : 0.6;
+    const double c0 = threadCpuSeconds();
+    volatile double sink = 0.0;
+    while (threadCpuSeconds() - c0 < stop) sink = sink + 1.0;
+    PlanResult r;
+    r.status = PlanStatus::kTimeout;
+    return r;
+  }
+  void clear() override {}
+
+ private:
+  bool honour_;
+};
+
+TEST(PlannerBudgetCheck, FlagsAPlannerThatIgnoresItsBudget) {
+  PlanRequest req;
+  req.time_budget_s = 0.05;
+  SpinningPlanner greedy(false), honest(true);
+  const Timed bad = measure(greedy, req);
+  EXPECT_NE(budgetOverrun(req.time_budget_s, bad.wall_s, bad.cpu_s), "");
+  const Timed good = measure(honest, req);
+  EXPECT_EQ(budgetOverrun(req.time_budget_s, good.wall_s, good.cpu_s), "");
+  // The allowance scales with the budget: 0.6 s is fine on a 1 s budget.
+  EXPECT_EQ(budgetOverrun(1.0, bad.wall_s, bad.cpu_s), "");
+  EXPECT_DOUBLE_EQ(allowedTime(0.05), 0.35);
+  EXPECT_DOUBLE_EQ(allowedTime(5.0), 10.25);
 }
 
 std::string testName(const ::testing::TestParamInfo<std::string>& info) {
