@@ -26,6 +26,21 @@ TEST(BoxStatsSkewed, QuartilesMedianAndWhiskers) {
   EXPECT_EQ(s.outliers, (std::vector<double>{30}));
 }
 
+TEST(BoxStatsSkewed, FencesAreOneAndAHalfIqr) {
+  // Sorted 1..8, 15 (n = 9, h = 8p): q1 = 3, q3 = 7, IQR 4, fences [-3, 13]: 15 is an outlier (it
+  // would not be with fences at 3 IQR, 19), the upper whisker stops at 8.
+  const BoxStats s = boxStats({15, 1, 2, 3, 4, 5, 6, 7, 8});
+  EXPECT_DOUBLE_EQ(s.q1, 3.0);
+  EXPECT_DOUBLE_EQ(s.q3, 7.0);
+  EXPECT_EQ(s.outliers, (std::vector<double>{15}));
+  EXPECT_DOUBLE_EQ(s.whisker_hi, 8.0);
+  // Low side: sorted -5, 1..8 gives q1 = 2, q3 = 6, lower fence 2 - 6 = -4: -5 is an outlier.
+  const BoxStats l = boxStats({-5, 1, 2, 3, 4, 5, 6, 7, 8});
+  EXPECT_DOUBLE_EQ(l.q1, 2.0);
+  EXPECT_EQ(l.outliers, (std::vector<double>{-5}));
+  EXPECT_DOUBLE_EQ(l.whisker_lo, 1.0);
+}
+
 TEST(BoxStatsSkewed, QuantileAtTheEnds) {
   const std::vector<double> v{1, 2, 10};
   EXPECT_DOUBLE_EQ(quantile(v, 0.0), 1.0);
