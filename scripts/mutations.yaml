@@ -1,0 +1,288 @@
+# Faults for scripts/mutate.py: each is one small deliberate bug. `find` must occur exactly once in
+# `file` (else the fault is reported stale or ambiguous, never silently skipped); `replace` is what
+# it becomes. `hole` tags the faults of issue 18's list of holes. `equivalent: reason` marks a fault
+# that cannot change behaviour: it is listed, not run. New code comes with faults here.
+faults:
+  # ---- core ---------------------------------------------------------------------------------------
+  - id: core-parse-accepts-infinity
+    file: core/parse_number.cpp
+    find: "errno == ERANGE || !std::isfinite(v)) return false;"
+    replace: "errno == ERANGE) return false;"
+  - id: core-parse-accepts-trailing-text
+    file: core/parse_number.cpp
+    find: "if (end != text.c_str() + text.size() || errno"
+    replace: "if (end == text.c_str() || errno"
+  - id: core-over-white-no-rounding
+    file: core/image_decode.cpp
+    find: "(gray * alpha + 255u * (255u - alpha) + 127u) / 255u"
+    replace: "(gray * alpha + 255u * (255u - alpha)) / 255u"
+  - id: core-rgb-gray-truncates
+    file: core/image_decode.cpp
+    find: "(rgba[4 * i] + rgba[4 * i + 1] + rgba[4 * i + 2] + 1u) / 3u"
+    replace: "(rgba[4 * i] + rgba[4 * i + 1] + rgba[4 * i + 2]) / 3u"
+
+  # ---- collision ----------------------------------------------------------------------------------
+  - id: collision-nearest-tie-reversed
+    hole: nearest-tie
+    file: collision/world.cpp
+    find: "return d < best.distance || (d == best.distance && obstacle < best.obstacle);"
+    replace: "return d < best.distance || (d == best.distance && obstacle > best.obstacle);"
+  - id: collision-nearest-prunes-ties
+    hole: nearest-tie
+    file: collision/world.cpp
+    find: "dist = b > 0.0 ? b * (1.0 + 1e-9) : std::numeric_limits<double>::min();"
+    replace: "dist = b > 0.0 ? b : std::numeric_limits<double>::min();"
+  - id: collision-disc-free-touching-blocks
+    file: collision/world.cpp
+    find: "hit = pieceSigned(pc, p).distance < r;"
+    replace: "hit = pieceSigned(pc, p).distance <= r;"
+  - id: collision-segment-free-ignores-radius
+    file: collision/world.cpp
+    find: "hit = pieceSegmentSigned(pc, a, b) < r;"
+    replace: "hit = pieceSegmentSigned(pc, a, b) < 0.0;"
+  - id: collision-within-keeps-farthest
+    file: collision/world.cpp
+    find: "return a.obstacle != b.obstacle ? a.obstacle < b.obstacle : a.distance < b.distance;"
+    replace: "return a.obstacle != b.obstacle ? a.obstacle < b.obstacle : a.distance > b.distance;"
+  - id: collision-grid-size-no-tolerance
+    hole: grid-rounding
+    file: collision/occupancy_grid.cpp
+    find: "const double wc = std::ceil(bounds.width() / resolution - 1e-9);"
+    replace: "const double wc = std::ceil(bounds.width() / resolution);"
+  - id: collision-grid-centre-test-only
+    hole: grid-rounding
+    file: collision/occupancy_grid.cpp
+    find: "cell = squareTest(x0, y0, x0 + resolution, y0 + resolution) ? 1 : 0;"
+    replace: "cell = 0;"
+  - id: collision-polygon-inside-sign
+    file: collision/geometry2d.cpp
+    find: "if ((b - a).cross(p - a) < 0.0) inside = false;"
+    replace: "if ((b - a).cross(p - a) <= 0.0) inside = false;"
+  - id: collision-closest-on-segment-unclamped
+    file: collision/geometry2d.cpp
+    find: "const double t = std::clamp((p - a).dot(d) / l2, 0.0, 1.0);"
+    replace: "const double t = std::clamp((p - a).dot(d) / l2, 0.0, 2.0);"
+
+  # ---- planners -----------------------------------------------------------------------------------
+  - id: planners-expansion-limit-off-by-one
+    hole: expansion-limit
+    file: planners/grid_astar.cpp
+    find: "if (limits.max_expansions != 0 && expansions >= limits.max_expansions) {"
+    replace: "if (limits.max_expansions != 0 && expansions + 1 >= limits.max_expansions) {"
+  - id: planners-heuristic-inflated
+    file: planners/grid_astar.cpp
+    find: "return std::sqrt(dx * dx + dy * dy);"
+    replace: "return 1.5 * std::sqrt(dx * dx + dy * dy);"
+  - id: planners-diagonal-cost-one
+    file: planners/grid_astar.cpp
+    find: "relax(x + 1, y + 1, index + uw + 1, kSqrt2);"
+    replace: "relax(x + 1, y + 1, index + uw + 1, 1.0);"
+  - id: planners-inflate-grid-reach-short
+    hole: grid-rounding
+    file: planners/grid_astar_planner.cpp
+    find: "if (gx * gx + gy * gy < r * r && (dx != 0 || dy != 0)) offsets.emplace_back(dx, dy);"
+    replace: "if (gx * gx + gy * gy < 0.5 * r * r && (dx != 0 || dy != 0)) offsets.emplace_back(dx, dy);"
+  - id: planners-los-keeps-first-visible
+    file: planners/los_smoothing.cpp
+    find: "      if (!visible(anchor, j)) break;\n      best = j;"
+    replace: "      if (!visible(anchor, j)) break;\n      best = j;\n      break;"
+  - id: planners-movingai-accepts-zero-height
+    file: planners/movingai.cpp
+    find: "if (h <= 0) throw InputError"
+    replace: "if (h < 0) throw InputError"
+  - id: planners-status-name-swapped
+    file: planners/planner.cpp
+    find: "    case PlanStatus::kTimeout:\n      return \"timeout\";"
+    replace: "    case PlanStatus::kTimeout:\n      return \"no_path\";"
+
+  # ---- planners/ompl ------------------------------------------------------------------------------
+  - id: ompl-budget-ignored
+    hole: planner-budget
+    file: planners/ompl/ompl_planners.cpp
+    find: "double remaining = request.time_budget_s - elapsed;"
+    replace: "double remaining = request.time_budget_s - elapsed + 0.88;"
+  - id: ompl-timeout-reported-as-no-path
+    file: planners/ompl/ompl_planners.cpp
+    find: "result.status = time_up ? PlanStatus::kTimeout : PlanStatus::kNoPath;"
+    replace: "result.status = PlanStatus::kNoPath;"
+  - id: ompl-grid-segment-clearance-halved
+    file: planners/ompl/grid_collision.cpp
+    find: "const double r = std::max(0.0, clearance) / res;"
+    replace: "const double r = std::max(0.0, clearance) / res / 2.0;"
+
+  # ---- formation ----------------------------------------------------------------------------------
+  - id: formation-informed-floor
+    hole: informed-count
+    file: formation/negotiation.cpp
+    find: "std::size_t count = static_cast<std::size_t>(std::ceil(want - 1e-9 * std::max(1.0, want)));"
+    replace: "std::size_t count = static_cast<std::size_t>(std::ceil(want));"
+  - id: formation-consensus-step-no-plus-one
+    file: formation/negotiation.cpp
+    find: "return fraction / static_cast<double>(graph.maxDegree() + 1);"
+    replace: "return fraction / static_cast<double>(graph.maxDegree() + 2);"
+  - id: formation-wrap-angle-seam
+    file: formation/negotiation.cpp
+    find: "return a <= -std::numbers::pi ? a + kTwoPi : a;"
+    replace: "return a;"
+  - id: formation-cell-side-no-half
+    file: formation/shape_layers.cpp
+    find: "return 0.5 * r_avoid * std::sqrt(std::numbers::pi"
+    replace: "return 0.6 * r_avoid * std::sqrt(std::numbers::pi"
+  - id: formation-raster-threshold
+    file: formation/shape_raster.cpp
+    find: "r.black[i] = img.pixels[i] < 128 ? 1 : 0;"
+    replace: "r.black[i] = img.pixels[i] <= 128 ? 1 : 0;"
+  - id: formation-paper-no-saturation
+    file: formation/paper_controller.cpp
+    find: "out[i] = safetyFilter(saturate(v, vmax), constraints);"
+    replace: "out[i] = safetyFilter(v, constraints);"
+
+  # ---- sim ----------------------------------------------------------------------------------------
+  - id: sim-integration-half-step
+    hole: integration-step
+    file: sim/simulation.cpp
+    find: "pos_[i] += vel_[i] * dt_;"
+    replace: "pos_[i] += vel_[i] * (0.5 * dt_);"
+  - id: sim-estimate-not-advanced
+    file: sim/simulation.cpp
+    find: "est_next_[i] += west_[i] * dt_;"
+    replace: "est_next_[i] += west_[i] * 0.0;"
+  - id: sim-success-ignores-coverage
+    hole: success-rule
+    file: sim/simulation.cpp
+    find: "sum.success = planned && e && c;"
+    replace: "sum.success = planned && e;"
+  - id: sim-clearance-skip-ignores-body
+    hole: collision-accounting
+    file: sim/metrics.cpp
+    find: "if (lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;"
+    replace: "if (lower_bound_[i] > min_clear_run_) continue;"
+  - id: sim-clearance-bound-not-shrunk
+    hole: collision-accounting
+    file: sim/metrics.cpp
+    find: "lower_bound_[i] -= distance(positions[i], last_[i]);"
+    replace: "lower_bound_[i] -= 0.5 * distance(positions[i], last_[i]);"
+  - id: sim-contact-threshold-inclusive
+    hole: contact-threshold
+    file: sim/metrics.cpp
+    find: "if (d2 < contact2) next_pairs_.push_back"
+    replace: "if (d2 <= contact2) next_pairs_.push_back"
+  - id: sim-obstacle-contact-inclusive
+    hole: contact-threshold
+    file: sim/metrics.cpp
+    find: "if (q.distance < body_radius_) next_hits_.push_back"
+    replace: "if (q.distance <= body_radius_) next_hits_.push_back"
+  - id: sim-uniformity-divided-by-n
+    hole: uniformity
+    file: sim/metrics.cpp
+    find: "  for (std::size_t i = 0; i < n; ++i) u += (d[i] - mean) * (d[i] - mean);\n  return u;"
+    replace: "  for (std::size_t i = 0; i < n; ++i) u += (d[i] - mean) * (d[i] - mean);\n  return u / static_cast<double>(n);"
+  - id: sim-uniformity-no-cap
+    hole: uniformity
+    file: sim/metrics.cpp
+    find: "d[i] = nearest_d2[i] <= r2 ? std::sqrt(nearest_d2[i]) : r_sense;"
+    replace: "d[i] = nearest_d2[i] < r2 ? std::sqrt(nearest_d2[i]) : 0.0;"
+  - id: sim-polarisation-no-norm
+    file: sim/metrics.cpp
+    find: "return norms > 0.0 ? sum.norm() / norms : 0.0;"
+    replace: "return norms > 0.0 ? sum.norm() / static_cast<double>(velocities.size()) : 0.0;"
+  - id: sim-events-count-every-step
+    file: sim/metrics.cpp
+    find: "agent_events_ += newKeys(pairs_, next_pairs_);"
+    replace: "agent_events_ += next_pairs_.size();"
+
+  # ---- report -------------------------------------------------------------------------------------
+  - id: report-no-trajectory-decimation
+    hole: decimation
+    file: report/figures.cpp
+    find: "c.drawPolyline(ax, decimate(d.trajectories[i], kMaxTrajectoryPoints), LineStyle{col, traj_width, false});"
+    replace: "c.drawPolyline(ax, d.trajectories[i], LineStyle{col, traj_width, false});"
+  - id: report-every-trajectory-drawn
+    hole: decimation
+    file: report/figures.cpp
+    find: "const std::vector<std::size_t> drawn = spread(n_traj, kMaxDrawnTrajectories);"
+    replace: "const std::vector<std::size_t> drawn = spread(n_traj, n_traj);"
+  - id: report-quantile-no-interpolation
+    hole: statistics
+    file: report/plot.cpp
+    find: "return v[i] + (h - static_cast<double>(i)) * (v[i + 1] - v[i]);"
+    replace: "return v[i];"
+  - id: report-whisker-fence-two
+    file: report/plot.cpp
+    find: "const double lo_fence = s.q1 - 1.5 * iqr, hi_fence = s.q3 + 1.5 * iqr;"
+    replace: "const double lo_fence = s.q1 - 1.5 * iqr, hi_fence = s.q3 + 3.0 * iqr;"
+  - id: report-json-collisions-agents-only
+    file: report/outputs.cpp
+    find: "j[\"collisions\"] = sum.collisions;"
+    replace: "j[\"collisions\"] = sum.agent_collisions;"
+
+  # ---- benchmark ----------------------------------------------------------------------------------
+  - id: stats-median-is-mean
+    hole: statistics
+    file: benchmark/sweep_tables.cpp
+    find: "  f.median = quantileSorted(values, 0.5);"
+    replace: "  f.median = 0.0;\n  for (double v : values) f.median += v / static_cast<double>(values.size());"
+  - id: stats-quartiles-swapped
+    hole: statistics
+    file: benchmark/sweep_tables.cpp
+    find: "  f.q1 = quantileSorted(values, 0.25);"
+    replace: "  f.q1 = values.front() + values.back() - quantileSorted(values, 0.75);"
+  - id: bench-success-ignores-coverage
+    hole: success-rule
+    file: benchmark/run_pipeline.cpp
+    find: "    ok = ok && reached(*rule.coverage, sum.t_cover95_s, [](const MetricsRow& m) { return m.coverage; });"
+    replace: "    (void)reached(*rule.coverage, sum.t_cover95_s, [](const MetricsRow& m) { return m.coverage; });"
+  - id: bench-collision-limit-off-by-one
+    hole: success-rule
+    file: benchmark/run_pipeline.cpp
+    find: "static_cast<long>(sum.collisions) <= *rule.max_collisions;"
+    replace: "static_cast<long>(sum.collisions) <= *rule.max_collisions + 1;"
+  - id: bench-collision-limit-strict
+    hole: success-rule
+    file: benchmark/run_pipeline.cpp
+    find: "static_cast<long>(sum.collisions) <= *rule.max_collisions;"
+    replace: "static_cast<long>(sum.collisions) < *rule.max_collisions;"
+  - id: bench-transit-radius-doubled
+    hole: transit
+    file: benchmark/run_pipeline.cpp
+    find: "if (distance(c, s.goal) <= s.agents.r_sense) {"
+    replace: "if (distance(c, s.goal) <= 2.0 * s.agents.r_sense) {"
+  - id: bench-success-window-ignored
+    hole: success-rule
+    file: benchmark/run_pipeline.cpp
+    find: "if (m.t > within + 1e-9) break;"
+    replace: "if (m.t > 1e300) break;"
+  - id: bench-smoothness-signed
+    file: benchmark/sweep_runner.cpp
+    find: "m.smoothness += std::abs(std::atan2(prev.cross(d), prev.dot(d)));"
+    replace: "m.smoothness += std::atan2(prev.cross(d), prev.dot(d));"
+  - id: bench-csv-fewer-digits
+    file: benchmark/sweep_runner.cpp
+    find: "std::snprintf(buf, sizeof buf, \"%.9g\", v);"
+    replace: "std::snprintf(buf, sizeof buf, \"%.6g\", v);"
+
+  # ---- apps ---------------------------------------------------------------------------------------
+  - id: apps-plan-exit-code
+    file: apps/cmd_plan.cpp
+    find: "  printResult(r, s.planner.id, s.planner.type, r.path, a.json);\n  return planners::solved(r.status) ? 0 : 1;"
+    replace: "  printResult(r, s.planner.id, s.planner.type, r.path, a.json);\n  return 0;"
+  - id: apps-run-exit-code
+    file: apps/cmd_run.cpp
+    find: "  return planned ? 0 : 1;\n}"
+    replace: "  return 0;\n}"
+  - id: apps-run-prints-agent-collisions
+    file: apps/cmd_run.cpp
+    find: "seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,"
+    replace: "seconds(s.t_cover95_s).c_str(), s.agent_collisions, s.min_separation_m,"
+
+  # ---- equivalent faults: listed, not run -----------------------------------------------------------
+  - id: sim-pool-spins-fewer
+    file: sim/simulation.cpp
+    find: "static constexpr int kSpins = 4000;"
+    replace: "static constexpr int kSpins = 10;"
+    equivalent: "only how long an idle worker spins before it blocks: timing, never a result"
+  - id: sim-pool-larger-chunks
+    file: sim/simulation.cpp
+    find: "static constexpr std::size_t kMinChunk = 32;"
+    replace: "static constexpr std::size_t kMinChunk = 64;"
+    equivalent: "how the agents are split between threads; each command reads only the snapshot, so any split gives the same bits"
