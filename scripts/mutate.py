@@ -183,9 +183,13 @@ def main():
     ap.add_argument("--timeout", type=int, default=300, help="seconds per test binary before it counts as caught")
     ap.add_argument("--list", action="store_true", help="list the faults and their snippet state, run nothing")
     ap.add_argument("--markdown", default="", help="also write the result table as Markdown to this file")
-    ap.add_argument("--json", default="", help="also write the results as JSON to this file")
+    ap.add_argument("--json", default="", help="also write the results as JSON to this file (after every fault)")
+    ap.add_argument("--table-from", default="", help="print (and --markdown) the table of a --json file; run nothing")
     args = ap.parse_args()
 
+    if args.table_from:  # the table of an earlier (possibly interrupted) run's --json file
+        print_table(json.loads(Path(args.table_from).read_text()), args.markdown)
+        return 0
     faults = load_faults(args.faults)
     if args.only:
         wanted = set(args.only.split(","))
@@ -239,7 +243,13 @@ def main():
     signal.signal(signal.SIGTERM, on_signal)
 
     results = []
+    stop_file = build / "mutate.stop"  # touch it to stop after the current fault (the table is still printed)
+    if stop_file.exists():
+        stop_file.unlink()
     for k, f in enumerate(faults, 1):
+        if stop_file.exists():
+            print(f"stopped by {stop_file} before fault {k} of {len(faults)}", flush=True)
+            break
         row = {"id": f["id"], "file": f["file"], "folder": folder_of(f["file"]), "hole": f.get("hole", ""),
                "caught_by": [], "seconds": 0.0}
         state, text = snippet_state(f)

@@ -58,6 +58,7 @@ faults:
     file: collision/geometry2d.cpp
     find: "if ((b - a).cross(p - a) < 0.0) inside = false;"
     replace: "if ((b - a).cross(p - a) <= 0.0) inside = false;"
+    equivalent: "a point with cross = 0 on a convex piece is on its boundary, where the distance is 0 and -0.0 == 0.0; off the piece another edge already says outside (found by a run: it survived)"
   - id: collision-closest-on-segment-unclamped
     file: collision/geometry2d.cpp
     find: "const double t = std::clamp((p - a).dot(d) / l2, 0.0, 1.0);"
@@ -172,6 +173,12 @@ faults:
     file: sim/metrics.cpp
     find: "if (q.distance < body_radius_) next_hits_.push_back"
     replace: "if (q.distance <= body_radius_) next_hits_.push_back"
+    equivalent: "nearestWithin(p, body_radius, ...) returns only obstacles closer than body_radius, so no entry is exactly at it (found by a run: it survived)"
+  - id: sim-obstacle-contact-shrunk
+    hole: contact-threshold
+    file: sim/metrics.cpp
+    find: "if (np.distance < body_radius_) {"
+    replace: "if (np.distance < 0.9 * body_radius_) {"
   - id: sim-uniformity-divided-by-n
     hole: uniformity
     file: sim/metrics.cpp

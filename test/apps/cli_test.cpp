@@ -139,6 +139,18 @@ TEST_F(Cli, NoPathExitsWith1AndStillWritesOutputs) {
   EXPECT_NE(r.out.find("no_path"), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, PlanExitsWith1WhenNoPathAnd0WhenSolved) {
+  std::string wall = "obstacles=[";
+  for (int k = 0; k <= 30; ++k)
+    wall += (k ? "," : "") + std::string("{type: circle, center: [") + std::to_string(k) + ", 15], radius: 0.8}";
+  wall += "]";
+  const Result blocked = run("plan '" + (dir / "mini.yaml").string() + "' --set '" + wall + "'");
+  EXPECT_EQ(blocked.code, 1) << blocked.err;
+  EXPECT_NE(blocked.out.find("no_path"), std::string::npos) << blocked.out;
+  const Result open = run("plan '" + (dir / "mini.yaml").string() + "'");
+  EXPECT_EQ(open.code, 0) << open.err;
+}
+
 TEST_F(Cli, ScoreReproducesHandComputedMetricsAndTheRunsFinalValues) {
   // 4 x 2 black block, K = 2, N = 8, r_avoid = 1 (see test/sim/metrics_test.cpp): l = 0.886227.
   swarmform::formation::writePgm(blockRaster(4, 2, 0, 0, 4, 2), (dir / "block.pgm").string());

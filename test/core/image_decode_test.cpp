@@ -153,6 +153,13 @@ TEST(ImageDecode, RgbaAndPaletteWithAlpha) {
   EXPECT_EQ(pixels(pal, kShape), (std::vector<int>{155, 255}));  // (255 155 + 127) / 255 = 155
 }
 
+TEST(ImageDecode, MeanRgbRoundsToNearest) {
+  // Sums 383, 382 and 385: means 127.67 -> 128 (white at the 128 threshold), 127.33 -> 127,
+  // 128.33 -> 128. Truncation would make the first 127 and flip it to black.
+  const unsigned char rgb[12] = {128, 128, 127, 255, 128, 127, 127, 255, 129, 128, 128, 255};
+  EXPECT_EQ(pixels(png(3, 1, PNG_FORMAT_RGBA, rgb), kOccupancy), (std::vector<int>{128, 127, 128}));
+}
+
 TEST(ImageDecode, SixteenBitPng) {
   // 16-bit files are linear. Mean-RGB keeps the stored value: 32768 / 65535 * 255 = 127.5 -> 128.
   // Luminance re-encodes it: 0.5^(1/2.2) * 255 = 186.

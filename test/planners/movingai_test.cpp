@@ -123,6 +123,7 @@ TEST(MovingAi, MapErrorsNameTheLine) {
             "m.map:2: 'width 2' is not a 'height' line (expected 'height <value>')");
   EXPECT_EQ(mapError("type octile\nheight two\nwidth 2\nmap\n"), "m.map:2: height 'two' is not an integer");
   EXPECT_EQ(mapError("type octile\nheight 2\nwidth 0\nmap\n"), "m.map:3: width 0 is not positive");
+  EXPECT_EQ(mapError("type octile\nheight 0\nwidth 2\nmap\n"), "m.map:2: height 0 is not positive");
   EXPECT_EQ(mapError("type octile\nheight 2\nwidth 2\n..\n"),
             "m.map:4: missing the 'map' line after the header (expected 'map')");
   EXPECT_EQ(mapError("type octile\nheight 2\nwidth 3\nmap\n...\n..\n"),

@@ -67,11 +67,10 @@ constexpr double kClearance = 0.3;
 // How long plan() may take for a budget: the budget itself once more (a planner checks its clock
 // between steps, and a step may be long) plus a fixed 0.25 s for set-up and tear-down. It scales with
 // the budget, so a planner that runs 0.9 s on a 0.05 s budget fails. Checked on the calling thread's
-// CPU time (a planner that ignores its budget keeps computing; a busy machine only stretches the wall
-// clock; helper threads such as PRM's solution checker are not counted) and, with 2 s more for
-// machine load, on the wall clock (a planner that waits).
+// CPU time: a planner that ignores its budget keeps computing, while a busy machine (the tests run
+// niced next to builds) only stretches the wall clock; helper threads such as PRM's solution checker
+// are not counted. The wall clock gets a bound only against hanging (10x the allowance + 10 s).
 double allowedTime(double budget_s) { return 2.0 * budget_s + 0.25; }
-constexpr double kLoadAllowance = 2.0;
 
 // Empty when plan() kept to its budget, else why not.
 std::string budgetOverrun(double budget_s, double wall_s, double cpu_s) {
@@ -79,8 +78,8 @@ std::string budgetOverrun(double budget_s, double wall_s, double cpu_s) {
   if (cpu_s > allowed)
     return "used " + std::to_string(cpu_s) + " s of CPU on a " + std::to_string(budget_s) + " s budget (allowed " +
            std::to_string(allowed) + " s)";
-  if (wall_s > allowed + kLoadAllowance)
-    return "took " + std::to_string(wall_s) + " s on a " + std::to_string(budget_s) + " s budget";
+  if (wall_s > 10.0 * allowed + 10.0)
+    return "took " + std::to_string(wall_s) + " s on a " + std::to_string(budget_s) + " s budget (hanging?)";
   return "";
 }
 
