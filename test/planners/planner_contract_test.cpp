@@ -197,6 +197,18 @@ TEST_P(PlannerContract, RespectsATightBudget) {
   }
 }
 
+// No path to find: a planner that stops on its own rule (first solution, iteration counts) cannot
+// stop early here, so this is where a budget that is not honoured shows.
+TEST_P(PlannerContract, StopsOnTheClockWhenThereIsNoPath) {
+  ObstacleWorld world;
+  buildRing(world);
+  auto p = make(world);
+  const PlanResult r = timedPlan(*p, request({2, 2}, {15, 15}, 0.05));
+  if (!obstacleBlind(GetParam())) {
+    EXPECT_NE(r.status, PlanStatus::kExact) << GetParam();
+  }
+}
+
 TEST_P(PlannerContract, InvalidStartAndGoal) {
   ObstacleWorld world;
   buildRing(world);
