@@ -26,8 +26,8 @@ Obstacle box(double x0, double y0, double x1, double y1) {
 
 TEST(NearestTie, EquidistantCirclesGoToTheSmallerIndex) {
   ObstacleWorld w;
-  w.add(circle(6, 0, 1));  // index 0, to the right
-  w.add(circle(0, 0, 1));  // index 1, to the left
+  w.add(circle(6, 0, 1));                     // index 0, to the right
+  w.add(circle(0, 0, 1));                     // index 1, to the left
   const NearestPoint np = w.nearest({3, 0});  // 2 m from both surfaces, exactly
   EXPECT_EQ(np.distance, 2.0);
   EXPECT_EQ(np.obstacle, 0u);

@@ -20,12 +20,12 @@ std::size_t countInformed(std::size_t n, double fraction) {
 TEST(InformedCount, CeilOfNTimesFraction) {
   EXPECT_EQ(countInformed(10, 0.0), 0u);
   EXPECT_EQ(countInformed(10, 1.0), 10u);
-  EXPECT_EQ(countInformed(10, 0.1), 1u);   // 10 * 0.1 = 1 exactly
-  EXPECT_EQ(countInformed(10, 0.11), 2u);  // 1.1 -> 2
-  EXPECT_EQ(countInformed(5, 0.5), 3u);    // 2.5 -> 3
-  EXPECT_EQ(countInformed(3, 0.34), 2u);   // 1.02 -> 2
+  EXPECT_EQ(countInformed(10, 0.1), 1u);    // 10 * 0.1 = 1 exactly
+  EXPECT_EQ(countInformed(10, 0.11), 2u);   // 1.1 -> 2
+  EXPECT_EQ(countInformed(5, 0.5), 3u);     // 2.5 -> 3
+  EXPECT_EQ(countInformed(3, 0.34), 2u);    // 1.02 -> 2
   EXPECT_EQ(countInformed(100, 0.07), 7u);  // 7.000000000000001 in floating point: still 7
-  EXPECT_EQ(countInformed(1, 0.01), 1u);   // any positive fraction informs at least one agent
+  EXPECT_EQ(countInformed(1, 0.01), 1u);    // any positive fraction informs at least one agent
   EXPECT_EQ(countInformed(0, 0.5), 0u);
 }
 

@@ -60,7 +60,8 @@ FigureData swarm(std::size_t n, std::size_t points) {
   for (std::size_t i = 0; i < n; ++i) {
     const double y0 = 5.0 + 90.0 * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(1, n - 1));
     for (std::size_t k = 0; k < points; ++k)
-      d.trajectories[i].push_back({5.0 + 90.0 * static_cast<double>(k) / static_cast<double>(points), y0 + jitter(rng)});
+      d.trajectories[i].push_back(
+          {5.0 + 90.0 * static_cast<double>(k) / static_cast<double>(points), y0 + jitter(rng)});
     d.final_positions.push_back(d.trajectories[i].back());
   }
   d.has_start = d.has_goal = false;

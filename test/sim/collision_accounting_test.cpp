@@ -48,8 +48,7 @@ struct Recount {
   double min_clear = std::numeric_limits<double>::infinity();
 };
 
-Recount recount(const std::vector<std::vector<Vec2>>& steps, const ObstacleWorld& world, double body,
-                double r_sense) {
+Recount recount(const std::vector<std::vector<Vec2>>& steps, const ObstacleWorld& world, double body, double r_sense) {
   Recount r;
   std::set<std::pair<std::size_t, std::size_t>> pairs, hits;
   for (const std::vector<Vec2>& p : steps) {
@@ -98,9 +97,9 @@ TEST(CollisionAccounting, ContactByAnAgentThatDoesNotHoldTheMinimum) {
   world.add(box(20, -1, 22, 1));
   const double body = 0.5;
   std::vector<std::vector<Vec2>> steps = {
-      {{-3, 0}, {20, 8}},    // clearances 2 and 7
-      {{-0.5, 0}, {20, 6}},  // agent 0: -0.5 (contact); agent 1: 5
-      {{-0.5, 0}, {20, 3}},  // agent 1: 2
+      {{-3, 0}, {20, 8}},      // clearances 2 and 7
+      {{-0.5, 0}, {20, 6}},    // agent 0: -0.5 (contact); agent 1: 5
+      {{-0.5, 0}, {20, 3}},    // agent 1: 2
       {{-0.5, 0}, {20, 1.3}},  // agent 1: 0.3 < 0.5: a contact with the box
       {{-0.5, 0}, {20, 1.6}},  // 0.6: the contact ends
       {{-0.5, 0}, {20, 1.2}},  // 0.2: a second contact

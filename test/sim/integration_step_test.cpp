@@ -17,8 +17,8 @@ class IntegrationStep : public ::testing::Test {
  protected:
   void SetUp() override {
     dir = test::tempDir("integration_step");
-    scenario = loadScenarioFromString(test::minimalScenario(dir), "mini.yaml", dir.string(),
-                                      {"dt=0.05", "obstacles=[]"});
+    scenario =
+        loadScenarioFromString(test::minimalScenario(dir), "mini.yaml", dir.string(), {"dt=0.05", "obstacles=[]"});
   }
   std::filesystem::path dir;
   Scenario scenario;
