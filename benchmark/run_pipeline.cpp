@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "benchmark/run_pipeline.h"
 #include "benchmark/sweep_runner.h"
 #include "core/error.h"
 #include "sim/metric_table.h"
@@ -51,12 +52,14 @@ std::optional<double> firstReach(const std::vector<MetricsRow>& rows, double thr
   return std::nullopt;
 }
 
+}  // namespace
+
 // The adapter: RunResult -> RunRow (figures, success rule, progress samples).
-void fillRow(const BenchScenario& bs, const sim::RunSetup& setup, const RunResult& rr, RunRow& row) {
-  const Scenario& s = setup.scenario;
+void fillRow(const BenchScenario& bs, const Scenario& s, const collision::ObstacleWorld* world, const RunResult& rr,
+             RunRow& row) {
   const RunSummary& sum = rr.summary;
   row.plan_status = std::string(planners::toString(rr.plan.status));
-  sim::RunFigureInputs inputs(s, rr, setup.world.get());
+  sim::RunFigureInputs inputs(s, rr, world);
   const bool planned = inputs.planned();
   if (!planned && !rr.plan.message.empty()) row.error = rr.plan.message;
 
@@ -93,7 +96,6 @@ void fillRow(const BenchScenario& bs, const sim::RunSetup& setup, const RunResul
   }
 }
 
-}  // namespace
 
 void validateScenarios(BenchConfig& config) {
   for (BenchScenario& bs : config.scenarios) {
@@ -118,7 +120,7 @@ RunRow executePipelineRun(const BenchConfig& config, const RunSpec& spec, const 
   options.metrics_every_step = true;
   options.cancel = &cancel;
   const RunResult rr = runScenario(setup, options);
-  fillRow(config.scenarios.at(spec.scenario), setup, rr, row);
+  fillRow(config.scenarios.at(spec.scenario), setup.scenario, setup.world.get(), rr, row);
   if (rr.summary.cancelled || rr.plan.status == planners::PlanStatus::kCancelled) {
     row.status = "timeout";
     row.success = false;
