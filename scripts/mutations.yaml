@@ -219,9 +219,9 @@ faults:
     find: "const double lo_fence = s.q1 - 1.5 * iqr, hi_fence = s.q3 + 1.5 * iqr;"
     replace: "const double lo_fence = s.q1 - 1.5 * iqr, hi_fence = s.q3 + 3.0 * iqr;"
   - id: report-json-collisions-agents-only
-    file: report/outputs.cpp
-    find: "j[\"collisions\"] = sum.collisions;"
-    replace: "j[\"collisions\"] = sum.agent_collisions;"
+    file: sim/metric_table.cpp
+    find: "double collisions(RunFigureInputs& in) { return count(in.result().summary.collisions); }"
+    replace: "double collisions(RunFigureInputs& in) { return count(in.result().summary.agent_collisions); }"
 
   # ---- benchmark ----------------------------------------------------------------------------------
   - id: stats-median-is-mean
@@ -251,20 +251,20 @@ faults:
     replace: "static_cast<long>(sum.collisions) < *rule.max_collisions;"
   - id: bench-transit-radius-doubled
     hole: transit
-    file: benchmark/run_pipeline.cpp
-    find: "if (distance(c, s.goal) <= s.agents.r_sense) {"
-    replace: "if (distance(c, s.goal) <= 2.0 * s.agents.r_sense) {"
+    file: sim/metric_table.cpp
+    find: "if (distance(c, s.goal) <= s.agents.r_sense) return rr.record_t[k];"
+    replace: "if (distance(c, s.goal) <= 2.0 * s.agents.r_sense) return rr.record_t[k];"
   - id: bench-success-window-ignored
     hole: success-rule
     file: benchmark/run_pipeline.cpp
     find: "if (m.t > within + 1e-9) break;"
     replace: "if (m.t > 1e300) break;"
   - id: bench-smoothness-signed
-    file: benchmark/sweep_runner.cpp
+    file: sim/path_metrics.cpp
     find: "m.smoothness += std::abs(std::atan2(prev.cross(d), prev.dot(d)));"
     replace: "m.smoothness += std::atan2(prev.cross(d), prev.dot(d));"
   - id: bench-csv-fewer-digits
-    file: benchmark/sweep_runner.cpp
+    file: core/csv.cpp
     find: "std::snprintf(buf, sizeof buf, \"%.9g\", v);"
     replace: "std::snprintf(buf, sizeof buf, \"%.6g\", v);"
 
@@ -284,12 +284,12 @@ faults:
 
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
-    file: sim/simulation.cpp
+    file: core/thread_pool.h
     find: "static constexpr int kSpins = 4000;"
     replace: "static constexpr int kSpins = 10;"
     equivalent: "only how long an idle worker spins before it blocks: timing, never a result"
   - id: sim-pool-larger-chunks
-    file: sim/simulation.cpp
+    file: core/thread_pool.h
     find: "static constexpr std::size_t kMinChunk = 32;"
     replace: "static constexpr std::size_t kMinChunk = 64;"
     equivalent: "how the agents are split between threads; each command reads only the snapshot, so any split gives the same bits"
