@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/parse_number.h"
+#include "core/yaml_errors.h"
 
 namespace swarmform::benchmark {
 
@@ -189,7 +190,17 @@ ShardSpec parseShard(const std::string& text) {
   return ShardSpec{static_cast<int>(k), static_cast<int>(n)};
 }
 
+namespace {
+BenchConfig readBenchConfig(const std::string& path);
+}  // namespace
+
+// yaml-cpp's exceptions past the reader's own checks (a subscripted scalar, a bad alias) are input errors too.
 BenchConfig loadBenchConfig(const std::string& path) {
+  return core::guardYaml(path, [&] { return readBenchConfig(path); });
+}
+
+namespace {
+BenchConfig readBenchConfig(const std::string& path) {
   Reader r(path);
   YAML::Node root;
   {
@@ -199,7 +210,7 @@ BenchConfig loadBenchConfig(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + core::yamlMessage(e));
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
@@ -294,5 +305,6 @@ BenchConfig loadBenchConfig(const std::string& path) {
   }
   return config;
 }
+}  // namespace
 
 }  // namespace swarmform::benchmark

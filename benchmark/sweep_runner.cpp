@@ -85,6 +85,16 @@ double parseNumberField(const std::string& s, const std::string& path, int line,
   return v;
 }
 
+// A run index or seed column: a whole number that fits exactly in a double (converting anything else,
+// "inf" or an empty field's NaN included, to an integer would be undefined).
+bool wholeNumber(double v) { return v >= 0.0 && v <= 9007199254740992.0 && v == std::floor(v); }
+
+std::size_t runIndexField(const std::string& s, const std::string& path, int line) {
+  const double v = parseNumberField(s, path, line, "run");
+  if (!wholeNumber(v)) throw InputError(path, line, "column 'run' = '" + s + "' is not a run index", "an integer >= 0");
+  return static_cast<std::size_t>(v);
+}
+
 std::string oneLine(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
@@ -194,6 +204,9 @@ std::vector<RunRow> readRunsCsv(const std::string& path) {
     const double run = parseNumberField(get("run"), path, lineno, "run");
     const double seed = parseNumberField(get("seed"), path, lineno, "seed");
     if (!(run >= 0) || !(seed >= 0)) throw InputError(path, lineno, "missing run or seed");
+    if (!wholeNumber(run) || !wholeNumber(seed))
+      throw InputError(path, lineno, "run '" + get("run") + "' or seed '" + get("seed") + "' is not a whole number",
+                       "integers >= 0");
     r.run = static_cast<std::size_t>(run);
     r.seed = std::strtoull(get("seed").c_str(), nullptr, 10);
     r.planner = get("planner");
@@ -255,7 +268,7 @@ void readProgressCsv(const std::string& path, std::vector<RunRow>& rows) {
     ++lineno;
     if (line.empty()) continue;
     if (!splitCsv(line, f) || f.size() != 4) throw InputError(path, lineno, "malformed row", "run,t,entering,coverage");
-    const auto run = static_cast<std::size_t>(parseNumberField(f[0], path, lineno, "run"));
+    const std::size_t run = runIndexField(f[0], path, lineno);
     const auto it = by_run.find(run);
     if (it == by_run.end()) continue;
     rows[it->second].progress.push_back({parseNumberField(f[1], path, lineno, "t"),

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/json_errors.h"
 #include "benchmark/ompl_log.h"
 #include "report/plot.h"
 
@@ -322,7 +323,7 @@ BenchConfig readBenchMeta(const std::string& path) {
       c.scenarios.push_back(std::move(bs));
     }
   } catch (const json::exception& e) {
-    throw InputError(path, 0, std::string("malformed bench.json: ") + e.what());
+    throw InputError(path, 0, "malformed bench.json: " + core::jsonErrorText(e));
   }
   return c;
 }

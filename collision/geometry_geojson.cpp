@@ -4,11 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "collision/builder_util.h"
 #include "core/error.h"
+#include "core/json_errors.h"
 #include "collision/geometry_registry.h"
 
 namespace swarmform::collision {
@@ -19,6 +21,13 @@ using core::Vec2;
 namespace {
 
 using nlohmann::json;
+
+// Whether object `j` has `key` equal to the string `value`. (json::value(key, "") would throw
+// type_error for a non-string member, past the feature's error handling.)
+bool isString(const json& j, const char* key, const char* value) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() && it->get_ref<const std::string&>() == value;
+}
 
 struct FeatureError : std::runtime_error {
   FeatureError(const std::string& problem, const std::string& expected)
@@ -72,7 +81,7 @@ double property(const json& feature, const char* key, bool required, double fall
 }
 
 Obstacle featureObstacle(const json& f) {
-  if (!f.is_object() || f.value("type", "") != "Feature")
+  if (!f.is_object() || !isString(f, "type", "Feature"))
     throw FeatureError("is not a Feature object", "{\"type\": \"Feature\", \"geometry\": ...}");
   if (!f.contains("geometry") || !f["geometry"].is_object())
     throw FeatureError("has no geometry object", "a geometry: Polygon, MultiPolygon, LineString or Point");
@@ -108,7 +117,11 @@ std::string featureLabel(const json& f, std::size_t index) {
   std::string label = "features[" + std::to_string(index) + "]";
   if (f.is_object() && f.contains("id")) {
     const json& id = f["id"];
-    label += " (id " + (id.is_string() ? "'" + id.get<std::string>() + "'" : id.dump()) + ")";
+    // A structured id is named by its type: dumping it would recurse once per nesting level.
+    label += " (id " + (id.is_string() ? "'" + id.get<std::string>() + "'"
+                        : id.is_primitive() ? id.dump()
+                                            : std::string(id.type_name())) +
+             ")";
   } else if (f.is_object() && f.contains("properties") && f["properties"].is_object() &&
              f["properties"].contains("name") && f["properties"]["name"].is_string()) {
     label += " (name '" + f["properties"]["name"].get<std::string>() + "')";
@@ -126,15 +139,18 @@ void registerGeojsonGeometry(GeometryRegistry& registry) {
                   const std::string path = build::resolve(src, build::string(node, "file", src));
                   const std::string from =
                       " (referenced from " + src.file + ":" + std::to_string(build::lineOf(node)) + ")";
-                  std::ifstream in(path);
+                  std::ifstream in(path, std::ios::binary);
                   if (!in) throw InputError(path, 0, "cannot open the GeoJSON file" + from);
+                  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
                   json doc;
                   try {
-                    doc = json::parse(in);
+                    doc = json::parse(text);
                   } catch (const json::parse_error& e) {
                     throw InputError(path, 0, "not valid JSON at byte " + std::to_string(e.byte) + from);
+                  } catch (const json::exception& e) {  // out_of_range.406: a number too large for a double
+                    throw core::jsonInputError(path, text, e, from);
                   }
-                  if (!doc.is_object() || doc.value("type", "") != "FeatureCollection" || !doc.contains("features") ||
+                  if (!doc.is_object() || !isString(doc, "type", "FeatureCollection") || !doc.contains("features") ||
                       !doc["features"].is_array())
                     throw InputError(path, 0, "not a GeoJSON FeatureCollection" + from,
                                      "{\"type\": \"FeatureCollection\", \"features\": [...]}");
@@ -149,7 +165,7 @@ void registerGeojsonGeometry(GeometryRegistry& registry) {
                     } catch (const FeatureError& e) {
                       throw InputError(path, 0, label + ": " + e.what(), e.expected);
                     } catch (const json::exception& e) {
-                      throw InputError(path, 0, label + ": " + e.what());
+                      throw InputError(path, 0, label + ": " + core::jsonErrorText(e));
                     }
                   }
                 }});

@@ -10,6 +10,7 @@
 
 #include "collision/builder_util.h"
 #include "core/error.h"
+#include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
 
 namespace swarmform::collision {
@@ -105,7 +106,7 @@ void registerRosMapGeometry(GeometryRegistry& registry) {
                                      "cannot open the ROS map file (referenced from " + src.file + ":" +
                                          std::to_string(build::lineOf(node)) + ")");
                   } catch (const YAML::Exception& e) {
-                    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+                    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + core::yamlMessage(e));
                   }
                   GeometrySource inner{path, std::filesystem::path(path).parent_path().string(), src.name};
                   build::checkKeys(

@@ -6,6 +6,7 @@
 
 #include "collision/builder_util.h"
 #include "core/error.h"
+#include "core/yaml_errors.h"
 
 namespace swarmform::collision {
 
@@ -59,7 +60,7 @@ void buildObstacles(const YAML::Node& node, const GeometrySource& source, std::v
   const std::size_t first = out.size();
   {
     const build::TypeScope scope(info->type);
-    info->build(node, source, out);
+    core::guardYaml(source.file, [&] { info->build(node, source, out); });
   }
   for (std::size_t i = first; i < out.size(); ++i) {
     if (out[i].type.empty()) out[i].type = info->type;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/yaml_errors.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::formation {
@@ -36,7 +37,17 @@ std::vector<Vec2> readRing(const YAML::Node& node, const std::string& path, cons
 
 }  // namespace
 
+namespace {
+ShapeRaster readShapeFile(const std::string& path);
+}  // namespace
+
+// yaml-cpp's exceptions past the checks below (e.g. a key that is a list) are input errors too.
 ShapeRaster loadShapeFile(const std::string& path) {
+  return core::guardYaml(path, [&] { return readShapeFile(path); });
+}
+
+namespace {
+ShapeRaster readShapeFile(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".pgm" || ext == ".png") return loadShapeImage(path);
@@ -48,7 +59,7 @@ ShapeRaster loadShapeFile(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+    throw InputError(path, e.mark.line + 1, "YAML syntax error: " + core::yamlMessage(e));
   } catch (const YAML::Exception& e) {
     throw InputError(path, 0, std::string("cannot read shape file: ") + e.what());
   }
@@ -76,5 +87,6 @@ ShapeRaster loadShapeFile(const std::string& path) {
   if (!(cell > 0.0)) throw InputError(path, lineOf(root["cell_size"]), "cell_size must be > 0", "a number > 0");
   return rasterizePolygon(rings, cell, path);
 }
+}  // namespace
 
 }  // namespace swarmform::formation

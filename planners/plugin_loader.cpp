@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.h"
 #include "planners/registry.h"
 
 namespace swarmform::planners {
@@ -31,8 +32,10 @@ std::string oneLine(std::string s) {
   return s;
 }
 
+// An input error (the plugin named in a scenario or on the command line is input); "plugin <path>"
+// as its file keeps the message "plugin <path>: what".
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error(oneLine("plugin " + path + ": " + what));
+  throw core::InputError(oneLine("plugin " + path), 0, oneLine(what));
 }
 
 std::string dlErrorText() {

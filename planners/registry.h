@@ -96,8 +96,8 @@ void registerBuiltinPlanners(PlannerRegistry& registry);
 
 // Run-time plugins: loads a shared library and calls its entry point
 //   extern "C" int swarmform_register_planners(swarmform::planners::PlannerRegistry* registry);
-// (returns 0 on success). Throws std::runtime_error with a one-line message naming the file on
-// failure (cannot open, missing entry point, entry point failed, duplicate type).
+// (returns 0 on success). Throws core::InputError (a std::runtime_error) with a one-line message
+// "plugin <path>: ..." on failure (cannot open, missing entry point, entry point failed, duplicate type).
 void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry);
 
 }  // namespace swarmform::planners

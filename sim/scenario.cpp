@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 
@@ -668,7 +669,7 @@ Scenario loadFromNode(YAML::Node root, const std::string& file, const std::strin
   } catch (const InputError&) {
     throw;
   } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + e.msg);
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e));
   }
 }
 
@@ -702,9 +703,10 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + e.msg, "a YAML mapping");
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e), "a YAML mapping");
   }
-  return loadFromNode(root, file, base_dir, overrides);
+  // yaml-cpp's exceptions past the reader's checks (e.g. a --set path through a scalar) are input errors too.
+  return core::guardYaml(file, [&] { return loadFromNode(root, file, base_dir, overrides); });
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {

@@ -1,5 +1,5 @@
 // Run-time plugins: the example plugin loads into a registry and plans; every broken plugin gives a
-// one-line std::runtime_error naming the file and leaves the registry unchanged.
+// one-line core::InputError naming the file and leaves the registry unchanged.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "collision/world.h"
+#include "core/error.h"
 #include "planners/registry.h"
 
 namespace swarmform::planners {
@@ -22,7 +23,7 @@ std::string loadError(const std::string& path, PlannerRegistry& reg) {
   const auto before = reg.typeIds();
   try {
     loadPlannerPlugin(path, reg);
-  } catch (const std::runtime_error& e) {
+  } catch (const core::InputError& e) {  // the one error type for bad input (a std::runtime_error)
     const std::string msg = e.what();
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     EXPECT_NE(msg.find(path), std::string::npos) << msg;  // names the file
