@@ -1,11 +1,13 @@
 # libFuzzer targets (issue 7): one per parser. Configure the whole tree with clang and
 # -DSWARMFORM_FUZZ=ON -DSWARMFORM_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link
-# (scripts/fuzz_smoke.sh does this); each target links -fsanitize=fuzzer. Seed corpora: corpus/<target>/.
+# (scripts/fuzz_smoke.sh does this); each target links -fsanitize=fuzzer. Seed corpora: corpus/<target>/,
+# dictionaries: dict/<target>.dict, every finding kept as a regression input: regressions/<target>/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SWARMFORM_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
 endif()
 
-set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv)
+set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv
+    fuzz_shape_file fuzz_bench_results)
 foreach(t ${fuzz_targets})
   add_executable(${t} ${t}.cpp)
   target_include_directories(${t} PRIVATE ${SWARMFORM_INCLUDE_ROOT})

@@ -1,8 +1,10 @@
 #pragma once
 // Shared by the libFuzzer targets: a per-process scratch folder, writing the input to a file there,
-// and the one rule every target applies: bad input may throw core::InputError,
-// std::invalid_argument or std::runtime_error (the CLI turns these into exit code 2); anything else
-// (a crash, a sanitizer report, a leak, another exception, a hang) is a finding.
+// and the one rule every target applies: bad input may throw core::InputError (the project's one error
+// type for bad input; the CLI prints it and exits 2) and nothing else. Any other exception (a
+// third-party library's own, std::invalid_argument, std::runtime_error), a crash, a sanitizer report,
+// a leak or a hang is a finding. Every finding is kept in fuzz/regressions/<target>/ and replayed by
+// the unit tests of the loader's folder.
 #include <unistd.h>
 
 #include <cstddef>
@@ -66,15 +68,13 @@ inline void copyIntoScratch(const std::string& repo_relative, const std::string&
   }
 }
 
-// Runs `body`; the expected error types are swallowed, anything else escapes to libFuzzer
-// (an uncaught exception aborts, which libFuzzer reports as a crash with the input saved).
+// Runs `body`; a core::InputError is swallowed, anything else escapes to libFuzzer (an uncaught
+// exception aborts, which libFuzzer reports as a crash with the input saved).
 template <class F>
 void expectOnlyInputErrors(F&& body) {
   try {
     body();
   } catch (const core::InputError&) {
-  } catch (const std::invalid_argument&) {
-  } catch (const std::runtime_error&) {
   }
 }
 
