@@ -118,9 +118,10 @@ std::string featureLabel(const json& f, std::size_t index) {
   if (f.is_object() && f.contains("id")) {
     const json& id = f["id"];
     // A structured id is named by its type: dumping it would recurse once per nesting level.
-    label += " (id " + (id.is_string() ? "'" + id.get<std::string>() + "'"
-                        : id.is_primitive() ? id.dump()
-                                            : std::string(id.type_name())) +
+    label += " (id " +
+             (id.is_string()      ? "'" + id.get<std::string>() + "'"
+              : id.is_primitive() ? id.dump()
+                                  : std::string(id.type_name())) +
              ")";
   } else if (f.is_object() && f.contains("properties") && f["properties"].is_object() &&
              f["properties"].contains("name") && f["properties"]["name"].is_string()) {

@@ -3,8 +3,9 @@
 # ${FUZZ_BUILD_DIR:-build-fuzz} and runs each from its seed corpus fuzz/corpus/<target>/ plus its
 # regression inputs fuzz/regressions/<target>/, with its dictionary fuzz/dict/<target>.dict.
 # FUZZ_SECONDS (default 30, the CI setting) is the time per target; the on-demand long run is
-# FUZZ_SECONDS=600 scripts/fuzz_smoke.sh. FUZZ_TARGETS="fuzz_a fuzz_b" runs a subset. A crash,
-# sanitizer report, leak, an exception other than core::InputError or an input taking > 2 s fails the
+# FUZZ_SECONDS=600 scripts/fuzz_smoke.sh. FUZZ_TARGETS="fuzz_a fuzz_b" runs a subset; FUZZ_TIMEOUT (default
+# 2 s) is the per-input limit (raise it on a loaded machine, where 2 s gives false timeouts). A crash,
+# sanitizer report, leak, an exception other than core::InputError or an input over FUZZ_TIMEOUT fails the
 # script; libFuzzer leaves the input as crash-*/timeout-*/leak-* in ${FUZZ_BUILD_DIR}/artifacts/
 # (copy it into fuzz/regressions/<target>/ with the fix). Executions and coverage per target go to
 # ${FUZZ_BUILD_DIR}/fuzz_smoke.log.
@@ -34,7 +35,7 @@ for t in "${targets[@]}"; do
   cp fuzz/regressions/"$t"/* "$work"/ 2>/dev/null || true
   dict=()
   if [ -f fuzz/dict/"$t".dict ]; then dict=(-dict=fuzz/dict/"$t".dict); fi
-  if "$build_dir/fuzz/$t" "$work" "${dict[@]}" -max_total_time="$seconds" -timeout=2 -rss_limit_mb=2048 -max_len=65536 \
+  if "$build_dir/fuzz/$t" "$work" "${dict[@]}" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-2}" -rss_limit_mb=2048 -max_len=65536 \
       -artifact_prefix="$artifacts/$t-" -print_final_stats=1 >"$work.log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work.log" | grep -o '[0-9]*$' || echo '?')
     # The last status line: "#N DONE cov: C ft: F corp: ..." (edges and features covered).

@@ -703,7 +703,8 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e), "a YAML mapping");
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e),
+                     "a YAML mapping");
   }
   // yaml-cpp's exceptions past the reader's checks (e.g. a --set path through a scalar) are input errors too.
   return core::guardYaml(file, [&] { return loadFromNode(root, file, base_dir, overrides); });

@@ -59,7 +59,8 @@ TEST(BenchResultsThirdPartyErrors, RunIndexOrSeedThatIsNotAWholeNumber) {
   ASSERT_EQ(readRunsCsv(ok).at(0).run, 3u);
   for (const char* run : {"inf", "1e999", "1.5", "1e300"}) {
     const std::string p = write(dir / "runs.csv", runsCsv(run, "7"));
-    EXPECT_EQ(errorOf([&] { readRunsCsv(p); }).rfind(p + ":2: run '" + run + "' or seed '7' is not a whole number", 0), 0u)
+    EXPECT_EQ(errorOf([&] { readRunsCsv(p); }).rfind(p + ":2: run '" + run + "' or seed '7' is not a whole number", 0),
+              0u)
         << run;
   }
   const std::string p = write(dir / "seed.csv", runsCsv("1", "1e999"));
@@ -72,8 +73,8 @@ TEST(BenchResultsThirdPartyErrors, ProgressRunIndexNaNOrOverflow) {
   std::vector<RunRow> rows(1);
   for (const char* run : {"", "nan", "inf", "1e999", "-1"}) {
     const std::string p = write(dir / "progress.csv", std::string("run,t,entering,coverage\n") + run + ",0,0,0\n");
-    EXPECT_EQ(errorOf([&] { readProgressCsv(p, rows); }), p + ":2: column 'run' = '" + run +
-                                                              "' is not a run index (expected an integer >= 0)")
+    EXPECT_EQ(errorOf([&] { readProgressCsv(p, rows); }),
+              p + ":2: column 'run' = '" + run + "' is not a run index (expected an integer >= 0)")
         << run;
   }
   fs::remove_all(dir);
@@ -82,8 +83,7 @@ TEST(BenchResultsThirdPartyErrors, ProgressRunIndexNaNOrOverflow) {
 TEST(BenchResultsThirdPartyErrors, BenchJsonNumberOverflowWithoutTheLibraryPrefix) {
   const fs::path dir = scratch("meta");
   const std::string p = write(dir / "bench.json", "{\"name\": \"x\", \"wall_limit_s\": 1e999999999}");
-  EXPECT_EQ(errorOf([&] { readBenchMeta(p); }),
-            p + ": malformed bench.json: number overflow parsing '1e999999999'");
+  EXPECT_EQ(errorOf([&] { readBenchMeta(p); }), p + ": malformed bench.json: number overflow parsing '1e999999999'");
   fs::remove_all(dir);
 }
 

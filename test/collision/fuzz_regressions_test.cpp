@@ -1,6 +1,8 @@
 // Replays fuzz/regressions/{fuzz_geojson,fuzz_ros_map,fuzz_image,fuzz_movingai}/ through the obstacle
 // builders the fuzz targets call (collision::buildObstacles), then into a world as fuzz_geojson does:
 // only core::InputError may escape.
+#include "test/common/fuzz_regressions.h"
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,7 +13,6 @@
 
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
-#include "test/common/fuzz_regressions.h"
 
 namespace swarmform::collision {
 namespace {

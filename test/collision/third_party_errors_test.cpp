@@ -37,7 +37,8 @@ class ThirdPartyErrors : public ::testing::Test {
 
   // Builds `yaml` (an obstacle entry of scen.yaml, paths relative to the scratch folder); expects one
   // InputError line starting with `file_prefix` and containing every fragment.
-  void expectError(const std::string& yaml, const std::string& file_prefix, std::initializer_list<std::string> fragments) {
+  void expectError(const std::string& yaml, const std::string& file_prefix,
+                   std::initializer_list<std::string> fragments) {
     std::vector<Obstacle> out;
     try {
       buildObstacles(YAML::Load(yaml), {"scen.yaml", dir_.string(), "obstacles[0]"}, out);
@@ -46,7 +47,8 @@ class ThirdPartyErrors : public ::testing::Test {
       const std::string msg = e.what();
       EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
       EXPECT_EQ(msg.rfind(file_prefix, 0), 0u) << "'" << file_prefix << "' does not start: " << msg;
-      for (const std::string& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+      for (const std::string& f : fragments)
+        EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
     }
   }
 
@@ -74,8 +76,8 @@ TEST_F(ThirdPartyErrors, GeoJsonNaNInvalidUtf8DeepNestingTruncation) {
   expectError("{type: geojson, file: nan.geojson}", path("nan.geojson") + ": ", {"not valid JSON"});
   write("utf8.geojson", "{\"type\": \"FeatureCollection\", \"features\": [], \"name\": \"\xff\xfe\"}");
   expectError("{type: geojson, file: utf8.geojson}", path("utf8.geojson") + ": ", {"not valid JSON"});
-  write("deep.geojson", "{\"type\": \"FeatureCollection\", \"features\": " + std::string(100000, '[') +
-                            std::string(100000, ']') + "}");
+  write("deep.geojson",
+        "{\"type\": \"FeatureCollection\", \"features\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
   expectError("{type: geojson, file: deep.geojson}", path("deep.geojson") + ": ", {"features[0]", "not a Feature"});
   write("cut.geojson", "{\"type\": \"FeatureCollection\", \"features\": [{\"type\": \"Fea");
   expectError("{type: geojson, file: cut.geojson}", path("cut.geojson") + ": ", {"not valid JSON"});
@@ -95,7 +97,8 @@ TEST_F(ThirdPartyErrors, GeoJsonMembersOfTheWrongType) {
 
 TEST_F(ThirdPartyErrors, RosMapYamlOverflowNaNUtf8NestingTruncation) {
   write("huge.yaml", "image: grid.pgm\nresolution: 1e999999999\n");
-  expectError("{type: ros_map, file: huge.yaml}", path("huge.yaml") + ":2: ", {"'resolution' is '1e999999999'", "a number"});
+  expectError("{type: ros_map, file: huge.yaml}",
+              path("huge.yaml") + ":2: ", {"'resolution' is '1e999999999'", "a number"});
   write("bigint.yaml", "image: grid.pgm\nresolution: 0.5\nnegate: 99999999999999999999999\n");
   expectError("{type: ros_map, file: bigint.yaml}", path("bigint.yaml") + ":3: ", {"'negate'", "true or false"});
   write("nan.yaml", "image: grid.pgm\nresolution: .nan\n");
@@ -106,7 +109,8 @@ TEST_F(ThirdPartyErrors, RosMapYamlOverflowNaNUtf8NestingTruncation) {
   expectError("{type: ros_map, file: utf8.yaml}", path("utf8.yaml"), {"resolution"});
   write("deep.yaml", "image: " + std::string(5000, '[') + "\n");
   // yaml-cpp's own message for this is "bad file".
-  expectError("{type: ros_map, file: deep.yaml}", path("deep.yaml") + ":", {"YAML syntax error: nesting reaches 500 levels"});
+  expectError("{type: ros_map, file: deep.yaml}", path("deep.yaml") + ":",
+              {"YAML syntax error: nesting reaches 500 levels"});
   write("cut.yaml", "image: grid.pgm\nresolution: [0.5");
   expectError("{type: ros_map, file: cut.yaml}", path("cut.yaml"), {"YAML"});
 }

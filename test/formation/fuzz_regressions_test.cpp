@@ -1,6 +1,8 @@
 // Replays fuzz/regressions/fuzz_image/ through the shape image loader and fuzz_shape_file/ through the
 // YAML polygon shape loader, as the fuzz targets do: only core::InputError may escape. Also the
 // inputs of issue 19 that make yaml-cpp throw past the shape file's checks.
+#include "test/common/fuzz_regressions.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 
 #include "core/error.h"
 #include "formation/shape_raster.h"
-#include "test/common/fuzz_regressions.h"
 
 namespace swarmform::formation {
 namespace {

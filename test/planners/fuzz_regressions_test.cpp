@@ -1,5 +1,7 @@
 // Replays fuzz/regressions/fuzz_movingai/ through the MovingAI .map and .scen parsers, as the fuzz
 // target does: only core::InputError may escape.
+#include "test/common/fuzz_regressions.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 #include <string>
 
 #include "planners/movingai.h"
-#include "test/common/fuzz_regressions.h"
 
 namespace swarmform::planners {
 namespace {

@@ -52,15 +52,20 @@ TEST_F(ScenarioThirdPartyErrors, HugeIntegers) {
 
 TEST_F(ScenarioThirdPartyErrors, NumberOverflowAndNaNAsText) {
   // yaml-cpp refuses a double that overflows (a conversion failure) and reads .inf / .nan as values.
-  EXPECT_EQ(error(with("dt: 0.01", "dt: 1e999999999")), "test.yaml:11: dt = '1e999999999' is not a number (expected a real number)");
-  EXPECT_EQ(error(with("dt: 0.01", "dt: .inf")), "test.yaml:11: dt = '.inf' is not finite (expected a finite real number)");
-  EXPECT_EQ(error(with("dt: 0.01", "dt: .nan")), "test.yaml:11: dt = '.nan' is not finite (expected a finite real number)");
+  EXPECT_EQ(error(with("dt: 0.01", "dt: 1e999999999")),
+            "test.yaml:11: dt = '1e999999999' is not a number (expected a real number)");
+  EXPECT_EQ(error(with("dt: 0.01", "dt: .inf")),
+            "test.yaml:11: dt = '.inf' is not finite (expected a finite real number)");
+  EXPECT_EQ(error(with("dt: 0.01", "dt: .nan")),
+            "test.yaml:11: dt = '.nan' is not finite (expected a finite real number)");
   EXPECT_EQ(error(with("dt: 0.01", "dt: nan")), "test.yaml:11: dt = 'nan' is not a number (expected a real number)");
-  EXPECT_EQ(error(with("[8, 8]", "[8, NaN]")), "test.yaml:6: start[1] = 'NaN' is not a number (expected a real number)");
+  EXPECT_EQ(error(with("[8, 8]", "[8, NaN]")),
+            "test.yaml:6: start[1] = 'NaN' is not a number (expected a real number)");
 }
 
 TEST_F(ScenarioThirdPartyErrors, InvalidUtf8DeepNestingTruncation) {
-  EXPECT_EQ(error(with("map: {bounds: [0, 0, 30, 30]}", "map: \xff\xfe")).rfind("test.yaml:3: map is not a mapping", 0), 0u);
+  EXPECT_EQ(error(with("map: {bounds: [0, 0, 30, 30]}", "map: \xff\xfe")).rfind("test.yaml:3: map is not a mapping", 0),
+            0u);
   // yaml-cpp's own message for nesting past its limit is "bad file".
   const std::string deep = error("name: " + std::string(5000, '[') + "\n");
   EXPECT_EQ(deep.rfind("test.yaml:", 0), 0u) << deep;
