@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/parse_number.h"
 #include "core/yaml_read.h"
+#include "core/yaml_errors.h"
 
 namespace swarmform::benchmark {
 
@@ -188,7 +189,17 @@ ShardSpec parseShard(const std::string& text) {
   return ShardSpec{static_cast<int>(k), static_cast<int>(n)};
 }
 
+namespace {
+BenchConfig readBenchConfig(const std::string& path);
+}  // namespace
+
+// yaml-cpp's exceptions past the reader's own checks (a subscripted scalar, a bad alias) are input errors too.
 BenchConfig loadBenchConfig(const std::string& path) {
+  return core::guardYaml(path, [&] { return readBenchConfig(path); });
+}
+
+namespace {
+BenchConfig readBenchConfig(const std::string& path) {
   Reader r(path);
   YAML::Node root;
   {
@@ -293,5 +304,6 @@ BenchConfig loadBenchConfig(const std::string& path) {
   }
   return config;
 }
+}  // namespace
 
 }  // namespace swarmform::benchmark

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/error.h"
+#include "core/json_errors.h"
 #include "benchmark/ompl_log.h"
 #include "benchmark/runs_csv.h"
 #include "core/csv.h"
@@ -319,7 +321,7 @@ BenchConfig readBenchMeta(const std::string& path) {
       c.scenarios.push_back(std::move(bs));
     }
   } catch (const json::exception& e) {
-    throw InputError(path, 0, std::string("malformed bench.json: ") + e.what());
+    throw InputError(path, 0, "malformed bench.json: " + core::jsonErrorText(e));
   }
   return c;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "collision/builder_util.h"
+#include "core/error.h"
 #include "collision/geometry_registry.h"
 #include "core/error.h"
 

@@ -10,6 +10,7 @@
 
 #include "collision/geometry_registry.h"
 #include "core/error.h"
+#include "core/yaml_errors.h"
 #include "core/yaml_read.h"
 
 namespace swarmform::collision {
@@ -173,7 +174,9 @@ std::unique_ptr<EntryReader> yamlEntryReader(const YAML::Node& entry, const Geom
 
 void buildObstacles(const YAML::Node& entry, const GeometrySource& source, std::vector<Obstacle>& out) {
   YamlEntryReader reader(entry, source);
-  buildObstacles(reader, out);
+  // yaml-cpp's own exceptions past the reader's checks (e.g. a bad conversion deep in an entry) are
+  // input errors too.
+  core::guardYaml(source.file, [&] { buildObstacles(reader, out); });
 }
 
 }  // namespace swarmform::collision

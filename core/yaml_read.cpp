@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/yaml_errors.h"
+
 namespace swarmform::core {
 
 int yamlLine(const YAML::Node& node) {
@@ -12,7 +14,7 @@ int yamlLine(const YAML::Node& node) {
 }
 
 InputError yamlSyntaxError(const std::string& file, const YAML::Exception& e) {
-  return InputError(file, e.mark.line + 1, "YAML syntax error: " + e.msg);
+  return InputError(file, e.mark.line + 1, "YAML syntax error: " + yamlMessage(e));
 }
 
 YamlNumber readYamlNumber(const YAML::Node& node, double& out) {

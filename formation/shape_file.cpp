@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/yaml_read.h"
+#include "core/yaml_errors.h"
 #include "formation/shape_raster.h"
 
 namespace swarmform::formation {
@@ -37,7 +38,17 @@ std::vector<Vec2> readRing(const YAML::Node& node, const std::string& path, cons
 
 }  // namespace
 
+namespace {
+ShapeRaster readShapeFile(const std::string& path);
+}  // namespace
+
+// yaml-cpp's exceptions past the checks below (e.g. a key that is a list) are input errors too.
 ShapeRaster loadShapeFile(const std::string& path) {
+  return core::guardYaml(path, [&] { return readShapeFile(path); });
+}
+
+namespace {
+ShapeRaster readShapeFile(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".pgm" || ext == ".png") return loadShapeImage(path);
@@ -77,5 +88,6 @@ ShapeRaster loadShapeFile(const std::string& path) {
   if (!(cell > 0.0)) throw InputError(path, lineOf(root["cell_size"]), "cell_size must be > 0", "a number > 0");
   return rasterizePolygon(rings, cell, path);
 }
+}  // namespace
 
 }  // namespace swarmform::formation
