@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "collision/world.h"
 
 namespace swarmform::collision {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "collision/geometry_registry.h"
+#include "collision/yaml_entry_reader.h"
 #include "collision/world.h"
 #include "core/error.h"
 
