@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "report/outputs.h"
+#include "test/common/ompl_available.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
@@ -158,6 +159,9 @@ Scenario caseScenario(const GoldenCase& c) {
 
 TEST_P(PerfEquivalenceCases, GiveTheRecordedBytes) {
   const GoldenCase& c = GetParam();
+  if (!test::omplPlannersRegistered() &&
+      test::declaresOmplPlanner(std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/" + c.scenario))
+    GTEST_SKIP() << test::kNoOmplReason;
   const Scenario s = caseScenario(c);
   const std::string one = rawDigest(s, 1);
   EXPECT_EQ(one, c.raw_state) << c.label << ": raw recorded state changed";

@@ -6,6 +6,7 @@
 #include <string>
 #include <tuple>
 
+#include "test/common/ompl_available.h"
 #include "collision/world.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -21,6 +22,7 @@ class GeometryScenario : public ::testing::TestWithParam<Param> {};
 TEST_P(GeometryScenario, PlansAroundObstaclesAndFormsShapeWithoutCollisions) {
   const auto& [name, planner] = GetParam();
   const std::string file = std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/" + name + ".yaml";
+  if (!test::omplPlannersRegistered() && test::declaresOmplPlanner(file)) GTEST_SKIP() << test::kNoOmplReason;
   const Scenario s = loadScenario(file, {"planner.id=" + planner});
   ASSERT_EQ(s.name, name);
   ASSERT_EQ(s.planner.id, planner);
