@@ -8,4 +8,7 @@ foreach(src ${PERF_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE swarmform_benchmark swarmform_report swarmform_sim swarmform_planners swarmform_formation swarmform_collision
                         ${SWARMFORM_PLANNER_STARTUP} benchmark::benchmark Threads::Threads)
+  # The bundled scenarios are found from the source tree (not __FILE__, which a compiler cache may
+  # rewrite to a relative path).
+  target_compile_definitions(${name} PRIVATE SWARMFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

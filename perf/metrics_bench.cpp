@@ -18,13 +18,13 @@
 
 namespace {
 
-using swarmform::bench::ScaleCase;
+using swarmform::perf::ScaleCase;
 namespace sim = swarmform::sim;
 
 ScaleCase& caseFor(std::size_t n) {
   static std::map<std::size_t, std::unique_ptr<ScaleCase>> cases;
   auto& c = cases[n];
-  if (!c) c = swarmform::bench::makeScaleCase(n, 1, swarmform::bench::kWarmupSteps);
+  if (!c) c = swarmform::perf::makeScaleCase(n, 1, swarmform::perf::kWarmupSteps);
   return *c;
 }
 

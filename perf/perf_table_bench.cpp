@@ -22,7 +22,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using swarmform::bench::ScaleCase;
+using swarmform::perf::ScaleCase;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -114,9 +114,9 @@ int main(int argc, char** argv) {
       const std::size_t steps = std::max<std::size_t>(10, static_cast<std::size_t>(budget / static_cast<double>(n)));
       Row row;
       row.n = n;
-      auto one = swarmform::bench::makeScaleCase(n, 1, swarmform::bench::kWarmupSteps);
+      auto one = swarmform::perf::makeScaleCase(n, 1, swarmform::perf::kWarmupSteps);
       row.ns1 = timeSteps(*one, steps, reps, &row.metrics_share, &row.cpu1);
-      auto two = swarmform::bench::makeScaleCase(n, 2, swarmform::bench::kWarmupSteps);
+      auto two = swarmform::perf::makeScaleCase(n, 2, swarmform::perf::kWarmupSteps);
       row.ns2 = timeSteps(*two, steps, reps, nullptr, nullptr);
       row.identical =
           one->sim->positions() == two->sim->positions() && one->sim->velocities() == two->sim->velocities();
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     }
 
     if (paper_reps > 0) {
-      const swarmform::sim::Scenario s = swarmform::sim::loadScenario(swarmform::bench::scaleScenarioPath(30));
+      const swarmform::sim::Scenario s = swarmform::sim::loadScenario(swarmform::perf::scaleScenarioPath(30));
       for (int threads : {1, 2}) {
         swarmform::sim::RunOptions opt;
         opt.threads = threads;

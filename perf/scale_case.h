@@ -18,11 +18,11 @@
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
-namespace swarmform::bench {
+namespace swarmform::perf {
 using namespace swarmform::core;
 
 inline std::string scenarioDir() {
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "data" / "scenarios").string();
+  return (std::filesystem::path(SWARMFORM_SOURCE_DIR) / "data" / "scenarios").string();
 }
 
 // scale_<n>.yaml; n = 30 is the paper scenario itself (its raster defines the black-cells-per-agent ratio).
@@ -74,4 +74,4 @@ inline std::unique_ptr<ScaleCase> makeScaleCase(std::size_t n, int threads, std:
 // shape, agents are moving, exploration and avoidance are all active).
 inline constexpr std::size_t kWarmupSteps = 50;
 
-}  // namespace swarmform::bench
+}  // namespace swarmform::perf

@@ -16,14 +16,14 @@
 
 namespace {
 
-using swarmform::bench::ScaleCase;
+using swarmform::perf::ScaleCase;
 
 // One warmed-up simulation per (N, threads), built on first use and kept (the state keeps evolving
 // across repetitions, which is what a long run does).
 ScaleCase& caseFor(std::size_t n, int threads) {
   static std::map<std::pair<std::size_t, int>, std::unique_ptr<ScaleCase>> cases;
   auto& c = cases[{n, threads}];
-  if (!c) c = swarmform::bench::makeScaleCase(n, threads, swarmform::bench::kWarmupSteps);
+  if (!c) c = swarmform::perf::makeScaleCase(n, threads, swarmform::perf::kWarmupSteps);
   return *c;
 }
 
@@ -60,7 +60,7 @@ BENCHMARK(BM_Step)->Apply(stepArgs)->Unit(benchmark::kMicrosecond)->MinTime(0.5)
 // The paper scenario end to end as `swarmform run` computes it (load excluded, outputs excluded):
 // world, A*, placement, 2000 steps with metrics every step, recording every 10th step.
 void BM_PaperRun(benchmark::State& state) {
-  const swarmform::sim::Scenario s = swarmform::sim::loadScenario(swarmform::bench::scaleScenarioPath(30));
+  const swarmform::sim::Scenario s = swarmform::sim::loadScenario(swarmform::perf::scaleScenarioPath(30));
   swarmform::sim::RunOptions opt;
   opt.threads = static_cast<int>(state.range(0));
   double sim_s = 0.0;
