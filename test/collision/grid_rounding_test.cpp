@@ -3,18 +3,14 @@
 // a cell whose square comes just inside the inflation distance of a box is blocked, just outside free.
 #include <gtest/gtest.h>
 
+#include "test/common/obstacles.h"
 #include "collision/occupancy_grid.h"
 #include "collision/world.h"
 
 namespace swarmform::collision {
 namespace {
 
-Obstacle box(double x0, double y0, double x1, double y1) {
-  Obstacle o;
-  o.type = "box";
-  o.convex_pieces.push_back(ConvexPolygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
-  return o;
-}
+collision::Obstacle box(double x0, double y0, double x1, double y1) { return test::boxObstacle(x0, y0, x1, y1); }
 
 TEST(GridRounding, WholeCellCountsSurviveFloatingPoint) {
   ObstacleWorld w;

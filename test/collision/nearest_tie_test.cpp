@@ -3,6 +3,7 @@
 // written out here, not taken from the brute-force reference (which shares the comparison).
 #include <gtest/gtest.h>
 
+#include "test/common/obstacles.h"
 #include "collision/world.h"
 
 namespace swarmform::collision {
@@ -10,19 +11,9 @@ namespace {
 
 using core::Vec2;
 
-Obstacle circle(double x, double y, double r) {
-  Obstacle o;
-  o.type = "circle";
-  o.circles.push_back(Circle{{x, y}, r});
-  return o;
-}
+collision::Obstacle circle(double x, double y, double r) { return test::circleObstacle(x, y, r); }
 
-Obstacle box(double x0, double y0, double x1, double y1) {
-  Obstacle o;
-  o.type = "box";
-  o.convex_pieces.push_back(ConvexPolygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
-  return o;
-}
+collision::Obstacle box(double x0, double y0, double x1, double y1) { return test::boxObstacle(x0, y0, x1, y1); }
 
 TEST(NearestTie, EquidistantCirclesGoToTheSmallerIndex) {
   ObstacleWorld w;

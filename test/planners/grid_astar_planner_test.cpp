@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "collision/world.h"
+#include "test/common/obstacles.h"
 
 namespace swarmform::planners {
 using namespace swarmform::core;
@@ -16,19 +17,9 @@ using collision::ConvexPolygon;
 using collision::Obstacle;
 using collision::ObstacleWorld;
 
-Obstacle box(double x0, double y0, double x1, double y1) {
-  Obstacle o;
-  o.type = "box";
-  o.convex_pieces.push_back(ConvexPolygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
-  return o;
-}
+collision::Obstacle box(double x0, double y0, double x1, double y1) { return test::boxObstacle(x0, y0, x1, y1); }
 
-Obstacle circle(double x, double y, double r) {
-  Obstacle o;
-  o.type = "circle";
-  o.circles.push_back(Circle{{x, y}, r});
-  return o;
-}
+collision::Obstacle circle(double x, double y, double r) { return test::circleObstacle(x, y, r); }
 
 std::unique_ptr<Planner> make(const PlanningSpace& space, ParamValues v = {}) {
   return PlannerRegistry::instance().create("grid_astar", v, space);

@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 
+#include "test/common/obstacles.h"
 #include "collision/world.h"
 #include "planners/registry.h"
 
@@ -47,19 +48,9 @@ std::vector<std::string> contractTypes() {
   return registry.typeIds();
 }
 
-Obstacle box(double x0, double y0, double x1, double y1) {
-  Obstacle o;
-  o.type = "box";
-  o.convex_pieces.push_back(ConvexPolygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
-  return o;
-}
+collision::Obstacle box(double x0, double y0, double x1, double y1) { return test::boxObstacle(x0, y0, x1, y1); }
 
-Obstacle circle(double x, double y, double r) {
-  Obstacle o;
-  o.type = "circle";
-  o.circles.push_back(Circle{{x, y}, r});
-  return o;
-}
+collision::Obstacle circle(double x, double y, double r) { return test::circleObstacle(x, y, r); }
 
 constexpr core::Bounds kBounds{0, 0, 20, 20};
 constexpr double kClearance = 0.3;

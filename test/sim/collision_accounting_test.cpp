@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "test/common/obstacles.h"
 #include "collision/world.h"
 #include "sim/metrics.h"
 #include "sim_fixtures.h"
@@ -26,19 +27,9 @@ using collision::ConvexPolygon;
 using collision::Obstacle;
 using collision::ObstacleWorld;
 
-Obstacle circle(double x, double y, double r) {
-  Obstacle o;
-  o.type = "circle";
-  o.circles.push_back(Circle{{x, y}, r});
-  return o;
-}
+collision::Obstacle circle(double x, double y, double r) { return test::circleObstacle(x, y, r); }
 
-Obstacle box(double x0, double y0, double x1, double y1) {
-  Obstacle o;
-  o.type = "box";
-  o.convex_pieces.push_back(ConvexPolygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
-  return o;
-}
+collision::Obstacle box(double x0, double y0, double x1, double y1) { return test::boxObstacle(x0, y0, x1, y1); }
 
 // The definition, step by step: contacts are pairs closer than 2 r and (agent, obstacle) pairs with a
 // signed distance below r; an event is a contact absent at the previous step.
