@@ -61,7 +61,8 @@ TEST(OmplTypeTable, CommonParametersFollowTheRowsDefaults) {
     std::vector<std::string> names;
     const ParamSpec* stop = nullptr;
     const ParamSpec* improve = nullptr;
-    for (const ParamSpec& p : commonParams(row)) {
+    const std::vector<ParamSpec> common = commonParams(row);  // kept: stop / improve point into it
+    for (const ParamSpec& p : common) {
       EXPECT_TRUE(isCommonParam(p.name)) << p.name;
       names.push_back(p.name);
       if (p.name == "stop_on_first") stop = &p;
