@@ -13,7 +13,6 @@ namespace swarmform::planners {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& items, const char* sep = ", ") { return core::joined(items, sep); }
 
 // Full-string numeric parses: "1.5x" or "" are errors, not 1.5 / 0.
 bool parseInt(const std::string& text, long& out) {
@@ -110,7 +109,7 @@ std::vector<std::string> PlannerRegistry::typeIds() const {
 Params PlannerRegistry::validate(const std::string& type, const ParamValues& values) const {
   const PlannerType* t = find(type);
   if (t == nullptr)
-    throw std::invalid_argument("unknown planner type '" + type + "' (valid: " + joined(typeIds()) + ")");
+    throw std::invalid_argument("unknown planner type '" + type + "' (valid: " + core::joined(typeIds(), ", ") + ")");
   const std::string where = "planner type '" + type + "': ";
 
   for (const auto& [name, value] : values) {
@@ -120,7 +119,7 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
       std::vector<std::string> names;
       for (const auto& spec : t->params) names.push_back(spec.name);
       throw std::invalid_argument(where + "unknown parameter '" + name +
-                                  "' (declared: " + (names.empty() ? std::string("none") : joined(names)) + ")");
+                                  "' (declared: " + (names.empty() ? std::string("none") : core::joined(names, ", ")) + ")");
     }
   }
 
@@ -155,7 +154,7 @@ Params PlannerRegistry::validate(const std::string& type, const ParamValues& val
       case ParamKind::kEnum: {
         bool ok = false;
         for (const auto& c : spec.choices) ok = ok || c == value;
-        if (!ok) throw std::invalid_argument(head + "is not one of " + joined(spec.choices, "|"));
+        if (!ok) throw std::invalid_argument(head + "is not one of " + core::joined(spec.choices, "|"));
         break;
       }
       case ParamKind::kPoint:

@@ -24,8 +24,6 @@ std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llrou
 
 namespace {
 
-std::string joined(const std::vector<std::string>& items) { return core::joined(items, ", "); }
-std::string formatNumber(double v) { return core::messageNumber(v); }
 
 // Reads the YAML tree with the dotted key path of every node, for "file:line: key ..." messages.
 class Reader {
@@ -59,7 +57,7 @@ class Reader {
       for (const std::string& a : allowed) ok = ok || a == key;
       if (!ok) {
         const std::string full = path.empty() ? key : path + "." + key;
-        fail(it->first, full, "unknown key '" + full + "'", "one of: " + joined(allowed));
+        fail(it->first, full, "unknown key '" + full + "'", "one of: " + core::joined(allowed, ", "));
       }
     }
   }
@@ -106,14 +104,14 @@ class Reader {
     const YAML::Node n = map[key];
     if (!n.IsDefined() || n.IsNull()) return def;
     const double v = real(n, child(path, key));
-    if (!(v > 0.0)) fail(n, child(path, key), child(path, key) + " = " + formatNumber(v) + " is not positive", "> 0");
+    if (!(v > 0.0)) fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " is not positive", "> 0");
     return v;
   }
   double nonNegative(const YAML::Node& map, const std::string& path, const char* key, double def) const {
     const YAML::Node n = map[key];
     if (!n.IsDefined() || n.IsNull()) return def;
     const double v = real(n, child(path, key));
-    if (v < 0.0) fail(n, child(path, key), child(path, key) + " = " + formatNumber(v) + " is negative", ">= 0");
+    if (v < 0.0) fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " is negative", ">= 0");
     return v;
   }
   const std::string& file() const { return file_; }
@@ -227,14 +225,14 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
   s.agents.v_max = r.positive(sw, "swarm", "v_max", s.agents.v_max);
   if (!(s.agents.r_avoid > 2.0 * s.agents.body_radius)) {
     r.fail(sw["r_avoid"].IsDefined() ? sw["r_avoid"] : sw, "swarm.r_avoid",
-           "swarm.r_avoid = " + formatNumber(s.agents.r_avoid) + " does not exceed the body diameter " +
-               formatNumber(2.0 * s.agents.body_radius),
+           "swarm.r_avoid = " + core::messageNumber(s.agents.r_avoid) + " does not exceed the body diameter " +
+               core::messageNumber(2.0 * s.agents.body_radius),
            "r_avoid > 2 * body_radius, or the avoidance cannot keep bodies apart");
   }
   if (!(s.agents.r_sense >= s.agents.r_avoid)) {
     r.fail(sw["r_sense"].IsDefined() ? sw["r_sense"] : sw, "swarm.r_sense",
-           "swarm.r_sense = " + formatNumber(s.agents.r_sense) + " is smaller than r_avoid " +
-               formatNumber(s.agents.r_avoid),
+           "swarm.r_sense = " + core::messageNumber(s.agents.r_sense) + " is smaller than r_avoid " +
+               core::messageNumber(s.agents.r_avoid),
            "r_sense >= r_avoid: agents must sense what they avoid");
   }
   const YAML::Node inf = sw["informed_fraction"];
@@ -242,7 +240,7 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
     s.informed_fraction = r.real(inf, "swarm.informed_fraction");
     if (!(s.informed_fraction > 0.0 && s.informed_fraction <= 1.0)) {
       r.fail(inf, "swarm.informed_fraction",
-             "swarm.informed_fraction = " + formatNumber(s.informed_fraction) + " is out of range",
+             "swarm.informed_fraction = " + core::messageNumber(s.informed_fraction) + " is out of range",
              "0 < fraction <= 1");
     }
   }
@@ -370,7 +368,7 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
     if (t.name == s.controller) type = &t;
   }
   if (!type)
-    r.fail(c["name"], "controller.name", "unknown controller '" + s.controller + "'", "one of: " + joined(names));
+    r.fail(c["name"], "controller.name", "unknown controller '" + s.controller + "'", "one of: " + core::joined(names, ", "));
   auto readGains = [&](const YAML::Node& g, const std::string& path, const formation::ControllerType& t,
                        formation::Gains* into) {
     if (!g.IsDefined() || g.IsNull()) return;
@@ -425,7 +423,7 @@ bool plannerIdProblem(const Scenario& s, const std::string& id, std::string& pro
   if (reg.find(id)) return true;
   for (const std::string& t : reg.typeIds()) valid.push_back(t);
   problem = "unknown planner '" + id + "'";
-  expected = "one of: " + joined(valid);
+  expected = "one of: " + core::joined(valid, ", ");
   return false;
 }
 
@@ -463,7 +461,7 @@ void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
         const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
         if (!reg.find(pi.type)) {
           r.fail(body["type"], path + ".type", "unknown planner type '" + pi.type + "'",
-                 "one of: " + joined(reg.typeIds()));
+                 "one of: " + core::joined(reg.typeIds(), ", "));
         }
         try {
           ps.validated[id] = reg.validate(pi.type, pi.params);
@@ -523,14 +521,14 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   }
   // time
   s.dt = r.real(root, "", "dt", s.dt);
-  if (!(s.dt > 0.0)) r.fail(root["dt"], "dt", "dt = " + formatNumber(s.dt) + " is not positive", "dt > 0 seconds");
+  if (!(s.dt > 0.0)) r.fail(root["dt"], "dt", "dt = " + core::messageNumber(s.dt) + " is not positive", "dt > 0 seconds");
   s.duration = r.real(root, "", "duration", s.duration);
   if (!(s.duration > 0.0)) {
-    r.fail(root["duration"], "duration", "duration = " + formatNumber(s.duration) + " is not positive",
+    r.fail(root["duration"], "duration", "duration = " + core::messageNumber(s.duration) + " is not positive",
            "duration > 0 seconds");
   }
   if (s.duration / s.dt > static_cast<double>(kMaxSteps)) {
-    r.fail(root["duration"], "duration", "duration / dt = " + formatNumber(s.duration / s.dt) + " steps is too many",
+    r.fail(root["duration"], "duration", "duration / dt = " + core::messageNumber(s.duration / s.dt) + " steps is too many",
            "at most " + std::to_string(kMaxSteps) + " steps");
   }
   if (s.steps() < 1) r.fail(root["duration"], "duration", "duration is shorter than one step dt", "duration >= dt");
@@ -627,15 +625,15 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   }
   for (const char* key : {"start", "goal"}) {
     const Vec2 p = std::string(key) == "start" ? s.start : s.goal;
-    const std::string where = std::string(key) + " (" + formatNumber(p.x) + ", " + formatNumber(p.y) + ")";
+    const std::string where = std::string(key) + " (" + core::messageNumber(p.x) + ", " + core::messageNumber(p.y) + ")";
     if (!s.bounds.contains(p)) r.fail(root[key], key, where + " is outside the map", "a point inside map.bounds");
     if (!world.empty()) {
       const collision::NearestPoint np = world.nearest(p);
       if (np.distance <= s.agents.body_radius) {
         const std::string name = np.obstacle < s.obstacles.size() ? s.obstacles[np.obstacle].name : "an obstacle";
         r.fail(root[key], key,
-               where + " is inside obstacle " + name + " (distance " + formatNumber(np.distance) + " m)",
-               "a point farther than body_radius " + formatNumber(s.agents.body_radius) + " m from every obstacle");
+               where + " is inside obstacle " + name + " (distance " + core::messageNumber(np.distance) + " m)",
+               "a point farther than body_radius " + core::messageNumber(s.agents.body_radius) + " m from every obstacle");
       }
     }
   }
