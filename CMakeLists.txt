@@ -45,6 +45,17 @@ find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+# The bench sweep over MPI (benchmark/sweep_mpi.cpp, the only file that includes mpi.h): on by default
+# when an MPI with C++ support is found (Debian: libopenmpi-dev). Off, `bench --mpi` says so.
+if(NOT DEFINED SWARMFORM_WITH_MPI OR SWARMFORM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+option(SWARMFORM_WITH_MPI "Build the MPI bench sweep (needs MPI; default ON when found)" ${MPI_CXX_FOUND})
+if(SWARMFORM_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(WARNING "SWARMFORM_WITH_MPI: no MPI (C++) found; building without the MPI sweep")
+  set(SWARMFORM_WITH_MPI OFF)
+endif()
+
 # Headers are included as "collision/world.h", "planners/planner.h", ... from the repository root.
 set(SWARMFORM_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 

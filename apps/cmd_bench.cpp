@@ -1,7 +1,10 @@
 // `swarmform bench [CONFIG] ...` and `swarmform bench merge DIR... --out DIR` (docs/bench.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +15,8 @@
 #include "benchmark/sweep_tables.h"
 #include "benchmark/sweep_runner.h"
 #include "benchmark/ompl_log.h"
+#include "benchmark/slurm_script.h"
+#include "benchmark/sweep_mpi.h"
 
 namespace swarmform::apps {
 
@@ -27,6 +32,8 @@ struct BenchArgs {
   bool resume = false;
   bool quiet = false;
   bool no_plots = false;
+  bool mpi = false;
+  int emit_slurm = 0;
   std::string seeds;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -65,7 +72,73 @@ int runMerge(const BenchArgs& a) {
   return 0;
 }
 
-int runBench(const BenchArgs& a) {
+// For the fault tests (test/apps/bench_mpi_test.cpp), not for users: SWARMFORM_BENCH_FAULT=throw:K
+// makes run K throw (recorded as an error row), exit:K ends the process that starts run K at once
+// with exit code 3, as a killed worker or a killed job would end.
+benchmark::RunExecutor withInjectedFault(benchmark::RunExecutor executor) {
+  const char* spec = std::getenv("SWARMFORM_BENCH_FAULT");
+  if (spec == nullptr || *spec == '\0') return executor;
+  const std::string text(spec);
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  std::size_t run = 0;
+  try {
+    run = colon == std::string::npos ? 0 : std::stoull(text.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw core::InputError("SWARMFORM_BENCH_FAULT", 0, "not a fault: " + text, "throw:K or exit:K");
+  }
+  if (colon == std::string::npos || (kind != "throw" && kind != "exit"))
+    throw core::InputError("SWARMFORM_BENCH_FAULT", 0, "not a fault: " + text, "throw:K or exit:K");
+  return [executor, kind, run](const benchmark::BenchConfig& c, const benchmark::RunSpec& spec,
+                               const std::atomic<bool>& cancel) {
+    if (spec.index == run) {
+      if (kind == "exit") std::_Exit(3);
+      throw std::runtime_error("injected fault in run " + std::to_string(run));
+    }
+    return executor(c, spec, cancel);
+  };
+}
+
+void writeText(const fs::path& path, const std::string& text, bool executable) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out || !(out << text) || !out.flush()) throw core::InputError(path.string(), 0, "cannot write the file");
+  out.close();
+  if (executable)
+    fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add);
+}
+
+int emitSlurm(const BenchArgs& a, const benchmark::BenchConfig& config, const std::string& config_path,
+              const std::string& out_dir) {
+  benchmark::SlurmRequest req;
+  std::error_code ec;
+  req.executable = fs::read_symlink("/proc/self/exe", ec).string();
+  if (ec) throw core::InputError("--emit-slurm", 0, "cannot find the swarmform executable's path");
+  req.config = fs::absolute(config_path).lexically_normal().string();
+  req.out_dir = fs::absolute(out_dir).lexically_normal().string();
+  if (!req.out_dir.empty() && req.out_dir.back() == '/') req.out_dir.pop_back();
+  req.job_name = "swarmform-" + benchmark::safeFileName(config.name);
+  req.tasks = a.emit_slurm;
+  if (!a.seeds.empty()) req.extra_args = {"--seeds", a.seeds};
+  const benchmark::SlurmScripts scripts = benchmark::slurmScripts(req);
+  const fs::path dir = fs::path(req.out_dir) / "slurm";
+  benchmark::ensureWritableDir((dir / "logs").string());
+  writeText(dir / "array.sbatch", scripts.array, true);
+  writeText(dir / "merge.sbatch", scripts.merge, true);
+  writeText(dir / "submit.sh", scripts.submit, true);
+  writeText(dir / "mpi.sbatch", scripts.mpi, true);
+  std::printf("%s\n", (dir / "submit.sh").string().c_str());
+  if (!a.quiet)
+    std::fprintf(stderr,
+                 "bench: Slurm scripts for %d tasks in %s: `bash %s` submits the array and the merge; "
+                 "`sbatch %s` runs %d MPI ranks instead\n",
+                 a.emit_slurm, dir.string().c_str(), (dir / "submit.sh").string().c_str(),
+                 (dir / "mpi.sbatch").string().c_str(), a.emit_slurm);
+  return 0;
+}
+
+int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
+  const bool worker = net != nullptr && net->rank() != 0;
   // Everything that can be wrong with the input is checked before the first run.
   const std::string path = a.config.empty() ? defaultConfig() : a.config;
   benchmark::BenchConfig config = benchmark::loadBenchConfig(path);
@@ -73,24 +146,69 @@ int runBench(const BenchArgs& a) {
   benchmark::SweepOptions options;
   if (!a.shard.empty()) options.shard = benchmark::parseShard(a.shard);
   if (a.jobs < 0) throw core::InputError("--jobs", 0, "negative job count", "N >= 1, or 0 for all cores");
+  if (a.emit_slurm != 0 && (net != nullptr || !a.shard.empty()))
+    throw core::InputError("--emit-slurm", 0, "writes scripts that shard or use MPI themselves",
+                           "--emit-slurm N without --shard and --mpi");
   benchmark::validateScenarios(config);
   options.out_dir = a.out.empty() ? "bench_" + benchmark::safeFileName(config.name) : a.out;
-  benchmark::ensureWritableDir(options.out_dir);
-  options.jobs = a.jobs;
+  if (a.emit_slurm != 0) return emitSlurm(a, config, path, options.out_dir);
+  if (!worker) benchmark::ensureWritableDir(options.out_dir);
+  // Under MPI one thread per rank unless told otherwise: a launcher starts one rank per core.
+  options.jobs = a.jobs == 0 && net != nullptr && net->size() > 1 ? 1 : a.jobs;
   options.resume = a.resume;
   options.progress = a.quiet ? benchmark::ProgressMode::kNone : benchmark::ProgressMode::kAuto;
+  options.transport = net;
+  const benchmark::RunExecutor executor = withInjectedFault(benchmark::executePipelineRun);
 
+  if (worker) {
+    benchmark::runSweep(config, options, executor);
+    return 0;
+  }
   // bench.json first, so even an interrupted shard folder can be merged or resumed.
   benchmark::writeBenchMeta((fs::path(options.out_dir) / "bench.json").string(), config);
-  const benchmark::SweepResult result = benchmark::runSweep(config, options, benchmark::executePipelineRun);
+  const benchmark::SweepResult result = benchmark::runSweep(config, options, executor);
   benchmark::ReportOptions ro;
   ro.plots = !a.no_plots;
   benchmark::writeReports(config, result.rows, options.out_dir, result.rows.size(), ro);
-  if (!a.quiet)
+  if (!a.quiet) {
     std::fprintf(stderr, "bench: %zu runs (%zu executed, %zu resumed, %zu failed) in %.1f s\n", result.rows.size(),
                  result.executed, result.skipped, result.failed, result.wall_s);
+    const benchmark::CoordinatorStats& c = result.coordinator;
+    if (c.ranks > 1) {
+      const double remote = c.remote_runs > 0 ? 1.0 / static_cast<double>(c.remote_runs) : 0.0;
+      std::fprintf(stderr,
+                   "bench: %d MPI ranks, %zu of the runs on workers; coordinator: %zu messages, %zu bytes; per "
+                   "worker run %.1f us messaging + %.1f us writing its row\n",
+                   c.ranks, c.remote_runs, c.messages, c.bytes, 1e6 * c.handling_s * remote,
+                   1e6 * c.recording_s * remote);
+    }
+  }
   std::printf("%s\n", (fs::path(options.out_dir) / "summary.md").string().c_str());
   return result.failed > 0 ? 1 : 0;
+}
+
+// Under MPI every rank runs the command; a rank that fails ends the whole job (the others would
+// otherwise wait for it forever), after printing its error (ranks other than 0 name themselves).
+int runBenchCommand(const BenchArgs& a) {
+  std::unique_ptr<benchmark::SweepTransport> net;
+  if (a.mpi || benchmark::mpiLaunched()) {
+    if (!benchmark::mpiBuilt() && !a.mpi)
+      throw core::InputError("bench", 0, "started by an MPI launcher, but this swarmform was built without MPI",
+                             "a build with MPI (-DSWARMFORM_WITH_MPI=ON), or no mpirun");
+    net = benchmark::startMpi();
+  }
+  if (net == nullptr || net->size() == 1) return runBench(a, net.get());
+  try {
+    return runBench(a, net.get());
+  } catch (const std::exception& e) {
+    if (net->rank() == 0)
+      std::fprintf(stderr, "error: %s\n", e.what());
+    else
+      std::fprintf(stderr, "error: rank %d: %s\n", net->rank(), e.what());
+    std::fflush(stderr);
+    net->abort(dynamic_cast<const core::InputError*>(&e) ? 2 : 1);
+  }
+  return 2;  // not reached: abort() ends the process
 }
 
 }  // namespace
@@ -114,6 +232,14 @@ Command addBenchCommand(CLI::App& app) {
   bench->add_flag("--quiet,-q", args->quiet, "No progress output");
   bench->add_option("--seeds", args->seeds, "Override the config's seeds, e.g. 1-5 or 1,3,7")->type_name("LIST");
   bench->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+  bench->add_flag("--mpi", args->mpi,
+                  "Run over MPI (implied under mpirun): rank 0 hands out runs one at a time and writes the outputs");
+  bench
+      ->add_option("--emit-slurm", args->emit_slurm,
+                   "Write Slurm scripts into DIR/slurm (an N-task array + a dependent merge, and an N-rank MPI job), "
+                   "run nothing")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
 
   args->merge = bench->add_subcommand(
       "merge", "Combine the output folders of shards (or resumed partial sweeps) into one set of tables");
@@ -125,7 +251,7 @@ Command addBenchCommand(CLI::App& app) {
   command.subcommand = bench;
   command.run = [args](const GlobalOptions&) {
     if (args->merge->parsed()) return runMerge(*args);
-    return runBench(*args);
+    return runBenchCommand(*args);
   };
   return command;
 }

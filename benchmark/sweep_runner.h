@@ -14,6 +14,7 @@
 #include "benchmark/runs_csv.h"
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_progress.h"
+#include "benchmark/sweep_transport.h"
 
 namespace swarmform::benchmark {
 
@@ -47,6 +48,20 @@ struct SweepOptions {
   bool resume = false;
   std::string out_dir;  // runs.csv / progress.csv are (re)written here as rows complete, in run order
   ProgressMode progress = ProgressMode::kAuto;  // kAuto: bar on a terminal stderr, lines otherwise
+  // A distributed sweep (sweep_transport.h), or nullptr for one process. On rank 0 `jobs` threads run
+  // runs beside the coordinator; every worker rank runs its own `jobs` threads. Only rank 0 touches
+  // out_dir and reports progress; a worker's result has only the counts.
+  SweepTransport* transport = nullptr;
+};
+
+// What the coordinator's messages cost (rank 0 of a distributed sweep; zeros otherwise).
+struct CoordinatorStats {
+  int ranks = 1;
+  std::size_t messages = 0;       // sent and received by rank 0
+  std::size_t bytes = 0;          // payload bytes of those messages
+  std::size_t remote_runs = 0;    // runs executed by worker ranks
+  double handling_s = 0.0;        // rank 0's time in receiving, decoding and sending them
+  double recording_s = 0.0;       // rank 0's time appending the workers' rows to the files (as for its own)
 };
 
 struct SweepResult {
@@ -55,6 +70,7 @@ struct SweepResult {
   std::size_t skipped = 0;  // resumed
   std::size_t failed = 0;   // status error or timeout
   double wall_s = 0.0;
+  CoordinatorStats coordinator;
 };
 
 // Creates out_dir (InputError when it cannot be created or written), then runs the sweep.

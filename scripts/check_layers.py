@@ -9,7 +9,7 @@ and planners/ are siblings: neither includes the other (the controller consumes 
 made it). sim/ never includes planners/ompl/ (OMPL is optional). Tests mirror the folders and follow
 the same rule (test/common and another suite's fixtures are allowed); perf/ and fuzz/ sit on top.
 Third-party rule: only collision/*.cpp include FCL and only planners/ompl/*.cpp include OMPL, so
-public headers stay free of both.
+public headers stay free of both; only benchmark/sweep_mpi.cpp includes MPI.
 
 Usage: check_layers.py [--root DIR]. Prints one line per violation, `file:line: ...`; exit 1 if any.
 """
@@ -37,6 +37,9 @@ TOP = {
     "fuzz": list(BELOW),
     "examples": ["planners", "collision", "core"],  # plugins see only the planner interface
 }
+# The MPI sweep's transport is the one file that sees MPI (the rest uses benchmark/sweep_transport.h).
+MPI_FILE = "benchmark/sweep_mpi.cpp"
+MPI_HEADERS = ("mpi.h", "mpi", "mpi++.h", "openmpi")
 SKIP_DIRS = ("test/fixtures/", "build", ".git/")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^">]+)[">]')
 
@@ -94,6 +97,8 @@ def check(root):
                     problems.append(f"{rel}:{n}: includes FCL (<{target}>); only collision/*.cpp may")
                 if third == "ompl" and not (rel.startswith("planners/ompl/") and rel.endswith(".cpp")):
                     problems.append(f"{rel}:{n}: includes OMPL (<{target}>); only planners/ompl/*.cpp may")
+                if third in MPI_HEADERS and rel != MPI_FILE:
+                    problems.append(f"{rel}:{n}: includes MPI (<{target}>); only {MPI_FILE} may")
                 continue
             if rule is None:
                 continue

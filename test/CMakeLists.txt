@@ -61,3 +61,8 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
   add_test(NAME docs.facts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_facts_test.py
            --build ${PROJECT_BINARY_DIR})
 endif()
+
+# The MPI bench tests (test/apps/bench_mpi_test.cpp) run mpirun on the built CLI.
+if(TARGET test_apps AND SWARMFORM_WITH_MPI)
+  target_compile_definitions(test_apps PRIVATE SWARMFORM_WITH_MPI=1 SWARMFORM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -10,6 +10,7 @@ bad = os.path.join(here, "..", "fixtures", "layering", "bad")
 r = subprocess.run([sys.executable, script, "--root", bad], capture_output=True, text=True)
 lines = sorted(r.stdout.strip().splitlines())
 expected = [
+    "benchmark/sweep_runner.cpp:3: includes MPI (<mpi.h>); only benchmark/sweep_mpi.cpp may",
     'collision/bad_include.cpp:3: collision/ may not include "sim/simulation.h"',
     'formation/across.h:3: formation/ may not include "planners/planner.h"',
     "planners/leaky.h:3: includes OMPL (<ompl/base/State.h>); only planners/ompl/*.cpp may",
