@@ -391,7 +391,10 @@ SweepResult runSweep(const BenchConfig& config, const SweepOptions& options, con
 
   writeRunsCsv(runs_csv, rows);
   writeProgressCsv(progress_csv, rows);
-  result.rows = std::move(rows);
+  // The rows as the files hold them (numbers to 9 significant digits), so the tables made from them
+  // equal those that `bench merge` or a resumed sweep makes from the same files, to the last digit.
+  result.rows = readRunsCsv(runs_csv);
+  readProgressCsv(progress_csv, result.rows);
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

@@ -65,7 +65,8 @@ struct CoordinatorStats {
 };
 
 struct SweepResult {
-  std::vector<RunRow> rows;  // the shard's rows in run order (resumed + executed)
+  // The shard's rows in run order (resumed + executed), as read back from runs.csv and progress.csv.
+  std::vector<RunRow> rows;
   std::size_t executed = 0;
   std::size_t skipped = 0;  // resumed
   std::size_t failed = 0;   // status error or timeout

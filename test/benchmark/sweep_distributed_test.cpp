@@ -252,7 +252,12 @@ TEST(DistributedSweep, AThrowingRunOnAWorkerIsRecordedWithItsError) {
   EXPECT_EQ(res.failed, 5u);  // runs 3, 7, 11, 15, 19
   EXPECT_EQ(res.rows[7].status, "error");
   EXPECT_EQ(res.rows[7].error, "boom in run 7");
-  expectSameRows(res.rows, one.rows);
+  // A thrown run's sim_wall_s is the measured wall time: masked, the rest must agree exactly.
+  auto masked = [](std::vector<RunRow> rows) {
+    for (RunRow& r : rows) r.fig[kSimWall] = kNaN;
+    return rows;
+  };
+  expectSameRows(masked(res.rows), masked(one.rows));
   fs::remove_all(dir);
 }
 
@@ -315,7 +320,7 @@ TEST(RunWire, RoundTripKeepsEveryBit) {
   r.error = std::string("line one\nline two, with a NUL: ") + '\0' + "end";
   r.success = true;
   r.fig[kPathLength] = 1.0 / 3.0;
-  r.fig[kPathClearance] = std::numeric_limits<double>::infinity();
+  r.fig[kClearance] = std::numeric_limits<double>::infinity();
   r.fig[kSmoothness] = -0.0;
   r.fig[kTEnter95] = 5e-324;  // the smallest subnormal
   r.progress = {{0.0, 0.1, 0.2}, {0.5, 2.0 / 3.0, kNaN}};

@@ -393,7 +393,8 @@ TEST(BenchPipeline, JobsOneAndTwoGiveTheSameRowsApartFromTiming) {
   }
   // The straight planner's path is the segment start -> goal: length |(11, 11)|, 2 waypoints, no turn,
   // and it passes the disc at (10, 10) r 1.5 at distance |(10,10)-(4,4) x dir| - 1.5 = 0 - 1.5 (through it).
-  EXPECT_NEAR(a.rows[0].fig[kPathLength], std::sqrt(2.0) * 11.0, 1e-9);
+  // (The sweep's rows are those runs.csv holds: 9 significant digits, 15.5563492 = 15.556349186 to 1e-7.)
+  EXPECT_NEAR(a.rows[0].fig[kPathLength], std::sqrt(2.0) * 11.0, 1e-7);
   EXPECT_EQ(a.rows[0].fig[kWaypoints], 2.0);
   EXPECT_EQ(a.rows[0].fig[kSmoothness], 0.0);
   EXPECT_NEAR(a.rows[0].fig[kClearance], -1.5, 0.01);
