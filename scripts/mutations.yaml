@@ -282,6 +282,32 @@ faults:
     find: "seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,"
     replace: "seconds(s.t_cover95_s).c_str(), s.agent_collisions, s.min_separation_m,"
 
+  # ---- benchmark: the distributed sweep (issue 16) --------------------------------------------------
+  - id: bench-coordinator-rows-in-arrival-order
+    file: benchmark/sweep_runner.cpp
+    find: "const std::size_t i = row.run < position.size() ? position[row.run] : runs.size();"
+    replace: "const std::size_t i = reported;"
+  - id: bench-coordinator-ignores-worker-threads
+    file: benchmark/sweep_runner.cpp
+    find: "free_threads = parseIndex(m->payload);"
+    replace: "free_threads = 1;"
+  - id: bench-resume-drops-a-complete-line
+    file: benchmark/sweep_runner.cpp
+    find: 'if (s.empty() || s.back() == ''\n'') return;'
+    replace: "if (s.empty()) return;"
+  - id: bench-resume-skips-nothing
+    file: benchmark/sweep_runner.cpp
+    find: "if (it != previous.end()) {"
+    replace: "if (false && it != previous.end()) {"
+  - id: bench-wire-loses-success
+    file: benchmark/run_wire.cpp
+    find: "w.u64(row.success ? 1 : 0);"
+    replace: "w.u64(0);"
+  - id: bench-slurm-merge-only-after-success
+    file: benchmark/slurm_script.cpp
+    find: "--dependency=afterany:"
+    replace: "--dependency=afterok:"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h
