@@ -291,10 +291,10 @@ faults:
     file: benchmark/sweep_runner.cpp
     find: "free_threads = parseIndex(m->payload);"
     replace: "free_threads = 1;"
-  - id: bench-resume-drops-a-complete-line
+  - id: bench-resume-keeps-a-half-line
     file: benchmark/sweep_runner.cpp
-    find: 'if (s.empty() || s.back() == ''\n'') return;'
-    replace: "if (s.empty()) return;"
+    find: "out << s.substr(0, s.rfind('\\n') + 1);"
+    replace: "out << s;"
   - id: bench-resume-skips-nothing
     file: benchmark/sweep_runner.cpp
     find: "if (it != previous.end()) {"
