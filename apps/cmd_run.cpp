@@ -9,6 +9,7 @@
 #include "apps/commands.h"
 #include "formation/controller.h"
 #include "report/outputs.h"
+#include "report/video.h"
 #include "sim/run_setup.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -28,6 +29,8 @@ struct RunArgs {
   int threads = 1;
   bool quiet = false;
   bool no_figures = false;
+  bool no_replay = false;
+  std::string video;
 };
 
 std::string seconds(const std::optional<double>& t) {
@@ -53,7 +56,9 @@ int runCommand(const RunArgs& a) {
   const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
   report::OutputOptions out_options;
   out_options.figures = !a.no_figures;
+  out_options.replay = !a.no_replay;
   report::writeRunOutputs(dir, scenario, result, out_options);
+  if (!a.video.empty()) report::writeVideo(a.video, scenario, result);
 
   const sim::RunSummary& s = result.summary;
   const bool planned = planners::solved(result.plan.status);
@@ -88,7 +93,7 @@ Command addRunCommand(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("run",
                          "Run a scenario: plan the global path, fly the swarm along it and let it form the shape.\n"
-                         "Writes DIR/summary.json, metrics.csv, trajectories.csv, path.csv and three figures.\n"
+                         "Writes DIR/summary.json, metrics.csv, trajectories.csv, path.csv, three figures and replay.html.\n"
                          "Exit code: 0 success, 1 no path (outputs still written; plan.status says why), 2 bad input.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file (see docs/scenario.md)")->required();
   cmd->add_option("--seed", args->seed,
@@ -111,6 +116,10 @@ Command addRunCommand(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
   cmd->add_flag("--no-figures", args->no_figures, "Skip the three PNG figures (faster for sweeps)");
+  cmd->add_flag("--no-replay", args->no_replay, "Skip replay.html (the run played in a browser, docs/replay.md)");
+  cmd->add_option("--video", args->video,
+                  "Also render the run as a video, FILE.mp4 or FILE.gif (Cairo frames encoded by ffmpeg)")
+      ->type_name("FILE");
   return {cmd, [args](const GlobalOptions&) { return runCommand(*args); }};
 }
 

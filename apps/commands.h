@@ -1,5 +1,5 @@
 #pragma once
-// Subcommands of the swarmform CLI, one file each (run, score, plan, list, bench).
+// Subcommands of the swarmform CLI, one file each (run, score, plan, list, bench, replay).
 // A registrar adds its subcommand to the app and returns what to run when it was chosen.
 #include <functional>
 #include <string>
@@ -27,6 +27,7 @@ Command addScoreCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addReplayCommand(CLI::App& app);
 
 // Loads each --plugin library into the planner registry (throws with a one-line message), and
 // installs loadScenarioPlugin as the loader of scenarios' `plugins:` lists (sim::setPluginLoader),

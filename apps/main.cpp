@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
       ->type_name("PATH.so");
 
   std::vector<Command> commands = {addRunCommand(app), addScoreCommand(app), addPlanCommand(app),
-                                   addListCommand(app), addBenchCommand(app)};
+                                   addListCommand(app), addBenchCommand(app),
+                                   addReplayCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

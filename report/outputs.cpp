@@ -12,6 +12,7 @@
 #include "core/csv.h"
 #include "formation/shape_layers.h"
 #include "report/figures.h"
+#include "report/replay.h"
 #include "sim/metric_table.h"
 
 namespace swarmform::report {
@@ -145,6 +146,7 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
   }
   writeFile(root / "path.csv", csv);
 
+  if (options.replay) writeReplay(dir, s, r);
   if (!options.figures) return;
   FigureData fig;
   fig.bounds = s.bounds;

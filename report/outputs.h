@@ -1,6 +1,7 @@
 #pragma once
 // Writes a run's files (docs/scenario.md, "Outputs"): summary.json (provenance: seed, scenario, version; the summary
-// figures), metrics.csv, trajectories.csv, path.csv, and the three figures (report/figures.h).
+// figures), metrics.csv, trajectories.csv, path.csv, the three figures (report/figures.h) and replay.html
+// (report/replay.h).
 // CSV numbers have fixed precision, so the same seed gives the same bytes; wall times appear only in
 // summary.json. metrics.csv's columns and summary.json's metric fields come from the metric tables
 // (sim/metric_table.h).
@@ -13,6 +14,7 @@ namespace swarmform::report {
 
 struct OutputOptions {
   bool figures = true;
+  bool replay = true;  // replay.html (report/replay.h)
 };
 
 // Creates `dir` (and parents). Throws std::runtime_error with a one-line message naming the file on

@@ -10,6 +10,7 @@ packages=(
   libcairo2-dev libpng-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ompl-demos python3
+  chromium chromium-driver ffmpeg fonts-dejavu-core
 )
 [ "${SWARMFORM_WITH_CLANG:-0}" = 1 ] && packages+=(clang libclang-rt-dev)
 missing=()

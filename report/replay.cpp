@@ -1,0 +1,257 @@
+#include "report/replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "formation/shape_layers.h"
+#include "sim/metric_table.h"
+
+namespace swarmform::report {
+
+using core::Vec2;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "swarmform-replay-1";
+// The run data sits between these two lines of the page (its JSON never contains "</script").
+constexpr const char* kDataOpen = "<script type=\"application/json\" class=\"swarmform-run\">";
+constexpr const char* kDataClose = "</script>";
+
+// Rounded to 1e-4 (0.1 mm, 0.1 ms): shorter text, and the bytes never depend on the last bits.
+double r4(double v) {
+  if (!std::isfinite(v)) return 0.0;
+  const double r = std::round(v * 1e4) / 1e4;
+  return r == 0.0 ? 0.0 : r;  // no "-0.0"
+}
+
+json point(Vec2 p) { return json::array({r4(p.x), r4(p.y)}); }
+
+void putInt16(std::vector<std::uint8_t>& out, std::int16_t v) {
+  const auto u = static_cast<std::uint16_t>(v);
+  out.push_back(static_cast<std::uint8_t>(u & 0xffu));
+  out.push_back(static_cast<std::uint8_t>(u >> 8));
+}
+
+std::string replace(std::string text, const std::string& marker, const std::string& with) {
+  const std::size_t at = text.find(marker);
+  if (at == std::string::npos) throw std::logic_error("replay viewer template lacks " + marker);
+  return text.replace(at, marker.size(), with);
+}
+
+}  // namespace
+
+ReplayQuant replayQuant(const core::Bounds& b) {
+  ReplayQuant q;
+  q.cx = 0.5 * (b.min_x + b.max_x);
+  q.cy = 0.5 * (b.min_y + b.max_y);
+  const double side = std::max({b.width(), b.height(), 1e-3});
+  q.step = side / 65000.0;  // the map spans +-32,500 steps; agents a little outside still fit
+  return q;
+}
+
+std::int16_t quantise(double v, double centre, double step) {
+  if (!std::isfinite(v)) return 0;
+  const double q = std::round((v - centre) / step);
+  return static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
+}
+
+std::vector<std::size_t> replayFrames(std::size_t frames, std::size_t n, std::size_t max_samples) {
+  std::vector<std::size_t> kept;
+  if (frames == 0) return kept;
+  const std::size_t per_frame = std::max<std::size_t>(n, 1);
+  const std::size_t budget = std::max<std::size_t>(max_samples, per_frame);
+  const std::size_t total = per_frame * frames;
+  const std::size_t d = (total + budget - 1) / budget;  // ceil(n * frames / max_samples) >= 1
+  for (std::size_t k = 0; k < frames; k += d) kept.push_back(k);
+  if (kept.back() != frames - 1) kept.push_back(frames - 1);
+  return kept;
+}
+
+std::string base64(const std::uint8_t* data, std::size_t size) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 3 <= size; i += 3) {
+    const std::uint32_t v = (std::uint32_t{data[i]} << 16) | (std::uint32_t{data[i + 1]} << 8) | data[i + 2];
+    for (int s : {18, 12, 6, 0}) out += kAlphabet[(v >> s) & 63u];
+  }
+  if (i < size) {
+    std::uint32_t v = std::uint32_t{data[i]} << 16;
+    if (i + 1 < size) v |= std::uint32_t{data[i + 1]} << 8;
+    out += kAlphabet[(v >> 18) & 63u];
+    out += kAlphabet[(v >> 12) & 63u];
+    out += i + 1 < size ? kAlphabet[(v >> 6) & 63u] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const ReplayOptions& options) {
+  json j;
+  j["format"] = kFormat;
+  j["name"] = s.name;
+  j["title"] = s.name + ": " + std::to_string(r.n) + " agents";
+  j["subtitle"] = "seed " + std::to_string(r.seed) + " | planner " + r.planner_id + " | controller " + r.controller +
+                  " | plan " + std::string(planners::toString(r.plan.status));
+  j["seed"] = r.seed;
+  j["n"] = r.n;
+  j["bounds"] = json::array({r4(s.bounds.min_x), r4(s.bounds.min_y), r4(s.bounds.max_x), r4(s.bounds.max_y)});
+  j["body_radius"] = r4(s.agents.body_radius);
+  j["start"] = point(s.start);
+  j["goal"] = point(s.goal);
+  json path = json::array();
+  for (Vec2 p : r.plan.path) path.push_back(point(p));
+  j["path"] = path;
+
+  json circles = json::array(), polys = json::array();
+  for (const collision::Obstacle& o : s.obstacles) {
+    for (const auto& c : o.circles) circles.push_back(json::array({r4(c.center.x), r4(c.center.y), r4(c.radius)}));
+    for (const auto& piece : o.convex_pieces) {
+      json poly = json::array();
+      for (Vec2 p : piece.vertices) poly.push_back(point(p));
+      polys.push_back(poly);
+    }
+  }
+  j["circles"] = circles;
+  j["polygons"] = polys;
+  j["point_size"] = r4(0.012 * std::max(s.bounds.width(), s.bounds.height()));
+
+  // The shape's black cells at the final formation pose, and per frame which agents have entered
+  // (their cell has delta <= 1/K at that pose, as the entering metric counts them).
+  const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+  const double h = layers.cellSide() / 2.0;
+  const Vec2 ax = core::rotate({h, 0.0}, r.final_pose.heading);
+  const Vec2 ay = core::rotate({0.0, h}, r.final_pose.heading);
+  json cells = json::array();
+  for (int row = 0; row < layers.height(); ++row) {
+    for (int col = 0; col < layers.width(); ++col) {
+      if (!layers.isBlack(col, row)) continue;
+      const Vec2 c = layers.cellCenter(r.final_pose, col, row);
+      json q = json::array();
+      for (Vec2 p : {c - ax - ay, c + ax - ay, c + ax + ay, c - ax + ay}) {
+        q.push_back(r4(p.x));
+        q.push_back(r4(p.y));
+      }
+      cells.push_back(q);
+    }
+  }
+  j["cells"] = cells;
+  j["pose"] = {r4(r.final_pose.center.x), r4(r.final_pose.center.y), r4(r.final_pose.heading)};
+  const double enter_limit = 1.0 / layers.levels() + 1e-6;
+
+  const std::size_t n = r.n;
+  const std::size_t recorded = n == 0 ? 0 : std::min(r.record_t.size(), r.record_pos.size() / n);
+  const std::vector<std::size_t> kept = replayFrames(recorded, n, options.max_samples);
+  const ReplayQuant quant = replayQuant(s.bounds);
+  j["quant"] = {{"cx", quant.cx}, {"cy", quant.cy}, {"step", quant.step}};
+  j["recorded_frames"] = recorded;
+  j["decimation"] = kept.size() >= 2 ? kept[1] - kept[0] : 1;
+  json times = json::array();
+  std::vector<std::uint8_t> pos, entered;
+  pos.reserve(kept.size() * n * 4);
+  const std::size_t bytes_per_frame = (n + 7) / 8;
+  entered.assign(kept.size() * bytes_per_frame, 0);
+  for (std::size_t f = 0; f < kept.size(); ++f) {
+    const std::size_t k = kept[f];
+    times.push_back(r4(r.record_t[k]));
+    const formation::LayerFrame frame(r.final_pose);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = r.record_pos[k * n + i];
+      putInt16(pos, quantise(p.x, quant.cx, quant.step));
+      putInt16(pos, quantise(p.y, quant.cy, quant.step));
+      const formation::CellIndex c = layers.cellOf(frame, p);
+      if (c.inside && layers.delta(c.col, c.row) <= enter_limit)
+        entered[f * bytes_per_frame + i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
+    }
+  }
+  j["t"] = times;
+  j["pos"] = base64(pos.data(), pos.size());
+  j["entered"] = base64(entered.data(), entered.size());
+  std::vector<std::uint8_t> informed(bytes_per_frame, 0);
+  for (std::size_t i = 0; i < n && i < r.informed.size(); ++i)
+    if (r.informed[i]) informed[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
+  if (r.informed.empty()) std::fill(informed.begin(), informed.end(), 0xff);  // empty: every agent knows
+  j["informed"] = base64(informed.data(), informed.size());
+
+  // The step metrics of the metrics figure, per recorded row (kept rows only when decimated).
+  json mt = json::array(), series = json::array();
+  const auto& steps = sim::stepMetrics();
+  const std::size_t d = j["decimation"].get<std::size_t>();
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < r.metrics.size(); k += d) rows.push_back(k);
+  if (!r.metrics.empty() && rows.back() != r.metrics.size() - 1) rows.push_back(r.metrics.size() - 1);
+  for (std::size_t k : rows) mt.push_back(r4(r.metrics[k].t));
+  for (const sim::StepMetricInfo& m : steps) {
+    if (m.panel == sim::Panel::kNone) continue;
+    json v = json::array();
+    for (std::size_t k : rows) v.push_back(r4(r.metrics[k].*m.value));
+    series.push_back({{"column", m.column},
+                      {"label", m.label},
+                      {"unit", m.unit},
+                      {"panel", m.panel == sim::Panel::kRates ? "rates" : "own"},
+                      {"values", v}});
+  }
+  j["metrics"] = {{"t", mt}, {"series", series}};
+  std::string text = j.dump();
+  // Never let the data close its script element early (JSON strings may hold "</"): "<\/" is the same string.
+  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) text.insert(at + 1, "\\");
+  return text;
+}
+
+std::string replayPage(const std::vector<std::string>& runs_json, const std::string& title) {
+  std::string data;
+  for (const std::string& run : runs_json) data += std::string(kDataOpen) + run + kDataClose + "\n";
+  std::string escaped;
+  for (char c : title) {
+    if (c == '<') escaped += "&lt;";
+    else if (c == '>') escaped += "&gt;";
+    else if (c == '&') escaped += "&amp;";
+    else escaped += c;
+  }
+  std::string page = replace(replayViewerHtml(), "@TITLE@", escaped);
+  page = replace(page, "@TITLE@", escaped);  // <title> and <h1>
+  page = replace(page, "@STYLE@", replayViewerCss());
+  page = replace(page, "@DATA@", data);
+  page = replace(page, "@SCRIPT@", replayViewerJs());
+  return page;
+}
+
+void writeReplay(const std::string& dir, const sim::Scenario& s, const sim::RunResult& r, const ReplayOptions& options) {
+  const std::filesystem::path path = std::filesystem::path(dir) / "replay.html";
+  const std::string page = replayPage({replayData(s, r, options)}, s.name + " replay");
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  out << page;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "' (disk full?)");
+}
+
+std::string extractReplayData(const std::string& text, const std::string& file) {
+  const std::size_t open = text.find(kDataOpen);
+  if (open == std::string::npos)
+    throw core::InputError(file, 0, "no run data found", "a replay.html written by `swarmform run`");
+  const std::size_t begin = open + std::char_traits<char>::length(kDataOpen);
+  const std::size_t end = text.find(kDataClose, begin);
+  if (end == std::string::npos) throw core::InputError(file, 0, "run data not closed by </script>");
+  if (text.find(kDataOpen, end) != std::string::npos)
+    throw core::InputError(file, 0, "holds several runs", "a replay.html of one run");
+  std::string data = text.substr(begin, end - begin);
+  json j = json::parse(data, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw core::InputError(file, 0, "run data is not a JSON object");
+  const auto format = j.find("format");
+  if (format == j.end() || !format->is_string() || format->get<std::string>() != kFormat)
+    throw core::InputError(file, 0, "run data has no \"format\": \"" + std::string(kFormat) + "\"",
+                           "a replay.html written by this version");
+  for (const char* key : {"n", "t", "pos", "bounds"})
+    if (!j.contains(key)) throw core::InputError(file, 0, std::string("run data lacks \"") + key + "\"");
+  return data;
+}
+
+}  // namespace swarmform::report

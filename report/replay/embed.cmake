@@ -1,0 +1,16 @@
+# Writes OUT: a C++ file defining the replay viewer's sources (report/replay/viewer.{html,css,js}) as
+# string constants, so the library writes replay.html without reading the source tree at run time.
+set(body "// Generated from report/replay/ by report/replay/embed.cmake; do not edit.\n#include \"report/replay.h\"\n\nnamespace swarmform::report {\n")
+foreach(pair "Html;viewer.html" "Css;viewer.css" "Js;viewer.js")
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  file(READ "${DIR}/${file}" text)
+  string(FIND "${text}" ")sfviewer\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw-string delimiter )sfviewer\"")
+  endif()
+  string(APPEND body "const std::string& replayViewer${name}() {\n  static const std::string text = R\"sfviewer(${text})sfviewer\";\n  return text;\n}\n")
+endforeach()
+string(APPEND body "}  // namespace swarmform::report\n")
+file(WRITE "${OUT}.tmp" "${body}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)

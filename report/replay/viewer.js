@@ -1,0 +1,369 @@
+// swarmform replay viewer: plays the runs embedded in this page (script.swarmform-run, format
+// "swarmform-replay-1") on canvases, in sync. No network, no library.
+(function () {
+  'use strict';
+  var errors = [];
+  window.addEventListener('error', function (e) { errors.push(String(e.message)); });
+
+  var COLORS = { agent: '#1f5fbf', entered: '#2a9d3a', informed: '#e07b00', cell: '#d8d8d8',
+    obstacle: '#000000', path: '#3070ff', start: '#1a9e1a', goal: '#d02020', trail: '31,95,191' };
+  var TRAIL_S = 2.0;          // trail length, seconds
+  var TRAIL_BUCKETS = 6;      // alpha steps of a trail
+  var MAX_TRAILS = 400;       // agents with a trail (evenly chosen) above this many
+  var DOT_AGENTS = 5000;      // above: agents drawn as squares (fast), below: discs to scale
+
+  function bytes(b64) {
+    var bin = atob(b64), u = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) u[i] = bin.charCodeAt(i);
+    return u;
+  }
+
+  function decodeRun(d) {
+    var raw = bytes(d.pos), view = new DataView(raw.buffer);
+    var xy = new Float32Array(raw.length / 2), q = d.quant;
+    for (var k = 0, m = xy.length; k < m; k += 2) {
+      xy[k] = q.cx + view.getInt16(2 * k, true) * q.step;
+      xy[k + 1] = q.cy + view.getInt16(2 * k + 2, true) * q.step;
+    }
+    d.xy = xy;
+    d.frames = d.t.length;
+    d.enteredBits = bytes(d.entered);
+    d.informedBits = bytes(d.informed);
+    d.stride = Math.ceil(d.n / 8);
+    d.trailAgents = [];
+    var every = Math.max(1, Math.ceil(d.n / MAX_TRAILS));
+    for (var i = 0; i < d.n; i += every) d.trailAgents.push(i);
+    return d;
+  }
+
+  var runs = Array.prototype.map.call(document.querySelectorAll('script.swarmform-run'), function (e) {
+    return decodeRun(JSON.parse(e.textContent));
+  });
+  if (!runs.length) throw new Error('no run data in this page');
+  var t0 = Infinity, t1 = -Infinity;
+  runs.forEach(function (r) { t0 = Math.min(t0, r.t[0]); t1 = Math.max(t1, r.t[r.frames - 1]); });
+  var state = { t: t0, playing: false, speed: 1, zoom: 1, panX: 0, panY: 0, follow: false, last: 0 };
+
+  // Where time t falls in a run: frame k with t[k] <= t < t[k+1] and the fraction towards k+1.
+  function locate(r, t) {
+    var lo = 0, hi = r.frames - 1;
+    if (t <= r.t[0]) return { k: 0, f: 0 };
+    if (t >= r.t[hi]) return { k: hi, f: 0 };
+    while (hi - lo > 1) { var mid = (lo + hi) >> 1; if (r.t[mid] <= t) lo = mid; else hi = mid; }
+    return { k: lo, f: (t - r.t[lo]) / (r.t[lo + 1] - r.t[lo]) };
+  }
+  function agentAt(r, loc, i) {
+    var a = 2 * (loc.k * r.n + i);
+    var x = r.xy[a], y = r.xy[a + 1];
+    if (loc.f > 0) { var b = a + 2 * r.n; x += (r.xy[b] - x) * loc.f; y += (r.xy[b + 1] - y) * loc.f; }
+    return [x, y];
+  }
+  function bit(bits, offset, i) { return (bits[offset + (i >> 3)] >> (i & 7)) & 1; }
+
+  // ---- layout ----
+  var views = document.getElementById('views');
+  var note = [];
+  runs.forEach(function (r) {
+    var fig = document.createElement('figure');
+    var cap = document.createElement('figcaption');
+    cap.textContent = r.title + ' \u2014 ' + r.subtitle;
+    var c = document.createElement('canvas');
+    c.className = 'map';
+    fig.appendChild(c); fig.appendChild(cap); views.appendChild(fig);
+    r.canvas = c; r.ctx = c.getContext('2d');
+    if (r.decimation > 1)
+      note.push(r.name + ': decimated in time for size, every ' + r.decimation + '-th recorded frame shown (' +
+                r.frames + ' of ' + r.recorded_frames + ' frames)');
+  });
+  document.getElementById('note').textContent = note.join('; ');
+  var b = runs[0].bounds, bw = Math.max(b[2] - b[0], 1e-3), bh = Math.max(b[3] - b[1], 1e-3);
+  function sizeCanvases() {
+    var avail = Math.max(300, (window.innerWidth || 900) - 40);
+    var w = Math.min(900, Math.floor((avail - 10 * (runs.length - 1)) / runs.length));
+    var h = Math.floor(w * bh / bw), hmax = Math.max(300, Math.floor((window.innerHeight || 800) * 0.62));
+    if (h > hmax) { h = hmax; w = Math.max(200, Math.floor(h * bw / bh)); }
+    runs.forEach(function (r) { r.canvas.width = w; r.canvas.height = h; });
+    var m = document.getElementById('metrics');
+    m.width = Math.max(600, Math.min(avail, runs.length * w + 10 * (runs.length - 1)));
+  }
+  sizeCanvases();
+
+  // World -> canvas: scale s pixels per metre, y up.
+  function transform(c) {
+    var s = Math.min((c.width - 20) / bw, (c.height - 20) / bh) * state.zoom;
+    var cx = b[0] + bw / 2 + state.panX, cy = b[1] + bh / 2 + state.panY;
+    return { s: s, ox: c.width / 2 - cx * s, oy: c.height / 2 + cy * s };
+  }
+  function px(T, x) { return T.ox + x * T.s; }
+  function py(T, y) { return T.oy - y * T.s; }
+
+  function drawRun(r) {
+    var c = r.canvas, g = r.ctx, loc = locate(r, state.t), i, p;
+    if (state.follow) {
+      var sx = 0, sy = 0;
+      for (i = 0; i < r.n; i++) { p = agentAt(r, loc, i); sx += p[0]; sy += p[1]; }
+      if (r.n && r === runs[0]) { state.panX = sx / r.n - (b[0] + bw / 2); state.panY = sy / r.n - (b[1] + bh / 2); }
+    }
+    var T = transform(c);
+    r.view = T;
+    g.setTransform(1, 0, 0, 1, 0, 0);
+    g.fillStyle = '#ffffff'; g.fillRect(0, 0, c.width, c.height);
+    g.strokeStyle = '#999'; g.lineWidth = 1;
+    g.strokeRect(px(T, b[0]), py(T, b[3]), bw * T.s, bh * T.s);
+    // shape cells at the formation pose
+    g.fillStyle = COLORS.cell;
+    g.beginPath();
+    r.cells.forEach(function (q) {
+      g.moveTo(px(T, q[0]), py(T, q[1])); g.lineTo(px(T, q[2]), py(T, q[3]));
+      g.lineTo(px(T, q[4]), py(T, q[5])); g.lineTo(px(T, q[6]), py(T, q[7])); g.closePath();
+    });
+    g.fill();
+    // obstacles
+    g.fillStyle = COLORS.obstacle;
+    r.polygons.forEach(function (poly) {
+      g.beginPath();
+      poly.forEach(function (v, j) { if (j) g.lineTo(px(T, v[0]), py(T, v[1])); else g.moveTo(px(T, v[0]), py(T, v[1])); });
+      g.closePath(); g.fill();
+    });
+    r.circles.forEach(function (o) {
+      if (o[2] > 0) { g.beginPath(); g.arc(px(T, o[0]), py(T, o[1]), o[2] * T.s, 0, 2 * Math.PI); g.fill(); }
+      else { var h = Math.max(2, r.point_size * T.s) / 2; g.fillRect(px(T, o[0]) - h, py(T, o[1]) - h, 2 * h, 2 * h); }
+    });
+    // planned path, start, goal
+    if (r.path.length) {
+      g.strokeStyle = COLORS.path; g.lineWidth = 2; g.beginPath();
+      r.path.forEach(function (v, j) { if (j) g.lineTo(px(T, v[0]), py(T, v[1])); else g.moveTo(px(T, v[0]), py(T, v[1])); });
+      g.stroke();
+    }
+    [[r.start, COLORS.start], [r.goal, COLORS.goal]].forEach(function (sg) {
+      g.fillStyle = sg[1]; g.beginPath(); g.arc(px(T, sg[0][0]), py(T, sg[0][1]), 5, 0, 2 * Math.PI); g.fill();
+    });
+    // fading trails: the last TRAIL_S seconds, older segments lighter
+    var kFirst = locate(r, state.t - TRAIL_S).k;
+    if (loc.k > kFirst) {
+      g.lineWidth = 1;
+      for (var bucket = 0; bucket < TRAIL_BUCKETS; bucket++) {
+        var kb0 = kFirst + Math.floor((loc.k - kFirst) * bucket / TRAIL_BUCKETS);
+        var kb1 = kFirst + Math.floor((loc.k - kFirst) * (bucket + 1) / TRAIL_BUCKETS);
+        if (kb1 <= kb0) continue;
+        g.strokeStyle = 'rgba(' + COLORS.trail + ',' + (0.08 + 0.5 * (bucket + 1) / TRAIL_BUCKETS).toFixed(3) + ')';
+        g.beginPath();
+        r.trailAgents.forEach(function (a) {
+          for (var k = kb0; k <= kb1; k++) {
+            var o = 2 * (k * r.n + a), X = px(T, r.xy[o]), Y = py(T, r.xy[o + 1]);
+            if (k === kb0) g.moveTo(X, Y); else g.lineTo(X, Y);
+          }
+        });
+        g.stroke();
+      }
+    }
+    // agents: to scale (at least 1.5 px), green once entered, orange ring when informed
+    var rad = Math.max(1.5, r.body_radius * T.s), eo = loc.k * r.stride;
+    r.drawn = new Float32Array(2 * r.n);
+    var groups = [[COLORS.agent, 0], [COLORS.entered, 1]];
+    groups.forEach(function (grp) {
+      g.fillStyle = grp[0]; g.beginPath();
+      for (var j = 0; j < r.n; j++) {
+        if (bit(r.enteredBits, eo, j) !== grp[1]) continue;
+        var q = agentAt(r, loc, j), X = px(T, q[0]), Y = py(T, q[1]);
+        r.drawn[2 * j] = X; r.drawn[2 * j + 1] = Y;
+        if (r.n > DOT_AGENTS) g.rect(X - rad, Y - rad, 2 * rad, 2 * rad);
+        else { g.moveTo(X + rad, Y); g.arc(X, Y, rad, 0, 2 * Math.PI); }
+      }
+      g.fill();
+    });
+    if (r.n <= DOT_AGENTS) {
+      g.strokeStyle = COLORS.informed; g.lineWidth = Math.max(1, rad / 3); g.beginPath();
+      for (var j2 = 0; j2 < r.n; j2++) {
+        if (!bit(r.informedBits, 0, j2)) continue;
+        g.moveTo(r.drawn[2 * j2] + rad, r.drawn[2 * j2 + 1]);
+        g.arc(r.drawn[2 * j2], r.drawn[2 * j2 + 1], rad, 0, 2 * Math.PI);
+      }
+      g.stroke();
+    }
+    g.fillStyle = '#222'; g.font = '14px sans-serif';
+    g.fillText('t = ' + state.t.toFixed(2) + ' s', 8, 18);
+  }
+
+  // ---- metrics plot with a cursor ----
+  var mc = document.getElementById('metrics'), mg = mc.getContext('2d');
+  var DASHES = [[], [6, 3], [2, 2], [8, 2, 2, 2]];
+  var LINE = { coverage: '#2a9d3a', entering: '#1f5fbf' };
+  function drawMetrics() {
+    var W = mc.width, H = mc.height, L = 50, R = 150, pw = W - L - R;
+    mg.setTransform(1, 0, 0, 1, 0, 0);
+    mg.fillStyle = '#fff'; mg.fillRect(0, 0, W, H);
+    var panels = [{ key: 'rates', top: 10, h: (H - 40) * 0.6 }, { key: 'own', top: 20 + (H - 40) * 0.6, h: (H - 40) * 0.4 }];
+    function X(t) { return L + (t - t0) / Math.max(t1 - t0, 1e-9) * pw; }
+    panels.forEach(function (pn) {
+      var lo = 0, hi = 1;
+      if (pn.key === 'own') {
+        hi = -Infinity; lo = Infinity;
+        runs.forEach(function (r) { r.metrics.series.forEach(function (s) {
+          if (s.panel === 'own') s.values.forEach(function (v) { hi = Math.max(hi, v); lo = Math.min(lo, v); });
+        }); });
+        if (!isFinite(hi)) { lo = 0; hi = 1; }
+        lo = Math.min(lo, 0); if (hi <= lo) hi = lo + 1;
+      }
+      mg.strokeStyle = '#999'; mg.lineWidth = 1; mg.setLineDash([]);
+      mg.strokeRect(L, pn.top, pw, pn.h);
+      mg.fillStyle = '#444'; mg.font = '11px sans-serif';
+      mg.fillText(String(+hi.toPrecision(3)), 4, pn.top + 10); mg.fillText(String(+lo.toPrecision(3)), 4, pn.top + pn.h);
+      var row = 0;
+      runs.forEach(function (r, ri) {
+        r.metrics.series.forEach(function (s) {
+          if (s.panel !== pn.key) return;
+          mg.strokeStyle = LINE[s.column] || '#7a3fb0'; mg.setLineDash(DASHES[ri % DASHES.length]); mg.lineWidth = 1.5;
+          mg.beginPath();
+          s.values.forEach(function (v, k) {
+            var x = X(r.metrics.t[k]), y = pn.top + pn.h - (v - lo) / (hi - lo) * pn.h;
+            if (k) mg.lineTo(x, y); else mg.moveTo(x, y);
+          });
+          mg.stroke();
+          mg.setLineDash([]); mg.fillStyle = mg.strokeStyle;
+          mg.fillText(s.label + (s.unit ? ' (' + s.unit + ')' : '') + (runs.length > 1 ? ' [' + (ri + 1) + ']' : ''),
+                      L + pw + 8, pn.top + 12 + 13 * row++);
+        });
+      });
+    });
+    mg.fillStyle = '#444'; mg.fillText(t0.toFixed(1) + ' s', L, H - 6); mg.fillText(t1.toFixed(1) + ' s', L + pw - 30, H - 6);
+    mg.strokeStyle = '#d02020'; mg.lineWidth = 1.5; mg.setLineDash([]);
+    mg.beginPath(); mg.moveTo(X(state.t), 4); mg.lineTo(X(state.t), H - 16); mg.stroke();
+  }
+
+  // ---- controls ----
+  var slider = document.getElementById('slider'), timeLabel = document.getElementById('time');
+  var playButton = document.getElementById('play');
+  slider.min = t0; slider.max = t1; slider.step = Math.max((t1 - t0) / 10000, 1e-4);
+  function draw() {
+    runs.forEach(drawRun);
+    drawMetrics();
+    slider.value = state.t;
+    timeLabel.textContent = 't = ' + state.t.toFixed(2) + ' s';
+    playButton.innerHTML = state.playing ? '&#10074;&#10074; pause' : '&#9654; play';
+  }
+  function setTime(t) { state.t = Math.min(t1, Math.max(t0, +t || 0)); draw(); }
+  function remember() {
+    if (history.replaceState) history.replaceState(null, '', '#t=' + state.t.toFixed(2) + (selftestWanted() ? '&selftest' : ''));
+  }
+  function tick() {
+    if (!state.playing) return;
+    var now = performance.now();
+    state.t += (now - state.last) / 1000 * state.speed;
+    state.last = now;
+    if (state.t >= t1) { state.t = t1; state.playing = false; remember(); }
+    draw();
+    if (state.playing) setTimeout(tick, 16);
+  }
+  function play(on) {
+    state.playing = on;
+    if (on) { if (state.t >= t1) state.t = t0; state.last = performance.now(); setTimeout(tick, 16); }
+    else remember();
+    draw();
+  }
+  function stepFrame(dir) {
+    var r = runs[0], loc = locate(r, state.t), k = loc.k + (dir > 0 ? 1 : (loc.f > 0 ? 0 : -1));
+    state.playing = false;
+    setTime(r.t[Math.max(0, Math.min(r.frames - 1, k))]);
+    remember();
+  }
+  function zoomBy(f) { state.zoom = Math.min(200, Math.max(0.2, state.zoom * f)); draw(); }
+  playButton.onclick = function () { play(!state.playing); };
+  document.getElementById('back').onclick = function () { stepFrame(-1); };
+  document.getElementById('fwd').onclick = function () { stepFrame(1); };
+  document.getElementById('speed').onchange = function (e) { state.speed = +e.target.value; };
+  slider.oninput = function () { state.playing = false; setTime(+slider.value); };
+  slider.onchange = remember;
+  document.getElementById('zoomin').onclick = function () { zoomBy(1.25); };
+  document.getElementById('zoomout').onclick = function () { zoomBy(0.8); };
+  document.getElementById('reset').onclick = function () { state.zoom = 1; state.panX = state.panY = 0; draw(); };
+  var followBox = document.getElementById('follow');
+  followBox.onchange = function () { state.follow = followBox.checked; draw(); };
+  document.addEventListener('keydown', function (e) {
+    if (e.target.tagName === 'INPUT' && e.target.type !== 'checkbox') return;
+    if (e.key === ' ') { play(!state.playing); e.preventDefault(); }
+    else if (e.key === 'ArrowRight') stepFrame(1);
+    else if (e.key === 'ArrowLeft') stepFrame(-1);
+    else if (e.key === '+' || e.key === '=') zoomBy(1.25);
+    else if (e.key === '-') zoomBy(0.8);
+    else if (e.key === '0') document.getElementById('reset').onclick();
+    else if (e.key === 'f') { followBox.checked = !followBox.checked; followBox.onchange(); }
+  });
+  runs.forEach(function (r) {
+    var c = r.canvas, drag = null;
+    c.addEventListener('mousedown', function (e) { drag = [e.clientX, e.clientY]; });
+    window.addEventListener('mouseup', function () { drag = null; });
+    window.addEventListener('mousemove', function (e) {
+      if (!drag || !r.view) return;
+      state.panX -= (e.clientX - drag[0]) / r.view.s; state.panY += (e.clientY - drag[1]) / r.view.s;
+      drag = [e.clientX, e.clientY]; draw();
+    });
+    c.addEventListener('wheel', function (e) { e.preventDefault(); zoomBy(e.deltaY < 0 ? 1.15 : 1 / 1.15); }, { passive: false });
+  });
+
+  // ---- the URL fragment: #t=10.5 (and &selftest) ----
+  function fragment() {
+    var out = {};
+    location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
+      var p = kv.split('='); if (p[0]) out[p[0]] = p.length > 1 ? decodeURIComponent(p[1]) : '';
+    });
+    return out;
+  }
+  function selftestWanted() { return 'selftest' in fragment(); }
+  window.addEventListener('hashchange', function () { var f = fragment(); if ('t' in f) setTime(parseFloat(f.t)); });
+  var start = fragment();
+  setTime('t' in start ? parseFloat(start.t) : t0);
+  var loadMs = performance.now();
+
+  // ---- self-test (#selftest): results as JSON in #selftest-result, read by the CI test ----
+  window.swarmformReplay = { runs: runs, state: state, setTime: setTime, play: play, draw: draw, locate: locate };
+  function pixelsOf(r) { return r.ctx.getImageData(0, 0, r.canvas.width, r.canvas.height).data; }
+  function selftest() {
+    var r = runs[0], at = "at" in start ? parseFloat(start.at) : Math.min(20, t1), out = { load_ms: loadMs, n: r.n, runs: runs.length,
+      frames: r.frames, decimation: r.decimation, t_range: [t0, t1] };
+    setTime(t0); var a = pixelsOf(r);
+    setTime(at); var c = pixelsOf(r);
+    // pixels that differ inside the box around the agents' drawn positions at both times
+    var minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    [t0, at].forEach(function (t) {
+      var loc = locate(r, t), T = transform(r.canvas);
+      for (var i = 0; i < r.n; i++) {
+        var p = agentAt(r, loc, i), X = px(T, p[0]), Y = py(T, p[1]);
+        minX = Math.min(minX, X); maxX = Math.max(maxX, X); minY = Math.min(minY, Y); maxY = Math.max(maxY, Y);
+      }
+    });
+    var W = r.canvas.width, H = r.canvas.height, diff = 0, x0 = Math.max(0, Math.floor(minX) - 3),
+      x1 = Math.min(W - 1, Math.ceil(maxX) + 3), y0 = Math.max(0, Math.floor(minY) - 3), y1 = Math.min(H - 1, Math.ceil(maxY) + 3);
+    for (var y = y0; y <= y1; y++) for (var x = x0; x <= x1; x++) {
+      var o = 4 * (y * W + x);
+      if (a[o] !== c[o] || a[o + 1] !== c[o + 1] || a[o + 2] !== c[o + 2]) diff++;
+    }
+    out.diff_pixels = diff;
+    out.agent_box = [x0, y0, x1, y1];
+    // where each of the first agents is drawn at `at`, the view transform and the colour there
+    setTime(at);
+    out.at = state.t;
+    out.view = r.view;
+    out.canvas = [W, H];
+    out.agents = [];
+    for (var i = 0; i < Math.min(r.n, 5); i++) {
+      var X = Math.round(r.drawn[2 * i]), Y = Math.round(r.drawn[2 * i + 1]), q = 4 * (Y * W + X);
+      out.agents.push({ i: i, px: r.drawn[2 * i], py: r.drawn[2 * i + 1], rgb: [c[q], c[q + 1], c[q + 2]] });
+    }
+    // play advances time
+    setTime(t0);
+    out.play_from = state.t;
+    play(true);
+    setTimeout(function () {
+      out.play_to = state.t;
+      out.playing = state.playing;
+      play(false);
+      out.errors = errors;
+      var pre = document.getElementById('selftest-result');
+      pre.textContent = JSON.stringify(out);
+      pre.hidden = false;
+      document.title = 'selftest done';
+    }, 500);
+  }
+  if (selftestWanted()) selftest();
+})();

@@ -1,0 +1,217 @@
+#include "report/video.h"
+
+#include <cairo.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "formation/shape_layers.h"
+#include "report/replay.h"
+
+namespace swarmform::report {
+
+using core::Vec2;
+
+namespace {
+
+constexpr double kTrailSeconds = 2.0;
+constexpr int kTrailBuckets = 6;
+constexpr std::size_t kMaxTrails = 400;
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+struct View {
+  double s = 1.0, ox = 0.0, oy = 0.0;
+  double x(double wx) const { return ox + wx * s; }
+  double y(double wy) const { return oy - wy * s; }
+};
+
+}  // namespace
+
+std::string findOnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (!path) return "";
+  std::string all(path);
+  std::size_t begin = 0;
+  while (begin <= all.size()) {
+    std::size_t end = all.find(':', begin);
+    if (end == std::string::npos) end = all.size();
+    const std::string dir = all.substr(begin, end - begin);
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    begin = end + 1;
+  }
+  return "";
+}
+
+void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunResult& r, int width) {
+  const bool gif = endsWith(file, ".gif");
+  if (!gif && !endsWith(file, ".mp4"))
+    throw std::runtime_error("--video '" + file + "': expected a file name ending in .mp4 or .gif");
+  const std::string ffmpeg = findOnPath("ffmpeg");
+  if (ffmpeg.empty())
+    throw std::runtime_error("--video '" + file + "': ffmpeg not found on PATH (install Debian's ffmpeg package)");
+
+  const core::Bounds& b = s.bounds;
+  const double bw = std::max(b.width(), 1e-3), bh = std::max(b.height(), 1e-3);
+  const int w = std::max(64, width / 2 * 2);
+  const int h = std::max(64, static_cast<int>(std::lround(w * bh / bw)) / 2 * 2);  // even sides for yuv420p
+  View v;
+  v.s = std::min((w - 20) / bw, (h - 20) / bh);
+  v.ox = w / 2.0 - (b.min_x + bw / 2) * v.s;
+  v.oy = h / 2.0 + (b.min_y + bh / 2) * v.s;
+
+  const std::size_t n = r.n;
+  const std::size_t recorded = n == 0 ? 0 : std::min(r.record_t.size(), r.record_pos.size() / n);
+  const std::vector<std::size_t> kept = replayFrames(recorded, n, ReplayOptions{}.max_samples);
+  if (kept.empty()) throw std::runtime_error("--video '" + file + "': the run recorded no state");
+  const double frame_dt = kept.size() >= 2 ? r.record_t[kept[1]] - r.record_t[kept[0]] : 1.0;
+  const int fps = std::clamp(static_cast<int>(std::lround(1.0 / std::max(frame_dt, 1e-6))), 1, 60);
+
+  const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+  const formation::LayerFrame pose(r.final_pose);
+  const double enter_limit = 1.0 / layers.levels() + 1e-6;
+  const double half = layers.cellSide() / 2.0;
+  const Vec2 ax = core::rotate({half, 0.0}, r.final_pose.heading), ay = core::rotate({0.0, half}, r.final_pose.heading);
+
+  std::string cmd = shellQuote(ffmpeg) + " -y -loglevel error -f rawvideo -pix_fmt bgra -s " + std::to_string(w) + "x" +
+                    std::to_string(h) + " -r " + std::to_string(fps) + " -i - ";
+  cmd += gif ? "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse' "
+             : "-c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart ";
+  cmd += shellQuote(file);
+  FILE* pipe = ::popen(cmd.c_str(), "w");
+  if (!pipe) throw std::runtime_error("--video '" + file + "': cannot start ffmpeg");
+
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(surface);
+  const std::size_t trail_every = std::max<std::size_t>(1, (n + kMaxTrails - 1) / kMaxTrails);
+  bool write_ok = true;
+  for (std::size_t f = 0; f < kept.size() && write_ok; ++f) {
+    const std::size_t k = kept[f];
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_set_line_width(cr, 1.0);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_rectangle(cr, v.x(b.min_x), v.y(b.max_y), bw * v.s, bh * v.s);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.847, 0.847, 0.847);  // shape cells
+    for (int row = 0; row < layers.height(); ++row)
+      for (int col = 0; col < layers.width(); ++col) {
+        if (!layers.isBlack(col, row)) continue;
+        const Vec2 c = layers.cellCenter(r.final_pose, col, row);
+        const Vec2 q[4] = {c - ax - ay, c + ax - ay, c + ax + ay, c - ax + ay};
+        cairo_move_to(cr, v.x(q[0].x), v.y(q[0].y));
+        for (int j = 1; j < 4; ++j) cairo_line_to(cr, v.x(q[j].x), v.y(q[j].y));
+        cairo_close_path(cr);
+      }
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);  // obstacles
+    const double point_half = std::max(2.0, 0.012 * std::max(bw, bh) * v.s) / 2;
+    for (const collision::Obstacle& o : s.obstacles) {
+      for (const auto& piece : o.convex_pieces) {
+        for (std::size_t j = 0; j < piece.vertices.size(); ++j) {
+          const Vec2 p = piece.vertices[j];
+          if (j == 0) cairo_move_to(cr, v.x(p.x), v.y(p.y));
+          else cairo_line_to(cr, v.x(p.x), v.y(p.y));
+        }
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      }
+      for (const auto& c : o.circles) {
+        if (c.radius > 0) {
+          cairo_new_sub_path(cr);
+          cairo_arc(cr, v.x(c.center.x), v.y(c.center.y), c.radius * v.s, 0, 2 * M_PI);
+        } else {
+          cairo_rectangle(cr, v.x(c.center.x) - point_half, v.y(c.center.y) - point_half, 2 * point_half, 2 * point_half);
+        }
+        cairo_fill(cr);
+      }
+    }
+    if (!r.plan.path.empty()) {  // planned path
+      cairo_set_source_rgb(cr, 0.188, 0.439, 1.0);
+      cairo_set_line_width(cr, 2.0);
+      for (std::size_t j = 0; j < r.plan.path.size(); ++j) {
+        const Vec2 p = r.plan.path[j];
+        if (j == 0) cairo_move_to(cr, v.x(p.x), v.y(p.y));
+        else cairo_line_to(cr, v.x(p.x), v.y(p.y));
+      }
+      cairo_stroke(cr);
+    }
+    // fading trails over the last kTrailSeconds
+    std::size_t first = f;
+    while (first > 0 && r.record_t[kept[first - 1]] >= r.record_t[k] - kTrailSeconds) --first;
+    cairo_set_line_width(cr, 1.0);
+    for (int bucket = 0; bucket < kTrailBuckets && f > first; ++bucket) {
+      const std::size_t f0 = first + (f - first) * bucket / kTrailBuckets;
+      const std::size_t f1 = first + (f - first) * (bucket + 1) / kTrailBuckets;
+      if (f1 <= f0) continue;
+      cairo_set_source_rgba(cr, 0.122, 0.373, 0.749, 0.08 + 0.5 * (bucket + 1) / kTrailBuckets);
+      for (std::size_t i = 0; i < n; i += trail_every) {
+        for (std::size_t g = f0; g <= f1; ++g) {
+          const Vec2 p = r.record_pos[kept[g] * n + i];
+          if (g == f0) cairo_move_to(cr, v.x(p.x), v.y(p.y));
+          else cairo_line_to(cr, v.x(p.x), v.y(p.y));
+        }
+      }
+      cairo_stroke(cr);
+    }
+    // agents to scale: green once entered, blue before; informed ones ringed orange
+    const double rad = std::max(1.5, s.agents.body_radius * v.s);
+    for (int entered = 0; entered < 2; ++entered) {
+      if (entered) cairo_set_source_rgb(cr, 0.165, 0.616, 0.227);
+      else cairo_set_source_rgb(cr, 0.122, 0.373, 0.749);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p = r.record_pos[k * n + i];
+        const formation::CellIndex c = layers.cellOf(pose, p);
+        const bool in = c.inside && layers.delta(c.col, c.row) <= enter_limit;
+        if (in != (entered == 1)) continue;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, v.x(p.x), v.y(p.y), rad, 0, 2 * M_PI);
+      }
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.878, 0.482, 0.0);
+    cairo_set_line_width(cr, std::max(1.0, rad / 3));
+    for (std::size_t i = 0; i < n && i < r.informed.size(); ++i) {
+      if (!r.informed[i]) continue;
+      const Vec2 p = r.record_pos[k * n + i];
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, v.x(p.x), v.y(p.y), rad, 0, 2 * M_PI);
+    }
+    cairo_stroke(cr);
+    char label[64];
+    std::snprintf(label, sizeof label, "%s   t = %.2f s", s.name.c_str(), r.record_t[k]);
+    cairo_set_source_rgb(cr, 0.13, 0.13, 0.13);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 16);
+    cairo_move_to(cr, 10, 22);
+    cairo_show_text(cr, label);
+    cairo_surface_flush(surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    for (int row = 0; row < h && write_ok; ++row)
+      write_ok = std::fwrite(data + static_cast<std::size_t>(row) * stride, 4, static_cast<std::size_t>(w), pipe) ==
+                 static_cast<std::size_t>(w);
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  const int status = ::pclose(pipe);
+  if (!write_ok || status != 0)
+    throw std::runtime_error("--video '" + file + "': ffmpeg failed (exit status " + std::to_string(status) + ")");
+}
+
+}  // namespace swarmform::report

@@ -1,0 +1,145 @@
+#!/usr/bin/env python3
+"""replay.html in a real browser (headless Chromium, no npm/pip packages).
+
+Runs the paper scenario, opens its replay.html with the viewer's self-test fragment
+(#t=0&selftest&at=20: the page draws t = 0 and t = 20, reads back where agents are drawn, presses play,
+and writes the results as JSON into #selftest-result), dumps the DOM and checks:
+  - no console error and no uncaught exception;
+  - the page at t = 0 and t = 20 differs where the agents are;
+  - the drawn positions of agents 0..4 at t = 20 map back to trajectories.csv's rows at t = 20
+    (within one pixel plus the int16 quantisation step), and the pixel there has the agent colour;
+  - play advances time;
+  - the page is self-contained (no http(s) reference, no external script) and under 1 MB.
+Also a two-run page (`swarmform replay DIR1 DIR2`) loads without errors, and, when --big-page is
+given, the load time of a 10,000-agent page is logged (not asserted).
+Exit 77 (CTest: skipped) when Chromium is not installed.
+"""
+import argparse
+import csv
+import html
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+def open_page(browser, page, fragment, budget_ms=8000):
+    """Loads page#fragment headless; returns (self-test JSON, stderr lines, seconds)."""
+    with tempfile.TemporaryDirectory() as profile:
+        cmd = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+               "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0",
+               "--window-size=1280,1000", "--virtual-time-budget=%d" % budget_ms, "--dump-dom",
+               "file://" + os.path.abspath(page) + "#" + fragment]
+        t = time.monotonic()
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        seconds = time.monotonic() - t
+    m = re.search(r'<pre id="selftest-result">(.*?)</pre>', proc.stdout, re.S)
+    if not m:
+        sys.exit("FAIL: no self-test result in the DOM of %s#%s (exit %d)\nstderr:\n%s" %
+                 (page, fragment, proc.returncode, proc.stderr[-3000:]))
+    return json.loads(html.unescape(m.group(1))), proc.stderr.splitlines(), seconds
+
+
+def console_errors(stderr_lines):
+    # Chromium logs page console messages as "...:INFO:CONSOLE(line)] "message", source: ..."
+    bad = []
+    for line in stderr_lines:
+        if "CONSOLE" in line and ("Uncaught" in line or "Error" in line or ":ERROR:" in line):
+            bad.append(line)
+    return bad
+
+
+def check(cond, what):
+    if not cond:
+        sys.exit("FAIL: " + what)
+    print("ok:", what)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--swarmform", required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--big-page", help="a 10,000-agent replay.html whose load time is logged")
+    args = ap.parse_args()
+    browser = chromium()
+    if not browser:
+        print("SKIPPED: chromium is not installed (scripts/install_deps.sh installs it)")
+        return 77
+    work = tempfile.mkdtemp(prefix="replay_browser_")
+    try:
+        paper = os.path.join(work, "paper")
+        scenario = os.path.join(args.source, "data", "scenarios", "paper.yaml")
+        subprocess.run([args.swarmform, "run", scenario, "--out", paper, "--no-figures", "--quiet"], check=True)
+        page = os.path.join(paper, "replay.html")
+        text = open(page, encoding="utf-8").read()
+        size = os.path.getsize(page)
+        print("paper replay.html: %d bytes" % size)
+        check(size < 1_000_000, "the paper run's replay.html is under 1 MB (%d bytes)" % size)
+        check(not re.search(r"https?://", text), "no http(s) reference in the page")
+        check(not re.search(r"<script[^>]*\bsrc=", text) and not re.search(r"<link[^>]*\bhref=", text),
+              "no external script or stylesheet")
+
+        result, stderr, seconds = open_page(browser, page, "t=0&selftest&at=20")
+        print("self-test:", json.dumps({k: v for k, v in result.items() if k != "agents"}))
+        check(result["errors"] == [], "no uncaught exception in the page: %s" % result["errors"])
+        check(console_errors(stderr) == [], "no console error: %s" % console_errors(stderr))
+        check(abs(result["at"] - 20.0) < 1e-9, "the self-test drew t = 20 (%s)" % result["at"])
+        check(result["diff_pixels"] > 100,
+              "t = 0 and t = 20 differ where the agents are (%d pixels)" % result["diff_pixels"])
+
+        rows = {}
+        with open(os.path.join(paper, "trajectories.csv")) as f:
+            for row in csv.DictReader(f):
+                if abs(float(row["t"]) - 20.0) < 1e-9:
+                    rows[int(row["agent"])] = (float(row["x"]), float(row["y"]))
+        check(len(rows) == 30, "trajectories.csv has the 30 agents at t = 20")
+        v = result["view"]
+        tol = 1.0 / v["s"] + 50.0 / 65000.0 + 1e-6  # one pixel + one quantisation step (50 m map / 65,000)
+        for a in result["agents"]:
+            x = (a["px"] - v["ox"]) / v["s"]
+            y = (v["oy"] - a["py"]) / v["s"]
+            ex, ey = rows[a["i"]]
+            check(abs(x - ex) <= tol and abs(y - ey) <= tol,
+                  "agent %d drawn at (%.3f, %.3f), trajectories.csv (%.3f, %.3f), tolerance %.3f m" %
+                  (a["i"], x, y, ex, ey, tol))
+            check(tuple(a["rgb"]) in {(31, 95, 191), (42, 157, 58)},
+                  "agent %d's pixel has an agent colour (%s)" % (a["i"], a["rgb"]))
+        check(result["play_to"] > result["play_from"] + 0.1,
+              "play advances time (%.3f -> %.3f)" % (result["play_from"], result["play_to"]))
+
+        # Two runs in sync: the paper run and a 5 s run of the same scenario with the published baseline.
+        other = os.path.join(work, "baseline")
+        subprocess.run([args.swarmform, "run", scenario, "--out", other, "--no-figures", "--quiet",
+                        "--controller", "shape_assembly", "--set", "duration=5"], check=False)
+        both = os.path.join(work, "both.html")
+        subprocess.run([args.swarmform, "replay", paper, other, "--out", both], check=True)
+        result2, stderr2, _ = open_page(browser, both, "t=0&selftest&at=4")
+        check(result2["errors"] == [] and console_errors(stderr2) == [], "the two-run page loads without errors")
+        check(result2["runs"] == 2, "the two-run page plays 2 runs")
+        check(abs(result2["t_range"][1] - 20.0) < 1e-9, "its time range is the longer run's (%s)" % result2["t_range"])
+
+        if args.big_page:
+            result3, stderr3, seconds3 = open_page(browser, args.big_page, "t=0&selftest&at=1", budget_ms=20000)
+            check(result3["errors"] == [] and console_errors(stderr3) == [], "the 10,000-agent page loads without errors")
+            print("LOG: 10,000-agent page (%d bytes, %d frames, decimation %d): script done %.0f ms after "
+                  "navigation; chromium start to DOM dump %.1f s" %
+                  (os.path.getsize(args.big_page), result3["frames"], result3["decimation"], result3["load_ms"], seconds3))
+        return 0
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
