@@ -19,7 +19,7 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kFormat = "swarmform-replay-1";
-// The run data sits between these two lines of the page (its JSON never contains "</script").
+// The run data sits between these two markers of the page (its JSON never contains '<').
 constexpr const char* kDataOpen = "<script type=\"application/json\" class=\"swarmform-run\">";
 constexpr const char* kDataClose = "</script>";
 
@@ -199,9 +199,13 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
                       {"values", v}});
   }
   j["metrics"] = {{"t", mt}, {"series", series}};
-  std::string text = j.dump();
-  // Never let the data close its script element early (JSON strings may hold "</"): "<\/" is the same string.
-  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) text.insert(at + 1, "\\");
+  // '<' only occurs inside JSON strings: written as \u003c it can never close the script element or
+  // open a comment in it ("</script>", "<!--"), and the string is the same.
+  std::string text;
+  for (char c : j.dump()) {
+    if (c == '<') text += "\\u003c";
+    else text += c;
+  }
   return text;
 }
 

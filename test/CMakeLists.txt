@@ -61,3 +61,18 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
   add_test(NAME docs.facts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_facts_test.py
            --build ${PROJECT_BINARY_DIR})
 endif()
+
+# replay.html in headless Chromium and the --video output (issue 17). The browser test also logs the
+# load time of a 10,000-agent page, written by the report suite's decimation test (fixture).
+if(TARGET swarmform AND TARGET test_report)
+  set(replay_big_page ${CMAKE_CURRENT_BINARY_DIR}/replay_big_page.html)
+  add_test(NAME report.replay_big_page COMMAND test_report --gtest_filter=ReplayData.TenThousandAgentsAreDecimatedInTime)
+  set_tests_properties(report.replay_big_page PROPERTIES ENVIRONMENT SWARMFORM_REPLAY_BIG_PAGE=${replay_big_page}
+                       FIXTURES_SETUP replay_big_page)
+  add_test(NAME report.replay_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/replay_browser_test.py
+           --swarmform $<TARGET_FILE:swarmform> --source ${PROJECT_SOURCE_DIR} --big-page ${replay_big_page})
+  set_tests_properties(report.replay_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 FIXTURES_REQUIRED replay_big_page)
+  add_test(NAME report.video COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/video_test.py
+           $<TARGET_FILE:swarmform> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report.video PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -72,8 +72,8 @@
     fig.appendChild(c); fig.appendChild(cap); views.appendChild(fig);
     r.canvas = c; r.ctx = c.getContext('2d');
     if (r.decimation > 1)
-      note.push(r.name + ': decimated in time for size, every ' + r.decimation + '-th recorded frame shown (' +
-                r.frames + ' of ' + r.recorded_frames + ' frames)');
+      note.push(r.name + ': decimated in time for size, 1 in ' + r.decimation + ' recorded frames shown (' +
+                r.frames + ' of ' + r.recorded_frames + ')');
   });
   document.getElementById('note').textContent = note.join('; ');
   var b = runs[0].bounds, bw = Math.max(b[2] - b[0], 1e-3), bh = Math.max(b[3] - b[1], 1e-3);
