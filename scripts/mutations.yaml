@@ -268,6 +268,40 @@ faults:
     find: "std::snprintf(buf, sizeof buf, \"%.9g\", v);"
     replace: "std::snprintf(buf, sizeof buf, \"%.6g\", v);"
 
+  # ---- report: replay.html data writer (issue 17) ----------------------------------------------------
+  - id: replay-quant-step
+    file: report/replay.cpp
+    find: "q.step = side / 65000.0;"
+    replace: "q.step = side / 6500.0;"
+  - id: replay-quant-truncates
+    file: report/replay.cpp
+    find: "const double q = std::round((v - centre) / step);"
+    replace: "const double q = std::trunc((v - centre) / step);"
+  - id: replay-int16-big-endian
+    file: report/replay.cpp
+    find: "  out.push_back(static_cast<std::uint8_t>(u & 0xffu));\n  out.push_back(static_cast<std::uint8_t>(u >> 8));"
+    replace: "  out.push_back(static_cast<std::uint8_t>(u >> 8));\n  out.push_back(static_cast<std::uint8_t>(u & 0xffu));"
+  - id: replay-decimation-floor
+    file: report/replay.cpp
+    find: "const std::size_t d = (total + budget - 1) / budget;"
+    replace: "const std::size_t d = std::max<std::size_t>(total / budget, 1);"
+  - id: replay-drops-last-frame
+    file: report/replay.cpp
+    find: "  if (kept.back() != frames - 1) kept.push_back(frames - 1);"
+    replace: ""
+  - id: replay-entered-limit
+    file: report/replay.cpp
+    find: "const double enter_limit = 1.0 / layers.levels() + 1e-6;"
+    replace: "const double enter_limit = 3.0 / layers.levels() + 1e-6;"
+  - id: replay-base64-no-padding
+    file: report/replay.cpp
+    find: "out += i + 1 < size ? kAlphabet[(v >> 6) & 63u] : '=';"
+    replace: "out += kAlphabet[(v >> 6) & 63u];"
+  - id: replay-data-unescaped-lt
+    file: report/replay.cpp
+    find: "if (c == '<') text += \"\\\\u003c\";"
+    replace: "if (c == '\\0') text += \"\\\\u003c\";"
+
   # ---- apps ---------------------------------------------------------------------------------------
   - id: apps-plan-exit-code
     file: apps/cmd_plan.cpp

@@ -19,11 +19,17 @@
   }
 
   function decodeRun(d) {
-    var raw = bytes(d.pos), view = new DataView(raw.buffer);
-    var xy = new Float32Array(raw.length / 2), q = d.quant;
-    for (var k = 0, m = xy.length; k < m; k += 2) {
-      xy[k] = q.cx + view.getInt16(2 * k, true) * q.step;
-      xy[k + 1] = q.cy + view.getInt16(2 * k + 2, true) * q.step;
+    var raw = bytes(d.pos), q = d.quant, k, m;
+    var xy = new Float32Array(raw.length / 2);
+    if (new Uint8Array(new Uint16Array([1]).buffer)[0] === 1) {  // little-endian: read the int16s in place
+      var s16 = new Int16Array(raw.buffer, 0, xy.length);
+      for (k = 0, m = xy.length; k < m; k += 2) { xy[k] = q.cx + s16[k] * q.step; xy[k + 1] = q.cy + s16[k + 1] * q.step; }
+    } else {
+      var view = new DataView(raw.buffer);
+      for (k = 0, m = xy.length; k < m; k += 2) {
+        xy[k] = q.cx + view.getInt16(2 * k, true) * q.step;
+        xy[k + 1] = q.cy + view.getInt16(2 * k + 2, true) * q.step;
+      }
     }
     d.xy = xy;
     d.frames = d.t.length;
@@ -318,7 +324,19 @@
   // ---- self-test (#selftest): results as JSON in #selftest-result, read by the CI test ----
   window.swarmformReplay = { runs: runs, state: state, setTime: setTime, play: play, draw: draw, locate: locate };
   function pixelsOf(r) { return r.ctx.getImageData(0, 0, r.canvas.width, r.canvas.height).data; }
+  function publish(out) {
+    out.errors = errors;
+    var pre = document.getElementById('selftest-result');
+    pre.textContent = JSON.stringify(out);
+    pre.hidden = false;
+    document.title = 'selftest done';
+  }
   function selftest() {
+    if ('loadonly' in start) {  // only how long loading took (large pages); the DOM dump without the data
+      Array.prototype.forEach.call(document.querySelectorAll('script.swarmform-run'), function (e) { e.remove(); });
+      publish({ load_ms: loadMs, n: runs[0].n, runs: runs.length, frames: runs[0].frames, decimation: runs[0].decimation });
+      return;
+    }
     var r = runs[0], at = "at" in start ? parseFloat(start.at) : Math.min(20, t1), out = { load_ms: loadMs, n: r.n, runs: runs.length,
       frames: r.frames, decimation: r.decimation, t_range: [t0, t1] };
     setTime(t0); var a = pixelsOf(r);
@@ -358,11 +376,7 @@
       out.play_to = state.t;
       out.playing = state.playing;
       play(false);
-      out.errors = errors;
-      var pre = document.getElementById('selftest-result');
-      pre.textContent = JSON.stringify(out);
-      pre.hidden = false;
-      document.title = 'selftest done';
+      publish(out);
     }, 500);
   }
   if (selftestWanted()) selftest();

@@ -131,7 +131,7 @@ def main():
         check(abs(result2["t_range"][1] - 20.0) < 1e-9, "its time range is the longer run's (%s)" % result2["t_range"])
 
         if args.big_page:
-            result3, stderr3, seconds3 = open_page(browser, args.big_page, "t=0&selftest&at=1", budget_ms=20000)
+            result3, stderr3, seconds3 = open_page(browser, args.big_page, "t=0&selftest&loadonly", budget_ms=20000)
             check(result3["errors"] == [] and console_errors(stderr3) == [], "the 10,000-agent page loads without errors")
             print("LOG: 10,000-agent page (%d bytes, %d frames, decimation %d): script done %.0f ms after "
                   "navigation; chromium start to DOM dump %.1f s" %

@@ -76,8 +76,10 @@ TEST(ReplayData, DecimatesInTimeKeepingTheLastFrame) {
   EXPECT_EQ(big[267], 800u);
   // 10 frames x 1 agent, budget 3: d = ceil(10 / 3) = 4 -> 0, 4, 8, 9.
   EXPECT_EQ(replayFrames(10, 1, 3), (std::vector<std::size_t>{0, 4, 8, 9}));
-  // 9 frames, d = 4: 0, 4, 8 (8 is the last: not repeated).
-  EXPECT_EQ(replayFrames(9, 1, 3), (std::vector<std::size_t>{0, 4, 8}));
+  // 9 frames, budget 3: d = ceil(9 / 3) = 3 -> 0, 3, 6 and the last, 8.
+  EXPECT_EQ(replayFrames(9, 1, 3), (std::vector<std::size_t>{0, 3, 6, 8}));
+  // 9 frames, budget 5: d = ceil(9 / 5) = 2 -> 0, 2, 4, 6, 8 (8 is the last: not repeated).
+  EXPECT_EQ(replayFrames(9, 1, 5), (std::vector<std::size_t>{0, 2, 4, 6, 8}));
   EXPECT_TRUE(replayFrames(0, 5, 10).empty());
 }
 
