@@ -14,6 +14,7 @@
 #include "core/json_errors.h"
 #include "benchmark/ompl_log.h"
 #include "benchmark/runs_csv.h"
+#include "benchmark/summary_html.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "report/plot.h"
@@ -335,7 +336,10 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
   writeSummaryJson((dir / "summary.json").string(), config, summary);
   writeBenchMeta((dir / "bench.json").string(), config);
   writeOmplLogs(out_dir, config, rows);
-  if (!options.plots) return;
+  if (!options.plots) {
+    writeSummaryHtml(out_dir);
+    return;
+  }
 
   const fs::path plots = dir / "plots";
   std::error_code ec;
@@ -374,6 +378,7 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
     drawBarChart((plots / (stem + "_success_rate.png")).string(),
                  s.name + ": success rate (" + s.success.describe() + ")", "success rate", labels, rates, 1.0);
   }
+  writeSummaryHtml(out_dir);
 }
 
 std::vector<RunRow> mergeBenchDirs(const std::vector<std::string>& dirs, const std::string& out_dir,
