@@ -141,11 +141,19 @@ TEST_F(ReplayRunTest, EnteredFlagsCountWhatTheEnteringMetricCounts) {
   const std::vector<std::uint8_t> entered = unbase64(j["entered"].get<std::string>());
   const std::size_t n = result.n, stride = (n + 7) / 8, frames = j["t"].size();
   ASSERT_EQ(entered.size(), frames * stride);
-  std::size_t count = 0;
-  for (std::size_t b = (frames - 1) * stride; b < frames * stride; ++b) count += std::popcount(entered[b]);
-  const double expected = result.metrics.back().entering * static_cast<double>(n);
-  EXPECT_GT(expected, 0.0) << "the test needs agents in the shape";
-  EXPECT_EQ(static_cast<double>(count), std::round(expected));
+  // The layer waits at the goal (placement goal), so the final pose is every state's pose: each frame's
+  // flags count what that state's entering rate counts, also while the swarm is still arriving.
+  ASSERT_EQ(result.summary.placement_mode, "goal");
+  ASSERT_EQ(result.metrics.size(), frames);
+  std::size_t partial = 0;
+  for (std::size_t k = 0; k < frames; ++k) {
+    std::size_t count = 0;
+    for (std::size_t b = k * stride; b < (k + 1) * stride; ++b) count += std::popcount(entered[b]);
+    const double expected = result.metrics[k].entering * static_cast<double>(n);
+    EXPECT_EQ(static_cast<double>(count), std::round(expected)) << "frame " << k;
+    if (count > 0 && count < n) ++partial;
+  }
+  EXPECT_GT(partial, 3u) << "the test needs frames with some agents in the shape and some not";
   // Informed bits: ceil(12 * 0.2) = 3 informed agents.
   const std::vector<std::uint8_t> informed = unbase64(j["informed"].get<std::string>());
   std::size_t in = 0;
