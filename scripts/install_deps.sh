@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ompl-demos python3
   libopenmpi-dev openmpi-bin
+  chromium chromium-driver ffmpeg fonts-dejavu-core
 )
 [ "${SWARMFORM_WITH_CLANG:-0}" = 1 ] && packages+=(clang libclang-rt-dev)
 missing=()
