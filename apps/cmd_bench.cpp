@@ -12,6 +12,7 @@
 #include "benchmark/sweep_tables.h"
 #include "benchmark/sweep_runner.h"
 #include "benchmark/ompl_log.h"
+#include "report/figures.h"
 
 namespace swarmform::apps {
 
@@ -27,6 +28,7 @@ struct BenchArgs {
   bool resume = false;
   bool quiet = false;
   bool no_plots = false;
+  std::vector<std::string> formats = {"png"};
   std::string seeds;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -56,6 +58,7 @@ int runMerge(const BenchArgs& a) {
   std::size_t missing = 0;
   benchmark::ReportOptions ro;
   ro.plots = !a.no_plots;
+  ro.plot_formats = a.formats;
   const auto rows = benchmark::mergeBenchDirs(a.merge_dirs, a.merge_out, missing, ro);
   std::printf("merged %zu runs from %zu folders into %s\n", rows.size(), a.merge_dirs.size(), a.merge_out.c_str());
   if (missing > 0) {
@@ -85,6 +88,7 @@ int runBench(const BenchArgs& a) {
   const benchmark::SweepResult result = benchmark::runSweep(config, options, benchmark::executePipelineRun);
   benchmark::ReportOptions ro;
   ro.plots = !a.no_plots;
+  ro.plot_formats = a.formats;
   benchmark::writeReports(config, result.rows, options.out_dir, result.rows.size(), ro);
   if (!a.quiet)
     std::fprintf(stderr, "bench: %zu runs (%zu executed, %zu resumed, %zu failed) in %.1f s\n", result.rows.size(),
@@ -114,12 +118,20 @@ Command addBenchCommand(CLI::App& app) {
   bench->add_flag("--quiet,-q", args->quiet, "No progress output");
   bench->add_option("--seeds", args->seeds, "Override the config's seeds, e.g. 1-5 or 1,3,7")->type_name("LIST");
   bench->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+  bench->add_option("--format", args->formats, "Plot formats, comma-separated: png (default), svg, pdf")
+      ->delimiter(',')
+      ->check(CLI::IsMember(report::kFigureFormats))
+      ->type_name("png,svg,pdf");
 
   args->merge = bench->add_subcommand(
       "merge", "Combine the output folders of shards (or resumed partial sweeps) into one set of tables");
   args->merge->add_option("dirs", args->merge_dirs, "Bench output folders")->required()->type_name("DIR...");
   args->merge->add_option("--out", args->merge_out, "Output folder of the merged tables")->required()->type_name("DIR");
   args->merge->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+  args->merge->add_option("--format", args->formats, "Plot formats, comma-separated: png (default), svg, pdf")
+      ->delimiter(',')
+      ->check(CLI::IsMember(report::kFigureFormats))
+      ->type_name("png,svg,pdf");
 
   Command command;
   command.subcommand = bench;

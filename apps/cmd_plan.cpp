@@ -150,7 +150,17 @@ int planMap(const PlanArgs& a) {
   req.clearance = a.clearance;
   req.time_budget_s = a.budget;
   req.seed = a.seed;
-  const PlanResult r = planner->plan(req);
+  PlanResult r = planner->plan(req);
+  // The planner names points in its own frame (y up, cell centres); say them as the user typed them
+  // (MovingAI cells: column X, row Y from the top).
+  for (const auto& [point, cell] : {std::pair{req.start, s}, std::pair{req.goal, t}}) {
+    std::ostringstream internal;
+    internal << "(" << point.x << ", " << point.y << ")";
+    const std::string typed = "(" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ")";
+    for (std::size_t at = r.message.find(internal.str()); at != std::string::npos;
+         at = r.message.find(internal.str(), at + typed.size()))
+      r.message.replace(at, internal.str().size(), typed);
+  }
   std::vector<Vec2> path;
   for (const Vec2& p : r.path) path.push_back(toMovingAiPoint(g, p));
   printResult(r, type, type, path, a.json);

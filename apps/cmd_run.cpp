@@ -28,6 +28,8 @@ struct RunArgs {
   int threads = 1;
   bool quiet = false;
   bool no_figures = false;
+  bool force = false;
+  std::vector<std::string> formats = {"png"};
 };
 
 std::string seconds(const std::optional<double>& t) {
@@ -45,14 +47,16 @@ int runCommand(const RunArgs& a) {
   if (!a.controller.empty()) overrides.push_back("controller.name=" + a.controller);
   const sim::RunSetup setup = sim::loadRunSetup(a.scenario, overrides);
   const sim::Scenario& scenario = setup.scenario;
+  const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
+  report::checkOutputFolder(dir, a.force);  // before the run: a refused folder costs nothing
   sim::RunOptions options;
   options.threads = a.threads;
   for (const std::string& w : sim::scenarioWarnings(scenario)) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const sim::RunResult result = sim::runScenario(setup, options);
   for (const std::string& w : sim::runWarnings(scenario, result)) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
   report::OutputOptions out_options;
   out_options.figures = !a.no_figures;
+  out_options.figure_formats = a.formats;
   report::writeRunOutputs(dir, scenario, result, out_options);
 
   const sim::RunSummary& s = result.summary;
@@ -77,8 +81,10 @@ int runCommand(const RunArgs& a) {
           s.min_obstacle_clearance_m, s.path_tracking_error_m);
     }
     std::printf("wall %.3f s; outputs in %s\n", s.wall_time_s, dir.c_str());
+    if (planned && !s.success) std::printf("failed: the swarm missed the scenario's success criterion (exit 1)\n");
   }
-  return planned ? 0 : 1;
+  // 1 for a failed run: no path, or the swarm missed the scenario's success criterion.
+  return planned && s.success ? 0 : 1;
 }
 
 }  // namespace
@@ -89,7 +95,9 @@ Command addRunCommand(CLI::App& app) {
       app.add_subcommand("run",
                          "Run a scenario: plan the global path, fly the swarm along it and let it form the shape.\n"
                          "Writes DIR/summary.json, metrics.csv, trajectories.csv, path.csv and three figures.\n"
-                         "Exit code: 0 success, 1 no path (outputs still written; plan.status says why), 2 bad input.");
+                         "Exit code: 0 success, 1 a failed run: no path or the success criterion missed (outputs still\n"
+                         "written; plan.status and success in summary.json say which), 2 bad input (also an --out\n"
+                         "folder that may not be overwritten).");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file (see docs/scenario.md)")->required();
   cmd->add_option("--seed", args->seed,
                   "Master seed (overrides the scenario's `seed`); every random stream derives from it")
@@ -102,7 +110,10 @@ Command addRunCommand(CLI::App& app) {
     controllers += (controllers.empty() ? "" : " or ") + t.name +
                    (t.name == formation::defaultControllerName() ? " (default)" : "");
   cmd->add_option("--controller", args->controller, "Formation controller: " + controllers);
-  cmd->add_option("--out", args->out, "Output folder (default out/<scenario name>); created if missing");
+  cmd->add_option("--out", args->out,
+                  "Output folder (default out/<scenario name>); created if missing. A folder holding an earlier "
+                  "run is overwritten only with --force; any other non-empty folder never");
+  cmd->add_flag("--force", args->force, "Overwrite the --out folder of an earlier run");
   cmd->add_option("--set", args->sets,
                   "Override a scenario key before validation, dotted path = YAML value; repeatable. "
                   "E.g. --set swarm.n=50 --set controller.gains.c1=3 --set start=[5,5]")
@@ -110,7 +121,12 @@ Command addRunCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Threads for the controller step (results are identical for any count)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
-  cmd->add_flag("--no-figures", args->no_figures, "Skip the three PNG figures (faster for sweeps)");
+  cmd->add_flag("--no-figures", args->no_figures, "Skip the three figures (faster for sweeps)");
+  cmd->add_option("--format", args->formats,
+                  "Figure formats, comma-separated: png (default), svg, pdf (e.g. --format png,svg)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(report::kFigureFormats))
+      ->type_name("png,svg,pdf");
   return {cmd, [args](const GlobalOptions&) { return runCommand(*args); }};
 }
 

@@ -69,9 +69,9 @@ std::vector<Property> runProperties(const std::vector<std::string>& scenario_enu
   }
   props.push_back({"run_status ENUM", [](const RunRow& r) { return enumIndex(kRunStatus, r.status); }});
   props.push_back({"seed INTEGER", [](const RunRow& r) { return std::to_string(r.seed); }});
-  props.push_back({"solved BOOLEAN", [](const RunRow& r) {
-                     return boolText(r.plan_status == "exact" || r.plan_status == "approximate");
-                   }});
+  // Solved: an exact or approximate plan whose path is collision-free (a path through an obstacle,
+  // e.g. the straight baseline's, has a negative clearance and is never solved).
+  props.push_back({"solved BOOLEAN", [](const RunRow& r) { return boolText(omplSolved(r)); }});
   props.push_back({"status ENUM", [](const RunRow& r) {
                      return enumIndex(kPlanStatus, r.plan_status.empty() ? "none" : r.plan_status);
                    }});
@@ -84,6 +84,27 @@ std::vector<Property> runProperties(const std::vector<std::string>& scenario_enu
 }
 
 }  // namespace
+
+bool omplSolved(const RunRow& r) {
+  const bool planned = r.plan_status == "exact" || r.plan_status == "approximate";
+  return planned && !(r.fig[kClearance] < 0.0);  // NaN / inf (no obstacles): nothing to collide with
+}
+
+std::string seedListText(const std::vector<std::uint64_t>& seeds) {
+  std::string out;
+  for (std::size_t i = 0; i < seeds.size();) {
+    std::size_t j = i;
+    while (j + 1 < seeds.size() && seeds[j + 1] == seeds[j] + 1) ++j;
+    if (!out.empty()) out += ',';
+    out += std::to_string(seeds[i]);
+    if (j > i) {
+      out += j == i + 1 ? ',' : '-';
+      out += std::to_string(seeds[j]);
+    }
+    i = j + 1;
+  }
+  return out.empty() ? std::string("0") : out;
+}
 
 std::vector<std::string> omplRunPropertyNames(const std::vector<std::string>& scenario_enum) {
   std::vector<std::string> names;
@@ -162,9 +183,12 @@ std::string omplLogText(const std::string& experiment, const BenchConfig& config
   for (const BenchScenario* s : scenarios)
     out << "scenario " << clean(s->name) << ": " << clean(s->file) << ", time limit " << formatNumber(s->time_limit_s)
         << " s, success: " << clean(s->success.describe()) << "\n";
+  out << "seeds " << seedListText(config.seeds) << ", one per run (each run's seed is its seed property)\n";
+  out << "total time: the sum of the runs' wall times (runs may have run in parallel)\n";
   out << "|>>>\n";
   out << "<<<|\n" << std::thread::hardware_concurrency() << " hardware threads\n|>>>\n";
-  out << (config.seeds.empty() ? 0 : config.seeds.front()) << " is the random seed\n";
+  // The format has one seed token; a sweep states its whole seed list there ("1-5", "1,3,7-9").
+  out << seedListText(config.seeds) << " is the random seed\n";
   out << formatNumber(config.wall_limit_s) << " seconds per run\n";
   out << "0 MB per run\n";
   out << config.seeds.size() * (scenario_property ? std::max<std::size_t>(1, scenarios.size()) : 1)

@@ -9,6 +9,7 @@
 // ompl_benchmark_statistics reads one experiment per file, so every scenario gets its own file
 // ompl/<scenario>.log, and results.log holds all runs as one experiment named after the bench, with
 // the scenario as an ENUM run property.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ void writeOmplLogs(const std::string& out_dir, const BenchConfig& config, const 
 // property (sim/metric_table.h) and the fixed ones (seed, status, ...); "scenario ENUM" last when
 // `scenario_enum` is not empty.
 std::vector<std::string> omplRunPropertyNames(const std::vector<std::string>& scenario_enum);
+
+// The log's `solved`: an exact or approximate plan with a collision-free path (path clearance >= 0;
+// no clearance, as without obstacles, counts as free).
+bool omplSolved(const RunRow& r);
+// A seed list as one token: consecutive runs joined ("1-5"), others by commas ("1,3,7-9"); "0" if empty.
+std::string seedListText(const std::vector<std::uint64_t>& seeds);
 
 // A file-name-safe version of a name ([A-Za-z0-9_.-], others -> '_').
 std::string safeFileName(const std::string& name);

@@ -365,14 +365,20 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
     }
     if (!any) continue;
     const std::string stem = safeFileName(s.name);
-    for (RunFigure f : boxed) {
-      std::string column = info[f].column;
-      const std::string name = column.substr(0, column.rfind('_'));  // drop the unit suffix
-      drawBoxPlot((plots / (stem + "_" + name + ".png")).string(), s.name + ": " + info[f].label + " per planner",
-                  info[f].label, labels, values[f]);
+    for (const std::string& format : options.plot_formats) {
+      const std::string ext = "." + format;
+      for (RunFigure f : boxed) {
+        std::string column = info[f].column;
+        const std::string name = column.substr(0, column.rfind('_'));  // drop the unit suffix
+        // Plan times span orders of magnitude (the straight line in microseconds, RRT* in tenths of a
+        // second): a log axis when they do, so the fast planners are not a flat line at 0.
+        const bool log_y = f == kPlanTime && report::wantsLogAxis(values[f]);
+        drawBoxPlot((plots / (stem + "_" + name + ext)).string(), s.name + ": " + info[f].label + " per planner",
+                    info[f].label, labels, values[f], log_y);
+      }
+      drawBarChart((plots / (stem + "_success_rate" + ext)).string(),
+                   s.name + ": success rate (" + s.success.describe() + ")", "success rate", labels, rates, 1.0);
     }
-    drawBarChart((plots / (stem + "_success_rate.png")).string(),
-                 s.name + ": success rate (" + s.success.describe() + ")", "success rate", labels, rates, 1.0);
   }
 }
 

@@ -47,8 +47,9 @@ BenchConfig readBenchMeta(const std::string& path);
 
 struct ReportOptions {
   bool plots = true;
+  std::vector<std::string> plot_formats = {"png"};  // "png", "svg", "pdf": each plot in each format
 };
-// Writes summary.{csv,md,json}, plots/*.png, results.log and bench.json into out_dir.
+// Writes summary.{csv,md,json}, plots/*.png (and .svg / .pdf per plot_formats), results.log and bench.json into out_dir.
 // `expected_runs`: the size of the full sweep (for "N of M runs present" in summary.md).
 void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, const std::string& out_dir,
                   std::size_t expected_runs, const ReportOptions& options = {});

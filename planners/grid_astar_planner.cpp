@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "collision/world.h"
+#include "core/param_spec.h"
 #include "planners/los_smoothing.h"
 
 namespace swarmform::planners {
@@ -131,12 +132,14 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) {
     return r;
   }
   if (world_mode && !space_.world->discFree(req.start, clearance)) {
-    finish(r, PlanStatus::kInvalidStart, "start " + formatPoint(req.start) + " is within the clearance of an obstacle",
+    finish(r, PlanStatus::kInvalidStart, "start " + formatPoint(req.start) + " is within the clearance " + core::messageNumber(clearance) +
+               " m of an obstacle (planner.clearance)",
            t0);
     return r;
   }
   if (world_mode && !space_.world->discFree(req.goal, clearance)) {
-    finish(r, PlanStatus::kInvalidGoal, "goal " + formatPoint(req.goal) + " is within the clearance of an obstacle",
+    finish(r, PlanStatus::kInvalidGoal, "goal " + formatPoint(req.goal) + " is within the clearance " + core::messageNumber(clearance) +
+               " m of an obstacle (planner.clearance)",
            t0);
     return r;
   }

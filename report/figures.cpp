@@ -1,6 +1,7 @@
 #include "report/figures.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -322,6 +323,22 @@ void drawTrajectoriesFigure(const FigureData& d, const std::string& png_path) {
   c.write(png_path);
 }
 
+std::optional<double> figureCrossing95(const FigureData& d, std::size_t metric) {
+  if (metric >= sim::kStepMetricCount) return std::nullopt;
+  if (d.crossings_given) return d.crossing95[metric];
+  const std::vector<double>& ys = d.series[metric];
+  const std::size_t m = std::min(d.t.size(), ys.size());
+  for (std::size_t i = 0; i < m; ++i)
+    if (ys[i] >= 0.95) return d.t[i];
+  return std::nullopt;
+}
+
+std::string rateLegendLabel(const FigureData& d, std::size_t metric) {
+  const std::optional<double> tc = figureCrossing95(d, metric);
+  return std::string(sim::stepMetrics()[metric].label) + " rate" +
+         (tc ? fmt(" (>= 0.95 at %.2f s)", *tc) : std::string(" (never >= 0.95)"));
+}
+
 void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
   PlotCanvas c(kMetricsFigureWidth, kMetricsFigureHeight);
   c.drawTitle(withTitle("Formation metrics over time", d.title), d.subtitle);
@@ -356,32 +373,21 @@ void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
     for (std::size_t i = 0; i < m; ++i) pts.push_back({d.t[i], ys[i]});
     return pts;
   };
-  auto firstIndex = [&](const std::vector<double>& ys) -> std::size_t {
-    const std::size_t m = std::min(n, ys.size());
-    for (std::size_t i = 0; i < m; ++i)
-      if (ys[i] >= 0.95) return i;
-    return n;
-  };
-  auto firstReach = [&](const std::vector<double>& ys) -> std::string {
-    const std::size_t i = firstIndex(ys);
-    return i < n ? fmt(" (>= 0.95 at %.2f s)", d.t[i]) : std::string(" (never >= 0.95)");
-  };
   // Rates alternate solid and dashed lines, so two that coincide stay distinguishable.
   std::vector<std::vector<Vec2>> rate_pts;
   for (std::size_t j = 0; j < rates.size(); ++j) rate_pts.push_back(series(d.series[rates[j]]));
   // Thin verticals where each rate first reaches 0.95 (the t_cover95 / t_enter95 of summary.json).
   for (std::size_t j = 0; j < rates.size(); ++j) {
     const Color col = paletteColor(j);
-    const std::size_t i = firstIndex(d.series[rates[j]]);
-    if (i < n)
-      c.drawPolyline(top, {{d.t[i], -0.03}, {d.t[i], 0.95}}, LineStyle{Color{col.r, col.g, col.b, 0.7}, 1.0, true});
+    if (const std::optional<double> tc = figureCrossing95(d, rates[j]))
+      c.drawPolyline(top, {{*tc, -0.03}, {*tc, 0.95}}, LineStyle{Color{col.r, col.g, col.b, 0.7}, 1.0, true});
   }
   for (std::size_t j = 0; j < rates.size(); ++j)
     c.drawPolyline(top, rate_pts[j], LineStyle{paletteColor(j), 2.6, j % 2 == 1});
   std::vector<LegendEntry> legend;
   for (std::size_t j = 0; j < rates.size(); ++j)
     if (!rate_pts[j].empty())
-      legend.push_back({.label = std::string(table[rates[j]].label) + " rate" + firstReach(d.series[rates[j]]),
+      legend.push_back({.label = rateLegendLabel(d, rates[j]),
                         .color = paletteColor(j),
                         .line_width_px = 2.6,
                         .dashed = j % 2 == 1});
@@ -430,11 +436,13 @@ void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
   c.write(png_path);
 }
 
-void drawRunFigures(const FigureData& data, const std::string& dir, bool also_svg) {
+void drawRunFigures(const FigureData& data, const std::string& dir, const std::vector<std::string>& formats) {
   const std::string base = dir.empty() ? std::string(".") : dir;
   const std::string stem = base + (base.back() == '/' ? "" : "/");
-  for (const char* ext : {".png", ".svg"}) {
-    if (std::string(ext) == ".svg" && !also_svg) break;
+  for (const std::string& format : formats) {
+    if (std::find(kFigureFormats.begin(), kFigureFormats.end(), format) == kFigureFormats.end())
+      throw std::invalid_argument("unknown figure format '" + format + "' (expected png, svg or pdf)");
+    const std::string ext = "." + format;
     drawPathFigure(data, stem + "fig_path" + ext);
     drawTrajectoriesFigure(data, stem + "fig_trajectories" + ext);
     drawMetricsFigure(data, stem + "fig_metrics" + ext);

@@ -4,6 +4,7 @@
 // PNG output, deterministic (same data, same bytes).
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ struct FigureData {
   // their length). fig_metrics draws those whose table entry names a panel.
   std::vector<double> t;
   std::array<std::vector<double>, sim::kStepMetricCount> series;
+  // When crossings_given: the first time each step metric reached 0.95 as the run measured it (every
+  // step: summary.json's t_enter95_s / t_cover95_s; nullopt = never), so the figure states the same
+  // times; otherwise the first recorded sample >= 0.95 of `series`.
+  std::array<std::optional<double>, sim::kStepMetricCount> crossing95{};
+  bool crossings_given = false;
   std::string title;     // e.g. "paper: snowflake, 30 agents"
   std::string subtitle;  // e.g. "seed 1 | planner astar8 | controller discrete_layers"
 };
@@ -54,10 +60,18 @@ void drawTrajectoriesFigure(const FigureData& data, const std::string& png_path)
 // Paper Fig. 4: the step metrics vs time, by their table panel: the rates (coverage, entering) on
 // 0..1 in the top panel, the metrics on their own scale (uniformity) in the bottom one.
 void drawMetricsFigure(const FigureData& data, const std::string& png_path);
+// When the rate `metric` (a sim::StepMetric) first reaches 0.95 in the figure: crossing95 when
+// given, else the first recorded sample; and its legend label, e.g. "entering rate (>= 0.95 at 9.61 s)"
+// (%.2f, as `swarmform run` prints t_enter95).
+std::optional<double> figureCrossing95(const FigureData& data, std::size_t metric);
+std::string rateLegendLabel(const FigureData& data, std::size_t metric);
 // Each draw* function writes an SVG instead of a PNG when png_path ends in ".svg".
-// Writes dir/fig_path.png, dir/fig_trajectories.png, dir/fig_metrics.png (dir must exist), and with
-// also_svg the same three as .svg (vector, for papers).
-void drawRunFigures(const FigureData& data, const std::string& dir, bool also_svg = false);
+// Writes dir/fig_path.EXT, dir/fig_trajectories.EXT, dir/fig_metrics.EXT (dir must exist) for each
+// format: "png", "svg" or "pdf" (vector, for papers). Throws std::invalid_argument on another format.
+void drawRunFigures(const FigureData& data, const std::string& dir,
+                    const std::vector<std::string>& formats = {"png"});
+// The figure formats `--format` accepts, in this order.
+inline const std::vector<std::string> kFigureFormats = {"png", "svg", "pdf"};
 
 // Image size of the two map figures and of the metrics figure (pixels).
 inline constexpr int kMapFigureWidth = 1200, kMapFigureHeight = 1000;

@@ -51,10 +51,73 @@ nlohmann::json summaryValue(const sim::RunFigureInfo& info, double v) {
 
 }  // namespace
 
+void checkOutputFolder(const std::string& dir, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root(dir);
+  if (!fs::exists(root, ec)) return;
+  if (!fs::is_directory(root, ec))
+    throw std::runtime_error("output folder '" + dir + "' is a file, not a folder (choose another --out)");
+  if (fs::directory_iterator(root, ec) == fs::directory_iterator()) return;  // empty
+  bool earlier_run = false;
+  std::ifstream in(root / "summary.json", std::ios::binary);
+  if (in) {
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    earlier_run = j.is_object() && j.contains("version") && j.contains("seed") && j.contains("scenario");
+  }
+  if (!earlier_run)
+    throw std::runtime_error("output folder '" + dir +
+                             "' is not empty and was not written by swarmform; refusing to overwrite it (choose "
+                             "another --out)");
+  if (!force)
+    throw std::runtime_error("output folder '" + dir +
+                             "' holds an earlier run (summary.json); pass --force to overwrite it or choose another "
+                             "--out");
+}
+
 std::string fixed6(double v) {
   std::string s;
   appendFixed(s, v, 6);
   return s;
+}
+
+FigureData runFigureData(const Scenario& s, const RunResult& r) {
+  const auto& steps = sim::stepMetrics();
+  FigureData fig;
+  fig.bounds = s.bounds;
+  fig.obstacles = s.obstacles;
+  fig.path = r.plan.path;
+  fig.start = s.start;
+  fig.goal = s.goal;
+  fig.body_radius = s.agents.body_radius;
+  fig.final_positions = r.final_positions;
+  fig.trajectories.assign(r.n, {});
+  for (std::size_t i = 0; i < r.n; ++i) {
+    fig.trajectories[i].reserve(r.record_t.size());
+    for (std::size_t k = 0; k < r.record_t.size(); ++k) fig.trajectories[i].push_back(r.record_pos[k * r.n + i]);
+  }
+  const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
+  const double h = layers.cellSide() / 2.0;
+  for (int row = 0; row < layers.height(); ++row) {
+    for (int col = 0; col < layers.width(); ++col) {
+      if (!layers.isBlack(col, row)) continue;
+      const Vec2 c = layers.cellCenter(r.final_pose, col, row);
+      const Vec2 ax = core::rotate({h, 0.0}, r.final_pose.heading);
+      const Vec2 ay = core::rotate({0.0, h}, r.final_pose.heading);
+      fig.shape_cells.push_back({c - ax - ay, c + ax - ay, c + ax + ay, c - ax + ay});
+    }
+  }
+  for (const MetricsRow& row : r.metrics) {
+    fig.t.push_back(row.t);
+    for (std::size_t k = 0; k < sim::kStepMetricCount; ++k) fig.series[k].push_back(row.*steps[k].value);
+  }
+  fig.title = s.name + ": " + std::to_string(r.n) + " agents";
+  fig.crossings_given = true;
+  fig.crossing95[sim::kStepEntering] = r.summary.t_enter95_s;
+  fig.crossing95[sim::kStepCoverage] = r.summary.t_cover95_s;
+  fig.subtitle = "seed " + std::to_string(r.seed) + " | planner " + r.planner_id + " | controller " + r.controller +
+                 " | plan " + std::string(planners::toString(r.plan.status));
+  return fig;
 }
 
 std::string summaryJson(const Scenario& s, const RunResult& r) {
@@ -146,38 +209,7 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
   writeFile(root / "path.csv", csv);
 
   if (!options.figures) return;
-  FigureData fig;
-  fig.bounds = s.bounds;
-  fig.obstacles = s.obstacles;
-  fig.path = r.plan.path;
-  fig.start = s.start;
-  fig.goal = s.goal;
-  fig.body_radius = s.agents.body_radius;
-  fig.final_positions = r.final_positions;
-  fig.trajectories.assign(r.n, {});
-  for (std::size_t i = 0; i < r.n; ++i) {
-    fig.trajectories[i].reserve(r.record_t.size());
-    for (std::size_t k = 0; k < r.record_t.size(); ++k) fig.trajectories[i].push_back(r.record_pos[k * r.n + i]);
-  }
-  const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
-  const double h = layers.cellSide() / 2.0;
-  for (int row = 0; row < layers.height(); ++row) {
-    for (int col = 0; col < layers.width(); ++col) {
-      if (!layers.isBlack(col, row)) continue;
-      const Vec2 c = layers.cellCenter(r.final_pose, col, row);
-      const Vec2 ax = core::rotate({h, 0.0}, r.final_pose.heading);
-      const Vec2 ay = core::rotate({0.0, h}, r.final_pose.heading);
-      fig.shape_cells.push_back({c - ax - ay, c + ax - ay, c + ax + ay, c - ax + ay});
-    }
-  }
-  for (const MetricsRow& row : r.metrics) {
-    fig.t.push_back(row.t);
-    for (std::size_t k = 0; k < sim::kStepMetricCount; ++k) fig.series[k].push_back(row.*steps[k].value);
-  }
-  fig.title = s.name + ": " + std::to_string(r.n) + " agents";
-  fig.subtitle = "seed " + std::to_string(r.seed) + " | planner " + r.planner_id + " | controller " + r.controller +
-                 " | plan " + std::string(planners::toString(r.plan.status));
-  drawRunFigures(fig, dir);
+  drawRunFigures(runFigureData(s, r), dir, options.figure_formats);
 }
 
 }  // namespace swarmform::report

@@ -5,7 +5,9 @@
 // summary.json. metrics.csv's columns and summary.json's metric fields come from the metric tables
 // (sim/metric_table.h).
 #include <string>
+#include <vector>
 
+#include "report/figures.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 
@@ -13,12 +15,23 @@ namespace swarmform::report {
 
 struct OutputOptions {
   bool figures = true;
+  std::vector<std::string> figure_formats = {"png"};  // "png", "svg", "pdf" (report/figures.h)
 };
 
 // Creates `dir` (and parents). Throws std::runtime_error with a one-line message naming the file on
 // an I/O failure.
 void writeRunOutputs(const std::string& dir, const sim::Scenario& scenario, const sim::RunResult& result,
                      const OutputOptions& options = {});
+
+// Whether `dir` may receive a run's files: a missing or empty folder may; a folder holding an
+// earlier run (a summary.json that swarmform wrote: an object with "version", "seed" and "scenario")
+// only with `force`; any other non-empty folder (or a file of that name) never. Throws
+// std::runtime_error with a one-line message saying which and what to do.
+void checkOutputFolder(const std::string& dir, bool force);
+
+// The data of the run's three figures; the metrics figure's 0.95 crossings are summary.json's
+// t_enter95_s / t_cover95_s (measured every step), not the first recorded row above 0.95.
+FigureData runFigureData(const sim::Scenario& scenario, const sim::RunResult& result);
 
 // The summary.json document as text (also used by tests and the CLI).
 std::string summaryJson(const sim::Scenario& scenario, const sim::RunResult& result);

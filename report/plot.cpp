@@ -1,5 +1,6 @@
 #include "report/plot.h"
 
+#include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -169,6 +170,24 @@ Ticks niceTicks(double lo, double hi, int target) {
     t.values.push_back(v);
   }
   return t;
+}
+
+Ticks decadeTicks(double lo, double hi) {
+  Ticks t;
+  t.step = 1.0;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return t;
+  if (lo > hi) std::swap(lo, hi);
+  const double k0 = std::ceil(lo - 1e-9), k1 = std::floor(hi + 1e-9);
+  for (double k = k0; k <= k1 && t.values.size() < 400; k += 1.0) t.values.push_back(k);
+  if (t.values.empty()) t.values.push_back(std::round((lo + hi) / 2.0));
+  return t;
+}
+
+std::string decadeLabel(int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::pow(10.0, k));
+  if (k < -3 || k > 3) std::snprintf(buf, sizeof buf, "1e%+03d", k);
+  return buf;
 }
 
 void niceRange(double& lo, double& hi, int target) {
@@ -467,7 +486,9 @@ void PlotCanvas::drawAxes(const Axes& ax, const AxisOptions& opt) {
   cairo_t* cr = impl_->cr;
   const PixelRect& a = ax.area();
   const Ticks xt = opt.x_ticks > 0 ? niceTicks(ax.x0(), ax.x1(), opt.x_ticks) : Ticks{};
-  const Ticks yt = opt.y_ticks > 0 ? niceTicks(ax.y0(), ax.y1(), opt.y_ticks) : Ticks{};
+  const Ticks yt = opt.y_ticks <= 0 ? Ticks{}
+                   : opt.log_y    ? decadeTicks(ax.y0(), ax.y1())
+                                  : niceTicks(ax.y0(), ax.y1(), opt.y_ticks);
   const double font = 17.0, tick_len = 6.0;
 
   cairo_save(cr);
@@ -517,7 +538,7 @@ void PlotCanvas::drawAxes(const Axes& ax, const AxisOptions& opt) {
   }
   double max_w = 0.0;
   for (double v : yt.values) {
-    const std::string s = formatTick(v, yt.step);
+    const std::string s = opt.log_y ? decadeLabel(static_cast<int>(v)) : formatTick(v, yt.step);
     max_w = std::max(max_w, textWidth(s, font));
     drawText(a.x - tick_len - 5.0, ax.toPixelY(v), s, font, colors::kBlack, TextAlign::kRight);
   }
@@ -885,12 +906,33 @@ void PlotCanvas::writeSvg(const std::string& path) {
   renumberSvgSurfaceIds(path);
 }
 
+void PlotCanvas::writePdf(const std::string& path) {
+  cairo_surface_flush(impl_->surface);
+  if (FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fclose(f);
+  } else {
+    throw std::runtime_error("cannot write PDF '" + path + "': " + std::strerror(errno));
+  }
+  cairo_surface_t* pdf = cairo_pdf_surface_create(path.c_str(), impl_->w, impl_->h);
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "swarmform");
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  replay(impl_->surface, pdf);
+  cairo_surface_finish(pdf);
+  const cairo_status_t st = cairo_surface_status(pdf);
+  cairo_surface_destroy(pdf);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("cannot write PDF '" + path + "': " + cairo_status_to_string(st));
+  }
+}
+
 void PlotCanvas::write(const std::string& path) {
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext == "svg") {
     writeSvg(path);
+  } else if (ext == "pdf") {
+    writePdf(path);
   } else {
     writePng(path);
   }
@@ -1005,7 +1047,18 @@ void drawCategoryLabels(PlotCanvas& c, const Axes& ax, const CategoryLayout& L, 
 }  // namespace
 
 void drawBoxPlot(const std::string& png, const std::string& title, const std::string& y_label,
-                 const std::vector<std::string>& group_labels, const std::vector<std::vector<double>>& values) {
+                 const std::vector<std::string>& group_labels, const std::vector<std::vector<double>>& raw_values,
+                 bool log_y) {
+  // On a log axis the boxes are drawn in log10 units (the axis labels the decades with the values).
+  std::vector<std::vector<double>> logged;
+  if (log_y) {
+    for (const auto& group : raw_values) {
+      logged.emplace_back();
+      for (double v : group)
+        if (std::isfinite(v) && v > 0.0) logged.back().push_back(std::log10(v));
+    }
+  }
+  const std::vector<std::vector<double>>& values = log_y ? logged : raw_values;
   if (group_labels.size() != values.size()) {
     throw std::invalid_argument("drawBoxPlot: " + std::to_string(group_labels.size()) + " labels for " +
                                 std::to_string(values.size()) + " groups (expected one label per group)");
@@ -1036,8 +1089,14 @@ void drawBoxPlot(const std::string& png, const std::string& title, const std::st
     lo -= pad;
     hi += pad;
   }
-  niceRange(lo, hi, 7);
-  if (non_negative && lo < 0.0) lo = 0.0;  // times, lengths, rates: no negative axis for padding's sake
+  if (log_y) {  // whole decades, at least one
+    lo = std::floor(lo + 1e-9);
+    hi = std::ceil(hi - 1e-9);
+    if (hi <= lo) hi = lo + 1.0;
+  } else {
+    niceRange(lo, hi, 7);
+    if (non_negative && lo < 0.0) lo = 0.0;  // times, lengths, rates: no negative axis for padding's sake
+  }
   const CategoryLayout layout = categoryLayout(c, W, H, 100.0, group_labels);
   const Axes ax(layout.area, 0.5, static_cast<double>(n) + 0.5, lo, hi);
   c.drawTitle(title);
@@ -1045,6 +1104,8 @@ void drawBoxPlot(const std::string& png, const std::string& title, const std::st
   opt.y_label = y_label;
   opt.x_ticks = 0;  // the category labels replace the x ticks
   opt.y_ticks = 7;
+  opt.log_y = log_y;
+  if (log_y) opt.y_label += " (log scale)";
   c.drawAxes(ax, opt);
   std::vector<std::string> sub;
   const double half = std::min(0.3, 0.3 * 8.0 / static_cast<double>(n) + 0.1);
@@ -1066,6 +1127,18 @@ void drawBoxPlot(const std::string& png, const std::string& title, const std::st
   }
   drawCategoryLabels(c, ax, layout, sub);
   c.write(png);
+}
+
+bool wantsLogAxis(const std::vector<std::vector<double>>& values) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const auto& group : values)
+    for (double v : group) {
+      if (!std::isfinite(v)) continue;
+      if (v <= 0.0) return false;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  return std::isfinite(lo) && hi >= 100.0 * lo;
 }
 
 void drawBarChart(const std::string& png, const std::string& title, const std::string& y_label,

@@ -124,7 +124,15 @@ struct AxisOptions {
   bool grid = true;              // light grid lines at the ticks
   bool frame = true;             // box around the plot area
   Color y_label_color = colors::kBlack;
+  // Log y axis: the axes' y values are log10 of the data; ticks at every decade in range, labelled
+  // with the data value (decadeLabel), e.g. 1e-06 .. 0.1 for plan times from 1 us to 0.1 s.
+  bool log_y = false;
 };
+
+// The decades (integers k, for 10^k) within [lo, hi] of a log10 axis (step 1), at least one.
+Ticks decadeTicks(double lo, double hi);
+// 10^k as a tick label: "0.001" .. "1000" for |k| <= 3, else "1e-06", "1e+04" (printf %g).
+std::string decadeLabel(int k);
 
 // A white canvas, anti-aliased drawing, written as PNG or SVG; text uses Cairo's toy API
 // ("sans-serif", unhinted so the layout is the same in both formats).
@@ -181,7 +189,9 @@ class PlotCanvas {
   void writePng(const std::string& path);
   // The same drawing as a scalable SVG (text as glyph outlines; 1 unit = 1 px).
   void writeSvg(const std::string& path);
-  // SVG when the path ends in ".svg" (any case), PNG otherwise.
+  // The same drawing as a PDF (vector; no creation date, so the same drawing gives the same bytes).
+  void writePdf(const std::string& path);
+  // SVG or PDF when the path ends in ".svg" / ".pdf" (any case), PNG otherwise.
   void write(const std::string& path);
 
  private:
@@ -199,13 +209,19 @@ struct RgbImage {
 RgbImage readPng(const std::string& path);
 
 // ---- Ready-made charts for the benchmark ---------------------------------------------------------------
-// Both charts write SVG instead of PNG when `png` ends in ".svg".
+// Both charts write SVG / PDF instead of PNG when `png` ends in ".svg" / ".pdf".
 // One box per group (median line, IQR box, 1.5 IQR whiskers, outliers as open circles, n under the
 // label). Groups with no finite value are drawn as "n/a". Writes a 1200x800 PNG. Throws
 // std::invalid_argument if labels and values differ in length, std::runtime_error if the file cannot
 // be written.
+// With log_y the y axis is logarithmic (decade ticks): non-positive values cannot be drawn and are
+// left out (n counts the drawn ones).
 void drawBoxPlot(const std::string& png, const std::string& title, const std::string& y_label,
-                 const std::vector<std::string>& group_labels, const std::vector<std::vector<double>>& values);
+                 const std::vector<std::string>& group_labels, const std::vector<std::vector<double>>& values,
+                 bool log_y = false);
+// Whether a box plot of `values` should use a log axis: every finite value positive and the largest at
+// least 100 times the smallest (plan times from microseconds to tenths of a second).
+bool wantsLogAxis(const std::vector<std::vector<double>>& values);
 // One bar per label with its value printed above it; y axis from 0 to y_max (y_max <= 0: automatic).
 void drawBarChart(const std::string& png, const std::string& title, const std::string& y_label,
                   const std::vector<std::string>& labels, const std::vector<double>& values, double y_max);

@@ -275,12 +275,74 @@ faults:
     replace: "  printResult(r, s.planner.id, s.planner.type, r.path, a.json);\n  return 0;"
   - id: apps-run-exit-code
     file: apps/cmd_run.cpp
-    find: "  return planned ? 0 : 1;\n}"
+    find: "  return planned && s.success ? 0 : 1;\n}"
     replace: "  return 0;\n}"
   - id: apps-run-prints-agent-collisions
     file: apps/cmd_run.cpp
     find: "seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,"
     replace: "seconds(s.t_cover95_s).c_str(), s.agent_collisions, s.min_separation_m,"
+
+  # ---- issue 13 (docs13): exit codes, the --out guard, the OMPL log, figures, messages ------------
+  - id: apps-run-exit-ignores-success
+    file: apps/cmd_run.cpp
+    find: "  return planned && s.success ? 0 : 1;\n}"
+    replace: "  return planned ? 0 : 1;\n}"
+  - id: report-out-guard-overwrites-earlier-run
+    file: report/outputs.cpp
+    find: "  if (!force)\n    throw"
+    replace: "  if (false)\n    throw"
+  - id: report-out-guard-accepts-foreign-folder
+    file: report/outputs.cpp
+    find: "  if (!earlier_run)\n    throw"
+    replace: "  if (false)\n    throw"
+  - id: report-out-guard-any-summary-is-a-run
+    file: report/outputs.cpp
+    find: "j.is_object() && j.contains(\"version\") && j.contains(\"seed\") && j.contains(\"scenario\")"
+    replace: "j.is_object()"
+  - id: bench-ompl-solved-through-walls
+    file: benchmark/ompl_log.cpp
+    find: "return planned && !(r.fig[kClearance] < 0.0);"
+    replace: "return planned;"
+  - id: bench-ompl-header-first-seed-only
+    file: benchmark/ompl_log.cpp
+    find: "out << seedListText(config.seeds) << \" is the random seed\\n\";"
+    replace: "out << config.seeds.front() << \" is the random seed\\n\";"
+  - id: bench-ompl-seed-list-no-ranges
+    file: benchmark/ompl_log.cpp
+    find: "while (j + 1 < seeds.size() && seeds[j + 1] == seeds[j] + 1) ++j;"
+    replace: ""
+  - id: report-metrics-legend-from-recorded-rows
+    file: report/figures.cpp
+    find: "  if (d.crossings_given) return d.crossing95[metric];"
+    replace: ""
+  - id: report-run-figure-ignores-summary-crossings
+    file: report/outputs.cpp
+    find: "  fig.crossings_given = true;"
+    replace: ""
+  - id: report-log-axis-threshold-too-high
+    file: report/plot.cpp
+    find: "return std::isfinite(lo) && hi >= 100.0 * lo;"
+    replace: "return std::isfinite(lo) && hi >= 1e9 * lo;"
+  - id: report-box-plot-log-ignored
+    file: report/plot.cpp
+    find: "  const std::vector<std::vector<double>>& values = log_y ? logged : raw_values;"
+    replace: "  const std::vector<std::vector<double>>& values = raw_values;"
+  - id: sim-obstacle-name-not-used
+    file: sim/scenario.cpp
+    find: "      if (name.IsDefined() && name.IsScalar() && !name.Scalar().empty())"
+    replace: "      if (false)"
+  - id: planners-ompl-clearance-not-named
+    file: planners/ompl/ompl_planners.cpp
+    find: "\" is not clear of obstacles at the clearance \" +\n                                   core::messageNumber(request.clearance) + \" m (planner.clearance)\";"
+    replace: "\" is not clear of obstacles at the clearance\";"
+  - id: apps-plan-map-message-internal-frame
+    file: apps/cmd_plan.cpp
+    find: "      r.message.replace(at, internal.str().size(), typed);"
+    replace: "      break;"
+  - id: sim-planner-hint-missing
+    file: sim/scenario.cpp
+    find: "  if (reg.find(\"ompl_\" + id)) problem +="
+    replace: "  if (false) problem +="
 
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer

@@ -7,5 +7,5 @@ cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh
 out=${OUT:-out/paper}
-build/apps/swarmform run data/scenarios/paper.yaml --out "$out"
+build/apps/swarmform run data/scenarios/paper.yaml --out "$out" --force  # a rerun replaces the earlier run
 echo "outputs written to $out/"

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -423,6 +424,8 @@ bool plannerIdProblem(const Scenario& s, const std::string& id, std::string& pro
   if (reg.find(id)) return true;
   for (const std::string& t : reg.typeIds()) valid.push_back(t);
   problem = "unknown planner '" + id + "'";
+  // The short name of an OMPL type (as some scenarios name their instances): say which type it is.
+  if (reg.find("ompl_" + id)) problem += "; did you mean 'ompl_" + id + "'?";
   expected = "one of: " + core::joined(valid, ", ");
   return false;
 }
@@ -600,11 +603,13 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
 
   // obstacles (each entry through the geometry registry)
   const YAML::Node obs = root["obstacles"];
+  std::vector<std::size_t> named;  // obstacles labelled by their entry's name:
   if (obs.IsDefined() && !obs.IsNull()) {
     if (!obs.IsSequence()) r.fail(obs, "obstacles", "obstacles is not a list", "a list of {type: ..., ...} entries");
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const std::string label = "obstacles[" + std::to_string(i) + "]";
       if (!obs[i].IsMap()) r.fail(obs[i], label, label + " is not a mapping", "{type: point, position: [x, y]}");
+      const std::size_t first = s.obstacles.size();
       try {
         collision::buildObstacles(obs[i], collision::GeometrySource{r.file(), s.base_dir, label}, s.obstacles);
       } catch (const InputError&) {
@@ -612,6 +617,15 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
       } catch (const std::exception& e) {
         r.fail(obs[i], label, label + ": " + e.what());
       }
+      // The entry's `name:` labels its obstacles (figures, errors) in place of the key path: "door",
+      // "door#1" for the pieces of one entry.
+      const YAML::Node name = obs[i]["name"];
+      if (name.IsDefined() && name.IsScalar() && !name.Scalar().empty())
+        for (std::size_t k = first; k < s.obstacles.size(); ++k) {
+          std::string& n = s.obstacles[k].name;
+          n = n.rfind(label, 0) == 0 ? name.Scalar() + n.substr(label.size()) : name.Scalar();
+          named.push_back(k);
+        }
     }
   }
   auto world_ptr = std::make_shared<collision::ObstacleWorld>();
@@ -630,7 +644,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     if (!world.empty()) {
       const collision::NearestPoint np = world.nearest(p);
       if (np.distance <= s.agents.body_radius) {
-        const std::string name = np.obstacle < s.obstacles.size() ? s.obstacles[np.obstacle].name : "an obstacle";
+        std::string name = np.obstacle < s.obstacles.size() ? s.obstacles[np.obstacle].name : "an obstacle";
+        if (std::find(named.begin(), named.end(), np.obstacle) != named.end()) name = "'" + name + "'";
         r.fail(root[key], key,
                where + " is inside obstacle " + name + " (distance " + core::messageNumber(np.distance) + " m)",
                "a point farther than body_radius " + core::messageNumber(s.agents.body_radius) + " m from every obstacle");

@@ -10,14 +10,14 @@ wall_limit_s: 60
 planners:
   straight: {type: straight}                      # no global planner: the straight segment (baseline)
   astar: {type: grid_astar, resolution: 0.5}      # the paper's planner
-  rrtstar: {type: ompl_rrtstar, time_budget_s: 1.0}
-  informed_rrtstar: {type: ompl_informed_rrtstar, time_budget_s: 1.0}
-  rrtconnect: {type: ompl_rrtconnect, time_budget_s: 1.0}
-  prm: {type: ompl_prm, time_budget_s: 1.0}
-  prmstar: {type: ompl_prmstar, time_budget_s: 1.0}
-  lazyprmstar: {type: ompl_lazyprmstar, time_budget_s: 1.0}
-  bitstar: {type: ompl_bitstar, time_budget_s: 1.0}
-  fmt: {type: ompl_fmt, time_budget_s: 1.0}
+  ompl_rrtstar: {type: ompl_rrtstar, time_budget_s: 1.0}
+  ompl_informed_rrtstar: {type: ompl_informed_rrtstar, time_budget_s: 1.0}
+  ompl_rrtconnect: {type: ompl_rrtconnect, time_budget_s: 1.0}
+  ompl_prm: {type: ompl_prm, time_budget_s: 1.0}
+  ompl_prmstar: {type: ompl_prmstar, time_budget_s: 1.0}
+  ompl_lazyprmstar: {type: ompl_lazyprmstar, time_budget_s: 1.0}
+  ompl_bitstar: {type: ompl_bitstar, time_budget_s: 1.0}
+  ompl_fmt: {type: ompl_fmt, time_budget_s: 1.0}
 scenarios:
   - file: ../scenarios/paper.yaml      # the paper's experiment (30 agents, 10 point obstacles)
     name: paper

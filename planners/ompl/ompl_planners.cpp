@@ -37,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/param_spec.h"
 #include "core/rng.h"
 #include "planners/ompl/ompl_planners.h"
 #include "planners/ompl/state_space_bridge.h"
@@ -111,14 +112,15 @@ PlanResult OmplPlanner::plan(const PlanRequest& request) {
   model.clearance = request.clearance;
   if (!std::isfinite(request.clearance) || request.clearance < 0.0)
     return finish(PlanStatus::kInvalidStart, "clearance must be finite and >= 0");
+  // The clearance is named, so the message says what to change (planner.clearance).
+  const std::string at_clearance = " is not clear of obstacles at the clearance " +
+                                   core::messageNumber(request.clearance) + " m (planner.clearance)";
   if (!model.pointFree(request.start))
-    return finish(PlanStatus::kInvalidStart, model.bounds.contains(request.start)
-                                                 ? "start is not clear of obstacles at the clearance"
-                                                 : "start is outside the map bounds");
+    return finish(PlanStatus::kInvalidStart, model.bounds.contains(request.start) ? "start" + at_clearance
+                                                                                  : "start is outside the map bounds");
   if (!model.pointFree(request.goal))
-    return finish(PlanStatus::kInvalidGoal, model.bounds.contains(request.goal)
-                                                ? "goal is not clear of obstacles at the clearance"
-                                                : "goal is outside the map bounds");
+    return finish(PlanStatus::kInvalidGoal, model.bounds.contains(request.goal) ? "goal" + at_clearance
+                                                                                : "goal is outside the map bounds");
   if (request.cancel != nullptr && request.cancel->load()) return finish(PlanStatus::kCancelled, "cancelled");
   if (request.start == request.goal) {
     result.path = {request.start, request.goal};

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -131,16 +132,77 @@ namespace {
 TEST(CliDocs, FormationStickingOutOfTheMapIsWarned) {
   const std::string scenario = "'" + kSource + "/data/scenarios/paper.yaml'";
   const fs::path dir = swarmform::test::tempDir("cli_docs_outside");
-  const CliResult edge = run("run " + scenario + " --set goal=[48,45] --set duration=0.5 --no-figures --quiet --out '" +
+  // A 0.5 s run cannot meet the paper's criterion (exit 1); one it meets keeps the exit code at 0.
+  const std::string met = " --set success.entering=0 --set success.coverage=0";
+  fs::remove_all(dir / "edge");
+  fs::remove_all(dir / "inside");
+  const CliResult edge = run("run " + scenario + met +
+                             " --set goal=[48,45] --set duration=0.5 --no-figures --quiet --out '" +
                              (dir / "edge").string() + "'");
   EXPECT_EQ(edge.code, 0) << edge.err;
   EXPECT_NE(edge.err.find("warning: the formation placed at the goal (48, 45) sticks out of the map by up to"),
             std::string::npos)
       << edge.err;
-  const CliResult inside = run("run " + scenario + " --set duration=0.5 --no-figures --quiet --out '" +
+  const CliResult inside = run("run " + scenario + met + " --set duration=0.5 --no-figures --quiet --out '" +
                                (dir / "inside").string() + "'");
   EXPECT_EQ(inside.code, 0) << inside.err;
   EXPECT_EQ(inside.err.find("sticks out"), std::string::npos) << inside.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Item 1: the bench configs name every planner as `--planner` takes it: the type id (as `list
+// planners` prints it), or `astar`, the grid A* instance every scenario declares.
+TEST(CliDocs, BenchPlannerNamesAreWhatPlannerTakes) {
+  const CliResult list = run("list planners");
+  ASSERT_EQ(list.code, 0) << list.err;
+  const bool ompl = list.out.find("ompl_rrtstar") != std::string::npos;
+  for (const char* config : {"/data/bench/default.yaml", "/data/bench/paper_planners.yaml"}) {
+    std::ifstream in(kSource + config);
+    std::string line;
+    std::size_t n = 0;
+    bool in_planners = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("planners:", 0) == 0) in_planners = true;
+      else if (!line.empty() && line[0] != ' ' && line[0] != '#') in_planners = false;
+      const std::size_t colon = line.find(": {type: ");
+      if (!in_planners || colon == std::string::npos) continue;
+      const std::string id = line.substr(2, colon - 2);
+      const std::string type = line.substr(colon + 9, line.find_first_of(",}", colon + 9) - colon - 9);
+      ++n;
+      if (id == "astar") {
+        EXPECT_EQ(type, "grid_astar") << config;
+      } else {
+        EXPECT_EQ(id, type) << config;
+        EXPECT_NE(list.out.find(type), std::string::npos) << type;
+      }
+      if (type.rfind("ompl_", 0) == 0 && !ompl) continue;
+      const CliResult plan = run("plan '" + kSource + "/data/bench/scenarios/u_trap.yaml' --planner " + id);
+      EXPECT_NE(plan.code, 2) << id << ": " << plan.err;
+    }
+    EXPECT_EQ(n, 10u) << config;
+  }
+  if (!ompl) return;
+  // The short name is not an id, but the error says which one is.
+  const CliResult short_name = run("plan '" + kSource + "/data/bench/scenarios/u_trap.yaml' --planner rrtstar");
+  EXPECT_EQ(short_name.code, 2);
+  EXPECT_NE(short_name.err.find("unknown planner 'rrtstar'; did you mean 'ompl_rrtstar'?"), std::string::npos)
+      << short_name.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Item 10: `plan --map` states points in the frame typed (MovingAI: column X, row Y from the top),
+// not the planner's (y up): rooms64's cell (0, 0) is its top-left wall, internally (0.5, 63.5).
+TEST(CliDocs, PlanOnAMapNamesTheStartAsTyped) {
+  const CliResult r = run("plan --map '" + kSource + "/data/maps/rooms64.map' --start 0,0 --goal 58,5");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("message:    start (0, 0) "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("63.5"), std::string::npos) << r.out;
 }
 
 }  // namespace

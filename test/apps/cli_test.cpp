@@ -29,7 +29,10 @@ class Cli : public ::testing::Test {
   void SetUp() override {
     dir = swarmform::test::tempDir("cli");
     base = swarmform::test::minimalScenario(dir);
-    writeText(dir / "mini.yaml", base);
+    // The 1 s mini run cannot form the shape, so mini.yaml's criterion is one every run meets (exit 0);
+    // `base` keeps the fixture's line numbers for the bad-input tests.
+    writeText(dir / "mini.yaml", base + "success: {entering: 0, coverage: 0}\n");
+    writeText(dir / "mini_strict.yaml", base);
   }
   // Writes `text` as a scenario and runs it; expects exit 2 and one error line matching `pattern`.
   void expectBadInput(const std::string& text, const std::string& pattern) {
@@ -111,8 +114,9 @@ TEST_F(Cli, PlanGivesThePathOfTheRun) {
   const std::string point = "  - {type: point, position: [15, 12]}\n";
   ASSERT_NE(text.find(point), std::string::npos);
   text.replace(text.find(point), point.size(), "  - {type: circle, center: [14, 14], radius: 1.0}\n");
-  writeText(dir / "default_clearance.yaml", text);
+  writeText(dir / "default_clearance.yaml", text + "success: {entering: 0, coverage: 0}\n");
   const fs::path out = dir / "plan_vs_run";
+  fs::remove_all(out);
   const Result plan = run("plan '" + (dir / "default_clearance.yaml").string() + "' --json");
   ASSERT_EQ(plan.code, 0) << plan.err;
   ASSERT_EQ(
@@ -137,6 +141,61 @@ TEST_F(Cli, NoPathExitsWith1AndStillWritesOutputs) {
   EXPECT_NE(s["plan"]["status"], "exact");
   EXPECT_TRUE(fs::exists(out / "metrics.csv"));
   EXPECT_NE(r.out.find("no_path"), std::string::npos) << r.out;
+}
+
+// A run whose swarm misses the scenario's success criterion is a failed run: exit 1, outputs written.
+TEST_F(Cli, RunMissingItsSuccessCriterionExitsWith1) {
+  const fs::path out = dir / "missed";
+  fs::remove_all(out);
+  fs::remove_all(dir / "met");
+  // The default criterion (entering and coverage >= 0.95 within the duration) cannot be met in 1 s:
+  // the swarm starts 17 m from the goal ((8,8) to (20,20): 12 sqrt(2) = 17 m).
+  const Result r = run("run '" + (dir / "mini_strict.yaml").string() + "' --no-figures --out '" + out.string() + "'");
+  EXPECT_EQ(r.code, 1) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(s["plan"]["status"], "exact");
+  EXPECT_EQ(s["success"], false);
+  EXPECT_TRUE(fs::exists(out / "metrics.csv"));
+  EXPECT_NE(r.out.find("missed the scenario's success criterion"), std::string::npos) << r.out;
+  // The same run with a criterion it meets exits 0.
+  EXPECT_EQ(run("run '" + (dir / "mini.yaml").string() + "' --quiet --no-figures --out '" +
+                (dir / "met").string() + "'")
+                .code,
+            0);
+}
+
+// --out: a missing or empty folder is written; an earlier run's folder only with --force; any other
+// non-empty folder never (exit 2, one line, nothing touched).
+TEST_F(Cli, RunRefusesToOverwriteAFolderItDidNotWrite) {
+  const std::string scenario = "'" + (dir / "mini.yaml").string() + "' --quiet --no-figures --out ";
+  const fs::path foreign = dir / "foreign";
+  for (const char* d : {"foreign", "empty", "earlier"}) fs::remove_all(dir / d);
+  fs::create_directories(foreign);
+  writeText(foreign / "notes.txt", "mine\n");
+  for (const std::string force : {"", " --force"}) {
+    const Result r = run("run " + scenario + "'" + foreign.string() + "'" + force);
+    EXPECT_EQ(r.code, 2) << force;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("is not empty and was not written by swarmform"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(foreign / "summary.json"));
+    EXPECT_EQ(slurp(foreign / "notes.txt"), "mine\n");
+  }
+  // A summary.json that is not swarmform's (not an object with version, seed, scenario) is foreign too.
+  writeText(foreign / "summary.json", "{\"seed\": 1}\n");
+  EXPECT_EQ(run("run " + scenario + "'" + foreign.string() + "' --force").code, 2);
+
+  const fs::path empty = dir / "empty", earlier = dir / "earlier";
+  fs::create_directories(empty);
+  EXPECT_EQ(run("run " + scenario + "'" + empty.string() + "'").code, 0);
+  ASSERT_EQ(run("run " + scenario + "'" + earlier.string() + "'").code, 0);
+  const Result again = run("run " + scenario + "'" + earlier.string() + "' --seed 5");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("holds an earlier run (summary.json); pass --force"), std::string::npos) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(earlier / "summary.json"))["seed"], 3);  // untouched
+  EXPECT_EQ(run("run " + scenario + "'" + earlier.string() + "' --seed 5 --force").code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(earlier / "summary.json"))["seed"], 5);
+  writeText(dir / "plain_file", "x\n");
+  EXPECT_EQ(run("run " + scenario + "'" + (dir / "plain_file").string() + "'").code, 2);
 }
 
 TEST_F(Cli, PlanExitsWith1WhenNoPathAnd0WhenSolved) {

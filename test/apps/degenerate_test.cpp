@@ -69,10 +69,11 @@ class Degenerate : public ::testing::Test {
     fs::remove_all(out);
     writeText(dir / "deg.yaml", baseScenario(dir));
   }
-  // Runs `swarmform run deg.yaml --no-figures --quiet --out out ARGS`.
+  // Runs `swarmform run deg.yaml --no-figures --quiet --out out --force ARGS` (a test's later run
+  // replaces its earlier one).
   Result run(const std::string& args, const std::string& scenario = "deg.yaml") const {
     return swarmform::test::runSwarmform(
-        "run '" + (dir / scenario).string() + "' --no-figures --out '" + out.string() + "' " + args, dir);
+        "run '" + (dir / scenario).string() + "' --no-figures --force --out '" + out.string() + "' " + args, dir);
   }
   json summary() const { return json::parse(slurp(out / "summary.json")); }
   // Every numeric field of metrics.csv is finite.
@@ -181,7 +182,8 @@ TEST_F(Degenerate, SensingRadiusBelowTheSpacingLeavesADisconnectedGraphThatStill
 // Defined (docs/reliability.md): a time step that lets an agent cross more than
 // half its avoidance radius per step is warned about on stderr, and the run goes on.
 TEST_F(Degenerate, TooLargeTimeStepIsWarned) {
-  const Result r = run("--set dt=0.2");  // v_max dt = 1 m > r_avoid / 2 = 0.75 m
+  // The run goes on; whether it meets its criterion is another matter (a criterion it meets: exit 0).
+  const Result r = run("--set dt=0.2 --set success.entering=0 --set success.coverage=0");  // v_max dt = 1 m > 0.75 m
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("^warning: .*v_max \\* dt = 1 m exceeds r_avoid / 2 = 0.75 m")))
       << r.err;
@@ -194,7 +196,7 @@ TEST_F(Degenerate, TooLargeTimeStepIsWarned) {
 TEST_F(Degenerate, ShapeBiggerThanTheMapIsWarned) {
   const Result r =
       run("--set map.bounds=[0,0,12,12] --set start=[3,3] --set goal=[9,9] --set swarm.n=60 "
-          "--set 'swarm.placement={type: grid, spacing: 0.5}'");
+          "--set 'swarm.placement={type: grid, spacing: 0.5}' --set success.entering=0 --set success.coverage=0");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("^warning: .*formation .* larger than the map"))) << r.err;
 }

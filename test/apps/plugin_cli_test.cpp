@@ -27,12 +27,14 @@ TEST(PluginCli, AScenarioPluginNamedTwiceLoadsOnce) {
   const std::string twice = SWARMFORM_BINARY_DIR "/examples/../examples/libexample_plugin.so";
   std::string text = swarmform::test::minimalScenario(dir);
   text.replace(text.find("  id: astar\n"), 12, "  id: vis\n  instances: {vis: {type: example_visibility}}\n");
-  swarmform::test::writeText(dir / "two.yaml", text + "plugins: ['" + kExample + "', '" + twice + "']\n");
+  swarmform::test::writeText(dir / "two.yaml", text + "plugins: ['" + kExample + "', '" + twice +
+                                                  "']\nsuccess: {entering: 0, coverage: 0}\n");
   const CliResult plan = run("--plugin '" + kExample + "' plan '" + (dir / "two.yaml").string() + "'");
   EXPECT_EQ(plan.code, 0) << plan.err;
   EXPECT_NE(plan.out.find("vis (example_visibility)"), std::string::npos) << plan.out;
   const CliResult go =
-      run("run '" + (dir / "two.yaml").string() + "' --quiet --no-figures --out '" + (dir / "out").string() + "'");
+      run("run '" + (dir / "two.yaml").string() + "' --quiet --no-figures --force --out '" + (dir / "out").string() +
+          "'");
   EXPECT_EQ(go.code, 0) << go.err;
 }
 

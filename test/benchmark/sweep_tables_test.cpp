@@ -177,6 +177,32 @@ TEST(BenchSummary, FilesMarkTheBest) {
   fs::remove_all(dir);
 }
 
+// solved needs a collision-free path; the seed token names every seed.
+TEST(BenchOmplLog, SolvedOnlyWithACollisionFreePathAndEverySeedStated) {
+  RunRow r;
+  r.plan_status = "exact";
+  r.fig.fill(kNaN);
+  EXPECT_TRUE(omplSolved(r));  // no clearance figure (no obstacles): free
+  r.fig[kClearance] = 0.0;
+  EXPECT_TRUE(omplSolved(r));  // touching, not through
+  r.fig[kClearance] = -0.5;
+  EXPECT_FALSE(omplSolved(r));  // the straight baseline through a wall
+  r.fig[kClearance] = 1.0;
+  r.plan_status = "no_path";
+  EXPECT_FALSE(omplSolved(r));
+  r.plan_status = "approximate";
+  EXPECT_TRUE(omplSolved(r));
+  EXPECT_EQ(seedListText({1, 2, 3, 4, 5}), "1-5");
+  EXPECT_EQ(seedListText({1, 2}), "1,2");
+  EXPECT_EQ(seedListText({1, 3, 7, 8, 9}), "1,3,7-9");
+  EXPECT_EQ(seedListText({42}), "42");
+  BenchConfig c = smallConfig();
+  c.seeds = {1, 2, 3, 4, 5};
+  const std::string log = omplLogText("alpha", c, smallRows(smallConfig()), false);
+  EXPECT_NE(log.find("\n1-5 is the random seed\n"), std::string::npos) << log;
+  EXPECT_EQ(log.find("\n1 is the random seed\n"), std::string::npos);
+}
+
 TEST(BenchOmplLog, FollowsTheBenchmarkGrammar) {
   const BenchConfig c = smallConfig();
   const auto rows = smallRows(c);
@@ -236,6 +262,12 @@ TEST(BenchOmplLog, OmplBenchmarkStatisticsReadsIt) {
   EXPECT_EQ(query("results.db", "SELECT status, solved, solution_length IS NULL, success FROM runs WHERE id=7"),
             "5|0|1|0");
   EXPECT_EQ(query("results.db", "SELECT run_status FROM runs WHERE id=6"), "1");  // alpha / line / seed 2: error
+  // alpha / line / seed 1: an exact plan through an obstacle (clearance -0.5) is not solved; astar's
+  // (clearance 1.5) is, so Planner Arena's best planner is astar.
+  EXPECT_EQ(query("results.db", "SELECT status, solved, success FROM runs WHERE id=5"), "0|0|0");
+  EXPECT_EQ(query("results.db", "SELECT solved FROM runs WHERE id=1"), "1");
+  // Both seeds stated; total time = the runs' wall times summed (8 runs x 0.1 s).
+  EXPECT_EQ(query("results.db", "SELECT seed, totaltime FROM experiments"), "1,2|0.8");
   // The per-scenario log: experiment properties and values typed REAL / INTEGER / BOOLEAN.
   EXPECT_EQ(query("alpha.db", "SELECT name, sim_time_limit, success_within FROM experiments"), "alpha|20.0|15.0");
   EXPECT_EQ(query("alpha.db", "SELECT solution_length, solution_waypoints, seed, time FROM runs WHERE id=2"),
@@ -243,6 +275,9 @@ TEST(BenchOmplLog, OmplBenchmarkStatisticsReadsIt) {
   EXPECT_EQ(query("alpha.db", "SELECT COUNT(*), MAX(entering) FROM progress"), "12|0.5");
   // The views Planner Arena reads (built from `solved` and `time`).
   EXPECT_EQ(query("alpha.db", "SELECT COUNT(*) FROM bestPlannerConfigs"), "2");
+  EXPECT_EQ(query("alpha.db",
+                  "SELECT (SELECT name FROM plannerConfigs WHERE id = b.plannerid) FROM bestPlannerConfigs b LIMIT 1"),
+            "astar");
   fs::remove_all(dir);
 }
 

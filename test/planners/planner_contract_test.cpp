@@ -12,6 +12,7 @@
 
 #include "test/common/obstacles.h"
 #include "collision/world.h"
+#include "core/param_spec.h"
 #include "planners/registry.h"
 
 namespace swarmform::planners {
@@ -212,8 +213,17 @@ TEST_P(PlannerContract, InvalidStartAndGoal) {
   EXPECT_TRUE(r.path.empty());
   r = timedPlan(*p, request({5, 6.2}, {2, 18}));  // outside the circle but within the clearance
   EXPECT_EQ(r.status, PlanStatus::kInvalidStart) << r.message;
+  // The message names the clearance it was checked at (the grid planners may refuse at the cell).
+  // (The built-in planners; a plugin words its messages as it likes.)
+  const bool builtin = GetParam() == "grid_astar" || GetParam().rfind("ompl_", 0) == 0;
+  if (builtin && r.message.find("blocked grid cell") == std::string::npos) {
+    EXPECT_NE(r.message.find("clearance " + core::messageNumber(kClearance) + " m"), std::string::npos) << r.message;
+  }
   r = timedPlan(*p, request({2, 2}, {15, 12.3}));  // inside a wall
   EXPECT_EQ(r.status, PlanStatus::kInvalidGoal) << r.message;
+  if (builtin && r.message.find("blocked grid cell") == std::string::npos) {
+    EXPECT_NE(r.message.find("clearance " + core::messageNumber(kClearance) + " m"), std::string::npos) << r.message;
+  }
   EXPECT_TRUE(r.path.empty());
 }
 

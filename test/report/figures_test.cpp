@@ -229,8 +229,9 @@ TEST(Figures, SvgCopiesAreVectorAndDeterministic) {
   const fs::path a = fs::path(outDir()) / "svg_a", b = fs::path(outDir()) / "svg_b";
   fs::create_directories(a);
   fs::create_directories(b);
-  drawRunFigures(d, a.string(), /*also_svg=*/true);
+  drawRunFigures(d, a.string(), {"png", "svg", "pdf"});
   drawMetricsFigure(d, (b / "fig_metrics.svg").string());
+  drawMetricsFigure(d, (b / "fig_metrics.pdf").string());
   for (const char* f : {"fig_path", "fig_trajectories", "fig_metrics"}) {
     EXPECT_TRUE(fs::exists(a / (std::string(f) + ".png"))) << f;
     const std::string svg = slurp((a / (std::string(f) + ".svg")).string());
@@ -239,7 +240,32 @@ TEST(Figures, SvgCopiesAreVectorAndDeterministic) {
     EXPECT_NE(svg.find("<path"), std::string::npos) << f;  // drawn as vector paths
   }
   EXPECT_EQ(slurp((a / "fig_metrics.svg").string()), slurp((b / "fig_metrics.svg").string()));
+  for (const char* f : {"fig_path", "fig_trajectories", "fig_metrics"})
+    EXPECT_EQ(slurp((a / (std::string(f) + ".pdf")).string()).rfind("%PDF-", 0), 0u) << f;
+  // Same drawing, same PDF bytes (no creation date).
+  EXPECT_EQ(slurp((a / "fig_metrics.pdf").string()), slurp((b / "fig_metrics.pdf").string()));
   EXPECT_THROW(drawPathFigure(d, "/nonexistent-dir-swarmform/p.svg"), std::runtime_error);
+  EXPECT_THROW(drawPathFigure(d, "/nonexistent-dir-swarmform/p.pdf"), std::runtime_error);
+  EXPECT_THROW(drawRunFigures(d, a.string(), {"gif"}), std::invalid_argument);
+}
+
+// The legend and the crossing lines state the run's t_enter95 / t_cover95 (measured every step), not
+// the first recorded sample >= 0.95, with the rounding `swarmform run` prints (%.2f).
+TEST(Figures, MetricsLegendStatesTheRunsCrossingTimes) {
+  FigureData d;
+  d.t = {0.0, 0.1, 0.2};  // recorded every 0.1 s
+  d.series[sim::kStepEntering] = {0.0, 0.5, 1.0};
+  d.series[sim::kStepCoverage] = {0.0, 0.2, 0.9};
+  // From the recorded rows alone: entering first >= 0.95 at the row t = 0.2; coverage never.
+  EXPECT_EQ(rateLegendLabel(d, sim::kStepEntering), "entering rate (>= 0.95 at 0.20 s)");
+  EXPECT_EQ(rateLegendLabel(d, sim::kStepCoverage), "coverage rate (never >= 0.95)");
+  // With the run's crossings: entering crossed at 0.137 s (between the rows), rounded to 0.14.
+  d.crossings_given = true;
+  d.crossing95[sim::kStepEntering] = 0.137;
+  EXPECT_EQ(rateLegendLabel(d, sim::kStepEntering), "entering rate (>= 0.95 at 0.14 s)");
+  EXPECT_EQ(rateLegendLabel(d, sim::kStepCoverage), "coverage rate (never >= 0.95)");
+  ASSERT_TRUE(figureCrossing95(d, sim::kStepEntering).has_value());
+  EXPECT_DOUBLE_EQ(*figureCrossing95(d, sim::kStepEntering), 0.137);
 }
 
 TEST(Figures, UnwritableDirectoryIsOneLineErrorNamingTheFile) {

@@ -305,3 +305,48 @@ TEST(PlotCharts, LongLabelsAndAutoRange) {
 
 }  // namespace
 }  // namespace swarmform::report
+
+namespace swarmform::report {
+namespace {
+
+// Log axes: a tick at every decade in range, labelled with the value.
+TEST(PlotLogAxis, DecadeTicksAndLabels) {
+  const Ticks t = decadeTicks(-6.3, -0.2);  // 5e-7 .. 0.63
+  EXPECT_EQ(t.values, (std::vector<double>{-6, -5, -4, -3, -2, -1}));
+  EXPECT_EQ(decadeTicks(-7, 0).values.size(), 8u);  // both ends are decades
+  EXPECT_EQ(decadeTicks(0.2, 0.4).values.size(), 1u);
+  EXPECT_EQ(decadeLabel(-6), "1e-06");
+  EXPECT_EQ(decadeLabel(-3), "0.001");
+  EXPECT_EQ(decadeLabel(0), "1");
+  EXPECT_EQ(decadeLabel(2), "100");
+  EXPECT_EQ(decadeLabel(4), "1e+04");
+  // Plan times from the straight line's 8e-7 s to RRT*'s 0.3 s span 5.6 decades: log; 0.01-0.5 does not.
+  EXPECT_TRUE(wantsLogAxis({{8e-7, 9e-7}, {0.1, 0.3}}));
+  EXPECT_FALSE(wantsLogAxis({{0.01, 0.05}, {0.1, 0.5}}));
+  EXPECT_FALSE(wantsLogAxis({{0.0, 1e-6}, {0.1, 0.3}}));  // a zero cannot be drawn on a log axis
+}
+
+// On a linear axis the microsecond planner is a flat line at 0; on the log axis its box stands at
+// the 1e-06 decade, well above the bottom of the plot.
+TEST(PlotLogAxis, FastPlannerBoxIsLiftedOffTheBottom) {
+  const std::vector<std::vector<double>> v = {{8e-7, 9e-7, 1e-6, 1.1e-6, 1.2e-6}, {0.1, 0.12, 0.2, 0.25, 0.3}};
+  const std::string lin = outDir() + "/box_lin.png", log = outDir() + "/box_log.png";
+  drawBoxPlot(lin, "t", "plan time (s)", {"straight", "rrtstar"}, v);
+  drawBoxPlot(log, "t", "plan time (s)", {"straight", "rrtstar"}, v, /*log_y=*/true);
+  auto topOfColour0 = [](const std::string& f) {
+    const RgbImage img = readPng(f);
+    const Color c0 = paletteColor(0);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width / 2; ++x) {
+        const Color p = img.at(x, y);
+        if (std::abs(p.r - c0.r) < 0.05 && std::abs(p.g - c0.g) < 0.05 && std::abs(p.b - c0.b) < 0.05) return y;
+      }
+    return img.height;
+  };
+  // Log axis from 1e-07 to 1 (7 decades): the box (log10 around -6) sits 1/7 of the plot height up,
+  // about 80 px above the linear plot's box on a ~600 px plot area.
+  EXPECT_LT(topOfColour0(log) + 50, topOfColour0(lin));
+}
+
+}  // namespace
+}  // namespace swarmform::report

@@ -52,6 +52,23 @@ TEST_F(RunOutputsTest, SameSeedSameBytes) {
   EXPECT_EQ(header, "t,coverage,entering,uniformity,polarisation,min_separation");
 }
 
+// The metrics figure's crossings are summary.json's t_enter95_s / t_cover95_s, the same value and the
+// rounding `run` prints: a crossing between two recorded rows (every 10 steps) is not moved to the row.
+TEST_F(RunOutputsTest, MetricsFigureStatesSummaryCrossingTimes) {
+  const Scenario s = load();
+  RunResult r = runScenario(s);
+  r.summary.t_enter95_s = 0.537;  // between the rows at 0.5 and 0.6
+  r.summary.t_cover95_s.reset();
+  const FigureData fig = runFigureData(s, r);
+  ASSERT_TRUE(fig.crossings_given);
+  EXPECT_EQ(fig.crossing95[kStepEntering], std::optional<double>(0.537));
+  EXPECT_FALSE(fig.crossing95[kStepCoverage].has_value());
+  EXPECT_EQ(rateLegendLabel(fig, kStepEntering), "entering rate (>= 0.95 at 0.54 s)");
+  EXPECT_EQ(rateLegendLabel(fig, kStepCoverage), "coverage rate (never >= 0.95)");
+  const nlohmann::json j = nlohmann::json::parse(summaryJson(s, r));
+  EXPECT_DOUBLE_EQ(j["t_enter95_s"].get<double>(), 0.537);
+}
+
 // metrics.csv's columns and summary.json's metric fields are the metric tables' (sim/metric_table.h).
 TEST_F(RunOutputsTest, MetricColumnsAndFieldsComeFromTheTables) {
   const Scenario s = load();

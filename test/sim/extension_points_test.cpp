@@ -149,7 +149,7 @@ TEST_F(ExtensionPoints, GeometryIsSelectedByTypeAndItsKeysValidated) {
   const Scenario s = load(text);
   ASSERT_EQ(s.obstacles.size(), 1u);
   EXPECT_EQ(s.obstacles[0].type, "test_square");
-  EXPECT_EQ(s.obstacles[0].name, "obstacles[0]");  // the label errors use, as for every type
+  EXPECT_EQ(s.obstacles[0].name, "sq");  // its name: labels it (errors, figures), as for every type
   ASSERT_EQ(s.obstacles[0].convex_pieces.size(), 1u);
   EXPECT_EQ(s.obstacles[0].convex_pieces[0].vertices[0], (Vec2{14, 11}));
 

@@ -121,6 +121,12 @@ TEST_F(ScenarioTest, StartOrGoalInsideAnObstacleOrOutsideTheMap) {
       << error(inside);
   EXPECT_TRUE(std::regex_search(error(replace(base, "goal: [20, 20]", "goal: [20, 40]")),
                                 std::regex("^test\\.yaml:7: goal \\(20, 40\\) is outside the map")));
+  // An obstacle's name: labels it in the error; without one, its key path does.
+  const std::string named = replace(base, "  - {type: point, position: [15, 12]}\n",
+                                    "  - {type: circle, center: [8.5, 8], radius: 1.0, name: door}\n");
+  EXPECT_NE(error(named).find("start (8, 8) is inside obstacle 'door' (distance"), std::string::npos) << error(named);
+  EXPECT_NE(error(inside).find("start (8, 8) is inside obstacle obstacles[0] (distance"), std::string::npos)
+      << error(inside);
 }
 
 TEST_F(ScenarioTest, ShapeWithoutBlackPixelsOrUnreadable) {
