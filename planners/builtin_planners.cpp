@@ -6,6 +6,7 @@
 // clang-format off
 #define SWARMFORM_BUILTIN_PLANNERS(X) \
   X(GridAStar)                        \
+  X(DStarLite)                        \
   X(Straight)
 // clang-format on
 

@@ -105,6 +105,10 @@ OccupancyGrid inflateGrid(const OccupancyGrid& grid, double clearance) {
 const OccupancyGrid& GridAStarPlanner::gridFor(double clearance) {
   if (space_.grid != nullptr && !(clearance > 0.0)) return *space_.grid;
   auto it = rasters_.find(clearance);
+  if (refresh_rasters_ && it != rasters_.end()) {
+    rasters_.erase(it);
+    it = rasters_.end();
+  }
   if (it == rasters_.end()) {
     OccupancyGrid g = space_.grid != nullptr
                           ? inflateGrid(*space_.grid, clearance)
@@ -112,6 +116,11 @@ const OccupancyGrid& GridAStarPlanner::gridFor(double clearance) {
     it = rasters_.emplace(clearance, std::move(g)).first;
   }
   return it->second;
+}
+
+GridSearchResult GridAStarPlanner::searchGrid(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                                              const GridSearchLimits& limits) {
+  return astar_.search(grid, start, goal, limits);
 }
 
 PlanResult GridAStarPlanner::plan(const PlanRequest& req) {
@@ -167,7 +176,7 @@ PlanResult GridAStarPlanner::plan(const PlanRequest& req) {
     finish(r, PlanStatus::kCancelled, "cancelled", t0);
     return r;
   }
-  GridSearchResult s = astar_.search(grid, sc, gc, limits);
+  GridSearchResult s = searchGrid(grid, sc, gc, limits);
   r.expansions = s.expansions;
   switch (s.status) {
     case GridSearchStatus::kFound:
@@ -263,12 +272,8 @@ class StraightPlanner : public Planner {
 
 }  // namespace
 
-void registerGridAStarPlanner(PlannerRegistry& registry) {
-  PlannerType t;
-  t.type = "grid_astar";
-  t.description = "A* on an occupancy grid (paper eqs. 19-21), Euclidean g and h, then line-of-sight smoothing";
-  t.capabilities.deterministic = true;
-  t.params = {
+std::vector<ParamSpec> gridPlannerParams() {
+  return {
       {"resolution",
        ParamKind::kReal,
        "0.5",
@@ -310,14 +315,26 @@ void registerGridAStarPlanner(PlannerRegistry& registry) {
        "refuse grids with more cells than this (memory ~14 bytes per cell: raster + search arrays)",
        "cells"},
   };
+}
+
+GridAStarPlannerOptions gridPlannerOptions(const Params& p) {
+  GridAStarPlannerOptions o;
+  o.resolution = p.real("resolution");
+  o.connectivity = static_cast<int>(p.integer("connectivity"));
+  o.corner_cutting = p.boolean("corner_cutting");
+  o.smooth = p.boolean("smooth");
+  o.max_cells = p.integer("max_cells");
+  return o;
+}
+
+void registerGridAStarPlanner(PlannerRegistry& registry) {
+  PlannerType t;
+  t.type = "grid_astar";
+  t.description = "A* on an occupancy grid (paper eqs. 19-21), Euclidean g and h, then line-of-sight smoothing";
+  t.capabilities.deterministic = true;
+  t.params = gridPlannerParams();
   t.factory = [](const PlanningSpace& space, const Params& p) -> std::unique_ptr<Planner> {
-    GridAStarPlannerOptions o;
-    o.resolution = p.real("resolution");
-    o.connectivity = static_cast<int>(p.integer("connectivity"));
-    o.corner_cutting = p.boolean("corner_cutting");
-    o.smooth = p.boolean("smooth");
-    o.max_cells = p.integer("max_cells");
-    return std::make_unique<GridAStarPlanner>(space, o);
+    return std::make_unique<GridAStarPlanner>(space, gridPlannerOptions(p));
   };
   registry.add(std::move(t));
 }

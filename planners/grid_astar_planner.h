@@ -36,6 +36,14 @@ class GridAStarPlanner : public Planner {
   // raster of the world); builds it on first use.
   const OccupancyGrid& gridFor(double clearance);
 
+ protected:
+  // The search on the (rasterised) grid; D* Lite overrides it to reuse its search.
+  virtual GridSearchResult searchGrid(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                                      const GridSearchLimits& limits);
+  // true: every plan() rasterises the world (or inflates the grid) afresh, so a world or grid
+  // that changed since the last plan() is seen; false: the raster is cached per clearance.
+  bool refresh_rasters_ = false;
+
  private:
   PlanningSpace space_;
   GridAStarPlannerOptions options_;
@@ -47,6 +55,10 @@ class GridAStarPlanner : public Planner {
 // The given grid with every cell blocked whose square comes closer than `clearance` (grid units x
 // resolution) to a blocked cell's square; moves between free centres then keep the clearance.
 OccupancyGrid inflateGrid(const OccupancyGrid& grid, double clearance);
+
+// The parameters shared by the grid planner types (grid_astar, dstar_lite) and their options.
+std::vector<ParamSpec> gridPlannerParams();
+GridAStarPlannerOptions gridPlannerOptions(const Params& params);
 
 // Registers "grid_astar" (resolution, connectivity, corner_cutting, smooth, max_cells).
 void registerGridAStarPlanner(PlannerRegistry& registry);

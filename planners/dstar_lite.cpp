@@ -1,0 +1,363 @@
+#include "planners/dstar_lite.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace swarmform::planners {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSqrt2 = 1.4142135623730951;
+
+bool keyLess(double a1, double a2, double b1, double b2) { return a1 < b1 || (a1 == b1 && a2 < b2); }
+
+}  // namespace
+
+DStarLite::DStarLite(GridCostRule rule) : rule_(rule) {}
+
+bool DStarLite::less(const Entry& a, const Entry& b) {
+  if (a.key.k1 != b.key.k1) return a.key.k1 < b.key.k1;
+  if (a.key.k2 != b.key.k2) return a.key.k2 < b.key.k2;
+  return a.index < b.index;  // deterministic order among equal keys
+}
+
+void DStarLite::release() {
+  initialized_ = false;
+  has_start_ = false;
+  grid_ = OccupancyGrid{};
+  std::vector<double>().swap(g_);
+  std::vector<double>().swap(rhs_);
+  std::vector<std::uint32_t>().swap(pos_);
+  std::vector<Entry>().swap(heap_);
+}
+
+void DStarLite::reset(const OccupancyGrid& grid, GridCell goal) {
+  if (rule_.connectivity != 4 && rule_.connectivity != 8)
+    throw std::invalid_argument("D* Lite: connectivity " + std::to_string(rule_.connectivity) + " (expected 4 or 8)");
+  if (grid.width <= 0 || grid.height <= 0)
+    throw std::invalid_argument("D* Lite: empty grid " + std::to_string(grid.width) + "x" +
+                                std::to_string(grid.height));
+  const std::size_t n = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+  if (n >= std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("D* Lite: grid of " + std::to_string(n) + " cells is too large");
+  if (grid.blocked.size() != n)
+    throw std::invalid_argument("D* Lite: grid has " + std::to_string(grid.blocked.size()) + " cells (expected " +
+                                std::to_string(n) + ")");
+  if (!grid.inBounds(goal.x, goal.y))
+    throw std::invalid_argument("D* Lite: goal cell (" + std::to_string(goal.x) + ", " + std::to_string(goal.y) +
+                                ") outside the grid");
+  grid_ = grid;
+  goal_ = goal;
+  goal_index_ = static_cast<std::uint32_t>(goal.y * grid.width + goal.x);
+  g_.assign(n, kInf);
+  rhs_.assign(n, kInf);
+  pos_.assign(n, 0);
+  heap_.clear();
+  rhs_[goal_index_] = 0.0;
+  km_ = 0.0;
+  has_start_ = false;
+  initialized_ = true;
+}
+
+double DStarLite::heuristic(std::uint32_t s) const {
+  const auto w = static_cast<std::uint32_t>(grid_.width);
+  const double dx = static_cast<double>(s % w) - static_cast<double>(start_index_ % w);
+  const double dy = static_cast<double>(s / w) - static_cast<double>(start_index_ / w);
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+DStarLite::Key DStarLite::calculateKey(std::uint32_t s) const {
+  const double m = std::min(g_[s], rhs_[s]);
+  return Key{m + heuristic(s) + km_, m};
+}
+
+// The move u -> v between 8-neighbours under the rule (the graph is undirected: the corner rule
+// looks at the same two orthogonal cells from either end).
+double DStarLite::edgeCost(std::uint32_t u, std::uint32_t v) const {
+  const std::uint8_t* b = grid_.blocked.data();
+  if (b[u] != 0 || b[v] != 0) return kInf;
+  const auto w = static_cast<std::uint32_t>(grid_.width);
+  const int ux = static_cast<int>(u % w), uy = static_cast<int>(u / w);
+  const int vx = static_cast<int>(v % w), vy = static_cast<int>(v / w);
+  if (ux == vx || uy == vy) return 1.0;
+  if (rule_.connectivity == 4) return kInf;
+  if (!rule_.corner_cutting && (grid_.isBlocked(vx, uy) || grid_.isBlocked(ux, vy))) return kInf;
+  return kSqrt2;
+}
+
+template <typename F>
+void DStarLite::forEachNeighbour(std::uint32_t u, F&& f) const {
+  const auto w = static_cast<std::uint32_t>(grid_.width);
+  const int x = static_cast<int>(u % w), y = static_cast<int>(u / w);
+  const bool eight = rule_.connectivity == 8;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      if (!eight && dx != 0 && dy != 0) continue;
+      const int nx = x + dx, ny = y + dy;
+      if (!grid_.inBounds(nx, ny)) continue;
+      f(static_cast<std::uint32_t>(ny) * w + static_cast<std::uint32_t>(nx));
+    }
+}
+
+double DStarLite::bestSuccessor(std::uint32_t u) const {
+  double best = kInf;
+  forEachNeighbour(u, [&](std::uint32_t v) {
+    const double c = edgeCost(u, v);
+    if (c < kInf) best = std::min(best, c + g_[v]);
+  });
+  return best;
+}
+
+void DStarLite::updateVertex(std::uint32_t u) {
+  if (u != goal_index_) rhs_[u] = bestSuccessor(u);
+  if (g_[u] != rhs_[u]) {
+    if (pos_[u] != 0) {
+      heapUpdate(u, calculateKey(u));
+    } else {
+      heapInsert(u, calculateKey(u));
+    }
+  } else if (pos_[u] != 0) {
+    heapRemove(u);
+  }
+}
+
+bool DStarLite::setBlocked(GridCell cell, bool blocked) {
+  if (!initialized_) throw std::logic_error("D* Lite: setBlocked() before reset()");
+  if (!grid_.inBounds(cell.x, cell.y)) return false;
+  const auto c = static_cast<std::uint32_t>(cell.y * grid_.width + cell.x);
+  const std::uint8_t v = blocked ? 1 : 0;
+  if (grid_.blocked[c] == v) return false;
+  grid_.blocked[c] = v;
+  if (!has_start_) return true;  // nothing searched yet
+  // Every move whose cost changed has both ends in the cell's 3x3 block (a diagonal between two of
+  // its orthogonal neighbours passes its corner), so those vertices get their rhs recomputed.
+  updateVertex(c);
+  const auto w = static_cast<std::uint32_t>(grid_.width);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const int nx = cell.x + dx, ny = cell.y + dy;
+      if (grid_.inBounds(nx, ny)) updateVertex(static_cast<std::uint32_t>(ny) * w + static_cast<std::uint32_t>(nx));
+    }
+  return true;
+}
+
+std::size_t DStarLite::updateTo(const OccupancyGrid& grid) {
+  if (!initialized_) throw std::logic_error("D* Lite: updateTo() before reset()");
+  if (grid.width != grid_.width || grid.height != grid_.height || grid.blocked.size() != grid_.blocked.size())
+    throw std::invalid_argument("D* Lite: updated grid is " + std::to_string(grid.width) + "x" +
+                                std::to_string(grid.height) + " (expected " + std::to_string(grid_.width) + "x" +
+                                std::to_string(grid_.height) + ")");
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < grid.blocked.size(); ++i) {
+    if ((grid.blocked[i] != 0) == (grid_.blocked[i] != 0)) continue;
+    const GridCell c{static_cast<int>(i % static_cast<std::size_t>(grid.width)),
+                     static_cast<int>(i / static_cast<std::size_t>(grid.width))};
+    if (setBlocked(c, grid.blocked[i] != 0)) ++changed;
+  }
+  return changed;
+}
+
+void DStarLite::computeShortestPath(const GridSearchLimits& limits, GridSearchResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint32_t s = start_index_;
+  std::size_t expansions = 0;
+  while (!heap_.empty()) {
+    // Run while the queue's top is at or below the start's key (ties included, with a rounding
+    // tolerance, so that every vertex of an optimal path is consistent when the path is read off)
+    // or the start itself is inconsistent.
+    const Key ks = calculateKey(s);
+    const Entry top = heap_.front();
+    const double tol = 1e-9 * (1.0 + std::abs(ks.k1));
+    const bool at_or_below = top.key.k1 < ks.k1 + tol;
+    if (!at_or_below && g_[s] == rhs_[s]) break;
+
+    ++expansions;
+    if ((expansions & (GridAStar::kCheckInterval - 1)) == 0) {
+      if (limits.cancel != nullptr && limits.cancel->load(std::memory_order_relaxed)) {
+        result.status = GridSearchStatus::kCancelled;
+        result.expansions = expansions;
+        return;
+      }
+      if (limits.time_budget_s > 0.0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > limits.time_budget_s) {
+        result.status = GridSearchStatus::kTimeout;
+        result.expansions = expansions;
+        return;
+      }
+    }
+    if (limits.max_expansions != 0 && expansions > limits.max_expansions) {
+      result.status = GridSearchStatus::kTimeout;
+      result.expansions = expansions;
+      return;
+    }
+
+    const std::uint32_t u = top.index;
+    const Key knew = calculateKey(u);
+    if (keyLess(top.key.k1, top.key.k2, knew.k1, knew.k2)) {
+      heapUpdate(u, knew);  // a key from before the start moved: lazily raised
+    } else if (g_[u] > rhs_[u]) {
+      // Overconsistent: settle it; its neighbours may now reach the goal more cheaply through it.
+      g_[u] = rhs_[u];
+      heapRemove(u);
+      const double gu = g_[u];
+      forEachNeighbour(u, [&](std::uint32_t p) {
+        if (p == goal_index_) return;
+        const double c = edgeCost(p, u);
+        if (c < kInf && c + gu < rhs_[p]) {
+          rhs_[p] = c + gu;
+          if (g_[p] != rhs_[p]) {
+            if (pos_[p] != 0) {
+              heapUpdate(p, calculateKey(p));
+            } else {
+              heapInsert(p, calculateKey(p));
+            }
+          } else if (pos_[p] != 0) {
+            heapRemove(p);
+          }
+        }
+      });
+    } else {
+      // Underconsistent (its path got longer or was cut): forget it and recompute it and its
+      // neighbours from their remaining successors.
+      g_[u] = kInf;
+      updateVertex(u);
+      forEachNeighbour(u, [&](std::uint32_t p) { updateVertex(p); });
+    }
+  }
+  result.expansions = expansions;
+}
+
+GridSearchResult DStarLite::search(GridCell start, const GridSearchLimits& limits) {
+  if (!initialized_) throw std::logic_error("D* Lite: search() before reset()");
+  GridSearchResult result;
+  if (grid_.isBlocked(start.x, start.y)) {
+    result.status = GridSearchStatus::kStartBlocked;
+    return result;
+  }
+  if (grid_.isBlocked(goal_.x, goal_.y)) {
+    result.status = GridSearchStatus::kGoalBlocked;
+    return result;
+  }
+  const auto w = static_cast<std::uint32_t>(grid_.width);
+  const auto s = static_cast<std::uint32_t>(start.y) * w + static_cast<std::uint32_t>(start.x);
+  if (!has_start_) {
+    start_index_ = s;
+    has_start_ = true;
+    heapInsert(goal_index_, calculateKey(goal_index_));
+  } else if (s != start_index_) {
+    // The start moved: old keys stay valid lower bounds once km grows by the distance moved.
+    const double old_h_to_new = [&] {
+      const double dx = static_cast<double>(s % w) - static_cast<double>(start_index_ % w);
+      const double dy = static_cast<double>(s / w) - static_cast<double>(start_index_ / w);
+      return std::sqrt(dx * dx + dy * dy);
+    }();
+    km_ += old_h_to_new;
+    start_index_ = s;
+  }
+
+  result.status = GridSearchStatus::kNoPath;
+  computeShortestPath(limits, result);
+  if (result.status == GridSearchStatus::kCancelled || result.status == GridSearchStatus::kTimeout) return result;
+  if (!(g_[s] < kInf)) {
+    result.status = GridSearchStatus::kNoPath;
+    return result;
+  }
+
+  // Read the path off: from the start, always the move with the least cost + cost-to-goal (ties to
+  // the lower cell index).
+  const std::size_t n = grid_.blocked.size();
+  std::uint32_t cur = s;
+  result.cells.push_back(start);
+  double cost = 0.0;
+  while (cur != goal_index_) {
+    double best = kInf, best_step = 0.0;
+    std::uint32_t next = cur;
+    forEachNeighbour(cur, [&](std::uint32_t v) {
+      const double c = edgeCost(cur, v);
+      if (!(c < kInf)) return;
+      const double f = c + g_[v];
+      if (f < best || (f == best && v < next)) {
+        best = f;
+        best_step = c;
+        next = v;
+      }
+    });
+    if (!(best < kInf) || result.cells.size() > n) {
+      // Cannot happen on a consistent search; never hand out a broken path.
+      result.cells.clear();
+      result.status = GridSearchStatus::kNoPath;
+      return result;
+    }
+    cost += best_step;
+    cur = next;
+    result.cells.push_back(GridCell{static_cast<int>(cur % w), static_cast<int>(cur / w)});
+  }
+  result.status = GridSearchStatus::kFound;
+  result.cost = cost;
+  return result;
+}
+
+// --- indexed binary heap -------------------------------------------------------------------------
+
+void DStarLite::place(std::size_t i, const Entry& e) {
+  heap_[i] = e;
+  pos_[e.index] = static_cast<std::uint32_t>(i + 1);
+}
+
+void DStarLite::siftUp(std::size_t i) {
+  const Entry e = heap_[i];
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!less(e, heap_[parent])) break;
+    place(i, heap_[parent]);
+    i = parent;
+  }
+  place(i, e);
+}
+
+void DStarLite::siftDown(std::size_t i) {
+  const Entry e = heap_[i];
+  const std::size_t n = heap_.size();
+  for (;;) {
+    std::size_t c = 2 * i + 1;
+    if (c >= n) break;
+    if (c + 1 < n && less(heap_[c + 1], heap_[c])) ++c;
+    if (!less(heap_[c], e)) break;
+    place(i, heap_[c]);
+    i = c;
+  }
+  place(i, e);
+}
+
+void DStarLite::heapInsert(std::uint32_t s, Key k) {
+  heap_.push_back(Entry{k, s});
+  pos_[s] = static_cast<std::uint32_t>(heap_.size());
+  siftUp(heap_.size() - 1);
+}
+
+void DStarLite::heapRemove(std::uint32_t s) {
+  const std::size_t i = pos_[s] - 1;
+  pos_[s] = 0;
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  if (i == heap_.size()) return;
+  place(i, last);
+  siftUp(i);
+  siftDown(pos_[last.index] - 1);
+}
+
+void DStarLite::heapUpdate(std::uint32_t s, Key k) {
+  const std::size_t i = pos_[s] - 1;
+  heap_[i].key = k;
+  siftUp(i);
+  siftDown(pos_[s] - 1);
+}
+
+}  // namespace swarmform::planners

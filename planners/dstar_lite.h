@@ -1,0 +1,84 @@
+#pragma once
+// D* Lite (Koenig & Likhachev 2002) on an occupancy grid: an incremental shortest-path search that
+// keeps its work between calls. It searches backwards from the goal, so cost-to-goal values survive
+// when the start moves (the swarm flies along) and when cells change (a door closes, a wall is
+// discovered): only the vertices whose shortest path is affected are searched again.
+// Same moves and step costs as GridAStar (GridCostRule: 4/8-connected, Euclidean steps, the corner
+// rule), so on any map it returns a path of the same optimal cost as A* from scratch.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "planners/grid_astar.h"
+
+namespace swarmform::planners {
+
+class DStarLite {
+ public:
+  explicit DStarLite(GridCostRule rule = {});
+  const GridCostRule& rule() const { return rule_; }
+
+  // Starts over on a copy of `grid` towards `goal`; the next search() searches from scratch.
+  // Throws std::invalid_argument on an empty or inconsistent grid or a bad rule.
+  void reset(const OccupancyGrid& grid, GridCell goal);
+  bool initialized() const { return initialized_; }
+  GridCell goal() const { return goal_; }
+  // The map as the search knows it (the reset grid with every change applied).
+  const OccupancyGrid& grid() const { return grid_; }
+
+  // Changes one cell (outside the grid: ignored); returns whether it changed. The next search()
+  // repairs only what the change affects.
+  bool setBlocked(GridCell cell, bool blocked);
+  // Applies every difference between `grid` (same size as the stored one) and the stored map;
+  // returns the number of cells that changed. Throws std::invalid_argument on a size mismatch.
+  std::size_t updateTo(const OccupancyGrid& grid);
+
+  // Shortest path start -> goal on the current map. Statuses as GridAStar::search; a timeout or
+  // cancel leaves the search state valid (the next call continues). Requires reset() first
+  // (std::logic_error otherwise). `expansions` counts the vertices expanded by this call only.
+  GridSearchResult search(GridCell start, const GridSearchLimits& limits = {});
+
+  // Drops all buffers; initialized() becomes false.
+  void release();
+
+ private:
+  struct Key {
+    double k1 = 0.0;
+    double k2 = 0.0;
+  };
+  struct Entry {
+    Key key;
+    std::uint32_t index = 0;
+  };
+  static bool less(const Entry& a, const Entry& b);
+  Key calculateKey(std::uint32_t s) const;
+  double heuristic(std::uint32_t s) const;  // from the current start
+  double edgeCost(std::uint32_t u, std::uint32_t v) const;  // neighbours only; +inf when not a move
+  double bestSuccessor(std::uint32_t u) const;              // min over moves of cost + g
+  void updateVertex(std::uint32_t u);
+  void computeShortestPath(const GridSearchLimits& limits, GridSearchResult& result);
+  // Indexed binary heap.
+  void heapInsert(std::uint32_t s, Key k);
+  void heapRemove(std::uint32_t s);
+  void heapUpdate(std::uint32_t s, Key k);
+  void siftUp(std::size_t i);
+  void siftDown(std::size_t i);
+  void place(std::size_t i, const Entry& e);
+  template <typename F>
+  void forEachNeighbour(std::uint32_t u, F&& f) const;
+
+  GridCostRule rule_;
+  bool initialized_ = false;
+  OccupancyGrid grid_;
+  GridCell goal_;
+  std::uint32_t goal_index_ = 0;
+  std::uint32_t start_index_ = 0;
+  bool has_start_ = false;
+  double km_ = 0.0;
+  std::vector<double> g_;
+  std::vector<double> rhs_;
+  std::vector<std::uint32_t> pos_;  // heap position + 1, 0 = not in the queue
+  std::vector<Entry> heap_;
+};
+
+}  // namespace swarmform::planners
