@@ -58,6 +58,9 @@ class EntryReader {
   // name and type; relative paths in it resolve against its directory. Throws InputError naming
   // `path`: "cannot open the <what> (referenced from <file>:<line>)", or its syntax error.
   virtual std::unique_ptr<EntryReader> openFile(const std::string& path, const std::string& what) const = 0;
+  // The mapping (or whatever is written) at `key` as an entry named "<name>.<key>" of the same type
+  // and file; nullptr when the key is absent.
+  virtual std::unique_ptr<EntryReader> child(const std::string& key) const = 0;
 
   // Throws InputError(source().file, line(key), "<name> (<type>): problem", expected).
   [[noreturn]] void fail(const std::string& key, const std::string& problem, const std::string& expected = "") const;

@@ -60,9 +60,15 @@ void buildObstacles(EntryReader& entry, std::vector<Obstacle>& out) {
   for (const core::ParamSpec& p : info->params) keys.push_back(p.name);
   entry.checkKeys(keys);
   info->build(entry, out);
+  // Keys any obstacle may carry (issue 14): its motion and whether the planner knows it.
+  Motion motion;
+  if (const std::unique_ptr<EntryReader> m = entry.child("motion")) motion = parseMotion(*m);
+  const bool known = entry.boolean("known", true);
   for (std::size_t i = first; i < out.size(); ++i) {
     if (out[i].type.empty()) out[i].type = info->type;
     if (out[i].name.empty()) out[i].name = label;
+    out[i].motion = motion;
+    out[i].known = known;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/motion.h"
 #include "core/vec2.h"
 
 namespace swarmform::collision {
@@ -29,6 +30,10 @@ struct Obstacle {
   // Rings for drawing: outer boundary rings and hole rings (holes counter-clockwise or not, it is only
   // for the figures). Circles are drawn from `circles`.
   std::vector<std::vector<core::Vec2>> outline;
+  // How it moves (issue 14); a default Motion: it stays where it is, always present.
+  Motion motion;
+  // false: hidden from the global planner until an agent senses it (scenario key `known`).
+  bool known = true;
 };
 
 }  // namespace swarmform::collision

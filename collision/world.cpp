@@ -29,7 +29,15 @@ struct Piece {
   Circle circle;
   std::vector<Vec2> poly;  // CCW convex
   Bounds box;
+  bool active = true;  // false while its obstacle is absent (issue 14): every query skips it
 };
+
+// Where a moving obstacle's piece is: the written geometry turned about the anchor and shifted.
+Vec2 moved(Vec2 v, Vec2 anchor, const Pose& pose) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const Vec2 d = v - anchor;
+  return Vec2{anchor.x + c * d.x - s * d.y, anchor.y + s * d.x + c * d.y} + pose.offset;
+}
 
 geom::SignedResult pieceSigned(const Piece& pc, Vec2 p) {
   return pc.is_circle ? geom::pointSigned(p, pc.circle) : geom::pointSigned(p, pc.poly);
@@ -130,6 +138,46 @@ struct ObstacleWorld::Impl {
   // Exact "no candidate" pre-check in front of the tree, rebuilt by the first query after add().
   mutable BoxCover cover;
   mutable std::atomic<bool> cover_stale{true};
+  // Moving obstacles: the written pieces and FCL transforms, the pieces of each obstacle, poses.
+  std::vector<Piece> base_pieces;
+  std::vector<fcl::Transform3d> base_tf;
+  std::vector<std::vector<std::size_t>> obstacle_pieces;
+  std::vector<Pose> poses;
+  std::vector<std::size_t> moving;  // obstacles whose motion is active
+  double time = 0.0;
+
+  void applyPose(std::size_t obstacle, const Pose& pose, std::vector<fcl::CollisionObjectd*>& touched) {
+    poses[obstacle] = pose;
+    const Motion& m = obstacles[obstacle].motion;
+    const Vec2 a = m.anchor;
+    const fcl::Transform3d M = fcl::Translation3d(fcl::Vector3d(a.x + pose.offset.x, a.y + pose.offset.y, 0.0)) *
+                               Eigen::AngleAxisd(pose.theta, fcl::Vector3d::UnitZ()) *
+                               fcl::Translation3d(fcl::Vector3d(-a.x, -a.y, 0.0));
+    for (std::size_t i : obstacle_pieces[obstacle]) {
+      Piece& pc = pieces[i];
+      const Piece& base = base_pieces[i];
+      pc.active = pose.present;
+      if (pc.is_circle) {
+        pc.circle.center = moved(base.circle.center, a, pose);
+        pc.box = {pc.circle.center.x - pc.circle.radius, pc.circle.center.y - pc.circle.radius,
+                  pc.circle.center.x + pc.circle.radius, pc.circle.center.y + pc.circle.radius};
+      } else {
+        for (std::size_t k = 0; k < pc.poly.size(); ++k) pc.poly[k] = moved(base.poly[k], a, pose);
+        pc.box = {pc.poly[0].x, pc.poly[0].y, pc.poly[0].x, pc.poly[0].y};
+        for (const Vec2& v : pc.poly) {
+          pc.box.min_x = std::min(pc.box.min_x, v.x);
+          pc.box.min_y = std::min(pc.box.min_y, v.y);
+          pc.box.max_x = std::max(pc.box.max_x, v.x);
+          pc.box.max_y = std::max(pc.box.max_y, v.y);
+        }
+      }
+      PieceObject& obj = *objects[i];
+      obj.setTransform(M * base_tf[i]);
+      // An absent piece's box is parked far away, so the broad phase never offers it.
+      obj.setPlanarAabb(pose.present ? pc.box : Bounds{1e15, 1e15, 1e15, 1e15});
+      touched.push_back(&obj);
+    }
+  }
 
   void addPiece(Piece pc) {
     const std::size_t index = pieces.size();
@@ -151,6 +199,7 @@ struct ObstacleWorld::Impl {
     }
     obj->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(index)));
     obj->setPlanarAabb(pc.box);
+    base_tf.push_back(obj->getTransform());
     objects.push_back(std::move(obj));
     // Incremental insertion (in scan order for raster maps) builds a lopsided, deep tree. So a batch of
     // pieces larger than 1/8 of the tree is not inserted: the next query rebuilds the tree top-down.
@@ -170,6 +219,9 @@ struct ObstacleWorld::Impl {
       bbox.max_x = std::max(bbox.max_x, pc.box.max_x);
       bbox.max_y = std::max(bbox.max_y, pc.box.max_y);
     }
+    if (obstacle_pieces.size() <= pc.obstacle) obstacle_pieces.resize(pc.obstacle + 1);
+    obstacle_pieces[pc.obstacle].push_back(index);
+    base_pieces.push_back(pc);
     pieces.push_back(std::move(pc));
     cover_stale.store(true, std::memory_order_release);
   }
@@ -196,7 +248,8 @@ struct ObstacleWorld::Impl {
     if (!cover_stale.load(std::memory_order_relaxed)) return;
     std::vector<Bounds> boxes;
     boxes.reserve(pieces.size());
-    for (const Piece& pc : pieces) boxes.push_back(pc.box);
+    for (const Piece& pc : pieces)
+      if (pc.active) boxes.push_back(pc.box);
     cover = BoxCover(boxes);
     cover_stale.store(false, std::memory_order_release);
   }
@@ -216,7 +269,8 @@ struct ObstacleWorld::Impl {
     } data{this, &f};
     manager.collide(&q, &data, [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd*, void* cdata) -> bool {
       auto* d = static_cast<Data*>(cdata);
-      return (*d->f)(d->self->pieces[pieceIndex(o1)]);
+      const Piece& pc = d->self->pieces[pieceIndex(o1)];
+      return pc.active && (*d->f)(pc);
     });
   }
 };
@@ -267,8 +321,57 @@ std::size_t ObstacleWorld::add(Obstacle obstacle) {
     }
     im.addPiece(std::move(pc));
   }
+  // The anchor a motion turns and shifts the obstacle about: the centre of its written bounding box.
+  Bounds ob = im.base_pieces[im.obstacle_pieces[index].front()].box;
+  for (std::size_t i : im.obstacle_pieces[index]) {
+    const Bounds& b = im.base_pieces[i].box;
+    ob = {std::min(ob.min_x, b.min_x), std::min(ob.min_y, b.min_y), std::max(ob.max_x, b.max_x),
+          std::max(ob.max_y, b.max_y)};
+  }
+  obstacle.motion.anchor = {0.5 * (ob.min_x + ob.max_x), 0.5 * (ob.min_y + ob.max_y)};
+  obstacle.motion.half_extent = {0.5 * (ob.max_x - ob.min_x), 0.5 * (ob.max_y - ob.min_y)};
+  const bool active = obstacle.motion.active();
   im.obstacles.push_back(std::move(obstacle));
+  im.poses.push_back(Pose{});
+  if (active) {
+    im.moving.push_back(index);
+    std::vector<fcl::CollisionObjectd*> touched;
+    im.applyPose(index, poseAt(im.obstacles[index].motion, im.time), touched);
+    if (!im.dirty.load(std::memory_order_relaxed)) im.manager.update(touched);
+  }
   return index;
+}
+
+void ObstacleWorld::setTime(double t) {
+  auto& im = *impl_;
+  im.time = t;
+  if (im.moving.empty()) return;
+  std::vector<fcl::CollisionObjectd*> touched;
+  for (std::size_t i : im.moving) im.applyPose(i, poseAt(im.obstacles[i].motion, t), touched);
+  if (!im.dirty.load(std::memory_order_relaxed)) im.manager.update(touched);
+  im.cover_stale.store(true, std::memory_order_release);
+}
+
+double ObstacleWorld::time() const { return impl_->time; }
+bool ObstacleWorld::hasMotions() const { return !impl_->moving.empty(); }
+
+const Pose& ObstacleWorld::pose(std::size_t obstacle) const {
+  if (obstacle >= size()) throw std::out_of_range("pose: obstacle index out of range");
+  return impl_->poses[obstacle];
+}
+
+Obstacle ObstacleWorld::currentShape(std::size_t obstacle) const {
+  if (obstacle >= size()) throw std::out_of_range("currentShape: obstacle index out of range");
+  const auto& im = *impl_;
+  Obstacle o = im.obstacles[obstacle];
+  const Pose& pose = im.poses[obstacle];
+  const Vec2 a = o.motion.anchor;
+  for (Circle& c : o.circles) c.center = moved(c.center, a, pose);
+  for (ConvexPolygon& p : o.convex_pieces)
+    for (Vec2& v : p.vertices) v = moved(v, a, pose);
+  for (auto& ring : o.outline)
+    for (Vec2& v : ring) v = moved(v, a, pose);
+  return o;
 }
 
 const std::vector<Obstacle>& ObstacleWorld::obstacles() const { return impl_->obstacles; }
@@ -298,8 +401,10 @@ NearestPoint ObstacleWorld::nearest(Vec2 p) const {
                       [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd*, void* cdata, double& dist) -> bool {
                         auto* d = static_cast<Data*>(cdata);
                         const Piece& pc = d->self->pieces[pieceIndex(o1)];
+                        if (!pc.active) return false;
                         const geom::SignedResult r = pieceSigned(pc, d->p);
-                        if (better(r.distance, pc.obstacle, *d->best)) *d->best = {r.point, r.distance, pc.obstacle};
+                        if (better(r.distance, pc.obstacle, *d->best))
+                          *d->best = {r.point, r.distance, pc.obstacle, d->self->poses[pc.obstacle].velocity};
                         // FCL prunes boxes whose distance is not below `dist`. Keep visiting boxes at
                         // exactly the best distance (ties go to the smaller obstacle index, as in brute
                         // force) and, inside an obstacle, the boxes that contain p (a deeper piece).
@@ -329,7 +434,7 @@ void ObstacleWorld::nearestWithin(Vec2 p, double radius, std::vector<NearestPoin
   const double h = std::max(radius, 0.0);
   impl_->forEachCandidate(p.x - h, p.y - h, p.x + h, p.y + h, [&](const Piece& pc) {
     const geom::SignedResult r = pieceSigned(pc, p);
-    if (r.distance < radius) out.push_back({r.point, r.distance, pc.obstacle});
+    if (r.distance < radius) out.push_back({r.point, r.distance, pc.obstacle, impl_->poses[pc.obstacle].velocity});
     return false;
   });
   keepNearestPerObstacle(out);
@@ -373,9 +478,9 @@ NearestPoint ObstacleWorld::nearestTo(std::size_t obstacle, Vec2 p) const {
   if (obstacle >= size()) throw std::out_of_range("nearestTo: obstacle index out of range");
   NearestPoint best;
   for (const Piece& pc : impl_->pieces) {
-    if (pc.obstacle != obstacle) continue;
+    if (pc.obstacle != obstacle || !pc.active) continue;
     const geom::SignedResult r = pieceSigned(pc, p);
-    if (better(r.distance, pc.obstacle, best)) best = {r.point, r.distance, pc.obstacle};
+    if (better(r.distance, pc.obstacle, best)) best = {r.point, r.distance, pc.obstacle, impl_->poses[pc.obstacle].velocity};
   }
   return best;
 }
@@ -383,8 +488,9 @@ NearestPoint ObstacleWorld::nearestTo(std::size_t obstacle, Vec2 p) const {
 NearestPoint ObstacleWorld::nearestBruteForce(Vec2 p) const {
   NearestPoint best;
   for (const Piece& pc : impl_->pieces) {
+    if (!pc.active) continue;
     const geom::SignedResult r = pieceSigned(pc, p);
-    if (better(r.distance, pc.obstacle, best)) best = {r.point, r.distance, pc.obstacle};
+    if (better(r.distance, pc.obstacle, best)) best = {r.point, r.distance, pc.obstacle, impl_->poses[pc.obstacle].velocity};
   }
   return best;
 }
@@ -392,8 +498,9 @@ NearestPoint ObstacleWorld::nearestBruteForce(Vec2 p) const {
 void ObstacleWorld::nearestWithinBruteForce(Vec2 p, double radius, std::vector<NearestPoint>& out) const {
   out.clear();
   for (const Piece& pc : impl_->pieces) {
+    if (!pc.active) continue;
     const geom::SignedResult r = pieceSigned(pc, p);
-    if (r.distance < radius) out.push_back({r.point, r.distance, pc.obstacle});
+    if (r.distance < radius) out.push_back({r.point, r.distance, pc.obstacle, impl_->poses[pc.obstacle].velocity});
   }
   keepNearestPerObstacle(out);
 }
@@ -404,6 +511,7 @@ NearestPoint ObstacleWorld::nearestFcl(Vec2 p) const {
                               fcl::Transform3d(fcl::Translation3d(fcl::Vector3d(p.x, p.y, 0.0))));
   for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
     const Piece& pc = impl_->pieces[i];
+    if (!pc.active) continue;
     fcl::DistanceRequestd request(true, true);  // nearest points, signed distance
     request.distance_tolerance = 1e-10;         // GJK on a cylinder converges slowly at the 1e-6 default
     fcl::DistanceResultd result;
@@ -414,7 +522,7 @@ NearestPoint ObstacleWorld::nearestFcl(Vec2 p) const {
       d = distance(p, pc.circle.center);
       point = pc.circle.center;
     }
-    if (better(d, pc.obstacle, best)) best = {point, d, pc.obstacle};
+    if (better(d, pc.obstacle, best)) best = {point, d, pc.obstacle, impl_->poses[pc.obstacle].velocity};
   }
   return best;
 }
@@ -435,7 +543,9 @@ bool ObstacleWorld::segmentFreeFcl(Vec2 a, Vec2 b, double r) const {
     rot = Eigen::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), axis).toRotationMatrix();
   }
   fcl::CollisionObjectd query(shape, rot, fcl::Vector3d(mid.x, mid.y, 0.0));
-  for (const auto& obj : impl_->objects) {
+  for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
+    if (!impl_->pieces[i].active) continue;
+    const auto& obj = impl_->objects[i];
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(obj.get(), &query, request, result);

@@ -17,6 +17,7 @@ struct NearestPoint {
   core::Vec2 point;                                                 // nearest point on the obstacle boundary
   double distance = std::numeric_limits<double>::infinity();  // signed: negative inside the obstacle
   std::size_t obstacle = static_cast<std::size_t>(-1);        // index into ObstacleWorld::obstacles()
+  core::Vec2 velocity;  // the obstacle's velocity now (zero unless it moves; issue 14)
 };
 
 class ObstacleWorld {
@@ -53,7 +54,20 @@ class ObstacleWorld {
   // Number of obstacles the disc of radius r at p overlaps (penetration, not touching).
   std::size_t countOverlaps(core::Vec2 p, double r) const;
 
-  // Union of all obstacles' bounding boxes (empty Bounds when the world is empty).
+  // Moving obstacles (issue 14). Every query sees the world at time(): obstacles with a motion
+  // (Obstacle::motion) are where poseAt() puts them, absent ones are skipped. setTime() moves them
+  // and updates the broad phase in place (no rebuild). Not concurrent with queries.
+  void setTime(double t);
+  double time() const;
+  bool hasMotions() const;
+  // The current pose of obstacle i (identity and present for a static one).
+  const Pose& pose(std::size_t obstacle) const;
+  // Whether obstacle i is there now (false before its appear / after its disappear time).
+  bool present(std::size_t obstacle) const { return pose(obstacle).present; }
+  // The geometry of obstacle i where it is now (its circles and convex pieces moved; the outline too).
+  Obstacle currentShape(std::size_t obstacle) const;
+
+  // Union of all obstacles' bounding boxes as added (empty Bounds when the world is empty).
   core::Bounds boundingBox() const;
 
   // Signed distance from p to obstacle i alone (its nearest piece; inside a multi-piece obstacle the

@@ -50,6 +50,7 @@ class YamlEntryReader final : public EntryReader {
     for (const auto& kv : node_) {
       const std::string key = kv.first.Scalar();
       if (key == "type" || key == "name" || key == "label") continue;
+      if (!child_ && (key == "motion" || key == "known")) continue;  // any obstacle (buildObstacles)
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -120,6 +121,15 @@ class YamlEntryReader final : public EntryReader {
         doc, GeometrySource{path, std::filesystem::path(path).parent_path().string(), source().name}, type());
   }
 
+  std::unique_ptr<EntryReader> child(const std::string& key) const override {
+    if (!has(key)) return nullptr;
+    GeometrySource src = source();
+    src.name += (src.name.empty() ? "" : ".") + key;
+    auto r = std::make_unique<YamlEntryReader>(node_[key], src, type());
+    r->child_ = true;
+    return r;
+  }
+
  private:
   [[noreturn]] void failAtNode(const YAML::Node& at, const std::string& problem, const std::string& expected) const {
     throw InputError(source().file, lineOf(at), prefixed(problem), expected);
@@ -164,6 +174,7 @@ class YamlEntryReader final : public EntryReader {
   }
 
   YAML::Node node_;
+  bool child_ = false;  // a nested mapping (motion:), not an obstacle entry
 };
 
 }  // namespace

@@ -282,6 +282,32 @@ faults:
     find: "seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,"
     replace: "seconds(s.t_cover95_s).c_str(), s.agent_collisions, s.min_separation_m,"
 
+  # ---- dynamic environments (issue 14): D* Lite --------------------------------------------------
+  - id: dstar-underconsistent-keeps-neighbours
+    file: planners/dstar_lite.cpp
+    find: "forEachNeighbour(u, [&](std::uint32_t p) { updateVertex(p); });"
+    replace: "(void)0;"
+  - id: dstar-change-updates-only-the-cell
+    file: planners/dstar_lite.cpp
+    find: "if (grid_.inBounds(nx, ny)) updateVertex("
+    replace: "if (false) updateVertex("
+  - id: dstar-km-not-raised
+    file: planners/dstar_lite.cpp
+    find: "km_ += old_h_to_new;"
+    replace: "km_ += 0.0 * old_h_to_new;"
+  - id: dstar-corner-rule-needs-both
+    file: planners/dstar_lite.cpp
+    find: "(grid_.isBlocked(vx, uy) || grid_.isBlocked(ux, vy))) return kInf;"
+    replace: "(grid_.isBlocked(vx, uy) && grid_.isBlocked(ux, vy))) return kInf;"
+  - id: dstar-stops-before-ties
+    file: planners/dstar_lite.cpp
+    find: "const bool at_or_below = top.key.k1 < ks.k1 + tol;"
+    replace: "const bool at_or_below = top.key.k1 < ks.k1 - tol;"
+  - id: dstar-planner-reuses-for-another-goal
+    file: planners/dstar_lite_planner.cpp
+    find: "dstar_.initialized() && dstar_.goal() == goal &&"
+    replace: "dstar_.initialized() &&"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h
