@@ -308,6 +308,32 @@ faults:
     find: "dstar_.initialized() && dstar_.goal() == goal &&"
     replace: "dstar_.initialized() &&"
 
+  # ---- dynamic environments (issue 14): moving obstacles --------------------------------------------
+  - id: motion-bounce-never-reflects
+    file: collision/motion.cpp
+    find: "x = lo + period - u;"
+    replace: "x = lo + u;"
+  - id: motion-trajectory-accepts-equal-time
+    file: collision/motion.cpp
+    find: "if (!out.empty() && !(v[0] > out.back().t))"
+    replace: "if (!out.empty() && v[0] < out.back().t)"
+  - id: motion-absent-pieces-queried
+    file: collision/world.cpp
+    find: "return pc.active && (*d->f)(pc);"
+    replace: "return (*d->f)(pc);"
+  - id: motion-broad-phase-not-updated
+    file: collision/world.cpp
+    find: "im.manager.update(touched);\n  im.cover_stale.store(true"
+    replace: "im.cover_stale.store(true"
+  - id: motion-start-on-swarm-unchecked
+    file: sim/scenario.cpp
+    find: "    if (d < reach)\n"
+    replace: "    if (d < 0.0)\n"
+  - id: motion-world-time-frozen
+    file: sim/simulation.cpp
+    find: "moving_world->setTime(static_cast<double>(k - 1) * s.dt);"
+    replace: "moving_world->setTime(0.0);"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

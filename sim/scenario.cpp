@@ -614,6 +614,9 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
       }
     }
   }
+  // A constant-velocity obstacle bounces at the map edge (issue 14).
+  for (collision::Obstacle& o : s.obstacles)
+    if (o.motion.kind == collision::Motion::Kind::kVelocity) o.motion.bounce = s.bounds;
   auto world_ptr = std::make_shared<collision::ObstacleWorld>();
   collision::ObstacleWorld& world = *world_ptr;
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -643,6 +646,24 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   const bool has_center = swarm_node.IsDefined() && swarm_node.IsMap() && swarm_node["placement"].IsDefined() &&
                           swarm_node["placement"].IsMap() && swarm_node["placement"]["center"].IsDefined();
   if (!has_center) s.placement.center = s.start;
+  // A moving obstacle must not start on the swarm (issue 14): placement would only dodge it at t = 0.
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (!s.obstacles[i].motion.moves() || !world.present(i)) continue;
+    const PlacementSpec& pl = s.placement;
+    const double md = pl.min_distance > 0.0 ? pl.min_distance : 2.0 * s.agents.body_radius + 0.4;
+    const double fill = std::sqrt(static_cast<double>(std::max<std::size_t>(1, s.n)));
+    double reach = pl.type == "grid"         ? 0.71 * pl.spacing * std::ceil(fill)
+                   : pl.type == "random_box" ? 0.5 * std::hypot(pl.size.x > 0 ? pl.size.x : 1.6 * md * fill,
+                                                                pl.size.y > 0 ? pl.size.y : 1.6 * md * fill)
+                                             : (pl.radius > 0.0 ? pl.radius : 0.9 * md * fill);
+    reach += s.agents.body_radius;
+    const double d = world.nearestTo(i, pl.center).distance;
+    if (d < reach)
+      r.fail(obs, "obstacles",
+             "moving obstacle " + s.obstacles[i].name + " starts on the swarm (" + core::messageNumber(d) +
+                 " m from the placement centre, the swarm reaches " + core::messageNumber(reach) + " m)",
+             "a moving obstacle that starts clear of the swarm's placement");
+  }
   if (parts) parts->world = std::move(world_ptr);
   return s;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -376,7 +377,14 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   result.controller = s.controller;
   result.n = s.n;
 
-  const collision::ObstacleWorld& world = *setup.world;
+  // Moving obstacles (issue 14): the run moves its own copy of the world; static scenarios use the
+  // setup's world untouched.
+  std::optional<collision::ObstacleWorld> moving_world;
+  if (setup.world->hasMotions()) {
+    moving_world.emplace();
+    for (const collision::Obstacle& o : s.obstacles) moving_world->add(o);
+  }
+  const collision::ObstacleWorld& world = moving_world ? *moving_world : *setup.world;
 
   // Plan.
   planners::PlanningSpace space;
@@ -454,6 +462,8 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       observe(sim.stepIndex(), true);
       break;
     }
+    // Step k moves the agents from t = (k - 1) dt; they (and the collision count) see the world then.
+    if (moving_world) moving_world->setTime(static_cast<double>(k - 1) * s.dt);
     sim.advance();
     observe(k, k == steps);
   }
