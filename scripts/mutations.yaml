@@ -319,8 +319,8 @@ faults:
     replace: "if (!out.empty() && v[0] < out.back().t)"
   - id: motion-absent-pieces-queried
     file: collision/world.cpp
-    find: "return pc.active && (*d->f)(pc);"
-    replace: "return (*d->f)(pc);"
+    find: "if (!pc.active) return false;"
+    replace: "if (false) return false;"
   - id: motion-broad-phase-not-updated
     file: collision/world.cpp
     find: "im.manager.update(touched);\n  im.cover_stale.store(true"
@@ -345,3 +345,8 @@ faults:
     find: "static constexpr std::size_t kMinChunk = 32;"
     replace: "static constexpr std::size_t kMinChunk = 64;"
     equivalent: "how the agents are split between threads; each command reads only the snapshot, so any split gives the same bits"
+  - id: motion-absent-candidates-offered
+    file: collision/world.cpp
+    find: "return pc.active && (*d->f)(pc);"
+    replace: "return (*d->f)(pc);"
+    equivalent: "an absent piece's box is parked at 1e15, so the broad phase never offers it to an in-map query; the check is a second guard"
