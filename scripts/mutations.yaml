@@ -402,6 +402,57 @@ faults:
     file: sim/scenario.cpp
     find: "  if (reg.find(\"ompl_\" + id)) problem +="
     replace: "  if (false) problem +="
+  # ---- dynamic environments (issue 14): D* Lite --------------------------------------------------
+  - id: dstar-underconsistent-keeps-neighbours
+    file: planners/dstar_lite.cpp
+    find: "forEachNeighbour(u, [&](std::uint32_t p) { updateVertex(p); });"
+    replace: "(void)0;"
+  - id: dstar-change-updates-only-the-cell
+    file: planners/dstar_lite.cpp
+    find: "if (grid_.inBounds(nx, ny)) updateVertex("
+    replace: "if (false) updateVertex("
+  - id: dstar-km-not-raised
+    file: planners/dstar_lite.cpp
+    find: "km_ += old_h_to_new;"
+    replace: "km_ += 0.0 * old_h_to_new;"
+  - id: dstar-corner-rule-needs-both
+    file: planners/dstar_lite.cpp
+    find: "(grid_.isBlocked(vx, uy) || grid_.isBlocked(ux, vy))) return kInf;"
+    replace: "(grid_.isBlocked(vx, uy) && grid_.isBlocked(ux, vy))) return kInf;"
+  - id: dstar-stops-before-ties
+    file: planners/dstar_lite.cpp
+    find: "const bool at_or_below = top.key.k1 < ks.k1 + tol;"
+    replace: "const bool at_or_below = top.key.k1 < ks.k1 - tol;"
+  - id: dstar-planner-reuses-for-another-goal
+    file: planners/dstar_lite_planner.cpp
+    find: "dstar_.initialized() && dstar_.goal() == goal &&"
+    replace: "dstar_.initialized() &&"
+
+  # ---- dynamic environments (issue 14): moving obstacles --------------------------------------------
+  - id: motion-bounce-never-reflects
+    file: collision/motion.cpp
+    find: "x = lo + period - u;"
+    replace: "x = lo + u;"
+  - id: motion-trajectory-accepts-equal-time
+    file: collision/motion.cpp
+    find: "if (!out.empty() && !(v[0] > out.back().t))"
+    replace: "if (!out.empty() && v[0] < out.back().t)"
+  - id: motion-absent-pieces-queried
+    file: collision/world.cpp
+    find: "if (!pc.active) return false;"
+    replace: "if (false) return false;"
+  - id: motion-broad-phase-not-updated
+    file: collision/world.cpp
+    find: "im.manager.update(touched);\n  im.cover_stale.store(true"
+    replace: "im.cover_stale.store(true"
+  - id: motion-start-on-swarm-unchecked
+    file: sim/scenario.cpp
+    find: "    if (d < reach)\n"
+    replace: "    if (d < 0.0)\n"
+  - id: motion-world-time-frozen
+    file: sim/simulation.cpp
+    find: "moving_world->setTime(static_cast<double>(k - 1) * s.dt);"
+    replace: "moving_world->setTime(0.0);"
 
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
@@ -414,3 +465,8 @@ faults:
     find: "static constexpr std::size_t kMinChunk = 32;"
     replace: "static constexpr std::size_t kMinChunk = 64;"
     equivalent: "how the agents are split between threads; each command reads only the snapshot, so any split gives the same bits"
+  - id: motion-absent-candidates-offered
+    file: collision/world.cpp
+    find: "return pc.active && (*d->f)(pc);"
+    replace: "return (*d->f)(pc);"
+    equivalent: "an absent piece's box is parked at 1e15, so the broad phase never offers it to an in-map query; the check is a second guard"
