@@ -16,6 +16,7 @@ option(SWARMFORM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWARMFORM_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(SWARMFORM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SWARMFORM_WITH_OMPL "Build the OMPL planner adapters (planners/ompl/)" ON)
+option(SWARMFORM_UNITY_BUILD "Compile each library folder in a few large translation units" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -77,6 +78,20 @@ add_subdirectory(sim)
 add_subdirectory(report)
 add_subdirectory(benchmark)
 add_subdirectory(apps)
+# The header-only libraries (CLI11, nlohmann/json, yaml-cpp, OMPL, Eigen) cost most of each file's
+# compile time, mainly in code generated again for every file that includes them; compiling a
+# folder's files together pays that once per batch. Tests stay one file per unit.
+if(SWARMFORM_UNITY_BUILD)
+  set(SWARMFORM_LIBRARY_TARGETS swarmform_core swarmform_collision swarmform_planners swarmform_formation
+      swarmform_sim swarmform_report swarmform_benchmark swarmform)
+  if(SWARMFORM_WITH_OMPL)
+    list(APPEND SWARMFORM_LIBRARY_TARGETS swarmform_planners_ompl)
+  endif()
+  set_target_properties(${SWARMFORM_LIBRARY_TARGETS} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # FCL's world is one heavy file on its own, and its private types may not share a unit.
+  set_source_files_properties(collision/world.cpp TARGET_DIRECTORY swarmform_collision
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 add_subdirectory(examples)
 
 if(SWARMFORM_BUILD_TESTS)

@@ -4,9 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cstdlib>
-#include <regex>
-#include <sstream>
+#include <cstring>
+#include <optional>
+#include <vector>
 
 namespace swarmform::apps {
 namespace {
@@ -57,6 +59,36 @@ std::string trimZeros(std::string n) {
   return n;
 }
 
+// CLI11's range message, "[NAME[:] ]Value V not in range LO to HI", in its parts (no <regex>: it
+// doubled this file's compile time).
+struct RangeMessage {
+  std::string name, value, lo, hi;
+};
+
+std::optional<RangeMessage> parseRangeMessage(const std::string& what) {
+  for (std::size_t at = what.find("Value "); at != std::string::npos; at = what.find("Value ", at + 1)) {
+    std::vector<std::string> words;
+    std::size_t from = at + 6;
+    for (;;) {
+      const std::size_t space = what.find(' ', from);
+      words.push_back(what.substr(from, space == std::string::npos ? std::string::npos : space - from));
+      if (space == std::string::npos) break;
+      from = space + 1;
+    }
+    bool ok = words.size() == 7 && words[1] == "not" && words[2] == "in" && words[3] == "range" && words[5] == "to";
+    for (const std::string& w : words) {
+      ok = ok && !w.empty();
+      for (const char c : w) ok = ok && std::isspace(static_cast<unsigned char>(c)) == 0;
+    }
+    if (!ok) continue;
+    std::string name = what.substr(0, at);
+    if (!name.empty() && name.back() == ' ') name.pop_back();
+    if (!name.empty() && name.back() == ':') name.pop_back();
+    return RangeMessage{name, words[0], words[4], words[6]};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, const std::vector<std::string>& args) {
@@ -74,11 +106,9 @@ std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, co
       return "no subcommand given (expected one of " + subcommandList(app) + "; " + hint + ")";
   }
   // "--seed: Value -1 not in range 0 to 1.797693e+308" -> "--seed = -1 is out of range (expected >= 0; ...)".
-  static const std::regex range(R"(^(.*?):? ?Value (\S+) not in range (\S+) to (\S+)$)");
-  std::smatch m;
-  if (std::regex_match(what, m, range)) {
-    const std::string name = m[1].str().empty() ? "value" : m[1].str();
-    const std::string lo = trimZeros(m[3].str()), hi = trimZeros(m[4].str());
+  if (const std::optional<RangeMessage> r = parseRangeMessage(what)) {
+    const std::string name = r->name.empty() ? "value" : r->name;
+    const std::string lo = trimZeros(r->lo), hi = trimZeros(r->hi);
     std::string expected;
     if (isHuge(hi)) {
       expected = ">= " + lo;
@@ -87,11 +117,13 @@ std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, co
     } else {
       expected = "in [" + lo + ", " + hi + "]";
     }
-    return name + " = " + m[2].str() + " is out of range (expected " + expected + "; " + hint + ")";
+    return name + " = " + r->value + " is out of range (expected " + expected + "; " + hint + ")";
   }
   // "The following argument(s) was/were not expected: --frob" -> "unknown argument --frob".
-  static const std::regex extras(R"(^The following arguments? (?:was|were) not expected: (.*)$)");
-  if (std::regex_match(what, m, extras)) return "unknown argument " + m[1].str() + " (" + hint + ")";
+  for (const char* prefix : {"The following argument was not expected: ", "The following arguments were not expected: ",
+                             "The following argument were not expected: ", "The following arguments was not expected: "}) {
+    if (what.rfind(prefix, 0) == 0) return "unknown argument " + what.substr(std::strlen(prefix)) + " (" + hint + ")";
+  }
   return what + " (" + hint + ")";
 }
 
