@@ -215,7 +215,8 @@ BenchConfig readBenchConfig(const std::string& path) {
   }
   if (!root.IsMap())
     throw InputError(path, 1, "the bench config is not a mapping", "keys name, seeds, planners, scenarios");
-  r.checkKeys(root, {"name", "seeds", "wall_limit_s", "planners", "scenarios", "description"}, "the bench config");
+  r.checkKeys(root, {"name", "seeds", "wall_limit_s", "planners", "scenarios", "description", "sweep"},
+              "the bench config");
 
   BenchConfig config;
   config.file = path;
@@ -301,6 +302,42 @@ BenchConfig readBenchConfig(const std::string& path) {
     if (s.success.within_s > 0.0 && s.time_limit_s > 0.0 && s.success.within_s > s.time_limit_s)
       r.fail(entry, "success.within_s is past the scenario's time_limit_s");
     config.scenarios.push_back(std::move(s));
+  }
+  // Sweep axes: every scenario entry becomes one entry per axis value, `name[key=value]`, with
+  // key=value as its last override (one axis at a time from the entry's own values).
+  const YAML::Node sweep = root["sweep"];
+  if (sweep) {
+    if (!sweep.IsSequence() || sweep.size() == 0)
+      r.fail(sweep, "'sweep' is not a non-empty list", "- {key: sensing.position_noise, values: [0, 0.1]}");
+    std::vector<BenchScenario> expanded;
+    std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+    for (const auto& axis : sweep) {
+      r.requireMap(axis, "a sweep axis");
+      r.checkKeys(axis, {"key", "values"}, "a sweep axis");
+      if (!axis["key"] || !axis["values"]) r.fail(axis, "a sweep axis needs 'key' and 'values'", "{key: K, values: [...]}");
+      const std::string key = r.scalar(axis["key"], "key");
+      if (key.empty() || key.find('=') != std::string::npos) r.fail(axis["key"], "sweep key '" + key + "' is not a key path");
+      const YAML::Node values = axis["values"];
+      if (!values.IsSequence() || values.size() == 0 || values.size() > 1000)
+        r.fail(values, "sweep values of '" + key + "' are not a list of 1 to 1000 values", "[0, 0.05, 0.1]");
+      std::vector<std::string> vs;
+      for (const auto& v : values) vs.push_back(r.scalar(v, "values"));
+      axes.push_back({key, vs});
+    }
+    for (const BenchScenario& s : config.scenarios) {
+      for (const auto& [key, vs] : axes) {
+        for (const std::string& v : vs) {
+          BenchScenario e = s;
+          e.base = s.name, e.axis_key = key, e.axis_value = v;
+          e.name = s.name + "[" + key + "=" + v + "]";
+          e.overrides.push_back(key + "=" + v);
+          for (const auto& other : expanded)
+            if (other.name == e.name) r.fail(sweep, "sweep entry '" + e.name + "' appears twice", "unique values");
+          expanded.push_back(std::move(e));
+        }
+      }
+    }
+    config.scenarios = std::move(expanded);
   }
   return config;
 }

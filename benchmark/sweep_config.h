@@ -32,6 +32,9 @@ struct BenchScenario {
   SuccessRule success;
   std::vector<std::string> overrides;  // "key=value" (--set style), applied after the file is read
   int line = 0;                        // line of the entry in the config (for errors)
+  // A sweep axis (`sweep:` in the config, docs/bench.md): this entry is `base` with axis_key set to
+  // axis_value (the last override). Empty without a sweep.
+  std::string base, axis_key, axis_value;
 };
 
 struct BenchPlanner {

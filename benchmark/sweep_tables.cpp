@@ -1,4 +1,5 @@
 #include "benchmark/sweep_tables.h"
+#include "benchmark/sweep_axis.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -88,6 +89,7 @@ json configJson(const BenchConfig& c, bool with_files) {
     if (s.success.max_collisions) success["max_collisions"] = *s.success.max_collisions;
     json js = {{"name", s.name}, {"time_limit_s", s.time_limit_s}, {"success", success}, {"set", s.overrides}};
     if (with_files) js["file"] = s.file;
+    if (!s.axis_key.empty()) js["axis"] = {{"base", s.base}, {"key", s.axis_key}, {"value", s.axis_value}};
     scenarios.push_back(js);
   }
   j["scenarios"] = scenarios;
@@ -318,6 +320,11 @@ BenchConfig readBenchMeta(const std::string& path) {
       if (succ.contains("coverage")) bs.success.coverage = succ.at("coverage").get<double>();
       if (succ.contains("max_collisions")) bs.success.max_collisions = succ.at("max_collisions").get<long>();
       bs.overrides = s.value("set", std::vector<std::string>());
+      if (s.contains("axis")) {
+        bs.base = s.at("axis").at("base").get<std::string>();
+        bs.axis_key = s.at("axis").at("key").get<std::string>();
+        bs.axis_value = s.at("axis").at("value").get<std::string>();
+      }
       c.scenarios.push_back(std::move(bs));
     }
   } catch (const json::exception& e) {
@@ -335,6 +342,7 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
   writeSummaryJson((dir / "summary.json").string(), config, summary);
   writeBenchMeta((dir / "bench.json").string(), config);
   writeOmplLogs(out_dir, config, rows);
+  writeAxisReports(config, summary, out_dir, options.plots);
   if (!options.plots) return;
 
   const fs::path plots = dir / "plots";

@@ -44,6 +44,10 @@ struct SwarmView {
   std::span<const Vec2> reference_velocity;
   const Neighbours* sensed = nullptr;               // within r_sense
   const collision::ObstacleWorld* world = nullptr;  // may be null (no obstacles)
+  // Optional, per agent (empty: none): the agent senses the obstacles as if it stood at
+  // position[i] + obstacle_shift[i], every point moved back by the shift (a sensing error of the
+  // obstacle points relative to the agent; docs/uncertainty.md).
+  std::span<const Vec2> obstacle_shift;
 };
 
 // Gains by name (e.g. "c1", "lambda"); each controller declares its own (core::ParamSpec, kind

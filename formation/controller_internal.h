@@ -252,9 +252,10 @@ void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::ui
     }
   }
   if (!view.world) return;
-  view.world->nearestWithin(p, r.obstacle_query, obstacles);
+  const Vec2 shift = view.obstacle_shift.empty() ? Vec2{} : view.obstacle_shift[i];
+  view.world->nearestWithin(p + shift, r.obstacle_query, obstacles);
   for (const collision::NearestPoint& o : obstacles) {
-    const Vec2 diff = p - o.point;
+    const Vec2 diff = view.obstacle_shift.empty() ? p - o.point : p - (o.point - shift);
     const double dn = diff.norm();
     Vec2 dir = dn > kTiny ? diff / dn : Vec2{1.0, 0.0};
     if (o.distance < 0.0) dir = -dir;

@@ -91,6 +91,16 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
   sim::RunFigureInputs inputs(s, r);
   for (const sim::RunFigureInfo& info : sim::runFigures())
     if (info.summary_key) j[json::json_pointer(info.summary_key)] = summaryValue(info, info.compute(inputs));
+  if (r.uncertain) {
+    // Only with an uncertainty model on (docs/uncertainty.md): the figures above are over the healthy agents.
+    json faults = json::array();
+    for (const sim::FaultEvent& f : r.faults)
+      faults.push_back({{"agent", f.agent}, {"t_s", f.at_s}, {"kind", std::string(sim::toString(f.kind))}});
+    j["uncertainty"] = {{"healthy_agents", r.healthy_agents},
+                        {"failed_agents", faults},
+                        {"max_estimate_spread_m", r.max_estimate_spread_m},
+                        {"informed_lost_at_s", r.informed_lost_at_s ? json(*r.informed_lost_at_s) : json(nullptr)}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -116,6 +126,16 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
     csv += '\n';
   }
   writeFile(root / "metrics.csv", csv);
+  if (r.uncertain) {
+    csv = "t,healthy,estimate_spread_m\n";
+    for (const sim::RunResult::UncertaintyRow& row : r.uncertainty) {
+      appendFixed(csv, row.t, 6);
+      csv += ',' + std::to_string(row.healthy) + ',';
+      appendFixed(csv, row.estimate_spread_m, 6);
+      csv += '\n';
+    }
+    writeFile(root / "uncertainty.csv", csv);
+  }
 
   csv = "t,agent,x,y,vx,vy\n";
   csv.reserve(csv.size() + r.record_pos.size() * 48);

@@ -282,6 +282,48 @@ faults:
     find: "seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,"
     replace: "seconds(s.t_cover95_s).c_str(), s.agent_collisions, s.min_separation_m,"
 
+  # ---- uncertainty models (issue 15, docs/uncertainty.md) ------------------------------------------
+  - id: unc-gaussian-wrong-scale
+    file: core/rng.h
+    find: "return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);"
+    replace: "return std::sqrt(-1.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);"
+  - id: unc-channel-delivers-lost
+    file: formation/channel.cpp
+    find: "        if (!delivered(i, j)) continue;\n"
+    replace: "        (void)delivered;\n"
+  - id: unc-channel-delay-off-by-one
+    file: formation/channel.cpp
+    find: "  return slots_[(k - static_cast<std::size_t>(delay_)) % slots];"
+    replace: "  return slots_[(k + 1 - static_cast<std::size_t>(delay_)) % slots];"
+  - id: unc-actuation-no-lag
+    file: sim/uncertainty.cpp
+    find: "  Vec2 v = alpha >= 1.0 ? command : previous + (command - previous) * alpha;"
+    replace: "  Vec2 v = command;"
+  - id: unc-stopped-agent-moves
+    file: sim/simulation.cpp
+    find: "      default: vel_[i] = Vec2{}; break;"
+    replace: "      default: vel_[i] = cmd_[i]; break;"
+  - id: unc-vanished-still-sensed
+    file: sim/simulation.cpp
+    find: "          if (health_[j] == FaultKind::kVanish) continue;\n          if (safety"
+    replace: "          if (false) continue;\n          if (safety"
+  - id: unc-detection-ignored
+    file: sim/simulation.cpp
+    find: "        if (u >= sn.detection) continue;"
+    replace: "        (void)u;"
+  - id: unc-neighbour-noise-absolute
+    file: sim/simulation.cpp
+    find: "        lp.push_back(own + offset + Vec2{h0, h1} * sn.neighbour_noise);"
+    replace: "        lp.push_back(p + offset + Vec2{h0, h1} * sn.neighbour_noise);"
+  - id: unc-fault-agent-range
+    file: sim/scenario.cpp
+    find: "if (a < 0 || static_cast<unsigned long long>(a) >= s.n)"
+    replace: "if (a < 0 || static_cast<unsigned long long>(a) > s.n)"
+  - id: unc-informed-lost-not-recorded
+    file: sim/simulation.cpp
+    find: "    if (had) informed_lost_at_ = t;"
+    replace: "    (void)had;"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

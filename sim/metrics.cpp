@@ -199,6 +199,11 @@ std::size_t newKeys(const std::vector<std::uint64_t>& prev, const std::vector<st
 }  // namespace
 
 void SafetyMonitor::update(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense) {
+  update(positions, sensed, r_sense, {});
+}
+
+void SafetyMonitor::update(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
+                           std::span<const std::uint8_t> skip_obstacles) {
   const std::size_t n = positions.size();
   const double contact2 = 4.0 * body_radius_ * body_radius_;
   next_pairs_.clear();
@@ -239,6 +244,7 @@ void SafetyMonitor::update(std::span<const Vec2> positions, const formation::Nei
       // when it could set a new minimum or touch an obstacle.
       lower_bound_[i] -= distance(positions[i], last_[i]);
       last_[i] = positions[i];
+      if (!skip_obstacles.empty() && skip_obstacles[i]) continue;
       if (lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;
       const collision::NearestPoint np = world_->nearest(positions[i]);
       lower_bound_[i] = np.distance;

@@ -77,6 +77,10 @@ class SafetyMonitor {
   // One state. `sensed` lists neighbours within r_sense (>= 2 body_radius) of `positions`.
   // minSeparation is taken over sensed pairs, so it is capped at r_sense (documented).
   void update(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense);
+  // The same, with agents whose `skip_obstacles` flag is set left out of the obstacle checks (failed
+  // agents, docs/uncertainty.md); an empty span skips none.
+  void update(std::span<const Vec2> positions, const formation::Neighbours& sensed, double r_sense,
+              std::span<const std::uint8_t> skip_obstacles);
 
   // Per agent, at the last update: the smallest squared distance to a sensed neighbour (over the
   // pairs i < j of `sensed`, counted for both agents), +inf without one. For a symmetric graph (the

@@ -412,6 +412,101 @@ void checkControllerBuilds(const Reader& r, const YAML::Node& root, const Scenar
   }
 }
 
+// The uncertainty sections (docs/uncertainty.md): sensing, communication, actuation, faults.
+void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
+  UncertaintySpec& u = s.uncertainty;
+  auto probability = [&](const YAML::Node& map, const std::string& path, const char* key, double def) {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) return def;
+    const std::string full = Reader::child(path, key);
+    const double v = r.real(n, full);
+    if (!(v >= 0.0 && v <= 1.0)) r.fail(n, full, full + " = " + core::messageNumber(v) + " is not a probability", "0 <= p <= 1");
+    return v;
+  };
+  auto steps = [&](const YAML::Node& map, const std::string& path, const char* key, int def, int lo) {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull()) return def;
+    const std::string full = Reader::child(path, key);
+    const long long v = r.integer(n, full);
+    if (v < lo || v > 1'000'000)
+      r.fail(n, full, full + " = " + std::to_string(v) + " is out of range", std::to_string(lo) + " <= steps <= 1000000");
+    return static_cast<int>(v);
+  };
+  auto kindOf = [&](const YAML::Node& n, const std::string& path) {
+    const std::string k = r.text(n, path);
+    if (k == "stop") return FaultKind::kStop;
+    if (k == "vanish") return FaultKind::kVanish;
+    if (k == "drift") return FaultKind::kDrift;
+    r.fail(n, path, "unknown fault kind '" + k + "' at " + path, "stop, vanish or drift");
+  };
+  const YAML::Node sn = root["sensing"];
+  if (sn.IsDefined() && !sn.IsNull()) {
+    r.requireMap(sn, "sensing");
+    r.checkKeys(sn, "sensing", {"position_noise", "neighbour_noise", "obstacle_noise", "detection_probability", "fov_deg"});
+    u.sensing.position_noise = r.nonNegative(sn, "sensing", "position_noise", 0.0);
+    u.sensing.neighbour_noise = r.nonNegative(sn, "sensing", "neighbour_noise", 0.0);
+    u.sensing.obstacle_noise = r.nonNegative(sn, "sensing", "obstacle_noise", 0.0);
+    u.sensing.detection = probability(sn, "sensing", "detection_probability", 1.0);
+    u.sensing.fov_deg = r.positive(sn, "sensing", "fov_deg", 360.0);
+    if (u.sensing.fov_deg > 360.0)
+      r.fail(sn["fov_deg"], "sensing.fov_deg", "sensing.fov_deg = " + core::messageNumber(u.sensing.fov_deg) + " is out of range",
+             "0 < fov_deg <= 360");
+  }
+  const YAML::Node cm = root["communication"];
+  if (cm.IsDefined() && !cm.IsNull()) {
+    r.requireMap(cm, "communication");
+    r.checkKeys(cm, "communication", {"r_comm", "loss", "delay_steps", "period_steps"});
+    if (cm["r_comm"].IsDefined() && !cm["r_comm"].IsNull()) {
+      u.comm.r_comm = r.positive(cm, "communication", "r_comm", s.agents.r_sense);
+      u.comm.explicit_range = u.comm.r_comm != s.agents.r_sense;
+    }
+    u.comm.loss = probability(cm, "communication", "loss", 0.0);
+    u.comm.delay_steps = steps(cm, "communication", "delay_steps", 0, 0);
+    u.comm.period_steps = steps(cm, "communication", "period_steps", 1, 1);
+  }
+  const YAML::Node ac = root["actuation"];
+  if (ac.IsDefined() && !ac.IsNull()) {
+    r.requireMap(ac, "actuation");
+    r.checkKeys(ac, "actuation", {"velocity_noise", "speed_spread", "response_time"});
+    u.actuation.velocity_noise = r.nonNegative(ac, "actuation", "velocity_noise", 0.0);
+    u.actuation.speed_spread = r.nonNegative(ac, "actuation", "speed_spread", 0.0);
+    if (!(u.actuation.speed_spread < 1.0))
+      r.fail(ac["speed_spread"], "actuation.speed_spread",
+             "actuation.speed_spread = " + core::messageNumber(u.actuation.speed_spread) + " is out of range", "0 <= spread < 1");
+    u.actuation.response_time = r.nonNegative(ac, "actuation", "response_time", 0.0);
+  }
+  const YAML::Node fa = root["faults"];
+  if (fa.IsDefined() && !fa.IsNull()) {
+    r.requireMap(fa, "faults");
+    r.checkKeys(fa, "faults", {"events", "fraction", "at", "rate", "kind", "drift_speed"});
+    u.faults.fraction = probability(fa, "faults", "fraction", 0.0);
+    u.faults.fraction_at_s = r.nonNegative(fa, "faults", "at", 0.0);
+    u.faults.rate = r.nonNegative(fa, "faults", "rate", 0.0);
+    if (fa["kind"].IsDefined()) u.faults.kind = kindOf(fa["kind"], "faults.kind");
+    u.faults.drift_speed = r.nonNegative(fa, "faults", "drift_speed", u.faults.drift_speed);
+    const YAML::Node ev = fa["events"];
+    if (ev.IsDefined() && !ev.IsNull()) {
+      if (!ev.IsSequence()) r.fail(ev, "faults.events", "faults.events is not a list", "[{agent: 3, at: 8, kind: stop}, ...]");
+      for (std::size_t k = 0; k < ev.size(); ++k) {
+        const std::string path = "faults.events[" + std::to_string(k) + "]";
+        const YAML::Node e = ev[k];
+        r.requireMap(e, path);
+        r.checkKeys(e, path, {"agent", "at", "kind"});
+        if (!e["agent"].IsDefined()) r.fail(e, path + ".agent", "missing key '" + path + ".agent'", "an agent index");
+        const long long a = r.integer(e["agent"], path + ".agent");
+        if (a < 0 || static_cast<unsigned long long>(a) >= s.n)
+          r.fail(e["agent"], path + ".agent", path + ".agent = " + std::to_string(a) + " is not an agent",
+                 "0 <= agent < swarm.n = " + std::to_string(s.n));
+        FaultEvent fe;
+        fe.agent = static_cast<std::size_t>(a);
+        fe.at_s = r.nonNegative(e, path, "at", 0.0);
+        if (e["kind"].IsDefined()) fe.kind = kindOf(e["kind"], path + ".kind");
+        u.faults.events.push_back(fe);
+      }
+    }
+  }
+}
+
 // False (with the message parts) when `id` is neither a declared instance nor a registered type.
 bool plannerIdProblem(const Scenario& s, const std::string& id, std::string& problem, std::string& expected) {
   const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
@@ -491,7 +586,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   r.requireMap(root, "");
   r.checkKeys(root, "",
               {"name", "seed", "map", "obstacles", "start", "goal", "swarm", "dt", "duration", "record_every", "shape",
-               "controller", "reference", "planner", "plugins", "success"});
+               "controller", "reference", "planner", "plugins", "success", "sensing", "communication", "actuation",
+               "faults"});
   if (root["name"].IsDefined()) s.name = r.text(root["name"], "name");
   if (root["seed"].IsDefined()) {
     const long long seed = r.integer(root["seed"], "seed");
@@ -557,6 +653,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   }
 
   parseSwarm(r, root, s);
+  parseUncertainty(r, root, s);
   parseShape(r, root, s);
   parseController(r, root, s);
   parsePlanner(r, root, s);

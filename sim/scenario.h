@@ -15,6 +15,7 @@
 #include "formation/controller.h"
 #include "formation/shape_raster.h"
 #include "planners/registry.h"
+#include "sim/uncertainty.h"
 
 namespace swarmform::collision {
 class ObstacleWorld;
@@ -106,6 +107,8 @@ struct Scenario {
   PlannerSpec planner;
   std::vector<std::string> plugins;  // resolved paths of planner plugins (loaded through setPluginLoader's hook)
   SuccessSpec success;
+  // sensing, communication, actuation, faults (docs/uncertainty.md); all off by default.
+  UncertaintySpec uncertainty;
 
   std::size_t steps() const;  // round(duration / dt)
 };

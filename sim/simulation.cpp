@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "collision/world.h"
+#include "formation/channel.h"
 #include "formation/negotiation.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
@@ -183,6 +184,8 @@ SwarmOptions swarmOptions(const Scenario& s, int threads) {
   core::shuffle(std::span<std::uint32_t>(order), rng);
   o.informed = formation::chooseInformed(s.n, s.informed_fraction, order);
   o.threads = threads;
+  o.uncertainty = s.uncertainty;
+  o.seed = s.seed;
   return o;
 }
 
@@ -259,6 +262,17 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
   if (informed_.size() != n) throw std::invalid_argument("Simulation: one informed flag per agent is required");
 
   pool_ = std::make_unique<core::ThreadPool>(options_.threads);
+  uncertain_ = options_.uncertainty.on();
+  health_.assign(n, FaultKind::kHealthy);
+  if (uncertain_) {
+    const UncertaintySpec& u = options_.uncertainty;
+    planned_faults_ = plannedFaults(u.faults, n, options_.seed);
+    drift_vel_.assign(n, Vec2{});
+    speed_limit_ = speedLimits(n, agents_.v_max, u.actuation.speed_spread, options_.seed);
+    informed_now_ = informed_;
+    ignore_obstacles_.assign(n, 0);
+    channel_ = std::make_unique<formation::MessageChannel>(n, u.comm.delay_steps, u.comm.period_steps);
+  }
   refreshLayerPoses();
   for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
   rebuildNeighbours();
@@ -292,7 +306,99 @@ void Simulation::refreshLayerPoses() {
 
 void Simulation::rebuildNeighbours() {
   index_.build(pos_, agents_.r_sense, nb_);
-  safety_.update(pos_, nb_, agents_.r_sense);
+  if (!any_fault_) {
+    safety_.update(pos_, nb_, agents_.r_sense);
+    return;
+  }
+  filterGraphs();
+  safety_.update(pos_, safety_nb_, agents_.r_sense, ignore_obstacles_);
+}
+
+// With failed agents: vanished agents leave the sensing graph (nobody senses them); the safety graph
+// keeps the pairs with at least one healthy agent (contacts between two failed agents are not the
+// healthy swarm's collisions).
+void Simulation::filterGraphs() {
+  auto filter = [&](formation::Neighbours& g, bool safety, formation::Neighbours& out) {
+    const std::size_t n = g.agents();
+    formation::Neighbours f;
+    f.offset.assign(1, 0);
+    f.index.reserve(g.index.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (health_[i] != FaultKind::kVanish) {
+        for (std::uint32_t j : g.of(i)) {
+          if (health_[j] == FaultKind::kVanish) continue;
+          if (safety && health_[i] != FaultKind::kHealthy && health_[j] != FaultKind::kHealthy) continue;
+          f.index.push_back(j);
+        }
+      }
+      f.offset.push_back(static_cast<std::uint32_t>(f.index.size()));
+    }
+    out = std::move(f);
+  };
+  if (any_vanished_) {
+    formation::Neighbours full = nb_;
+    filter(full, false, nb_);
+  }
+  filter(nb_, true, safety_nb_);
+}
+
+std::size_t Simulation::healthyCount() const {
+  std::size_t c = 0;
+  for (FaultKind k : health_) c += k == FaultKind::kHealthy;
+  return c;
+}
+
+double Simulation::estimateSpread() const {
+  const Vec2 ref = referencePosition();
+  double m = 0.0;
+  for (std::size_t i = 0; i < est_.size(); ++i)
+    if (health_[i] == FaultKind::kHealthy) m = std::max(m, distance(est_[i], ref));
+  return m;
+}
+
+void Simulation::applyFaults() {
+  const FaultSpec& f = options_.uncertainty.faults;
+  const std::size_t n = pos_.size();
+  const double t = time();
+  bool changed = false;
+  const std::uint64_t seed = core::streamSeed(options_.seed, core::Stream::kFaults);
+  auto fail = [&](std::size_t i, FaultKind kind) {
+    if (health_[i] != FaultKind::kHealthy) return;
+    health_[i] = kind;
+    occurred_.push_back({i, t, kind});
+    ignore_obstacles_[i] = 1;
+    informed_now_[i] = 0;
+    if (kind == FaultKind::kDrift) {
+      core::KeyedDraws d(seed, ~std::uint64_t{1}, i);
+      const double a = 2.0 * std::numbers::pi * d.uniform01();
+      drift_vel_[i] = Vec2{std::cos(a), std::sin(a)} * f.drift_speed;
+    }
+    if (kind == FaultKind::kVanish) any_vanished_ = true;
+    changed = true;
+  };
+  while (next_fault_ < planned_faults_.size() && planned_faults_[next_fault_].at_s <= t + 1e-9) {
+    fail(planned_faults_[next_fault_].agent, planned_faults_[next_fault_].kind);
+    ++next_fault_;
+  }
+  if (f.rate > 0.0) {
+    const double p = f.rate * dt_;
+    for (std::size_t i = 0; i < n; ++i) {
+      core::KeyedDraws d(seed, step_, i);
+      if (health_[i] == FaultKind::kHealthy && d.uniform01() < p) fail(i, f.kind);
+    }
+  }
+  if (!changed) return;
+  any_fault_ = true;
+  healthy_scorer_.reset();  // the healthy set changed: a fresh scorer for it
+  bool informed_left = false;
+  for (std::size_t i = 0; i < n; ++i) informed_left = informed_left || informed_now_[i];
+  if (!informed_left && !informed_lost_at_) {
+    bool had = false;
+    for (std::uint8_t v : informed_) had = had || v;
+    if (had) informed_lost_at_ = t;
+  }
+  // The graphs of the current state without the vanished agents.
+  rebuildNeighbours();
 }
 
 void Simulation::computeAll() {
@@ -311,6 +417,10 @@ void Simulation::computeAll() {
 }
 
 void Simulation::advance() {
+  if (uncertain_) {
+    advanceUncertain();
+    return;
+  }
   const std::size_t n = pos_.size();
   const SwarmOptions& o = options_;
   // Negotiation (eqs. 10-13 with informed agents): everyone runs consensus on the reference
@@ -349,7 +459,170 @@ void Simulation::advance() {
   rebuildNeighbours();
 }
 
+// Per agent, from the truth plus the sensing noise: a local snapshot (the agent is entry 0, its detected
+// neighbours 1..k with measured positions) handed to the unchanged controller.
+void Simulation::computeMeasured() {
+  const SensingSpec& sn = options_.uncertainty.sensing;
+  const std::uint64_t seed = core::streamSeed(options_.seed, core::Stream::kSensing);
+  const std::size_t step = step_;
+  const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
+    std::vector<Vec2> lp, lv, lt, lr, ls(1);
+    std::vector<formation::Pose> lpose;
+    formation::Neighbours lnb;
+    Vec2 out1[1];
+    for (std::size_t i = b; i < e; ++i) {
+      if (health_[i] != FaultKind::kHealthy) {
+        cmd_[i] = Vec2{};
+        continue;
+      }
+      core::KeyedDraws d(seed, step, i);
+      // Fixed draw order and count (own position, obstacle offset, then per neighbour: detection,
+      // offset), whatever is switched on.
+      const double g0 = d.gaussian(), g1 = d.gaussian(), g2 = d.gaussian(), g3 = d.gaussian();
+      const Vec2 p = pos_[i];
+      const Vec2 own = p + Vec2{g0, g1} * sn.position_noise;
+      const Vec2 vi = vel_[i];
+      const double heading = vi.squaredNorm() > 1e-18 ? std::atan2(vi.y, vi.x) : options_.heading;
+      lp.assign(1, own);
+      lv.assign(1, vi);
+      for (std::uint32_t j : nb_.of(i)) {
+        const double u = d.uniform01(), h0 = d.gaussian(), h1 = d.gaussian();
+        if (u >= sn.detection) continue;
+        const Vec2 offset = pos_[j] - p;
+        if (!inFieldOfView(offset, heading, sn.fov_deg)) continue;
+        lp.push_back(own + offset + Vec2{h0, h1} * sn.neighbour_noise);
+        lv.push_back(vel_[j]);
+      }
+      const std::size_t k = lp.size();
+      lt.assign(k, target_[i]);
+      lr.assign(k, ref_vel_[i]);
+      lpose.assign(k, pose_[i]);
+      lnb.offset.assign(k + 1, static_cast<std::uint32_t>(k - 1));
+      lnb.offset[0] = 0;
+      lnb.index.resize(k - 1);
+      for (std::size_t m = 1; m < k; ++m) lnb.index[m - 1] = static_cast<std::uint32_t>(m);
+      // The obstacles as sensed from the true position, with their own error.
+      ls[0] = (p - own) + Vec2{g2, g3} * sn.obstacle_noise;
+      formation::SwarmView view;
+      view.position = lp;
+      view.velocity = lv;
+      view.target = lt;
+      view.layer_pose = lpose;
+      view.reference_velocity = lr;
+      view.sensed = &lnb;
+      view.world = world_->empty() ? nullptr : world_;
+      view.obstacle_shift = ls;
+      controller_->computeCommands(view, 0, 1, std::span<Vec2>(out1, 1));
+      cmd_[i] = out1[0];
+    }
+  };
+  pool_->run(pos_.size(), job);
+}
+
+void Simulation::advanceUncertain() {
+  const std::size_t n = pos_.size();
+  const SwarmOptions& o = options_;
+  const UncertaintySpec& u = o.uncertainty;
+  applyFaults();
+  // Negotiation over the channel: the communication graph (r_comm), packets only between healthy
+  // agents, each link lost with probability `loss` (the comm stream, one draw per link per step).
+  const formation::Neighbours* graph = &nb_;
+  const double r_comm = u.comm.r_comm >= 0.0 ? u.comm.r_comm : agents_.r_sense;
+  if (r_comm != agents_.r_sense) {
+    comm_index_.build(pos_, r_comm, comm_nb_);
+    if (any_vanished_) {
+      formation::Neighbours f;
+      f.offset.assign(1, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (health_[i] != FaultKind::kVanish)
+          for (std::uint32_t j : comm_nb_.of(i))
+            if (health_[j] != FaultKind::kVanish) f.index.push_back(j);
+        f.offset.push_back(static_cast<std::uint32_t>(f.index.size()));
+      }
+      comm_nb_ = std::move(f);
+    }
+    graph = &comm_nb_;
+  }
+  const double eps = formation::consensusStepSize(*graph, o.consensus_fraction);
+  const std::uint64_t comm_seed = core::streamSeed(o.seed, core::Stream::kComm);
+  const double loss = u.comm.loss;
+  const std::size_t step = step_;
+  const formation::Inbox& inbox = channel_->exchange(
+      step, *graph, est_, west_, head_, [&](std::size_t i, std::size_t j) {
+        if (health_[i] != FaultKind::kHealthy || health_[j] != FaultKind::kHealthy) return false;
+        if (!(loss > 0.0)) return true;
+        core::KeyedDraws d(comm_seed, step, (static_cast<std::uint64_t>(i) << 32) | j);
+        return d.uniform01() >= loss;
+      });
+  const double gain = o.informed_gain;
+  const Vec2 ref_pos = referencePosition(), ref_vel = referenceVelocity();
+  const std::function<void(std::size_t, std::size_t)> negotiate = [&](std::size_t b, std::size_t e) {
+    formation::negotiationStepInbox(est_, west_, inbox, eps, informed_now_, ref_pos, ref_vel, gain, est_next_,
+                                    west_next_, b, e);
+    for (std::size_t i = b; i < e; ++i) {
+      est_next_[i] += west_[i] * dt_;
+      target_[i] = carrot(path_, est_next_[i], lookahead_);
+    }
+  };
+  pool_->run(n, negotiate);
+  est_.swap(est_next_);
+  west_.swap(west_next_);
+  if (travel_) {
+    formation::negotiationStepAngleInbox(head_, inbox, eps, informed_now_, o.heading, gain, head_next_);
+    head_.swap(head_next_);
+  }
+  refreshLayerPoses();
+
+  // Commands: from the measured snapshots when sensing is uncertain, else from the truth.
+  if (u.sensing.on()) {
+    computeMeasured();
+  } else {
+    computeAll();
+  }
+  const ActuationSpec& a = u.actuation;
+  const bool act = a.on();
+  const std::uint64_t act_seed = core::streamSeed(o.seed, core::Stream::kActuation);
+  for (std::size_t i = 0; i < n; ++i) {
+    switch (health_[i]) {
+      case FaultKind::kHealthy:
+        if (act) {
+          core::KeyedDraws d(act_seed, step, i);
+          const double g0 = d.gaussian(), g1 = d.gaussian();
+          vel_[i] = actuate(vel_[i], cmd_[i], dt_, a.response_time, a.velocity_noise, g0, g1, speed_limit_[i]);
+        } else {
+          vel_[i] = cmd_[i];
+        }
+        break;
+      case FaultKind::kDrift: vel_[i] = drift_vel_[i]; break;
+      default: vel_[i] = Vec2{}; break;
+    }
+    pos_[i] += vel_[i] * dt_;
+  }
+  ++step_;
+  rebuildNeighbours();
+}
+
 StateMetrics Simulation::evaluate() {
+  if (any_fault_) {
+    // Over the healthy agents only (docs/uncertainty.md).
+    healthy_pos_.clear(), healthy_vel_.clear(), healthy_pose_.clear(), healthy_nearest_.clear();
+    const std::vector<double>& nearest = safety_.nearestSquared();
+    for (std::size_t i = 0; i < pos_.size(); ++i) {
+      if (health_[i] != FaultKind::kHealthy) continue;
+      healthy_pos_.push_back(pos_[i]);
+      healthy_vel_.push_back(vel_[i]);
+      healthy_pose_.push_back(pose_[i]);
+      healthy_nearest_.push_back(nearest[i]);
+    }
+    StateMetrics m;
+    if (healthy_pos_.empty()) return m;
+    if (!healthy_scorer_) healthy_scorer_ = std::make_unique<ShapeScorer>(*layers_, agents_.r_avoid);
+    healthy_scorer_->score(meanPose(healthy_pose_), healthy_pos_, m.coverage, m.entering);
+    m.uniformity = uniformityFromNearest(healthy_nearest_, agents_.r_sense, uniformity_scratch_);
+    m.polarisation = polarisation(healthy_vel_);
+    m.min_separation = safety_.lastMinSeparation();
+    return m;
+  }
   StateMetrics m;
   const formation::Pose pose = formationPose();
   scorer_->score(pose, pos_, m.coverage, m.entering);
@@ -434,6 +707,11 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       ++track_count;
       sum.path_tracking_max_m = std::max(sum.path_tracking_max_m, e);
     }
+    if (result.uncertain) {
+      const double spread = sim.estimateSpread();
+      result.max_estimate_spread_m = std::max(result.max_estimate_spread_m, spread);
+      if (record) result.uncertainty.push_back({static_cast<double>(k) * s.dt, spread, sim.healthyCount()});
+    }
     if (!record) return;
     const double t = static_cast<double>(k) * s.dt;
     if (options.record_metrics) {
@@ -446,6 +724,7 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
     }
   };
 
+  result.uncertain = s.uncertainty.on();
   const auto sim0 = std::chrono::steady_clock::now();
   observe(0, steps == 0);
   for (std::size_t k = 1; k <= steps; ++k) {
@@ -486,6 +765,11 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       c = c || row.coverage >= s.success.coverage;
     }
     sum.success = planned && e && c;
+  }
+  if (result.uncertain) {
+    result.healthy_agents = sim.healthyCount();
+    result.informed_lost_at_s = sim.informedLostAt();
+    result.faults = sim.faultsSoFar();
   }
   result.final_positions = sim.positions();
   result.final_pose = sim.formationPose();

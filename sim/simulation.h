@@ -24,12 +24,16 @@
 #include "sim/reference.h"
 #include "sim/scenario.h"
 #include "sim/spatial_index.h"
+#include "sim/uncertainty.h"
 
 namespace swarmform::core {
 class ThreadPool;
 }
 namespace swarmform::collision {
 class ObstacleWorld;
+}
+namespace swarmform::formation {
+class MessageChannel;
 }
 
 namespace swarmform::sim {
@@ -62,6 +66,10 @@ struct SwarmOptions {
   double heading = 0.0;                // rad
   std::vector<std::uint8_t> informed;  // per agent (1: knows the true reference); empty: every agent
   int threads = 1;                     // >= 1; results are identical for any count
+  // The uncertainty models (sim/uncertainty.h; all off: the perfect simulation) and the master seed
+  // their streams derive from.
+  UncertaintySpec uncertainty;
+  std::uint64_t seed = 1;
 };
 
 // The scenario's options: its reference section, resolvedPlacement, goal and heading, and
@@ -108,6 +116,15 @@ class Simulation {
   Vec2 referenceVelocity() const;
   bool referenceArrived() const;
   Vec2 centroid() const;
+  // The uncertainty models (docs/uncertainty.md). health()[i] is agent i's FaultKind (all healthy
+  // without faults); the shape metrics of evaluate() are over the healthy agents.
+  const std::vector<FaultKind>& health() const { return health_; }
+  std::size_t healthyCount() const;
+  // Max distance of a healthy agent's reference estimate from the true reference (m).
+  double estimateSpread() const;
+  // The time the last healthy informed agent failed (no agent pulls toward the reference after it).
+  std::optional<double> informedLostAt() const { return informed_lost_at_; }
+  const std::vector<FaultEvent>& faultsSoFar() const { return occurred_; }  // in order
   std::size_t placementResamples() const { return resamples_; }  // scenario constructor's placement; 0 from parts
   const std::string& placementMode() const { return mode_; }
 
@@ -118,6 +135,11 @@ class Simulation {
   void refreshLayerPoses();
   void rebuildNeighbours();
   void computeAll();
+  // The uncertain step (options_.uncertainty.on()): faults, channel, measured views, actuation.
+  void applyFaults();
+  void advanceUncertain();
+  void computeMeasured();
+  void filterGraphs();
 
   formation::AgentParams agents_;
   SwarmOptions options_;
@@ -139,6 +161,22 @@ class Simulation {
   SafetyMonitor safety_;
   std::unique_ptr<ShapeScorer> scorer_;
   std::unique_ptr<core::ThreadPool> pool_;  // the per-step loops over agents
+  // Uncertainty state (unused when every model is off).
+  bool uncertain_ = false, any_fault_ = false, any_vanished_ = false;
+  std::vector<FaultKind> health_;
+  std::vector<FaultEvent> planned_faults_, occurred_;
+  std::size_t next_fault_ = 0;
+  std::vector<Vec2> drift_vel_;
+  std::vector<double> speed_limit_;
+  std::vector<std::uint8_t> informed_now_, ignore_obstacles_;
+  std::optional<double> informed_lost_at_;
+  std::unique_ptr<formation::MessageChannel> channel_;
+  formation::Neighbours comm_nb_, safety_nb_;
+  SpatialIndex comm_index_;
+  std::unique_ptr<ShapeScorer> healthy_scorer_;
+  std::vector<Vec2> healthy_pos_, healthy_vel_;
+  std::vector<formation::Pose> healthy_pose_;
+  std::vector<double> healthy_nearest_;
 };
 
 struct RunOptions {
@@ -189,6 +227,17 @@ struct RunResult {
   formation::Pose final_pose;  // formation pose (mean of estimates) at the end
   std::vector<std::uint8_t> informed;
   RunSummary summary;
+  // Only with an uncertainty model on (docs/uncertainty.md): per recorded state, and the run's figures.
+  struct UncertaintyRow {
+    double t = 0.0, estimate_spread_m = 0.0;
+    std::size_t healthy = 0;
+  };
+  bool uncertain = false;
+  std::vector<UncertaintyRow> uncertainty;
+  std::vector<FaultEvent> faults;  // the failures that happened, in order
+  double max_estimate_spread_m = 0.0;
+  std::size_t healthy_agents = 0;
+  std::optional<double> informed_lost_at_s;
 };
 
 // Plans (the setup's planner, seeded by the planner stream), places the agents and runs the steps on

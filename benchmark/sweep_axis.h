@@ -1,0 +1,16 @@
+#pragma once
+// The sweep-axis reports (docs/bench.md, "Sweep axes"): with `sweep:` in the config, axis.md and
+// axis.csv put every figure against the axis values, one row per base scenario x planner, and
+// plots/axis_*.png draw the success rate against the values. Nothing is written without a sweep.
+#include <string>
+#include <vector>
+
+#include "benchmark/sweep_config.h"
+#include "benchmark/sweep_tables.h"
+
+namespace swarmform::benchmark {
+
+void writeAxisReports(const BenchConfig& config, const std::vector<SummaryRow>& summary, const std::string& out_dir,
+                      bool plots);
+
+}  // namespace swarmform::benchmark

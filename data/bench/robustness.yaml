@@ -1,0 +1,24 @@
+# Robustness sweep (docs/uncertainty.md): the paper scenario with both controllers, one uncertainty
+# model at a time swept over growing values (`sweep:`, docs/bench.md "Sweep axes"). Success: the
+# healthy agents reach entering >= 0.95 by 20 s with no collision. Failures stop agents at t = 8 s.
+# ~120 runs, a few minutes on 2 cores: swarmform bench data/bench/robustness.yaml --out out/robustness
+name: robustness
+seeds: "1-5"
+wall_limit_s: 120
+planners:
+  astar: {type: grid_astar, resolution: 0.5}
+scenarios:
+  - file: ../scenarios/paper.yaml
+    name: paper
+    time_limit_s: 20
+    success: {entering: 0.95, within_s: 20, max_collisions: 0}
+    set: {faults.at: 8}
+  - file: ../scenarios/paper.yaml
+    name: shape_assembly
+    time_limit_s: 20
+    success: {entering: 0.95, within_s: 20, max_collisions: 0}
+    set: {controller.name: shape_assembly, faults.at: 8}
+sweep:
+  - {key: sensing.neighbour_noise, values: [0, 0.05, 0.1, 0.2]}
+  - {key: communication.loss, values: [0, 0.3, 0.6, 0.9]}
+  - {key: faults.fraction, values: [0, 0.1, 0.2, 0.4]}

@@ -1,0 +1,325 @@
+// The uncertainty models (sim/uncertainty.h, docs/uncertainty.md): each model alone, the scenario
+// keys and their errors, and "every model off == the perfect run".
+#include "sim/uncertainty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "collision/world.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "formation/controller.h"
+#include "sim/simulation.h"
+#include "sim_fixtures.h"
+
+namespace swarmform::sim {
+using namespace swarmform::core;
+namespace {
+
+class UncertaintyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = test::tempDir("uncertainty");
+    base = test::minimalScenario(dir);
+  }
+  Scenario load(const std::vector<std::string>& overrides = {}) {
+    return loadScenarioFromString(base, "mini.yaml", dir.string(), overrides);
+  }
+  std::string error(const std::vector<std::string>& overrides) {
+    try {
+      load(overrides);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  static collision::ObstacleWorld worldOf(const Scenario& s) {
+    collision::ObstacleWorld w;
+    for (const auto& o : s.obstacles) w.add(o);
+    return w;
+  }
+  std::filesystem::path dir;
+  std::string base;
+};
+
+// ---- actuation ----
+
+TEST(Actuation, NoiseHasTheConfiguredMeanAndDeviation) {
+  // command (1, -2), sigma 0.1: executed velocities have mean (1, -2) and sd 0.1 per axis (20000
+  // draws: standard error 0.0007 of the mean, 0.0005 of the sd).
+  KeyedDraws d(streamSeed(5, Stream::kActuation), 1, 2);
+  double sx = 0, sy = 0, sxx = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 v = actuate({}, {1, -2}, 0.01, 0.0, 0.1, d.gaussian(), d.gaussian(), 100.0);
+    sx += v.x, sy += v.y, sxx += v.x * v.x;
+  }
+  const double mx = sx / n;
+  EXPECT_NEAR(mx, 1.0, 0.004);
+  EXPECT_NEAR(sy / n, -2.0, 0.004);
+  EXPECT_NEAR(std::sqrt(sxx / n - mx * mx), 0.1, 0.003);
+}
+
+TEST(Actuation, FirstOrderResponseAndSpeedLimit) {
+  // tau = 0.05, dt = 0.01: alpha = 0.2; from 0 toward (5, 0): 1, then 1 + 0.2 * 4 = 1.8.
+  Vec2 v = actuate({}, {5, 0}, 0.01, 0.05, 0.0, 0, 0, 10.0);
+  EXPECT_DOUBLE_EQ(v.x, 1.0);
+  v = actuate(v, {5, 0}, 0.01, 0.05, 0.0, 0, 0, 10.0);
+  EXPECT_DOUBLE_EQ(v.x, 1.8);
+  // tau = 0: the command itself; the limit 3 saturates |(3, 4)| = 5 to (1.8, 2.4).
+  v = actuate({}, {3, 4}, 0.01, 0.0, 0.0, 0, 0, 3.0);
+  EXPECT_NEAR(v.x, 1.8, 1e-12);
+  EXPECT_NEAR(v.y, 2.4, 1e-12);
+}
+
+TEST(Actuation, SpeedLimitsAroundVmax) {
+  const std::vector<double> lim = speedLimits(2000, 5.0, 0.2, 3);
+  double sum = 0, lo = 1e9, hi = 0;
+  for (double l : lim) sum += l, lo = std::min(lo, l), hi = std::max(hi, l);
+  EXPECT_GE(lo, 4.0);  // 5 (1 - 0.2)
+  EXPECT_LE(hi, 6.0);  // 5 (1 + 0.2)
+  EXPECT_NEAR(sum / 2000, 5.0, 0.05);  // sd of the mean: 0.577 / sqrt(2000) = 0.013
+  EXPECT_EQ(speedLimits(3, 5.0, 0.0, 3), (std::vector<double>{5, 5, 5}));
+}
+
+// ---- sensing ----
+
+TEST(Sensing, FieldOfView) {
+  EXPECT_TRUE(inFieldOfView({1, 0}, 0.0, 90.0));
+  EXPECT_TRUE(inFieldOfView({1, 0.99}, 0.0, 90.0));   // 44.7 degrees
+  EXPECT_FALSE(inFieldOfView({1, 1.01}, 0.0, 90.0));  // 45.3 degrees
+  EXPECT_FALSE(inFieldOfView({-1, 0}, 0.0, 359.0));
+  EXPECT_TRUE(inFieldOfView({-1, 0}, 0.0, 360.0));
+  EXPECT_TRUE(inFieldOfView({-1, 0.1}, 3.1, 20.0));  // across the +-pi seam
+}
+
+// A controller that records what agent 0 of each call sees (a local snapshot per agent) and
+// commands nothing, so the swarm stays where it was placed.
+class Recorder final : public formation::Controller {
+ public:
+  std::string_view name() const override { return "recorder"; }
+  void computeCommands(const formation::SwarmView& view, std::size_t begin, std::size_t end,
+                       std::span<Vec2> out) const override {
+    std::lock_guard<std::mutex> lock(mu);
+    for (std::size_t i = begin; i < end; ++i) {
+      out[i] = Vec2{};
+      seen.push_back(view.position[i]);
+      neighbours.push_back(view.sensed->of(i).size());
+      if (view.sensed->of(i).size() > 0) first_offset.push_back(view.position[view.sensed->of(i)[0]] - view.position[i]);
+    }
+  }
+  mutable std::mutex mu;
+  mutable std::vector<Vec2> seen, first_offset;
+  mutable std::vector<std::size_t> neighbours;
+};
+
+TEST_F(UncertaintyTest, ControllerSeesNoisyOwnPositionAndNeighbourOffsets) {
+  Scenario s = load({"sensing.position_noise=0.05", "sensing.neighbour_noise=0.1", "sensing.detection_probability=0.7"});
+  const collision::ObstacleWorld world;
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  // Agents 0 and 1, 1 m apart, fixed (the recorder commands zero velocity).
+  const std::vector<Vec2> pos{{5, 5}, {6, 5}};
+  auto layers = std::make_shared<const formation::ShapeLayers>(test::blockRaster(20, 20, 2, 2, 18, 18), 30, 2, 1.5);
+  auto rec = std::make_shared<Recorder>();
+  SwarmOptions o = swarmOptions(s);
+  o.informed = {1, 1};
+  Simulation sim(agents, pos, world, {{5, 5}, {6, 6}}, layers, rec, o);
+  const int steps = 4000;
+  for (int k = 0; k < steps; ++k) sim.advance();
+  // Calls alternate agent 0, agent 1 (one local snapshot each, serial pool).
+  double ex = 0, exx = 0, ox = 0, oxx = 0;
+  std::size_t detected = 0;
+  for (int k = 0; k < steps; ++k) {
+    const double e = rec->seen[2 * k].x - 5.0;
+    ex += e, exx += e * e;
+    detected += rec->neighbours[2 * k];
+  }
+  std::size_t m = 0;
+  for (const Vec2& off : rec->first_offset) {
+    const double e = std::abs(off.x) - 1.0;  // the true offset of the other agent is +-1 m along x
+    ox += e, oxx += e * e, ++m;
+  }
+  const double me = ex / steps;
+  EXPECT_NEAR(me, 0.0, 0.005);                            // se 0.05 / sqrt(4000) = 0.0008
+  EXPECT_NEAR(std::sqrt(exx / steps - me * me), 0.05, 0.004);
+  const double mo = ox / static_cast<double>(m);
+  EXPECT_NEAR(mo, 0.0, 0.01);
+  EXPECT_NEAR(std::sqrt(oxx / static_cast<double>(m) - mo * mo), 0.1, 0.006);  // the neighbour noise only
+  EXPECT_NEAR(static_cast<double>(detected) / steps, 0.7, 0.03);  // se sqrt(0.21 / 4000) = 0.007
+  // The truth did not move.
+  EXPECT_EQ(sim.positions()[0], Vec2(5, 5));
+}
+
+// ---- faults ----
+
+TEST(Faults, PlannedFaultsFromEventsAndFraction) {
+  FaultSpec f;
+  f.events = {{4, 2.0, FaultKind::kVanish}, {1, 1.0, FaultKind::kStop}};
+  f.fraction = 0.3;  // ceil(10 * 0.3) = 3 more agents at 8 s
+  f.fraction_at_s = 8.0;
+  const std::vector<FaultEvent> p = plannedFaults(f, 10, 1);
+  ASSERT_EQ(p.size(), 5u);
+  EXPECT_EQ(p[0].agent, 1u);
+  EXPECT_EQ(p[1].agent, 4u);
+  EXPECT_EQ(p[1].kind, FaultKind::kVanish);
+  for (std::size_t k = 2; k < 5; ++k) {
+    EXPECT_EQ(p[k].at_s, 8.0);
+    EXPECT_NE(p[k].agent, 1u);
+    EXPECT_NE(p[k].agent, 4u);
+  }
+  EXPECT_EQ(plannedFaults(f, 10, 1).size(), 5u);
+  EXPECT_EQ(plannedFaults(f, 10, 1)[2].agent, p[2].agent);  // seeded
+}
+
+TEST_F(UncertaintyTest, AFailedAgentStopsAndStaysSensed) {
+  Scenario s = load({"faults.events=[{agent: 2, at: 0.3, kind: stop}, {agent: 5, at: 0.3, kind: vanish}, "
+                     "{agent: 7, at: 0.3, kind: drift}]"});
+  const collision::ObstacleWorld world = worldOf(s);
+  Simulation sim(s, world, {{8, 8}, {20, 20}});
+  for (int k = 0; k < 30; ++k) sim.advance();  // t = 0.3: the faults apply in the next step
+  sim.advance();
+  const Vec2 p2 = sim.positions()[2], p5 = sim.positions()[5];
+  for (int k = 0; k < 40; ++k) sim.advance();
+  EXPECT_EQ(sim.positions()[2], p2);  // stopped
+  EXPECT_EQ(sim.velocities()[2], Vec2{});
+  EXPECT_EQ(sim.positions()[5], p5);
+  EXPECT_EQ(sim.health()[2], FaultKind::kStop);
+  EXPECT_EQ(sim.health()[5], FaultKind::kVanish);
+  EXPECT_EQ(sim.health()[7], FaultKind::kDrift);
+  EXPECT_NEAR(sim.velocities()[7].norm(), 0.5, 1e-12);  // drift_speed default
+  EXPECT_EQ(sim.healthyCount(), 9u);
+  // Nobody senses the vanished agent; the stopped one is still a body to avoid.
+  bool sees5 = false, sees2 = false;
+  for (std::size_t i = 0; i < sim.size(); ++i)
+    for (std::uint32_t j : sim.neighbours().of(i)) sees5 = sees5 || j == 5, sees2 = sees2 || j == 2;
+  EXPECT_FALSE(sees5);
+  EXPECT_TRUE(sees2);
+  ASSERT_EQ(sim.faultsSoFar().size(), 3u);
+  EXPECT_NEAR(sim.faultsSoFar()[0].at_s, 0.3, 1e-9);
+}
+
+TEST_F(UncertaintyTest, LosingTheLastInformedAgentIsDefined) {
+  // ceil(12 * 0.05) = 1 informed agent; it fails at 0.2 s: nobody pulls toward the reference after.
+  Scenario s = load({"swarm.informed_fraction=0.05"});
+  const SwarmOptions o = swarmOptions(s);
+  std::size_t informed = 0;
+  for (std::size_t i = 0; i < o.informed.size(); ++i)
+    if (o.informed[i]) informed = i;
+  s = load({"swarm.informed_fraction=0.05",
+            "faults.events=[{agent: " + std::to_string(informed) + ", at: 0.2}]"});
+  const collision::ObstacleWorld world = worldOf(s);
+  Simulation sim(s, world, {{8, 8}, {20, 20}});
+  for (int k = 0; k < 50; ++k) sim.advance();
+  ASSERT_TRUE(sim.informedLostAt().has_value());
+  EXPECT_NEAR(*sim.informedLostAt(), 0.2, 1e-9);
+}
+
+TEST_F(UncertaintyTest, FaultRateFailsAboutTheExpectedNumber) {
+  // rate 0.5 / s over 1 s: each agent survives with probability (1 - 0.005)^100 = 0.606, so about
+  // 0.394 * 12 = 4.7 of 12 fail; a seeded run must lie well inside [1, 10].
+  const Scenario s = load({"faults.rate=0.5"});
+  const RunResult r = runScenario(s, RunOptions{});
+  EXPECT_GE(r.faults.size(), 1u);
+  EXPECT_LE(r.faults.size(), 10u);
+  EXPECT_EQ(r.healthy_agents, 12u - r.faults.size());
+}
+
+// ---- determinism and "off == today's run" ----
+
+TEST_F(UncertaintyTest, EveryModelOffGivesThePerfectRun) {
+  const RunResult a = runScenario(load(), RunOptions{});
+  const RunResult b = runScenario(load({"sensing.position_noise=0", "communication.loss=0", "actuation.velocity_noise=0",
+                                        "faults.fraction=0", "communication.r_comm=2.5"}),
+                                  RunOptions{});
+  EXPECT_FALSE(b.uncertain);
+  EXPECT_EQ(a.record_pos, b.record_pos);
+  EXPECT_EQ(a.record_vel, b.record_vel);
+}
+
+TEST_F(UncertaintyTest, PerfectChannelPathEqualsThePerfectRun) {
+  // A fault far after the end switches the uncertain step on without changing anything: it must
+  // reproduce the perfect run bit for bit (channel with no loss / delay == the graph exchange).
+  const RunResult a = runScenario(load(), RunOptions{});
+  const RunResult b = runScenario(load({"faults.events=[{agent: 0, at: 100}]"}), RunOptions{});
+  EXPECT_TRUE(b.uncertain);
+  EXPECT_EQ(a.record_pos, b.record_pos);
+}
+
+TEST_F(UncertaintyTest, ModelsOnAreDeterministicForAnyThreadCount) {
+  const std::vector<std::string> on{"sensing.position_noise=0.05", "sensing.neighbour_noise=0.1",
+                                    "sensing.detection_probability=0.9", "sensing.fov_deg=270",
+                                    "sensing.obstacle_noise=0.05",
+                                    "communication.loss=0.1", "communication.delay_steps=2",
+                                    "communication.r_comm=3", "actuation.velocity_noise=0.1",
+                                    "actuation.speed_spread=0.1", "actuation.response_time=0.05",
+                                    "faults.fraction=0.2", "faults.at=0.5", "faults.kind=drift"};
+  const Scenario s = load(on);
+  RunOptions one, three;
+  three.threads = 3;
+  const RunResult a = runScenario(s, one), b = runScenario(s, three), c = runScenario(s, one);
+  EXPECT_EQ(a.record_pos, b.record_pos);
+  EXPECT_EQ(a.record_pos, c.record_pos);
+  const RunResult perfect = runScenario(load(), one);
+  EXPECT_NE(a.record_pos, perfect.record_pos);
+  EXPECT_EQ(a.healthy_agents, 12u - 3u);  // ceil(12 * 0.2) = 3 drift
+  EXPECT_GT(a.max_estimate_spread_m, 0.0);
+  EXPECT_FALSE(a.uncertainty.empty());
+}
+
+TEST_F(UncertaintyTest, ChannelLossDelaysConsensus) {
+  // With every packet lost, uninformed agents never hear anything: their estimates only dead-reckon,
+  // so the spread is at least as large as with the perfect channel.
+  const RunResult perfect = runScenario(load({"faults.events=[{agent: 0, at: 100}]"}), RunOptions{});
+  const RunResult lost = runScenario(load({"communication.loss=1"}), RunOptions{});
+  EXPECT_GT(lost.max_estimate_spread_m, perfect.max_estimate_spread_m);
+}
+
+// ---- scenario keys: one-line errors naming the key ----
+
+TEST_F(UncertaintyTest, InvalidValuesAreOneLineErrorsNamingTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"sensing.position_noise=-0.1", "sensing.position_noise"},
+      {"sensing.neighbour_noise=-1", "sensing.neighbour_noise"},
+      {"sensing.detection_probability=1.5", "sensing.detection_probability"},
+      {"sensing.fov_deg=400", "sensing.fov_deg"},
+      {"sensing.fov_deg=0", "sensing.fov_deg"},
+      {"communication.loss=-0.1", "communication.loss"},
+      {"communication.delay_steps=-2", "communication.delay_steps"},
+      {"communication.period_steps=0", "communication.period_steps"},
+      {"communication.r_comm=0", "communication.r_comm"},
+      {"actuation.velocity_noise=-1", "actuation.velocity_noise"},
+      {"actuation.speed_spread=1", "actuation.speed_spread"},
+      {"faults.fraction=2", "faults.fraction"},
+      {"faults.kind=explode", "faults.kind"},
+      {"faults.events=[{agent: 12, at: 1}]", "faults.events[0].agent"},
+      {"faults.events=[{agent: 1, at: -1}]", "faults.events[0].at"},
+      {"faults.events=[{agent: 1, when: 1}]", "faults.events[0].when"},
+      {"sensing.nois=1", "sensing.nois"},
+  };
+  for (const auto& [kv, key] : cases) {
+    SCOPED_TRACE(kv);
+    const std::string e = error({kv});
+    EXPECT_NE(e.find(key), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+TEST_F(UncertaintyTest, KeysAreRead) {
+  const Scenario s = load({"sensing.fov_deg=180", "communication.delay_steps=2", "communication.period_steps=3",
+                           "actuation.response_time=0.1", "faults.events=[{agent: 3, at: 8, kind: drift}]"});
+  EXPECT_EQ(s.uncertainty.sensing.fov_deg, 180.0);
+  EXPECT_EQ(s.uncertainty.comm.delay_steps, 2);
+  EXPECT_EQ(s.uncertainty.comm.period_steps, 3);
+  EXPECT_EQ(s.uncertainty.actuation.response_time, 0.1);
+  ASSERT_EQ(s.uncertainty.faults.events.size(), 1u);
+  EXPECT_EQ(s.uncertainty.faults.events[0].agent, 3u);
+  EXPECT_EQ(s.uncertainty.faults.events[0].kind, FaultKind::kDrift);
+  EXPECT_TRUE(s.uncertainty.on());
+  EXPECT_FALSE(load().uncertainty.on());
+}
+
+}  // namespace
+}  // namespace swarmform::sim
