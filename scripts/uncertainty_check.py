@@ -47,7 +47,7 @@ def main():
     ok_all = True
     with tempfile.TemporaryDirectory() as tmp:
         for controller in a.controllers.split(","):
-            passed = 0
+            passed = kept = 0
             rows = []
             for seed in seeds(a.seeds):
                 out = os.path.join(tmp, f"{controller}_{seed}")
@@ -64,9 +64,11 @@ def main():
                 good = t95 is not None and t95 <= 20.0 + 1e-9
                 safe = agent_c == 0 and obst_c == 0
                 passed += good and safe
+                kept += good and safe and s["final"]["entering"] >= 0.95
                 rows.append((seed, t95, s["final"]["entering"], agent_c, obst_c,
                              s["uncertainty"]["healthy_agents"], s["uncertainty"]["max_estimate_spread_m"]))
-            print(f"{controller}: {passed}/{len(rows)} seeds reach entering >= 0.95 by 20 s with 0 collisions")
+            print(f"{controller}: {passed}/{len(rows)} seeds reach entering >= 0.95 by 20 s with 0 collisions; "
+                  f"{kept}/{len(rows)} also keep it at the end")
             print("  seed  t_enter95_s  final_entering  agent_coll  obstacle_coll  healthy  max_spread_m")
             for r in rows:
                 t = "-" if r[1] is None else f"{r[1]:.2f}"

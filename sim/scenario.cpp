@@ -455,7 +455,7 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
   const YAML::Node cm = root["communication"];
   if (cm.IsDefined() && !cm.IsNull()) {
     r.requireMap(cm, "communication");
-    r.checkKeys(cm, "communication", {"r_comm", "loss", "delay_steps", "period_steps"});
+    r.checkKeys(cm, "communication", {"r_comm", "loss", "delay_steps", "period_steps", "stale_steps"});
     if (cm["r_comm"].IsDefined() && !cm["r_comm"].IsNull()) {
       u.comm.r_comm = r.positive(cm, "communication", "r_comm", s.agents.r_sense);
       u.comm.explicit_range = u.comm.r_comm != s.agents.r_sense;
@@ -463,6 +463,7 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
     u.comm.loss = probability(cm, "communication", "loss", 0.0);
     u.comm.delay_steps = steps(cm, "communication", "delay_steps", 0, 0);
     u.comm.period_steps = steps(cm, "communication", "period_steps", 1, 1);
+    u.comm.stale_steps = steps(cm, "communication", "stale_steps", 0, 0);
   }
   const YAML::Node ac = root["actuation"];
   if (ac.IsDefined() && !ac.IsNull()) {

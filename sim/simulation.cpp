@@ -268,6 +268,7 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
     const UncertaintySpec& u = options_.uncertainty;
     planned_faults_ = plannedFaults(u.faults, n, options_.seed);
     drift_vel_.assign(n, Vec2{});
+    silent_.assign(n, 0);
     speed_limit_ = speedLimits(n, agents_.v_max, u.actuation.speed_spread, options_.seed);
     informed_now_ = informed_;
     ignore_obstacles_.assign(n, 0);
@@ -567,6 +568,14 @@ void Simulation::advanceUncertain() {
   pool_->run(n, negotiate);
   est_.swap(est_next_);
   west_.swap(west_next_);
+  if (u.comm.stale_steps > 0) {
+    // No news for stale_steps: stop extrapolating the reference (docs/uncertainty.md).
+    for (std::size_t i = 0; i < n; ++i) {
+      silent_[i] = inbox.of(i).empty() ? silent_[i] + 1 : 0;
+      if (!informed_now_[i] && silent_[i] >= static_cast<std::uint32_t>(u.comm.stale_steps))
+        west_[i] -= west_[i] * gain;
+    }
+  }
   if (travel_) {
     formation::negotiationStepAngleInbox(head_, inbox, eps, informed_now_, o.heading, gain, head_next_);
     head_.swap(head_next_);

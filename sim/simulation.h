@@ -167,6 +167,7 @@ class Simulation {
   std::vector<FaultEvent> planned_faults_, occurred_;
   std::size_t next_fault_ = 0;
   std::vector<Vec2> drift_vel_;
+  std::vector<std::uint32_t> silent_;  // per agent: steps since its last received packet
   std::vector<double> speed_limit_;
   std::vector<std::uint8_t> informed_now_, ignore_obstacles_;
   std::optional<double> informed_lost_at_;

@@ -31,8 +31,11 @@ struct CommSpec {
   double loss = 0.0;     // probability a packet on one link in one step is lost
   int delay_steps = 0;   // a delivered packet arrives this many steps after it was sent
   int period_steps = 1;  // the agents broadcast every this many steps
+  // > 0: an uninformed agent that has received no packet for this many steps stops dead-reckoning:
+  // its reference-velocity estimate decays by the informed gain per step (0: never).
+  int stale_steps = 0;
   bool explicit_range = false;  // r_comm was given
-  bool on() const { return explicit_range || loss > 0.0 || delay_steps > 0 || period_steps > 1; }
+  bool on() const { return explicit_range || loss > 0.0 || delay_steps > 0 || period_steps > 1 || stale_steps > 0; }
 };
 
 struct ActuationSpec {
