@@ -319,6 +319,10 @@ faults:
     file: sim/scenario.cpp
     find: "if (a < 0 || static_cast<unsigned long long>(a) >= s.n)"
     replace: "if (a < 0 || static_cast<unsigned long long>(a) > s.n)"
+  - id: unc-stale-ignores-informed
+    file: sim/uncertainty.h
+    find: "if (stale_steps <= 0 || informed || silent_steps"
+    replace: "if (stale_steps <= 0 || silent_steps"
   - id: unc-informed-lost-not-recorded
     file: sim/simulation.cpp
     find: "    if (had) informed_lost_at_ = t;"

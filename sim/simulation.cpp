@@ -572,8 +572,7 @@ void Simulation::advanceUncertain() {
     // No news for stale_steps: stop extrapolating the reference (docs/uncertainty.md).
     for (std::size_t i = 0; i < n; ++i) {
       silent_[i] = inbox.of(i).empty() ? silent_[i] + 1 : 0;
-      if (!informed_now_[i] && silent_[i] >= static_cast<std::uint32_t>(u.comm.stale_steps))
-        west_[i] -= west_[i] * gain;
+      west_[i] = staleVelocity(west_[i], silent_[i], u.comm.stale_steps, informed_now_[i] != 0, gain);
     }
   }
   if (travel_) {

@@ -80,6 +80,13 @@ struct UncertaintySpec {
 Vec2 actuate(Vec2 previous, Vec2 command, double dt, double response_time, double velocity_noise, double noise_x,
              double noise_y, double speed_limit);
 
+// The stale-estimate rule (communication.stale_steps): an uninformed agent silent for at least
+// stale_steps steps (stale_steps > 0) decays its reference-velocity estimate: w - gain w.
+inline Vec2 staleVelocity(Vec2 w, std::uint32_t silent_steps, int stale_steps, bool informed, double gain) {
+  if (stale_steps <= 0 || informed || silent_steps < static_cast<std::uint32_t>(stale_steps)) return w;
+  return w - w * gain;
+}
+
 // The per-agent speed limits: v_max (1 + spread (2u - 1)), u uniform from the actuation stream.
 std::vector<double> speedLimits(std::size_t n, double v_max, double spread, std::uint64_t master_seed);
 

@@ -12,13 +12,13 @@ scenarios:
     name: paper
     time_limit_s: 20
     success: {entering: 0.95, within_s: 20, max_collisions: 0}
-    set: {faults.at: 8}
+    set: {faults.at: 8, communication.stale_steps: 50, controller.paper.safety_gap: 0.3}
   - file: ../scenarios/paper.yaml
     name: shape_assembly
     time_limit_s: 20
     success: {entering: 0.95, within_s: 20, max_collisions: 0}
-    set: {controller.name: shape_assembly, faults.at: 8}
+    set: {controller.name: shape_assembly, faults.at: 8, communication.stale_steps: 50}
 sweep:
-  - {key: sensing.neighbour_noise, values: [0, 0.05, 0.1, 0.2]}
+  - {key: sensing.neighbour_noise, values: [0, 0.1, 0.2, 0.4]}
   - {key: communication.loss, values: [0, 0.3, 0.6, 0.9]}
   - {key: faults.fraction, values: [0, 0.1, 0.2, 0.4]}

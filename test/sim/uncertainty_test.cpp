@@ -84,6 +84,14 @@ TEST(Actuation, SpeedLimitsAroundVmax) {
   EXPECT_EQ(speedLimits(3, 5.0, 0.0, 3), (std::vector<double>{5, 5, 5}));
 }
 
+TEST(Channel, StaleVelocityEstimateDecays) {
+  // stale_steps 50, gain 0.1: silent 49 steps keeps (5, 0); 50 steps gives 5 - 0.5 = 4.5.
+  EXPECT_EQ(staleVelocity({5, 0}, 49, 50, false, 0.1), Vec2(5, 0));
+  EXPECT_DOUBLE_EQ(staleVelocity({5, 0}, 50, 50, false, 0.1).x, 4.5);
+  EXPECT_EQ(staleVelocity({5, 0}, 500, 50, true, 0.1), Vec2(5, 0));  // informed agents know the reference
+  EXPECT_EQ(staleVelocity({5, 0}, 500, 0, false, 0.1), Vec2(5, 0));  // 0: off
+}
+
 // ---- sensing ----
 
 TEST(Sensing, FieldOfView) {
