@@ -323,6 +323,10 @@ faults:
     file: sim/uncertainty.h
     find: "if (stale_steps <= 0 || informed || silent_steps"
     replace: "if (stale_steps <= 0 || silent_steps"
+  - id: unc-sweep-drops-axis-override
+    file: benchmark/sweep_config.cpp
+    find: "          e.overrides.push_back(key + \"=\" + v);"
+    replace: "          (void)v;"
   - id: unc-informed-lost-not-recorded
     file: sim/simulation.cpp
     find: "    if (had) informed_lost_at_ = t;"
