@@ -12,7 +12,6 @@ namespace swarmform::planners {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kSqrt2 = 1.4142135623730951;
 
 bool keyLess(double a1, double a2, double b1, double b2) { return a1 < b1 || (a1 == b1 && a2 < b2); }
 
@@ -87,7 +86,7 @@ double DStarLite::edgeCost(std::uint32_t u, std::uint32_t v) const {
   if (ux == vx || uy == vy) return 1.0;
   if (rule_.connectivity == 4) return kInf;
   if (!rule_.corner_cutting && (grid_.isBlocked(vx, uy) || grid_.isBlocked(ux, vy))) return kInf;
-  return kSqrt2;
+  return kDiagonalStepCost;
 }
 
 template <typename F>

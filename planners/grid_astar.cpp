@@ -12,8 +12,6 @@ namespace swarmform::planners {
 
 namespace {
 
-constexpr double kSqrt2 = 1.4142135623730951;
-
 // Open-list order: smallest f, then largest g, then lowest cell index. All three are packed into one
 // 128-bit key, compared as an unsigned integer (smaller = better): f >= 0, whose IEEE bits order like
 // the values; then the complemented float bits of g; then the cell index. One integer compare makes
@@ -226,13 +224,13 @@ GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, Gr
     if (!eight) continue;
     const bool has_l = x > 0, has_r = x + 1 < w, has_d = y > 0, has_u = y + 1 < h;
     if (has_l && has_d && (cut || (left && down)) && blocked[index - uw - 1] == 0)
-      relax(x - 1, y - 1, index - uw - 1, kSqrt2);
+      relax(x - 1, y - 1, index - uw - 1, kDiagonalStepCost);
     if (has_r && has_d && (cut || (right && down)) && blocked[index - uw + 1] == 0)
-      relax(x + 1, y - 1, index - uw + 1, kSqrt2);
+      relax(x + 1, y - 1, index - uw + 1, kDiagonalStepCost);
     if (has_l && has_u && (cut || (left && up)) && blocked[index + uw - 1] == 0)
-      relax(x - 1, y + 1, index + uw - 1, kSqrt2);
+      relax(x - 1, y + 1, index + uw - 1, kDiagonalStepCost);
     if (has_r && has_u && (cut || (right && up)) && blocked[index + uw + 1] == 0)
-      relax(x + 1, y + 1, index + uw + 1, kSqrt2);
+      relax(x + 1, y + 1, index + uw + 1, kDiagonalStepCost);
   }
 
   result.status = GridSearchStatus::kNoPath;

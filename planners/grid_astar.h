@@ -16,6 +16,9 @@ using collision::GridCell;
 using collision::OccupancyGrid;
 
 // The cost rule: which moves exist. Step costs are Euclidean in cell units.
+// The cost of a diagonal move in cells (sqrt 2, spelt out so that it is the same constant everywhere).
+inline constexpr double kDiagonalStepCost = 1.4142135623730951;
+
 struct GridCostRule {
   int connectivity = 8;  // 4 or 8
   // false (MovingAI rule): a diagonal move needs both orthogonal neighbours free, so the path never

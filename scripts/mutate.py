@@ -105,8 +105,9 @@ def run(cmd, log, timeout=None, cwd=ROOT):
 def configure(build, log):
     if (build / "CMakeCache.txt").exists():
         return
-    rc = run(["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release", "-DSWARMFORM_BUILD_BENCH=OFF"],
-             log)
+    # One file per unit: a fault then recompiles its own file, not its folder's whole unity batch.
+    rc = run(["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release", "-DSWARMFORM_BUILD_BENCH=OFF",
+              "-DSWARMFORM_UNITY_BUILD=OFF"], log)
     if rc != 0:
         sys.exit(f"cmake configure failed (see {log})")
 
