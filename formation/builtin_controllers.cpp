@@ -5,6 +5,7 @@
 
 // clang-format off
 #define SWARMFORM_BUILTIN_CONTROLLERS(X) \
+  X(Guided)                              \
   X(Paper)                               \
   X(ShapeAssembly)
 // clang-format on

@@ -38,6 +38,9 @@ struct SwarmView {
   // Per agent: the predicted future formation centre P_c,i(k+m) of eq. 14 (the carrot on the path
   // m steps ahead of the agent's negotiated reference estimate).
   std::span<const Vec2> target;
+  // Per agent: the path point m steps ahead of the agent's *own* nearest path point (pure pursuit of the
+  // path from where the agent is); filled only for a controller whose usesPathTarget() is true.
+  std::span<const Vec2> path_target;
   // Per agent: the agent's estimate of the shape layer's pose (where the layer is for that agent).
   std::span<const Pose> layer_pose;
   // Per agent: the agent's estimate of the reference velocity (cdot_i of the shape-assembly law).
@@ -54,6 +57,8 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual std::string_view name() const = 0;
+  // True when computeCommands reads SwarmView::path_target (the simulator computes it only then).
+  virtual bool usesPathTarget() const { return false; }
   // Phase 1: new velocity of agents [begin, end) from `view` (already saturated at v_max),
   // written to out[i]. Reads only `view` and the controller's immutable configuration.
   virtual void computeCommands(const SwarmView& view, std::size_t begin, std::size_t end,

@@ -266,6 +266,14 @@ void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::ui
   }
 }
 
+// Exact Euclidean nearest-feature transform of a W x H row-major raster: for every cell the index of
+// the nearest cell with feature != 0 (-1 when there is none). Defined in shape_assembly_controller.cpp.
+std::vector<int> nearestFeature(const std::vector<std::uint8_t>& feature, int W, int H);
+
+// The guided law's sliding (guided_controller.cpp): unit `dir` with its component against `away`
+// removed and renormalised; `dir` when it does not point against `away` or nothing is left of it.
+Vec2 slideAlong(Vec2 dir, Vec2 away);
+
 // A gain declaration: kReal with its default (as text), inclusive range [lo, hi] ((lo, hi] when
 // lo_exclusive) and unit.
 inline core::ParamSpec gain(std::string name, std::string default_value, double lo, double hi, std::string unit,

@@ -15,8 +15,6 @@
 
 namespace swarmform::formation::detail {
 
-namespace {
-
 // Exact Euclidean nearest-feature transform (Felzenszwalb-Huttenlocher, with arg tracking): for
 // every cell the index of the nearest cell with feature[i] != 0 (squared distance in cells).
 std::vector<int> nearestFeature(const std::vector<std::uint8_t>& feature, int W, int H) {
@@ -69,6 +67,8 @@ std::vector<int> nearestFeature(const std::vector<std::uint8_t>& feature, int W,
   }
   return out;
 }
+
+namespace {
 
 class ShapeAssemblyController final : public Controller {
  public:

@@ -252,6 +252,8 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
   head_.assign(n, travel_ ? 0.0 : options_.heading);
   head_next_.assign(n, 0.0);
   target_.assign(n, Vec2{});
+  uses_path_target_ = controller_->usesPathTarget();
+  if (uses_path_target_) path_target_.assign(n, Vec2{});
   ref_vel_.assign(n, Vec2{});
   pose_.assign(n, formation::Pose{});
 
@@ -300,6 +302,7 @@ void Simulation::computeAll() {
   view.position = pos_;
   view.velocity = vel_;
   view.target = target_;
+  view.path_target = path_target_;
   view.layer_pose = pose_;
   view.reference_velocity = ref_vel_;
   view.sensed = &nb_;
@@ -328,6 +331,7 @@ void Simulation::advance() {
     for (std::size_t i = b; i < e; ++i) {
       est_next_[i] += west_[i] * dt_;
       target_[i] = carrot(path_, est_next_[i], lookahead_);
+      if (uses_path_target_) path_target_[i] = carrot(path_, pos_[i], lookahead_);
     }
   };
   pool_->run(n, negotiate);

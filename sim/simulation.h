@@ -126,11 +126,12 @@ class Simulation {
   ReferenceMotion motion_;
   double dt_, lookahead_;
   bool travel_ = false;
+  bool uses_path_target_ = false;  // the controller reads path_target_ (own-position carrots)
   std::string mode_;
   std::size_t step_ = 0, resamples_ = 0;
   std::shared_ptr<const formation::ShapeLayers> layers_;
   std::shared_ptr<const formation::Controller> controller_;
-  std::vector<Vec2> pos_, vel_, cmd_, est_, est_next_, west_, west_next_, target_, ref_vel_;
+  std::vector<Vec2> pos_, vel_, cmd_, est_, est_next_, west_, west_next_, target_, ref_vel_, path_target_;
   std::vector<double> head_, head_next_, uniformity_scratch_;
   std::vector<formation::Pose> pose_;
   std::vector<std::uint8_t> informed_;
