@@ -5,6 +5,9 @@
   star.yaml      five-pointed star polygon
   letter_a.yaml  the letter "A" as a polygon with a triangular hole
   ring.yaml      an annulus (a polygon with a hole)
+  cross.yaml     a thin-armed cross (four arms 0.16 wide, 1 long)
+  hook.yaml      a non-convex polygon (a hook / letter J outline)
+  snowflake_x4.pgm, snowflake_x8.pgm  the snowflake with about 4x and 8x as many cells (63 x 63, 89 x 89)
 
 Usage: scripts/make_shapes.py [OUTPUT_DIR]   (default: data/shapes next to this script's repo)
 The sizes aim at roughly 150-400 black cells, the range the paper scenario (N = 30, eq. 3) works in.
@@ -118,6 +121,19 @@ def main():
     # Ring: outer radius 1, inner 0.55 -> area 2.19; cell 0.1 -> ~220 cells.
     write_polygon(os.path.join(out, "ring.yaml"), "annulus, outer radius 1, inner 0.55", circle(1.0),
                   [circle(0.55, reverse=True)], 0.1)
+    # Thin arms: a cross of four arms 0.16 wide reaching 1 from the centre; area 4 * 0.16 * 0.92 + 0.0256
+    # = 0.61; cell 0.05 -> ~245 cells (arms about 3 cells wide).
+    w = 0.08
+    cross = [(w, w), (1.0, w), (1.0, -w), (w, -w), (w, -1.0), (-w, -1.0), (-w, -w), (-1.0, -w), (-1.0, w), (-w, w),
+             (-w, 1.0), (w, 1.0)]
+    write_polygon(os.path.join(out, "cross.yaml"), "thin-armed cross, arms 0.16 wide and 1 long", cross, [], 0.05)
+    # Non-convex: a hook (letter J outline), area about 1.2; cell 0.07 -> ~245 cells.
+    hook = [(0.2, 1.0), (0.6, 1.0), (0.6, -0.5), (0.3, -1.0), (-0.4, -1.0), (-0.7, -0.6), (-0.7, -0.2), (-0.3, -0.2),
+            (-0.3, -0.5), (-0.1, -0.65), (0.1, -0.65), (0.2, -0.45)]
+    write_polygon(os.path.join(out, "hook.yaml"), "a hook (letter J outline), non-convex", hook, [], 0.07)
+    for factor, size in ((4, 63), (8, 89)):
+        n = write_snowflake(os.path.join(out, f"snowflake_x{factor}.pgm"), size=size)
+        print(f"snowflake_x{factor}.pgm: {n} black cells")
 
 
 if __name__ == "__main__":

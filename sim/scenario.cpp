@@ -251,10 +251,18 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
   pl.line = r.line(p.IsDefined() ? p : sw);
   if (p.IsDefined() && !p.IsNull()) {
     r.requireMap(p, "swarm.placement");
-    r.checkKeys(p, "swarm.placement", {"type", "center", "radius", "spacing", "size", "min_distance"});
+    r.checkKeys(p, "swarm.placement", {"type", "center", "radius", "spacing", "size", "min_distance", "path"});
     if (p["type"].IsDefined()) pl.type = r.text(p["type"], "swarm.placement.type");
-    if (pl.type != "disc" && pl.type != "grid" && pl.type != "random_box") {
-      r.fail(p["type"], "swarm.placement.type", "unknown placement type '" + pl.type + "'", "disc, grid or random_box");
+    if (pl.type != "disc" && pl.type != "grid" && pl.type != "random_box" && pl.type != "file") {
+      r.fail(p["type"], "swarm.placement.type", "unknown placement type '" + pl.type + "'",
+             "disc, grid, random_box or file");
+    }
+    if (pl.type == "file") {
+      if (!p["path"].IsDefined())
+        r.fail(p, "swarm.placement", "placement type 'file' needs 'path'", "path: positions.csv");
+      pl.path = resolvePath(s.base_dir, r.text(p["path"], "swarm.placement.path"));
+    } else if (p["path"].IsDefined()) {
+      r.fail(p["path"], "swarm.placement.path", "'path' is only for placement type 'file'", "type: file");
     }
     if (p["center"].IsDefined()) pl.center = r.vec2(p["center"], "swarm.placement.center");
     pl.radius = r.nonNegative(p, "swarm.placement", "radius", 0.0);

@@ -26,7 +26,8 @@ using core::Vec2;
 
 // Initial placement of the agents around `center` (default: the scenario's start).
 struct PlacementSpec {
-  std::string type = "disc";  // disc | grid | random_box
+  std::string type = "disc";  // disc | grid | random_box | file
+  std::string path;           // file: the positions CSV (x,y header, one row per agent), resolved
   Vec2 center;                // filled with `start` when the key is absent
   // disc: uniform in a disc of this radius (m); <= 0 (default): chosen from N and min_distance so the
   // agents fill about a third of the disc (0.9 * min_distance * sqrt(N)).

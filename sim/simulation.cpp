@@ -1,5 +1,7 @@
 #include "sim/simulation.h"
 
+#include "sim/placement_file.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -87,6 +89,13 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
   std::vector<Vec2> pts;
   pts.reserve(n);
   std::size_t rejected = 0;
+
+  if (pl.type == "file") {
+    // Exactly the file's positions, in agent order (sim/placement_file.h checks rows, count, overlaps).
+    pts = readPlacementFile(pl.path, n, body);
+    if (resamples) *resamples = 0;
+    return pts;
+  }
 
   if (pl.type == "grid") {
     const auto cols = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
