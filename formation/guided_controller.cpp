@@ -119,15 +119,24 @@ class GuidedController final : public Controller {
 
       // Entering. Outside the gray band (xi = 1): eq. 14, speed c1 toward the path point m steps ahead
       // of the agent's own nearest path point (the carrot from where the agent is, so a straggler
-      // follows the path around obstacles instead of heading straight for the goal). In the band: toward the darker neighbour cell eta at
-      // min(c1, k_enter K l xi) -- k_enter times the chessboard distance to the shape in metres.
+      // follows the path around obstacles instead of heading straight for the goal). In the band, at
+      // min(c1, k_enter K l xi) -- k_enter times the chessboard distance to the shape in metres --
+      // toward the same carrot while it lies in a darker cell than the agent's, else toward the darker
+      // neighbour cell eta.
       // Either direction slides along the obstacles in range (its part into them removed), so a pull
       // that points into an obstacle band follows the band instead of stalling against it.
       u += c_ref_ * view.reference_velocity[i];
       Vec2 dir;
       double speed = 0.0;
+      const Vec2 pt = view.path_target[i];
+      const CellIndex pc = layers_.cellOf(frame, pt);
+      const double carrot_delta = pc.inside ? layers_.delta(pc.col, pc.row) : 1.0;
       if (xi >= 1.0) {
-        dir = (view.path_target[i] - p).normalized(), speed = c1_;
+        dir = (pt - p).normalized(), speed = c1_;
+      } else if (xi > 0.0 && carrot_delta < xi) {
+        // In the band, the path still leads somewhere darker: keep following it (the band can reach
+        // past obstacles the layer's gradient would run into).
+        dir = (pt - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);
       } else if (xi > 0.0) {
         const int t = target_[static_cast<std::size_t>(cell.row) * W + cell.col];
         if (t >= 0) dir = (layers_.cellCenter(frame, t % W, t / W) - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);

@@ -19,7 +19,7 @@ CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInf
   -DSWARMFORM_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" >/dev/null
 cmake --build "$build_dir" --target fuzz_all -j"$(nproc)"
 all_targets="fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv
-  fuzz_shape_file fuzz_bench_results"
+  fuzz_shape_file fuzz_bench_results fuzz_placement_file"
 read -r -a targets <<<"$(echo ${FUZZ_TARGETS:-$all_targets})"
 artifacts="$PWD/$build_dir/artifacts"
 mkdir -p "$artifacts"

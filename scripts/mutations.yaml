@@ -282,6 +282,40 @@ faults:
     find: "seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,"
     replace: "seconds(s.t_cover95_s).c_str(), s.agent_collisions, s.min_separation_m,"
 
+  # ---- guided controller and placement file (issue 12) ----------------------------------------------
+  - id: guided-band-speed-ignores-distance
+    file: formation/guided_controller.cpp
+    find: "speed = std::min(c1_, k_enter_ * band * xi);"
+    replace: "speed = std::min(c1_, k_enter_ * xi);"
+  - id: guided-free-ignores-occupancy
+    file: formation/guided_controller.cpp
+    find: "if (!occ[static_cast<std::size_t>(c.box)]) fx += w * qx"
+    replace: "if (true) fx += w * qx"
+  - id: guided-repulsion-linear
+    file: formation/guided_controller.cpp
+    find: "if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);"
+    replace: "if (d2 < ra2) rep += dir * (ra - d);"
+  - id: guided-slide-keeps-into-part
+    file: formation/guided_controller.cpp
+    find: "const Vec2 t = dir - n * into;"
+    replace: "const Vec2 t = dir;"
+  - id: guided-transit-uses-estimate-carrot
+    file: formation/guided_controller.cpp
+    find: "dir = (view.path_target[i] - p).normalized(), speed = c1_;"
+    replace: "dir = (view.target[i] - p).normalized(), speed = c1_;"
+  - id: guided-band-ignores-path
+    file: formation/guided_controller.cpp
+    find: "} else if (xi > 0.0 && carrot_delta < xi) {"
+    replace: "} else if (xi > 0.0 && carrot_delta < 0.0) {"
+  - id: placement-file-overlap-unchecked
+    file: sim/placement_file.cpp
+    find: "if (core::distance(pts[a], pts[b]) >= contact) continue;"
+    replace: "if (core::distance(pts[a], pts[b]) >= 0.0) continue;"
+  - id: placement-file-extra-rows-accepted
+    file: sim/placement_file.cpp
+    find: "if (pts.size() == n) {"
+    replace: "if (pts.size() == n + 1000000) {"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

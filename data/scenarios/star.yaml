@@ -33,7 +33,7 @@ shape:
   K: 30
   heading: 0
 controller:
-  name: paper   # --controller shape_assembly runs the published baseline on the same scenario
+  name: guided  # --controller paper (the literal law), shape_assembly runs the published baseline
   paper:        # gains of the paper law, tuned on seeds 1-30 (docs/scenario.md "Tuning")
     c1: 50.0      # entering: strong pull in the last gray rings (saturated at v_max far out)
     c2: 4.0       # exploration: fills the far arms within a few seconds of arrival

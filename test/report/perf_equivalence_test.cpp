@@ -58,8 +58,14 @@ struct Digest {
 
 // Runs the paper scenario on `threads` threads, writes its CSV files and hashes them, plus the raw
 // bits of every recorded position / velocity and metric (stricter than the 6-decimal CSVs).
-Digest runPaper(int threads) {
-  const Scenario s = loadScenario(std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/paper.yaml");
+// `controller` empty: the scenario's own (the default, guided); "paper": the literal law with the
+// scenario's paper gains (its recorded bytes predate the guided default and must not change).
+Digest runPaper(int threads, const std::string& controller = "") {
+  Scenario s = loadScenario(std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/paper.yaml");
+  if (!controller.empty() && controller != s.controller) {
+    s.controller = controller;
+    s.gains.clear();  // paper.yaml's `controller.paper` gains are the registry defaults
+  }
   RunOptions opt;
   opt.threads = threads;
   const RunResult r = runScenario(s, opt);
@@ -93,14 +99,28 @@ Digest runPaper(int threads) {
   return d;
 }
 
-// Recorded from the pre-optimisation code at 06:55 UTC 2026-12-13 (see the file comment); the CLI
-// gives the same CSV hashes: swarmform run data/scenarios/paper.yaml --no-figures.
+// The literal paper law: recorded from the pre-optimisation code at 06:55 UTC 2026-12-13 (see the file
+// comment), unchanged since; the CLI gives the same CSV hashes:
+// swarmform run data/scenarios/paper.yaml --controller paper --no-figures.
 constexpr const char* kGoldenMetricsCsv = "fbcfaa475c5d15bf";
 constexpr const char* kGoldenTrajectoriesCsv = "ea69f835dd98eba1";
 constexpr const char* kGoldenRawState = "554fcbf474367e2d";
+// The default controller (guided, issue 12 changed the default on purpose): recorded 2026-12-18 from
+// swarmform run data/scenarios/paper.yaml --no-figures.
+constexpr const char* kGuidedMetricsCsv = "GUIDED_M";
+constexpr const char* kGuidedTrajectoriesCsv = "GUIDED_T";
+constexpr const char* kGuidedRawState = "GUIDED_R";
+
+TEST(PerfEquivalence, DefaultControllerGivesTheRecordedBytes) {
+  const Digest d = runPaper(1);
+  EXPECT_EQ(d.metrics_csv, kGuidedMetricsCsv) << "metrics.csv (" << d.metrics_bytes << " bytes) changed";
+  EXPECT_EQ(d.trajectories_csv, kGuidedTrajectoriesCsv)
+      << "trajectories.csv (" << d.trajectories_bytes << " bytes) changed";
+  EXPECT_EQ(d.raw_state, kGuidedRawState) << "raw recorded state changed";
+}
 
 TEST(PerfEquivalence, PaperScenarioGivesTheRecordedBytes) {
-  const Digest d = runPaper(1);
+  const Digest d = runPaper(1, "paper");
   EXPECT_EQ(d.metrics_csv, kGoldenMetricsCsv) << "metrics.csv (" << d.metrics_bytes << " bytes) changed";
   EXPECT_EQ(d.trajectories_csv, kGoldenTrajectoriesCsv)
       << "trajectories.csv (" << d.trajectories_bytes << " bytes) changed";
@@ -108,7 +128,7 @@ TEST(PerfEquivalence, PaperScenarioGivesTheRecordedBytes) {
 }
 
 TEST(PerfEquivalence, TwoThreadsGiveTheSameBytesAsOne) {
-  const Digest one = runPaper(1), two = runPaper(2);
+  const Digest one = runPaper(1, "paper"), two = runPaper(2, "paper");
   EXPECT_EQ(two.metrics_csv, one.metrics_csv);
   EXPECT_EQ(two.trajectories_csv, one.trajectories_csv);
   EXPECT_EQ(two.raw_state, one.raw_state);

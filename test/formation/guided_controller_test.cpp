@@ -1,0 +1,147 @@
+// The guided controller (the default): each term with a hand-checked value, and the sliding rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "formation/controller.h"
+#include "formation/controller_internal.h"
+#include "formation/shape_raster.h"
+
+namespace sf = swarmform::formation;
+using swarmform::core::Vec2;
+
+namespace {
+
+// One black cell, K = 3, l = 1: a 7 x 7 layer centred at the origin, black at local (0, 0), rings of
+// delta 1/3, 2/3, 1 at chessboard distance 1, 2, 3 cells; band K l = 3 m.
+const sf::ShapeLayers& dotLayers() {
+  static const sf::ShapeLayers L = [] {
+    sf::ShapeRaster r;
+    r.width = 1, r.height = 1, r.black = {1};
+    return sf::ShapeLayers::withCellSide(r, 3, 1.0);
+  }();
+  return L;
+}
+
+struct Snap {
+  std::vector<Vec2> pos, vel, target, path_target, refv;
+  std::vector<sf::Pose> pose;
+  sf::Neighbours nb;
+};
+
+// Agents at `pos` (layer at the origin), each agent's path target `pt` (own position when empty).
+std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5) {
+  Snap s;
+  s.pos = pos;
+  s.vel.assign(pos.size(), {});
+  s.target = pos;
+  s.path_target = pt.empty() ? pos : pt;
+  s.refv.assign(pos.size(), {});
+  s.pose.assign(pos.size(), sf::Pose{});
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    for (std::size_t j = 0; j < pos.size(); ++j)
+      if (j != i && (pos[i] - pos[j]).squaredNorm() < r_sense * r_sense) s.nb.index.push_back(static_cast<std::uint32_t>(j));
+    s.nb.offset.push_back(static_cast<std::uint32_t>(s.nb.index.size()));
+  }
+  sf::SwarmView v;
+  v.position = s.pos, v.velocity = s.vel, v.target = s.target, v.path_target = s.path_target;
+  v.layer_pose = s.pose, v.reference_velocity = s.refv, v.sensed = &s.nb;
+  std::vector<Vec2> out(pos.size());
+  c.computeCommands(v, 0, pos.size(), out);
+  return out;
+}
+
+sf::AgentParams fast() {
+  sf::AgentParams a;
+  a.v_max = 100.0;  // no saturation in the hand-checked sums
+  return a;
+}
+
+// Only the named terms: everything else switched off, lag 1 (the command is the law itself).
+sf::Gains only(sf::Gains g) {
+  sf::Gains base{{"c1", 0}, {"k_enter", 0}, {"c_all", 0}, {"c_free", 0}, {"c_rep", 0}, {"c_align", 0}, {"lag", 1}};
+  for (const auto& [k, v] : g) base[k] = v;
+  return base;
+}
+
+TEST(GuidedController, IsTheDefaultAndReadsThePathTarget) {
+  EXPECT_EQ(sf::defaultControllerName(), "guided");
+  const auto c = sf::makeController("guided", {}, dotLayers(), sf::AgentParams{});
+  EXPECT_TRUE(c->usesPathTarget());
+  EXPECT_FALSE(sf::makeController("paper", {}, dotLayers(), sf::AgentParams{})->usesPathTarget());
+}
+
+TEST(GuidedController, EnteringOutsideTheBandHeadsForThePathTargetAtC1) {
+  // Agent at (100, 0), far outside the 7 x 7 layer (xi = 1); path target (110, 0): c1 (1, 0) = (5, 0).
+  const auto c = sf::makeController("guided", only({{"c1", 5}}), dotLayers(), fast());
+  const auto out = run(*c, {{100, 0}}, {{110, 0}});
+  EXPECT_NEAR(out[0].x, 5.0, 1e-12);
+  EXPECT_NEAR(out[0].y, 0.0, 1e-12);
+  // With the default lag 0.1 from rest: v = 0.1 u = (0.5, 0).
+  const auto lagged = sf::makeController("guided", {{"k_enter", 0}, {"c_all", 0}, {"c_free", 0}}, dotLayers(), fast());
+  EXPECT_NEAR(run(*lagged, {{100, 0}}, {{110, 0}})[0].x, 0.5, 1e-12);
+}
+
+TEST(GuidedController, EnteringInTheBandScalesWithTheChessboardDistanceInMetres) {
+  // Agent at local (2, 0): delta 2/3; band K l = 3 m, so speed min(c1, k_enter 3 (2/3)) = 2 k_enter.
+  // eta is the darker orthogonal neighbour at (1, 0): direction (-1, 0). k_enter 1 -> (-2, 0).
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  const auto out = run(*c, {{2, 0}}, {{50, 50}});  // the path target is ignored inside the band
+  EXPECT_NEAR(out[0].x, -2.0, 1e-6);  // delta is stored as float: 2/3 to ~6e-8
+  EXPECT_NEAR(out[0].y, 0.0, 1e-12);
+  // c1 caps it: k_enter 10 -> min(5, 20) = 5.
+  const auto capped = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 10}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*capped, {{2, 0}}, {})[0].x, -5.0, 1e-12);
+}
+
+TEST(GuidedController, InTheBandThePathLeadsWhileItsTargetIsDarker) {
+  // Agent at (2, 0) (delta 2/3), path target (1, 1) (delta 1/3 < 2/3): toward it, not toward eta, at
+  // the band speed 2: 2 (-1, 1) / sqrt 2 = (-1.414..., 1.414...).
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  const auto out = run(*c, {{2, 0}}, {{1, 1}});
+  EXPECT_NEAR(out[0].x, -std::sqrt(2.0), 1e-6);  // float delta
+  EXPECT_NEAR(out[0].y, std::sqrt(2.0), 1e-6);
+}
+
+TEST(GuidedController, ExplorationPullsTowardTheWeightedMeanOfFreeBlackCells) {
+  // Agent at local (2, 0); the only black cell is at (0, 0), 2 m away (< r_w = 2.5): rho - p = (-2, 0)
+  // whatever its weight. c_all 5 -> (-10, 0); c_free 15 adds (-30, 0) while the cell is free.
+  const auto all = sf::makeController("guided", only({{"c_all", 5}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*all, {{2, 0}}, {})[0].x, -10.0, 1e-9);
+  const auto both = sf::makeController("guided", only({{"c_all", 5}, {"c_free", 15}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*both, {{2, 0}}, {})[0].x, -40.0, 1e-9);
+  // A neighbour on the black cell occupies it (1 cell each side at l = 1: max(1, round(0.6 - 0.5))):
+  // the free mean is empty, only c_all remains: (-10, 0). The neighbour itself sits on its cell: 0.
+  const auto out = run(*both, {{2, 0}, {0, 0}}, {});
+  EXPECT_NEAR(out[0].x, -10.0, 1e-9);
+  EXPECT_NEAR(out[0].y, 0.0, 1e-9);
+  EXPECT_NEAR(out[1].norm(), 0.0, 1e-9);
+}
+
+TEST(GuidedController, RepulsionGrowsAsRAvoidOverDMinusOne) {
+  // Two agents 1 m apart outside the layer, no pull: c_rep (1.5 / 1 - 1) = 25 * 0.5 = 12.5 apart.
+  const auto c = sf::makeController("guided", only({{"c_rep", 25}}), dotLayers(), fast());
+  auto out = run(*c, {{100, 0}, {101, 0}}, {});
+  EXPECT_NEAR(out[0].x, -12.5, 1e-9);
+  EXPECT_NEAR(out[1].x, 12.5, 1e-9);
+  // 0.5 m apart: 25 (3 - 1) = 50 -- it grows without bound toward contact.
+  out = run(*c, {{100, 0}, {100.5, 0}}, {});
+  EXPECT_NEAR(out[1].x, 50.0, 1e-9);
+}
+
+TEST(GuidedController, SlideAlongRemovesOnlyThePartIntoTheObstacle) {
+  using sf::detail::slideAlong;
+  // dir (1, 0) against away (-1, 1): n = (-1, 1)/sqrt2, dir.n = -1/sqrt2, t = (1, 0) + (-1/2, 1/2) =
+  // (1/2, 1/2) -> unit (1/sqrt2, 1/sqrt2).
+  const Vec2 t = slideAlong({1, 0}, {-1, 1});
+  EXPECT_NEAR(t.x, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(t.y, std::sqrt(0.5), 1e-12);
+  // Not against the obstacle, or no obstacle: unchanged.
+  EXPECT_EQ(slideAlong({1, 0}, {1, 1}).x, 1.0);
+  EXPECT_EQ(slideAlong({0, 1}, {}).y, 1.0);
+  // Straight into it: nothing left to slide on, the direction stays (the repulsion decides).
+  EXPECT_EQ(slideAlong({1, 0}, {-2, 0}).x, 1.0);
+}
+
+}  // namespace
