@@ -87,7 +87,7 @@ TEST_F(Cli, SameSeedSameBytes) {
   EXPECT_EQ(s["scenario"], "mini");
   EXPECT_EQ(s["version"], SWARMFORM_VERSION);
   EXPECT_EQ(s["planner"], "astar");
-  EXPECT_EQ(s["controller"], "paper");
+  EXPECT_EQ(s["controller"], "guided");  // issue 12: the default controller
   EXPECT_EQ(s["plan"]["status"], "exact");
   for (const char* key : {"t_enter95_s", "t_cover95_s", "collisions", "min_separation_m", "min_obstacle_clearance_m",
                           "wall_time_s", "path_tracking_error_m"}) {

@@ -32,7 +32,7 @@ std::string listed(const std::string& topic) {
 
 TEST(ListParams, TextShowsKindDefaultRangeAndUnit) {
   const std::string c = listed("controllers");
-  EXPECT_NE(c.find("paper  (default)\n"), std::string::npos) << c;
+  EXPECT_NE(c.find("guided  (default)\n"), std::string::npos) << c;  // issue 12: the default controller
   EXPECT_NE(c.find("  c1 (real, default 50, [0, 1000], unit m/s): entering gain"), std::string::npos) << c;
   EXPECT_NE(c.find("  lag (real, default 0.1, (0, 1]): first-order lag"), std::string::npos) << c;
   EXPECT_NE(c.find("  shape placement when `auto`: travel\n"), std::string::npos) << c;
@@ -52,9 +52,9 @@ TEST(ListParams, JsonForEveryTopic) {
   const auto c = nlohmann::json::parse(listed("controllers --json"));
   ASSERT_TRUE(c.is_array());
   ASSERT_GE(c.size(), 2u);
-  EXPECT_EQ(c[0]["name"], "paper");
+  EXPECT_EQ(c[0]["name"], "guided");  // issue 12: the default controller
   EXPECT_EQ(c[0]["default"], true);
-  EXPECT_EQ(c[1]["placement"], "travel");
+  EXPECT_EQ(c[2]["placement"], "travel");
   EXPECT_EQ(c[0]["params"][0]["name"], "c1");
   EXPECT_EQ(c[0]["params"][0]["unit"], "m/s");
   EXPECT_EQ(c[0]["params"][0]["max"], 1000.0);

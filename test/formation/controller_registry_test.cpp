@@ -37,8 +37,9 @@ std::string errorOf(const std::string& name, const sf::Gains& gains) {
 TEST(ControllerRegistry, EveryGainDeclaresADefaultInItsRangeAndAUnitOrNone) {
   const sf::ControllerRegistry& reg = sf::ControllerRegistry::instance();
   ASSERT_GE(reg.all().size(), 2u);
-  EXPECT_EQ(reg.defaultName(), "paper");
-  EXPECT_EQ(sf::defaultControllerName(), "paper");
+  // issue 12: the default is the path-guided controller; the literal law is "paper"
+  EXPECT_EQ(reg.defaultName(), "guided");
+  EXPECT_EQ(sf::defaultControllerName(), "guided");
   for (const sf::ControllerType& t : reg.all()) {
     for (const core::ParamSpec& g : t.params) {
       double v = 0.0;
@@ -63,7 +64,7 @@ TEST(ControllerRegistry, OutOfRangeGainNamesTheGainAndTheRange) {
             "gain 'exp_soft' of controller 'paper' = 1.5 is out of range [0, 1]");
   EXPECT_EQ(errorOf("shape_assembly", {{"lag", 0}}),
             "gain 'lag' of controller 'shape_assembly' = 0 is out of range (0, 1]");
-  EXPECT_EQ(errorOf("nope", {}), "unknown controller 'nope' (valid: paper, shape_assembly)");
+  EXPECT_EQ(errorOf("nope", {}), "unknown controller 'nope' (valid: guided, paper, shape_assembly)");
   EXPECT_EQ(errorOf("paper", {{"c9", 1}}),
             "unknown gain 'c9' for controller 'paper' (valid: c1, c2, c3, lambda, window, exp_soft, "
             "max_window_cells, safety, safety_gap)");
@@ -105,7 +106,7 @@ TEST(ControllerRegistry, AddingAControllerIsOneAdd) {
   sf::ControllerRegistry reg;
   registerBuiltinControllers(reg);
   reg.add(stillType());
-  EXPECT_EQ(reg.nameList(), "paper, shape_assembly, still");
+  EXPECT_EQ(reg.nameList(), "guided, paper, shape_assembly, still");
   EXPECT_EQ(reg.create("still", {{"k", 2}}, dotLayers(), sf::AgentParams{})->name(), "still");
   EXPECT_THROW(reg.create("still", {{"k", 3}}, dotLayers(), sf::AgentParams{}), std::invalid_argument);
   EXPECT_THROW(reg.add(stillType()), std::logic_error);  // duplicate

@@ -84,9 +84,11 @@ const sf::ShapeLayers& dotLayers() {
 
 TEST(Registry, NamesGainsAndErrors) {
   const auto& types = sf::controllerTypes();
-  ASSERT_EQ(types.size(), 2u);
-  EXPECT_EQ(types[0].name, "paper");
-  EXPECT_EQ(types[1].name, "shape_assembly");
+  // issue 12: the default is the path-guided controller; the literal law is "paper"
+  ASSERT_EQ(types.size(), 3u);
+  EXPECT_EQ(types[0].name, "guided");
+  EXPECT_EQ(types[1].name, "paper");
+  EXPECT_EQ(types[2].name, "shape_assembly");
   for (const auto& t : types) {
     EXPECT_FALSE(t.description.empty());
     for (const auto& g : t.params) EXPECT_FALSE(g.description.empty()) << g.name;

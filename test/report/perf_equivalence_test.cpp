@@ -107,9 +107,9 @@ constexpr const char* kGoldenTrajectoriesCsv = "ea69f835dd98eba1";
 constexpr const char* kGoldenRawState = "554fcbf474367e2d";
 // The default controller (guided, issue 12 changed the default on purpose): recorded 2026-12-18 from
 // swarmform run data/scenarios/paper.yaml --no-figures.
-constexpr const char* kGuidedMetricsCsv = "GUIDED_M";
-constexpr const char* kGuidedTrajectoriesCsv = "GUIDED_T";
-constexpr const char* kGuidedRawState = "GUIDED_R";
+constexpr const char* kGuidedMetricsCsv = "27937c4705869cd7";
+constexpr const char* kGuidedTrajectoriesCsv = "f23aee8a44a8fb53";
+constexpr const char* kGuidedRawState = "ce13010a4c49cdd2";
 
 TEST(PerfEquivalence, DefaultControllerGivesTheRecordedBytes) {
   const Digest d = runPaper(1);

@@ -36,7 +36,7 @@ TEST_F(RunSetupTest, HoldsTheBuiltPartsOfTheScenario) {
                                       setup.scenario.agents.r_avoid);
   EXPECT_EQ(setup.layers->cellSide(), direct.cellSide());
   EXPECT_EQ(setup.layers->deltas(), direct.deltas());
-  EXPECT_EQ(setup.controller->name(), "paper");
+  EXPECT_EQ(setup.controller->name(), "guided");  // issue 12: the default controller
   // Validated once with the defaults filled in: every declared parameter of grid_astar is present.
   const planners::PlannerType* type = planners::PlannerRegistry::instance().find("grid_astar");
   ASSERT_NE(type, nullptr);

@@ -58,7 +58,7 @@ TEST_F(ScenarioTest, MinimalScenarioGetsDocumentedDefaults) {
   EXPECT_EQ(s.record_every, 10);
   EXPECT_EQ(s.shape.K, 30);
   EXPECT_EQ(s.shape.raster.blackCount(), 16u * 16u);
-  EXPECT_EQ(s.controller, "paper");
+  EXPECT_EQ(s.controller, "guided");  // issue 12: the default controller
   EXPECT_EQ(s.planner.id, "astar");
   EXPECT_EQ(s.planner.type, "grid_astar");
   ASSERT_EQ(s.obstacles.size(), 1u);
