@@ -285,8 +285,8 @@ faults:
   # ---- guided controller and placement file (issue 12) ----------------------------------------------
   - id: guided-band-speed-ignores-distance
     file: formation/guided_controller.cpp
-    find: "speed = std::min(c1_, k_enter_ * band * xi);"
-    replace: "speed = std::min(c1_, k_enter_ * xi);"
+    find: "normalized(), speed = std::min(c1_, k_enter_ * band * xi);\n      }\n"
+    replace: "normalized(), speed = std::min(c1_, k_enter_ * xi);\n      }\n"
   - id: guided-free-ignores-occupancy
     file: formation/guided_controller.cpp
     find: "if (!occ[static_cast<std::size_t>(c.box)]) fx += w * qx"
@@ -301,8 +301,8 @@ faults:
     replace: "const Vec2 t = dir;"
   - id: guided-transit-uses-estimate-carrot
     file: formation/guided_controller.cpp
-    find: "dir = (view.path_target[i] - p).normalized(), speed = c1_;"
-    replace: "dir = (view.target[i] - p).normalized(), speed = c1_;"
+    find: "const Vec2 pt = view.path_target[i];"
+    replace: "const Vec2 pt = view.target[i];"
   - id: guided-band-ignores-path
     file: formation/guided_controller.cpp
     find: "} else if (xi > 0.0 && carrot_delta < xi) {"
