@@ -1,5 +1,7 @@
 #include "sim/simulation.h"
 
+#include "sim/placement_file.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -89,6 +91,13 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
   std::vector<Vec2> pts;
   pts.reserve(n);
   std::size_t rejected = 0;
+
+  if (pl.type == "file") {
+    // Exactly the file's positions, in agent order (sim/placement_file.h checks rows, count, overlaps).
+    pts = readPlacementFile(pl.path, n, body);
+    if (resamples) *resamples = 0;
+    return pts;
+  }
 
   if (pl.type == "grid") {
     const auto cols = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
@@ -256,6 +265,8 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
   head_.assign(n, travel_ ? 0.0 : options_.heading);
   head_next_.assign(n, 0.0);
   target_.assign(n, Vec2{});
+  uses_path_target_ = controller_->usesPathTarget();
+  if (uses_path_target_) path_target_.assign(n, Vec2{});
   ref_vel_.assign(n, Vec2{});
   pose_.assign(n, formation::Pose{});
 
@@ -408,6 +419,7 @@ void Simulation::computeAll() {
   view.position = pos_;
   view.velocity = vel_;
   view.target = target_;
+  view.path_target = path_target_;
   view.layer_pose = pose_;
   view.reference_velocity = ref_vel_;
   view.sensed = &nb_;
@@ -440,6 +452,7 @@ void Simulation::advance() {
     for (std::size_t i = b; i < e; ++i) {
       est_next_[i] += west_[i] * dt_;
       target_[i] = carrot(path_, est_next_[i], lookahead_);
+      if (uses_path_target_) path_target_[i] = carrot(path_, pos_[i], lookahead_);
     }
   };
   pool_->run(n, negotiate);
