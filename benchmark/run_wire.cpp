@@ -11,7 +11,7 @@ namespace {
 // Format tag: bumped whenever the layout below changes.
 constexpr std::uint32_t kWireVersion = 1;
 
-class Writer {
+class WireWriter {
  public:
   void u64(std::uint64_t v) { raw(&v, sizeof v); }
   void f64(double v) { raw(&v, sizeof v); }
@@ -26,9 +26,9 @@ class Writer {
   std::string out_;
 };
 
-class Reader {
+class WireReader {
  public:
-  explicit Reader(const std::string& in) : in_(in) {}
+  explicit WireReader(const std::string& in) : in_(in) {}
   std::uint64_t u64() {
     std::uint64_t v;
     raw(&v, sizeof v);
@@ -64,7 +64,7 @@ class Reader {
 }  // namespace
 
 std::string encodeRunRow(const RunRow& row) {
-  Writer w;
+  WireWriter w;
   w.u64(kWireVersion);
   w.u64(row.run);
   w.u64(row.seed);
@@ -81,7 +81,7 @@ std::string encodeRunRow(const RunRow& row) {
 }
 
 RunRow decodeRunRow(const std::string& bytes) {
-  Reader r(bytes);
+  WireReader r(bytes);
   if (r.u64() != kWireVersion) throw std::runtime_error("run message of another format version");
   RunRow row;
   row.run = r.u64();
