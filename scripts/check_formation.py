@@ -63,12 +63,15 @@ def main():
     for seed in seeds_of(a.seeds):
         out = os.path.join(a.out, "s%d" % seed)
         cmd = ["nice", "-n", "10", a.bin, "run", a.scenario, "--seed", str(seed), "--out", out, "--no-figures",
-               "--quiet"]
+               "--quiet", "--force"]
         if a.controller:
             cmd += ["--controller", a.controller]
         for s in a.set:
             cmd += ["--set", s]
-        subprocess.run(cmd, check=True)
+        # Exit 1 is a run that missed its success criterion: still a result to read.
+        rc = subprocess.run(cmd).returncode
+        if rc not in (0, 1):
+            sys.exit(f"{' '.join(cmd)}: exit {rc}")
         with open(os.path.join(out, "summary.json")) as f:
             summ = json.load(f)
         with open(os.path.join(out, "metrics.csv")) as f:

@@ -36,6 +36,15 @@ def norm_md(t):
         else:
             hdr=None; out.append(re.sub(r'\d+\.\d+ s','X s',line))
     return '\n'.join(out)
+def norm_html(t):
+    # summary.html holds summary.md's tables as <tr> rows: compare them as the Markdown would be.
+    lines=[]
+    for l in t.split('\n'):
+        if l.startswith('<tr>'):
+            cells=[re.sub(r'<[^>]+>','',c) for c in re.findall(r'<t[hd]>(.*?)</t[hd]>',l)]
+            l='|'+'|'.join(cells)+'|'
+        lines.append(l)
+    return norm_md('\n'.join(lines))
 def norm_log(t):
     lines=t.split('\n'); out=[]; props=None; i=0
     while i<len(lines):
@@ -65,6 +74,7 @@ for root,_,files in os.walk(A):
         elif fn.endswith('.csv'): f=norm_csv
         elif fn.endswith('.md'): f=norm_md
         elif fn.endswith('.log'): f=norm_log
+        elif fn.endswith('.html'): f=norm_html
         else: f=norm_txt
         if fn=='plan.json': f=lambda t: norm_json(t.split('rc=')[0])
         if f(ta)!=f(tb): print('DIFF',rel); bad+=1

@@ -52,10 +52,13 @@ def main():
             for seed in seeds(a.seeds):
                 out = os.path.join(tmp, f"{controller}_{seed}")
                 cmd = [a.exe, "run", a.scenario, "--controller", controller, "--seed", str(seed), "--out", out,
-                       "--no-figures", "--quiet"]
+                       "--no-figures", "--quiet", "--force"]
                 for kv in MODELS + a.set:
                     cmd += ["--set", kv]
-                subprocess.run(cmd, check=True)
+                # Exit 1 is a run that missed its success criterion: still a result to read.
+                rc = subprocess.run(cmd).returncode
+                if rc not in (0, 1):
+                    sys.exit(f"{' '.join(cmd)}: exit {rc}")
                 with open(os.path.join(out, "summary.json")) as f:
                     s = json.load(f)
                 t95 = s.get("t_enter95_s")

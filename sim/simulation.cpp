@@ -481,7 +481,7 @@ void Simulation::computeMeasured() {
   const std::uint64_t seed = core::streamSeed(options_.seed, core::Stream::kSensing);
   const std::size_t step = step_;
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
-    std::vector<Vec2> lp, lv, lt, lr, ls(1);
+    std::vector<Vec2> lp, lv, lt, lpt, lr, ls(1);
     std::vector<formation::Pose> lpose;
     formation::Neighbours lnb;
     Vec2 out1[1];
@@ -510,6 +510,8 @@ void Simulation::computeMeasured() {
       }
       const std::size_t k = lp.size();
       lt.assign(k, target_[i]);
+      // The path point ahead of where the agent believes it is (a path-guided controller's aim).
+      if (uses_path_target_) lpt.assign(k, carrot(path_, own, lookahead_));
       lr.assign(k, ref_vel_[i]);
       lpose.assign(k, pose_[i]);
       lnb.offset.assign(k + 1, static_cast<std::uint32_t>(k - 1));
@@ -522,6 +524,7 @@ void Simulation::computeMeasured() {
       view.position = lp;
       view.velocity = lv;
       view.target = lt;
+      view.path_target = lpt;
       view.layer_pose = lpose;
       view.reference_velocity = lr;
       view.sensed = &lnb;
@@ -577,6 +580,7 @@ void Simulation::advanceUncertain() {
     for (std::size_t i = b; i < e; ++i) {
       est_next_[i] += west_[i] * dt_;
       target_[i] = carrot(path_, est_next_[i], lookahead_);
+      if (uses_path_target_) path_target_[i] = carrot(path_, pos_[i], lookahead_);
     }
   };
   pool_->run(n, negotiate);

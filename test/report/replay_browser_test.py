@@ -114,7 +114,9 @@ def main():
             check(abs(x - ex) <= tol and abs(y - ey) <= tol,
                   "agent %d drawn at (%.3f, %.3f), trajectories.csv (%.3f, %.3f), tolerance %.3f m" %
                   (a["i"], x, y, ex, ey, tol))
-            check(tuple(a["rgb"]) in {(31, 95, 191), (42, 157, 58)},
+            # Within a few levels of the plain or the entered colour: an informed agent's orange ring
+            # antialiases into the centre pixel (seen: (52, 155, 54) for the entered green).
+            check(any(max(abs(p - q) for p, q in zip(a["rgb"], c)) <= 24 for c in ((31, 95, 191), (42, 157, 58))),
                   "agent %d's pixel has an agent colour (%s)" % (a["i"], a["rgb"]))
         check(result["play_to"] > result["play_from"] + 0.1,
               "play advances time (%.3f -> %.3f)" % (result["play_from"], result["play_to"]))

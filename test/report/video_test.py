@@ -29,7 +29,7 @@ def main():
     scenario = os.path.join(source, "data", "scenarios", "paper.yaml")
     work = tempfile.mkdtemp(prefix="video_test_")
     try:
-        base = [swarmform, "run", scenario, "--out", os.path.join(work, "out"), "--no-figures", "--no-replay", "--quiet"]
+        base = [swarmform, "run", scenario, "--out", os.path.join(work, "out"), "--no-figures", "--no-replay", "--quiet", "--force"]
         bad = subprocess.run(base + ["--set", "duration=0.1", "--video", os.path.join(work, "x.avi")],
                              capture_output=True, text=True)
         check(bad.returncode == 2 and bad.stderr.count("\n") == 1 and "expected a file name ending in .mp4 or .gif"
@@ -49,7 +49,8 @@ def main():
         check((w, h) == (800, 800), "the video is 800 x 800 (a square map)")
         check(frames == 201, "one frame per recorded state: 20 s / 0.1 s + 1 = 201 frames (%d)" % frames)
         gif = os.path.join(work, "short.gif")
-        subprocess.run(base + ["--set", "duration=1", "--video", gif], check=True)
+        # A 1 s run misses the success criterion (exit 1) but writes its outputs and the video.
+        subprocess.run(base + ["--set", "duration=1", "--video", gif], check=False)
         w, h, frames = probe(gif)
         check((w, h, frames) == (800, 800, 11), "a 1 s run as GIF: 11 frames of 800 x 800 (%d, %d, %d)" % (w, h, frames))
         return 0
