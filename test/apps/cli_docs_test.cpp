@@ -172,13 +172,14 @@ TEST(CliDocs, BenchPlannerNamesAreWhatPlannerTakes) {
       const std::string id = line.substr(2, colon - 2);
       const std::string type = line.substr(colon + 9, line.find_first_of(",}", colon + 9) - colon - 9);
       ++n;
+      const bool listed = type.rfind("ompl_", 0) != 0 || ompl;  // built without OMPL: no ompl_* types
       if (id == "astar") {
         EXPECT_EQ(type, "grid_astar") << config;
       } else {
         EXPECT_EQ(id, type) << config;
-        EXPECT_NE(list.out.find(type), std::string::npos) << type;
+        if (listed) EXPECT_NE(list.out.find(type), std::string::npos) << type;
       }
-      if (type.rfind("ompl_", 0) == 0 && !ompl) continue;
+      if (!listed) continue;
       const CliResult plan = run("plan '" + kSource + "/data/bench/scenarios/u_trap.yaml' --planner " + id);
       EXPECT_NE(plan.code, 2) << id << ": " << plan.err;
     }
