@@ -179,6 +179,14 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
     if (r.informed[i]) informed[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
   if (r.informed.empty()) std::fill(informed.begin(), informed.end(), 0xff);  // empty: every agent knows
   j["informed"] = base64(informed.data(), informed.size());
+  // Failed agents (uncertainty models): when and how each failed; absent when none did, so a run
+  // without faults writes the same page as before.
+  if (!r.faults.empty()) {
+    json failed = json::array();
+    for (const sim::FaultEvent& f : r.faults)
+      failed.push_back({{"agent", f.agent}, {"t", r4(f.at_s)}, {"kind", sim::toString(f.kind)}});
+    j["failed"] = failed;
+  }
 
   // The step metrics of the metrics figure, per recorded row (kept rows only when decimated).
   json mt = json::array(), series = json::array();

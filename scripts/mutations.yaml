@@ -76,7 +76,7 @@ faults:
     replace: "return 1.5 * std::sqrt(dx * dx + dy * dy);"
   - id: planners-diagonal-cost-one
     file: planners/grid_astar.cpp
-    find: "relax(x + 1, y + 1, index + uw + 1, kSqrt2);"
+    find: "relax(x + 1, y + 1, index + uw + 1, kDiagonalStepCost);"
     replace: "relax(x + 1, y + 1, index + uw + 1, 1.0);"
   - id: planners-inflate-grid-reach-short
     hole: grid-rounding
@@ -142,12 +142,12 @@ faults:
   - id: sim-integration-half-step
     hole: integration-step
     file: sim/simulation.cpp
-    find: "pos_[i] += vel_[i] * dt_;"
-    replace: "pos_[i] += vel_[i] * (0.5 * dt_);"
+    find: "    vel_[i] = cmd_[i];\n    pos_[i] += vel_[i] * dt_;"
+    replace: "    vel_[i] = cmd_[i];\n    pos_[i] += vel_[i] * (0.5 * dt_);"
   - id: sim-estimate-not-advanced
     file: sim/simulation.cpp
-    find: "est_next_[i] += west_[i] * dt_;"
-    replace: "est_next_[i] += west_[i] * 0.0;"
+    find: "est_next_, west_next_, b,\n                                   e);\n    for (std::size_t i = b; i < e; ++i) {\n      est_next_[i] += west_[i] * dt_;"
+    replace: "est_next_, west_next_, b,\n                                   e);\n    for (std::size_t i = b; i < e; ++i) {\n      est_next_[i] += west_[i] * 0.0;"
   - id: sim-success-ignores-coverage
     hole: success-rule
     file: sim/simulation.cpp
@@ -301,6 +301,10 @@ faults:
     file: report/replay.cpp
     find: "if (c == '<') text += \"\\\\u003c\";"
     replace: "if (c == '\\0') text += \"\\\\u003c\";"
+  - id: replay-failed-agents-omitted
+    file: report/replay.cpp
+    find: "  if (!r.faults.empty()) {"
+    replace: "  if (false) {"
 
   # ---- apps ---------------------------------------------------------------------------------------
   - id: apps-plan-exit-code

@@ -5,7 +5,7 @@
   var errors = [];
   window.addEventListener('error', function (e) { errors.push(String(e.message)); });
 
-  var COLORS = { agent: '#1f5fbf', entered: '#2a9d3a', informed: '#e07b00', cell: '#d8d8d8',
+  var COLORS = { agent: '#1f5fbf', entered: '#2a9d3a', informed: '#e07b00', failed: '#8c2d8c', cell: '#d8d8d8',
     obstacle: '#000000', path: '#3070ff', start: '#1a9e1a', goal: '#d02020', trail: '31,95,191' };
   var TRAIL_S = 2.0;          // trail length, seconds
   var TRAIL_BUCKETS = 6;      // alpha steps of a trail
@@ -35,6 +35,12 @@
     d.frames = d.t.length;
     d.enteredBits = bytes(d.entered);
     d.informedBits = bytes(d.informed);
+    // Per agent: the time it failed (Infinity: never) and whether it vanished (then it is not drawn).
+    d.failedAt = new Float64Array(d.n).fill(Infinity);
+    d.vanishes = new Uint8Array(d.n);
+    (d.failed || []).forEach(function (f) {
+      if (f.agent < d.n && f.t < d.failedAt[f.agent]) { d.failedAt[f.agent] = f.t; d.vanishes[f.agent] = f.kind === 'vanish' ? 1 : 0; }
+    });
     d.stride = Math.ceil(d.n / 8);
     d.trailAgents = [];
     var every = Math.max(1, Math.ceil(d.n / MAX_TRAILS));
@@ -163,14 +169,19 @@
         g.stroke();
       }
     }
-    // agents: to scale (at least 1.5 px), green once entered, orange ring when informed
+    // agents: to scale (at least 1.5 px), green once entered, purple once failed (a vanished agent is
+    // not drawn), orange ring when informed
     var rad = Math.max(1.5, r.body_radius * T.s), eo = loc.k * r.stride;
-    r.drawn = new Float32Array(2 * r.n);
-    var groups = [[COLORS.agent, 0], [COLORS.entered, 1]];
+    r.drawn = new Float32Array(2 * r.n).fill(NaN);
+    var groups = [[COLORS.agent, 0], [COLORS.entered, 1], [COLORS.failed, 2]];
+    var agentClass = function (j) {
+      if (state.t >= r.failedAt[j]) return r.vanishes[j] ? -1 : 2;
+      return bit(r.enteredBits, eo, j);
+    };
     groups.forEach(function (grp) {
       g.fillStyle = grp[0]; g.beginPath();
       for (var j = 0; j < r.n; j++) {
-        if (bit(r.enteredBits, eo, j) !== grp[1]) continue;
+        if (agentClass(j) !== grp[1]) continue;
         var q = agentAt(r, loc, j), X = px(T, q[0]), Y = py(T, q[1]);
         r.drawn[2 * j] = X; r.drawn[2 * j + 1] = Y;
         if (r.n > DOT_AGENTS) g.rect(X - rad, Y - rad, 2 * rad, 2 * rad);
@@ -181,7 +192,7 @@
     if (r.n <= DOT_AGENTS) {
       g.strokeStyle = COLORS.informed; g.lineWidth = Math.max(1, rad / 3); g.beginPath();
       for (var j2 = 0; j2 < r.n; j2++) {
-        if (!bit(r.informedBits, 0, j2)) continue;
+        if (!bit(r.informedBits, 0, j2) || isNaN(r.drawn[2 * j2])) continue;
         g.moveTo(r.drawn[2 * j2] + rad, r.drawn[2 * j2 + 1]);
         g.arc(r.drawn[2 * j2], r.drawn[2 * j2 + 1], rad, 0, 2 * Math.PI);
       }

@@ -124,7 +124,9 @@ def main():
         # Two runs in sync: the paper run and a 5 s run of the same scenario with the published baseline.
         other = os.path.join(work, "baseline")
         subprocess.run([args.swarmform, "run", scenario, "--out", other, "--no-figures", "--quiet",
-                        "--controller", "shape_assembly", "--set", "duration=5"], check=False)
+                        "--controller", "shape_assembly", "--set", "duration=5",
+                        # a fifth of its agents fail at 1 s: the page then carries and draws failed agents
+                        "--set", "faults.fraction=0.2", "--set", "faults.at=1"], check=False)
         both = os.path.join(work, "both.html")
         subprocess.run([args.swarmform, "replay", paper, other, "--out", both], check=True)
         result2, stderr2, _ = open_page(browser, both, "t=0&selftest&at=4")

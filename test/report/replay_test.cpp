@@ -193,6 +193,22 @@ TEST_F(ReplayRunTest, ScenarioNameCannotCloseTheScriptElement) {
   EXPECT_EQ(j["name"], "a</script><b>");
 }
 
+TEST_F(ReplayRunTest, FailedAgentsAreListedWithTheirTimeAndKindOnlyWhenThereAreAny) {
+  // No fault in the run: no "failed" key, so pages of runs without faults are what they were.
+  EXPECT_FALSE(nlohmann::json::parse(replayData(scenario, result)).contains("failed"));
+  // Two faults, in the order they happened; the viewer colours agent 2 from t = 1.25 and stops
+  // drawing agent 0 from t = 3.5 (it vanished).
+  result.faults = {{2, 1.25, sim::FaultKind::kStop}, {0, 3.5, sim::FaultKind::kVanish}};
+  const nlohmann::json j = nlohmann::json::parse(replayData(scenario, result));
+  ASSERT_TRUE(j.contains("failed"));
+  ASSERT_EQ(j["failed"].size(), 2u);
+  EXPECT_EQ(j["failed"][0]["agent"], 2);
+  EXPECT_DOUBLE_EQ(j["failed"][0]["t"].get<double>(), 1.25);
+  EXPECT_EQ(j["failed"][0]["kind"], "stop");
+  EXPECT_EQ(j["failed"][1]["agent"], 0);
+  EXPECT_EQ(j["failed"][1]["kind"], "vanish");
+}
+
 TEST(ReplayExtract, RejectsWhatIsNotAReplayPageWithTheFileNamed) {
   const std::string open = "<script type=\"application/json\" class=\"swarmform-run\">";
   const std::string good = R"({"format":"swarmform-replay-1","n":1,"t":[0],"pos":"AAAAAA==","bounds":[0,0,1,1]})";
