@@ -201,6 +201,21 @@ inline Vec2 safetyFilter(Vec2 v, std::span<const SafetyConstraint> cs) {
 }
 
 // Deterministic push-apart direction for two coincident points (i < j pushes i to -x, j to +x).
+// The entering target of gray cell (c, r) with gray value `own`: the index (r * width + c) of the
+// darkest of its 8 neighbours that is darker than it, orthogonal ones first (the first of equals
+// wins); -1 when none is darker.
+inline int darkerNeighbour(const ShapeLayers& layers, int c, int r, float own) {
+  static const int kOff[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+  const int W = layers.width();
+  int target = -1;
+  float best = own;
+  for (const auto& o : kOff) {
+    const float v = layers.delta(c + o[0], r + o[1]);
+    if (v < best) best = v, target = (r + o[1]) * W + (c + o[0]);
+  }
+  return target;
+}
+
 inline Vec2 tieDirection(std::size_t i, std::size_t j) { return i < j ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0}; }
 
 // What the two laws share in their avoidance term: which nearby agents and obstacle points they look

@@ -63,16 +63,11 @@ class GuidedController final : public Controller {
     const int W = layers_.width(), H = layers_.height();
     const auto& d = layers_.deltas();
     target_.assign(d.size(), -1);
-    static const int kOff[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
     for (int r = 0; r < H; ++r)
       for (int c = 0; c < W; ++c) {
         const std::size_t i = static_cast<std::size_t>(r) * W + c;
         if (d[i] == 0.0f || d[i] >= 1.0f) continue;
-        float best = d[i];
-        for (const auto& o : kOff) {
-          const float v = layers_.delta(c + o[0], r + o[1]);
-          if (v < best) best = v, target_[i] = (r + o[1]) * W + (c + o[0]);
-        }
+        target_[i] = darkerNeighbour(layers_, c, r, d[i]);
       }
   }
 

@@ -105,20 +105,11 @@ class ShapeAssemblyController final : public Controller {
     for (std::size_t i = 0; i < d.size(); ++i) gray[i] = d[i] < 1.0f;
     const std::vector<int> near = nearestFeature(gray, W, H);
     target_.assign(d.size(), -1);
-    static const int kOff[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
     for (int r = 0; r < H; ++r)
       for (int c = 0; c < W; ++c) {
         const std::size_t i = static_cast<std::size_t>(r) * W + c;
         if (d[i] == 0.0f) continue;
-        if (d[i] >= 1.0f) {
-          target_[i] = near[i];
-          continue;
-        }
-        float best = d[i];
-        for (const auto& o : kOff) {
-          const float v = layers_.delta(c + o[0], r + o[1]);
-          if (v < best) best = v, target_[i] = (r + o[1]) * W + (c + o[0]);
-        }
+        target_[i] = d[i] >= 1.0f ? near[i] : darkerNeighbour(layers_, c, r, d[i]);
       }
   }
 
