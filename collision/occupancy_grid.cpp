@@ -43,7 +43,13 @@ OccupancyGrid rasterize(const ObstacleWorld& world, const Bounds& bounds, double
   // Piece by piece over the cells its inflated box reaches: far cells are never looked at.
   // Slightly generous so rounding never skips a cell the exact test would block.
   const double half_diag = 0.5 * std::sqrt(2.0) * resolution * (1.0 + 1e-9);
-  for (const Obstacle& ob : world.obstacles()) {
+  for (std::size_t index = 0; index < world.size(); ++index) {
+    // The world as every query sees it now: absent and hidden obstacles leave no cell, a moving one
+    // is rasterised where it is (issue 14).
+    if (!world.present(index) || world.hidden(index)) continue;
+    const bool moves = world.obstacles()[index].motion.moves();
+    const Obstacle moved = moves ? world.currentShape(index) : Obstacle{};
+    const Obstacle& ob = moves ? moved : world.obstacles()[index];
     auto visit = [&](const Bounds& box, auto&& centreSigned, auto&& squareTest) {
       // One extra cell each side: a cell that only touches the box's edge can still count (a point
       // obstacle on a grid line at zero inflation).

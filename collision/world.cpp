@@ -144,6 +144,7 @@ struct ObstacleWorld::Impl {
   std::vector<std::vector<std::size_t>> obstacle_pieces;
   std::vector<Pose> poses;
   std::vector<std::size_t> moving;  // obstacles whose motion is active
+  std::vector<std::uint8_t> hidden;  // per obstacle: skipped by queries (setHidden)
   double time = 0.0;
 
   void applyPose(std::size_t obstacle, const Pose& pose, std::vector<fcl::CollisionObjectd*>& touched) {
@@ -156,7 +157,7 @@ struct ObstacleWorld::Impl {
     for (std::size_t i : obstacle_pieces[obstacle]) {
       Piece& pc = pieces[i];
       const Piece& base = base_pieces[i];
-      pc.active = pose.present;
+      pc.active = pose.present && !hidden[obstacle];
       if (pc.is_circle) {
         pc.circle.center = moved(base.circle.center, a, pose);
         pc.box = {pc.circle.center.x - pc.circle.radius, pc.circle.center.y - pc.circle.radius,
@@ -174,7 +175,7 @@ struct ObstacleWorld::Impl {
       PieceObject& obj = *objects[i];
       obj.setTransform(M * base_tf[i]);
       // An absent piece's box is parked far away, so the broad phase never offers it.
-      obj.setPlanarAabb(pose.present ? pc.box : Bounds{1e15, 1e15, 1e15, 1e15});
+      obj.setPlanarAabb(pc.active ? pc.box : Bounds{1e15, 1e15, 1e15, 1e15});
       touched.push_back(&obj);
     }
   }
@@ -333,6 +334,7 @@ std::size_t ObstacleWorld::add(Obstacle obstacle) {
   const bool active = obstacle.motion.active();
   im.obstacles.push_back(std::move(obstacle));
   im.poses.push_back(Pose{});
+  im.hidden.push_back(0);
   if (active) {
     im.moving.push_back(index);
     std::vector<fcl::CollisionObjectd*> touched;
@@ -350,6 +352,22 @@ void ObstacleWorld::setTime(double t) {
   for (std::size_t i : im.moving) im.applyPose(i, poseAt(im.obstacles[i].motion, t), touched);
   if (!im.dirty.load(std::memory_order_relaxed)) im.manager.update(touched);
   im.cover_stale.store(true, std::memory_order_release);
+}
+
+void ObstacleWorld::setHidden(std::size_t obstacle, bool hide) {
+  if (obstacle >= size()) throw std::out_of_range("setHidden: obstacle index out of range");
+  auto& im = *impl_;
+  if ((im.hidden[obstacle] != 0) == hide) return;
+  im.hidden[obstacle] = hide ? 1 : 0;
+  std::vector<fcl::CollisionObjectd*> touched;
+  im.applyPose(obstacle, im.poses[obstacle], touched);
+  if (!im.dirty.load(std::memory_order_relaxed)) im.manager.update(touched);
+  im.cover_stale.store(true, std::memory_order_release);
+}
+
+bool ObstacleWorld::hidden(std::size_t obstacle) const {
+  if (obstacle >= size()) throw std::out_of_range("hidden: obstacle index out of range");
+  return impl_->hidden[obstacle] != 0;
 }
 
 double ObstacleWorld::time() const { return impl_->time; }

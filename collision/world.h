@@ -66,6 +66,11 @@ class ObstacleWorld {
   bool present(std::size_t obstacle) const { return pose(obstacle).present; }
   // The geometry of obstacle i where it is now (its circles and convex pieces moved; the outline too).
   Obstacle currentShape(std::size_t obstacle) const;
+  // Unknown obstacles (issue 14): a hidden obstacle is skipped by every query, like an absent one, so
+  // a copy of the world with the undiscovered obstacles hidden is the swarm's map. The broad phase is
+  // updated in place. Not concurrent with queries.
+  void setHidden(std::size_t obstacle, bool hidden);
+  bool hidden(std::size_t obstacle) const;
 
   // Union of all obstacles' bounding boxes as added (empty Bounds when the world is empty).
   core::Bounds boundingBox() const;

@@ -192,10 +192,12 @@ inline Vec2 safetyFilter(Vec2 v, std::span<const SafetyConstraint> cs) {
     }
     if (ok) return v;
   }
+  // b < 0 (an obstacle closing in faster than the gap allows: the agent must move away) cannot be met
+  // by shrinking v; those constraints keep what the projections gave them.
   double scale = 1.0;
   for (const SafetyConstraint& c : cs) {
     const double vn = v.dot(c.n);
-    if (vn > c.b) scale = std::min(scale, c.b / vn);
+    if (c.b >= 0.0 && vn > c.b) scale = std::min(scale, c.b / vn);
   }
   return v * scale;
 }
@@ -222,6 +224,7 @@ inline Vec2 tieDirection(std::size_t i, std::size_t j) { return i < j ? Vec2{-1.
 // at, the unit direction away from each, and the safety filter's constraints.
 struct ContactRanges {
   double near2 = 0.0;           // squared distance: sensed neighbours closer than this are visited
+  double avoid = 0.0;           // r_avoid: a moving obstacle this close is escaped (visitContacts)
   double obstacle_query = 0.0;  // obstacle nearest points within this distance are visited
   double contact_agent = 0.0;   // centre distance the filter keeps between two agents
   double contact_obst = 0.0;    // centre-to-surface distance it keeps from an obstacle
@@ -235,7 +238,7 @@ inline ContactRanges contactRanges(const AgentParams& a, bool safety, double saf
   ContactRanges r;
   r.contact_agent = 2.0 * a.body_radius + safety_gap;
   r.contact_obst = a.body_radius + safety_gap;
-  r.vmax = a.v_max, r.inv_dt = 1.0 / a.dt, r.safety = safety;
+  r.vmax = a.v_max, r.inv_dt = 1.0 / a.dt, r.safety = safety, r.avoid = a.r_avoid;
   const double near = std::max(a.r_avoid, safety ? r.contact_agent + 2.0 * a.v_max * a.dt : 0.0);
   r.near2 = near * near;
   r.obstacle_query = std::max(a.r_avoid, safety ? r.contact_obst + a.v_max * a.dt : 0.0);
@@ -247,8 +250,12 @@ inline ContactRanges contactRanges(const AgentParams& a, bool safety, double saf
 // (toward the boundary when inside an obstacle), in list order; `constraints` ends with the safety
 // filter's constraints (both agents filter, so each may close half the gap per step; a convex
 // obstacle lies beyond the tangent at its nearest point).
+// Moving obstacles (issue 14): the returned escape velocity is the sum, over obstacle points within
+// r_avoid, of dir times the obstacle's closing speed (its velocity toward the agent), so a controller
+// that adds it moves away at least as fast as a slow obstacle approaches; the filter's bound is on the
+// closing speed relative to the obstacle. Zero (exactly) when no obstacle in range moves.
 template <class OnAgent, class OnObstacle>
-void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::uint32_t> nb, const ContactRanges& r,
+Vec2 visitContacts(const SwarmView& view, std::size_t i, std::span<const std::uint32_t> nb, const ContactRanges& r,
                    std::vector<collision::NearestPoint>& obstacles, std::vector<SafetyConstraint>& constraints,
                    OnAgent&& on_agent, OnObstacle&& on_obstacle) {
   constexpr double kTiny = 1e-9;
@@ -266,7 +273,8 @@ void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::ui
       if (b < r.vmax) constraints.push_back({-dir, b});
     }
   }
-  if (!view.world) return;
+  Vec2 escape;
+  if (!view.world) return escape;
   const Vec2 shift = view.obstacle_shift.empty() ? Vec2{} : view.obstacle_shift[i];
   view.world->nearestWithin(p + shift, r.obstacle_query, obstacles);
   for (const collision::NearestPoint& o : obstacles) {
@@ -275,11 +283,15 @@ void visitContacts(const SwarmView& view, std::size_t i, std::span<const std::ui
     Vec2 dir = dn > kTiny ? diff / dn : Vec2{1.0, 0.0};
     if (o.distance < 0.0) dir = -dir;
     on_obstacle(dir, o.distance);
+    const double closing = o.velocity.dot(dir);  // > 0: the obstacle moves toward the agent
+    if (closing > 0.0 && o.distance < r.avoid) escape += dir * closing;
     if (r.safety) {
-      const double b = std::max(0.0, o.distance - r.contact_obst) * r.inv_dt;
+      double b = std::max(0.0, o.distance - r.contact_obst) * r.inv_dt;
+      if (o.velocity.x != 0.0 || o.velocity.y != 0.0) b -= closing;  // (v - v_o) . n <= gap / dt
       if (b < r.vmax) constraints.push_back({-dir, b});
     }
   }
+  return escape;
 }
 
 // Exact Euclidean nearest-feature transform of a W x H row-major raster: for every cell the index of

@@ -101,7 +101,7 @@ class GuidedController final : public Controller {
       constexpr double kMinD = 1e-6;
       Vec2 rep, rep_obst, align;
       for (std::uint32_t j : nb) align += view.velocity[j] - vi;
-      visitContacts(
+      const Vec2 escape = visitContacts(
           view, i, nb, contacts, obstacles, constraints,
           [&](Vec2 dir, double d, double d2) {
             if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);
@@ -110,6 +110,7 @@ class GuidedController final : public Controller {
             if (d < ra) rep_obst += dir * (ra / std::max(d, kMinD) - 1.0);
           });
       Vec2 u = c_rep_ * (rep + rep_obst);
+      if (escape.x != 0.0 || escape.y != 0.0) u += escape;  // moving obstacles in range
       if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;
 
       // Entering. Outside the gray band (xi = 1): eq. 14, speed c1 toward the path point m steps ahead

@@ -208,7 +208,7 @@ class PaperController final : public Controller {
         dmax = std::max(dmax, d);
       };
       constexpr double kTiny = 1e-9;
-      visitContacts(
+      const Vec2 escape = visitContacts(
           view, i, nb, contacts, obstacles, constraints,
           [&](Vec2 dir, double d, double d2) {
             if (d2 < ra2) point(dir * std::max(d, kTiny), d);
@@ -218,6 +218,7 @@ class PaperController final : public Controller {
           });
       const double den = std::max(dsum.norm(), dmax);
       if (den > 0.0) v += num * (c3_ / den);
+      if (escape.x != 0.0 || escape.y != 0.0) v += escape;  // moving obstacles in range
 
       // Eq. 18: the sum, saturated at v_max; then the safety filter (shrinks v only).
       out[i] = safetyFilter(saturate(v, vmax), constraints);

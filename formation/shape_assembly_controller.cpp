@@ -206,7 +206,7 @@ class ShapeAssemblyController final : public Controller {
       constexpr double kMinD = 1e-6;
       Vec2 rep, align;
       for (std::uint32_t j : nb) align += view.velocity[j] - vi;
-      visitContacts(
+      const Vec2 escape = visitContacts(
           view, i, nb, contacts, obstacles, constraints,
           [&](Vec2 dir, double d, double d2) {
             if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);
@@ -215,6 +215,7 @@ class ShapeAssemblyController final : public Controller {
             if (d < ra) rep += dir * (ra / std::max(d, kMinD) - 1.0);
           });
       u += c_rep_ * rep;
+      if (escape.x != 0.0 || escape.y != 0.0) u += escape;  // moving obstacles in range
       if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;
 
       // Saturation, then the first-order lag (a convex combination keeps |v| <= v_max).

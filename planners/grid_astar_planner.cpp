@@ -81,6 +81,8 @@ void GridAStarPlanner::clear() {
   astar_.release();
 }
 
+void GridAStarPlanner::mapChanged() { rasters_.clear(); }
+
 OccupancyGrid inflateGrid(const OccupancyGrid& grid, double clearance) {
   OccupancyGrid out = grid;
   if (!(clearance > 0.0)) return out;

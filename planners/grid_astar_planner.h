@@ -29,6 +29,8 @@ class GridAStarPlanner : public Planner {
   GridAStarPlanner(const PlanningSpace& space, GridAStarPlannerOptions options);
   PlanResult plan(const PlanRequest& request) override;
   void clear() override;
+  // Drops the cached rasters only (the next plan() rasterises the world as it is now).
+  void mapChanged() override;
 
   // The cell path of the last successful plan() (before smoothing), for tests and the CLI.
   const std::vector<GridCell>& lastCells() const { return last_cells_; }

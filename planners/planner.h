@@ -72,6 +72,10 @@ class Planner {
   virtual PlanResult plan(const PlanRequest& request) = 0;
   // Forget everything learned from previous plan() calls (roadmaps, trees, caches).
   virtual void clear() = 0;
+  // The world of the planning space changed (obstacles moved, appeared or were discovered; a replan
+  // during a run follows): forget what was derived from it. The default forgets everything; an
+  // incremental planner keeps its search and repairs it.
+  virtual void mapChanged() { clear(); }
 };
 
 double pathLength(const std::vector<Vec2>& path);

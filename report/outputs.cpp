@@ -165,6 +165,30 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
                         {"max_estimate_spread_m", r.max_estimate_spread_m},
                         {"informed_lost_at_s", r.informed_lost_at_s ? json(*r.informed_lost_at_s) : json(nullptr)}};
   }
+  if (r.dynamic) {
+    // Only for dynamic runs (docs/dynamic.md): moving, timed or unknown obstacles, or replanning.
+    json plans = json::array();
+    for (const sim::PlanRecord& p : r.plans)
+      plans.push_back({{"t_s", p.t_s},
+                       {"trigger", p.trigger},
+                       {"status", std::string(planners::toString(p.result.status))},
+                       {"adopted", p.adopted},
+                       {"start", {p.start.x, p.start.y}},
+                       {"length", p.result.length},
+                       {"time_s", p.result.time_s}});
+    json found = json::array();
+    for (const sim::Discovery& d : r.discoveries)
+      found.push_back({{"obstacle", d.obstacle < s.obstacles.size() ? s.obstacles[d.obstacle].name : std::string()},
+                       {"t_s", d.t_s},
+                       {"agent", d.agent}});
+    j["dynamic"] = {{"replans", sum.replans},
+                    {"planning_time_s", sum.planning_time_s},
+                    {"flown_path_m", sum.flown_path_m},
+                    {"moving_obstacle_collisions", sum.moving_obstacle_collisions},
+                    {"static_obstacle_collisions", sum.obstacle_collisions - sum.moving_obstacle_collisions},
+                    {"plans", plans},
+                    {"discovered", found}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -228,6 +252,27 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
     csv += '\n';
   }
   writeFile(root / "path.csv", csv);
+  if (r.dynamic) {
+    // Every plan of the run, one row per waypoint (a failed plan: one row without a waypoint).
+    // Deterministic: no wall time here (it is in summary.json).
+    csv = "plan,t_s,trigger,status,adopted,index,x,y\n";
+    for (std::size_t p = 0; p < r.plans.size(); ++p) {
+      const sim::PlanRecord& rec = r.plans[p];
+      std::string head = std::to_string(p) + ',';
+      appendFixed(head, rec.t_s, 6);
+      head += ',' + rec.trigger + ',' + std::string(planners::toString(rec.result.status)) + ',' +
+              (rec.adopted ? "1" : "0") + ',';
+      if (rec.result.path.empty()) csv += head + ",,\n";
+      for (std::size_t k = 0; k < rec.result.path.size(); ++k) {
+        csv += head + std::to_string(k) + ',';
+        appendFixed(csv, rec.result.path[k].x, 6);
+        csv += ',';
+        appendFixed(csv, rec.result.path[k].y, 6);
+        csv += '\n';
+      }
+    }
+    writeFile(root / "plans.csv", csv);
+  }
 
   if (options.replay) writeReplay(dir, s, r);
   if (!options.figures) return;

@@ -184,7 +184,12 @@ double polarisation(std::span<const Vec2> velocities) {
 }
 
 SafetyMonitor::SafetyMonitor(const collision::ObstacleWorld* world, double body_radius)
-    : world_(world && !world->empty() ? world : nullptr), body_radius_(body_radius) {}
+    : world_(world && !world->empty() ? world : nullptr), body_radius_(body_radius) {
+  if (!world_) return;
+  moves_.assign(world_->size(), 0);
+  for (std::size_t i = 0; i < world_->size(); ++i) moves_[i] = world_->obstacles()[i].motion.moves() ? 1 : 0;
+  dynamic_ = world_->hasMotions();
+}
 
 namespace {
 // Events = keys in `next` that are not in `prev` (both sorted).
@@ -193,6 +198,16 @@ std::size_t newKeys(const std::vector<std::uint64_t>& prev, const std::vector<st
   for (const std::uint64_t k : next) {
     while (a < prev.size() && prev[a] < k) ++a;
     if (a == prev.size() || prev[a] != k) ++count;
+  }
+  return count;
+}
+// The same, counting only the new (agent << 32 | obstacle) keys whose obstacle moves.
+std::size_t newMovingKeys(const std::vector<std::uint64_t>& prev, const std::vector<std::uint64_t>& next,
+                          const std::vector<std::uint8_t>& moves) {
+  std::size_t count = 0, a = 0;
+  for (const std::uint64_t k : next) {
+    while (a < prev.size() && prev[a] < k) ++a;
+    if ((a == prev.size() || prev[a] != k) && moves[k & 0xffffffffULL]) ++count;
   }
   return count;
 }
@@ -241,11 +256,12 @@ void SafetyMonitor::update(std::span<const Vec2> positions, const formation::Nei
     std::vector<collision::NearestPoint> within;
     for (std::size_t i = 0; i < n; ++i) {
       // The clearance shrinks by at most the distance moved, so an agent needs an exact query only
-      // when it could set a new minimum or touch an obstacle.
+      // when it could set a new minimum or touch an obstacle. Obstacles that move or appear break that
+      // bound, so with any of them every agent is queried every step.
       lower_bound_[i] -= distance(positions[i], last_[i]);
       last_[i] = positions[i];
       if (!skip_obstacles.empty() && skip_obstacles[i]) continue;
-      if (lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;
+      if (!dynamic_ && lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;
       const collision::NearestPoint np = world_->nearest(positions[i]);
       lower_bound_[i] = np.distance;
       min_clear_run_ = std::min(min_clear_run_, np.distance);
@@ -257,6 +273,7 @@ void SafetyMonitor::update(std::span<const Vec2> positions, const formation::Nei
       }
     }
     obstacle_events_ += newKeys(hits_, next_hits_);
+    if (dynamic_) moving_events_ += newMovingKeys(hits_, next_hits_, moves_);
   }
   hits_.swap(next_hits_);
   max_simultaneous_ = std::max(max_simultaneous_, pairs_.size() + hits_.size());

@@ -91,6 +91,8 @@ class SafetyMonitor {
   std::size_t collisions() const { return agent_events_ + obstacle_events_; }
   std::size_t agentCollisions() const { return agent_events_; }
   std::size_t obstacleCollisions() const { return obstacle_events_; }
+  // The part of obstacleCollisions() with obstacles that move (Obstacle::motion; issue 14).
+  std::size_t movingObstacleCollisions() const { return moving_events_; }
   std::size_t currentContacts() const { return pairs_.size() + hits_.size(); }
   std::size_t maxSimultaneous() const { return max_simultaneous_; }
   double minSeparation() const { return min_sep_run_; }           // over the run so far
@@ -105,7 +107,9 @@ class SafetyMonitor {
   std::vector<double> lower_bound_;                // per agent: a lower bound on its obstacle clearance
   std::vector<Vec2> last_;                         // positions at the last update (to shrink the bounds)
   std::vector<double> nearest_;                    // per agent: min squared distance to a sensed neighbour
-  std::size_t agent_events_ = 0, obstacle_events_ = 0, max_simultaneous_ = 0;
+  std::size_t agent_events_ = 0, obstacle_events_ = 0, moving_events_ = 0, max_simultaneous_ = 0;
+  std::vector<std::uint8_t> moves_;  // per obstacle: it has a motion that moves it
+  bool dynamic_ = false;             // some obstacle moves or appears (the clearance bound does not hold)
   double min_sep_run_ = std::numeric_limits<double>::infinity();
   double min_sep_last_ = std::numeric_limits<double>::infinity();
   double min_clear_run_ = std::numeric_limits<double>::infinity();

@@ -599,7 +599,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   r.checkKeys(root, "",
               {"name", "seed", "map", "obstacles", "start", "goal", "swarm", "dt", "duration", "record_every", "shape",
                "controller", "reference", "planner", "plugins", "success", "sensing", "communication", "actuation",
-               "faults"});
+               "faults", "replan"});
   if (root["name"].IsDefined()) s.name = r.text(root["name"], "name");
   if (root["seed"].IsDefined()) {
     const long long seed = r.integer(root["seed"], "seed");
@@ -705,6 +705,33 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     s.success.entering = r.real(suc, "success", "entering", s.success.entering);
     s.success.coverage = r.real(suc, "success", "coverage", s.success.coverage);
     s.success.within_s = r.real(suc, "success", "within_s", s.success.within_s);
+  }
+  // replan (docs/dynamic.md)
+  const YAML::Node rp = root["replan"];
+  if (rp.IsDefined() && !rp.IsNull()) {
+    r.requireMap(rp, "replan");
+    r.checkKeys(rp, "replan",
+                {"enabled", "lookahead_m", "check_period_s", "stall_s", "stall_progress_m", "stall_lag_m", "period_s",
+                 "horizon_s", "min_interval_s", "sense_range"});
+    ReplanSpec& q = s.replan;
+    q.line = r.line(rp);
+    if (rp["enabled"].IsDefined()) {
+      const YAML::Node e = rp["enabled"];
+      bool v = false;
+      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
+        r.fail(e, "replan.enabled", "replan.enabled = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
+               "true or false");
+      q.enabled = v;
+    }
+    q.lookahead_m = r.nonNegative(rp, "replan", "lookahead_m", q.lookahead_m);
+    q.check_period_s = r.positive(rp, "replan", "check_period_s", q.check_period_s);
+    q.stall_s = r.nonNegative(rp, "replan", "stall_s", q.stall_s);
+    q.stall_progress_m = r.nonNegative(rp, "replan", "stall_progress_m", q.stall_progress_m);
+    q.stall_lag_m = r.nonNegative(rp, "replan", "stall_lag_m", q.stall_lag_m);
+    q.period_s = r.nonNegative(rp, "replan", "period_s", q.period_s);
+    q.horizon_s = r.nonNegative(rp, "replan", "horizon_s", q.horizon_s);
+    q.min_interval_s = r.nonNegative(rp, "replan", "min_interval_s", q.min_interval_s);
+    if (rp["sense_range"].IsDefined()) q.sense_range = r.positive(rp, "replan", "sense_range", 1.0);
   }
 
   // obstacles (each entry through the geometry registry)

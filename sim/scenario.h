@@ -15,6 +15,7 @@
 #include "formation/controller.h"
 #include "formation/shape_raster.h"
 #include "planners/registry.h"
+#include "sim/replan_spec.h"
 #include "sim/uncertainty.h"
 
 namespace swarmform::collision {
@@ -110,6 +111,8 @@ struct Scenario {
   SuccessSpec success;
   // sensing, communication, actuation, faults (docs/uncertainty.md); all off by default.
   UncertaintySpec uncertainty;
+  // replanning during the run and the sensing of unknown obstacles (docs/dynamic.md); off by default.
+  ReplanSpec replan;
 
   std::size_t steps() const;  // round(duration / dt)
 };

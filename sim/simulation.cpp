@@ -293,12 +293,29 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
 
 Simulation::~Simulation() = default;
 
-Vec2 Simulation::referencePosition() const { return path_.pointAt(motion_.arcAt(time(), path_.length())); }
+double Simulation::referenceArc() const { return motion_.arcAt(time() - path_t0_, path_.length()); }
+Vec2 Simulation::referencePosition() const { return path_.pointAt(referenceArc()); }
 Vec2 Simulation::referenceVelocity() const {
-  const double s = motion_.arcAt(time(), path_.length());
+  const double s = referenceArc();
   return s < path_.length() ? path_.tangentAt(s) * motion_.speed : Vec2{};
 }
-bool Simulation::referenceArrived() const { return motion_.arcAt(time(), path_.length()) >= path_.length(); }
+bool Simulation::referenceArrived() const { return referenceArc() >= path_.length(); }
+
+void Simulation::switchPath(const std::vector<Vec2>& path) {
+  path_ = PathReference(path);
+  path_t0_ = time();
+}
+
+Vec2 Simulation::negotiatedReference() const {
+  Vec2 c;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < est_.size(); ++i) {
+    if (health_[i] != FaultKind::kHealthy) continue;
+    c += est_[i];
+    ++k;
+  }
+  return k ? c / static_cast<double>(k) : referencePosition();
+}
 
 Vec2 Simulation::centroid() const {
   Vec2 c;
@@ -684,14 +701,31 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   }
   const collision::ObstacleWorld& world = moving_world ? *moving_world : *setup.world;
 
-  // Plan.
+  // Plan. With unknown obstacles or replanning the planner plans on the swarm's map, a world of its
+  // own (sim/replanner.h); otherwise on the run's world, once.
+  bool any_unknown = false;
+  for (const collision::Obstacle& o : s.obstacles) any_unknown = any_unknown || !o.known;
+  const bool replanning = any_unknown || s.replan.enabled;
+  std::optional<collision::ObstacleWorld> map_world;
+  if (replanning) {
+    map_world.emplace();
+    for (const collision::Obstacle& o : s.obstacles) map_world->add(o);
+  }
+  result.dynamic = replanning || moving_world.has_value();
   planners::PlanningSpace space;
-  space.world = &world;
+  space.world = map_world ? &*map_world : &world;
   space.bounds = s.bounds;
+  std::unique_ptr<planners::Planner> planner = makePlanner(setup, space);
+  std::optional<Replanner> replanner;
   {
     planners::PlanRequest req = planRequest(s, s.seed);
     req.cancel = options.cancel;
-    result.plan = makePlanner(setup, space)->plan(req);
+    if (replanning) {
+      replanner.emplace(s, *map_world, world, *planner, req);
+      result.plan = replanner->planInitial().result;
+    } else {
+      result.plan = planner->plan(req);
+    }
   }
   const bool planned = planners::solved(result.plan.status) && !result.plan.path.empty();
   // Without a path the swarm has no reference: the initial state is recorded and nothing moves.
@@ -758,6 +792,7 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   };
 
   result.uncertain = s.uncertainty.on();
+  Vec2 last_centroid = healthyCentroid(sim.positions(), sim.health());
   const auto sim0 = std::chrono::steady_clock::now();
   observe(0, steps == 0);
   for (std::size_t k = 1; k <= steps; ++k) {
@@ -770,6 +805,21 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
     if (moving_world) moving_world->setTime(static_cast<double>(k - 1) * s.dt);
     sim.advance();
     observe(k, k == steps);
+    if (result.dynamic) {
+      const Vec2 c = healthyCentroid(sim.positions(), sim.health());
+      sum.flown_path_m += distance(c, last_centroid);
+      last_centroid = c;
+    }
+    if (replanner && k < steps) {
+      SwarmSnapshot snap;
+      snap.t = static_cast<double>(k) * s.dt;
+      snap.positions = sim.positions();
+      snap.health = sim.health();
+      snap.reference = sim.negotiatedReference();
+      snap.reference_arc = sim.referenceArc();
+      snap.path = &sim.path();
+      if (std::optional<std::vector<Vec2>> next = replanner->update(snap)) sim.switchPath(*next);
+    }
   }
   const auto sim1 = std::chrono::steady_clock::now();
 
@@ -782,6 +832,16 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   sum.collisions = safety.collisions();
   sum.agent_collisions = safety.agentCollisions();
   sum.obstacle_collisions = safety.obstacleCollisions();
+  sum.moving_obstacle_collisions = safety.movingObstacleCollisions();
+  if (replanner) {
+    result.plans = replanner->plans();
+    result.discoveries = replanner->discoveries();
+    sum.replans = replanner->replans();
+    sum.planning_time_s = replanner->planningTime();
+  } else if (result.dynamic) {
+    result.plans.push_back({0.0, "initial", s.start, result.plan, planned});
+    sum.planning_time_s = result.plan.time_s;
+  }
   sum.max_simultaneous_contacts = safety.maxSimultaneous();
   sum.min_separation_m = safety.minSeparation();
   sum.min_obstacle_clearance_m = safety.minObstacleClearance();

@@ -22,6 +22,7 @@
 #include "sim/metric_table.h"
 #include "sim/metrics.h"
 #include "sim/reference.h"
+#include "sim/replanner.h"
 #include "sim/scenario.h"
 #include "sim/spatial_index.h"
 #include "sim/uncertainty.h"
@@ -111,6 +112,13 @@ class Simulation {
   const PathReference& path() const { return path_; }
   const SafetyMonitor& safety() const { return safety_; }
   formation::Pose formationPose() const { return meanPose(pose_); }
+  // Replanning (sim/replanner.h): from now on the reference moves along `path` from its first point,
+  // which should be near the negotiated reference, at reference_speed; carrots follow the new path.
+  void switchPath(const std::vector<Vec2>& path);
+  // The true reference's arc length on the current path, and the negotiated formation reference (the
+  // mean of the healthy agents' reference estimates).
+  double referenceArc() const;
+  Vec2 negotiatedReference() const;
   // The true reference at the current time.
   Vec2 referencePosition() const;
   Vec2 referenceVelocity() const;
@@ -146,6 +154,7 @@ class Simulation {
   const collision::ObstacleWorld* world_;
   PathReference path_;
   ReferenceMotion motion_;
+  double path_t0_ = 0.0;  // the time the current path was adopted (its reference starts there)
   double dt_, lookahead_;
   bool travel_ = false;
   bool uses_path_target_ = false;  // the controller reads path_target_ (own-position carrots)
@@ -199,6 +208,11 @@ struct RunSummary {
   std::optional<double> t_enter95_s, t_cover95_s;  // first time the rate reaches 0.95
   double final_coverage = 0.0, final_entering = 0.0, final_uniformity = 0.0, final_polarisation = 0.0;
   std::size_t collisions = 0, agent_collisions = 0, obstacle_collisions = 0, max_simultaneous_contacts = 0;
+  std::size_t moving_obstacle_collisions = 0;  // the part of obstacle_collisions with moving obstacles
+  // Dynamic runs (RunResult::dynamic): plans after the first, the wall time of all plans, and the
+  // distance the healthy agents' centroid flew.
+  std::size_t replans = 0;
+  double planning_time_s = 0.0, flown_path_m = 0.0;
   // Contacts (overlapping agent pairs or agent-obstacle overlaps) already present at t = 0, from a
   // placement that allows them; they are counted in `collisions` too.
   std::size_t initial_overlaps = 0;
@@ -240,6 +254,12 @@ struct RunResult {
   double max_estimate_spread_m = 0.0;
   std::size_t healthy_agents = 0;
   std::optional<double> informed_lost_at_s;
+  // Dynamic environments (docs/dynamic.md): true when an obstacle moves, appears or is unknown, or
+  // replanning is on. Then `plans` holds every plan (plans[0] is `plan`, at t = 0) and `discoveries`
+  // the unknown obstacles the agents sensed.
+  bool dynamic = false;
+  std::vector<PlanRecord> plans;
+  std::vector<Discovery> discoveries;
 };
 
 // Plans (the setup's planner, seeded by the planner stream), places the agents and runs the steps on
