@@ -146,19 +146,19 @@ std::string Replanner::trigger(const SwarmSnapshot& state, double& plan_time) {
   return "";
 }
 
-std::optional<Vec2> Replanner::clearStart(Vec2 start) const {
-  const double c = request_.clearance;
-  if (map_.discFree(start, c)) return start;
-  // Rings of 16 points, 0.25 m apart, out to twice the clearance: the nearest that fits wins (the
-  // first in angle order among equals, so it is deterministic).
-  const double step = 0.25;
+std::vector<Vec2> Replanner::startCandidates(Vec2 start) const {
+  // The start, then rings of 16 points 0.25 m apart out to twice the clearance (angle order on each
+  // ring, so it is deterministic), each free at the clearance and reachable from the start in a
+  // straight line. The planner decides which is valid (a grid planner also needs the start's cell).
+  std::vector<Vec2> out{start};
+  const double c = request_.clearance, step = 0.25;
   for (double r = step; r <= 2.0 * c + 1e-9; r += step)
     for (int k = 0; k < 16; ++k) {
       const double a = 2.0 * std::numbers::pi * k / 16.0;
       const Vec2 q = start + Vec2{std::cos(a), std::sin(a)} * r;
-      if (map_.discFree(q, c) && map_.segmentFree(start, q, body_radius_)) return q;
+      if (map_.discFree(q, c) && map_.segmentFree(start, q, body_radius_)) out.push_back(q);
     }
-  return std::nullopt;
+  return out;
 }
 
 PlanRecord Replanner::plan(const SwarmSnapshot& state, const std::string& why, double map_time, double swarm_arc) {
@@ -178,21 +178,20 @@ PlanRecord Replanner::plan(const SwarmSnapshot& state, const std::string& why, d
   planner_.mapChanged();
   for (const Vec2& start : starts) {
     // A swarm pressed against an obstacle has its reference within the clearance of it: the plan
-    // starts from the nearest point that keeps the clearance (and is reachable in a straight line),
-    // with the start itself prepended.
-    const std::optional<Vec2> clear = clearStart(start);
-    if (!clear) continue;
-    req.start = *clear;
-    rec.start = start;
-    rec.result = planner_.plan(req);
-    if (planners::solved(rec.result.status) && *clear != start && !rec.result.path.empty()) {
-      rec.result.path.insert(rec.result.path.begin(), start);
-      rec.result.length = planners::pathLength(rec.result.path);
+    // then starts from the nearest point that keeps the clearance, with the start itself prepended.
+    for (const Vec2& q : startCandidates(start)) {
+      req.start = q;
+      rec.start = start;
+      rec.result = planner_.plan(req);
+      if (rec.result.status == planners::PlanStatus::kInvalidStart) continue;
+      if (planners::solved(rec.result.status) && q != start && !rec.result.path.empty()) {
+        rec.result.path.insert(rec.result.path.begin(), start);
+        rec.result.length = planners::pathLength(rec.result.path);
+      }
+      break;
     }
     if (rec.result.status != planners::PlanStatus::kInvalidStart) break;
   }
-  if (rec.result.status == planners::PlanStatus::kNoPath && rec.result.message.empty())
-    rec.result.message = "no start near the swarm keeps the clearance";
   rec.adopted = planners::solved(rec.result.status) && !rec.result.path.empty();
   if (map_time != state.t) map_.setTime(state.t);
   return rec;

@@ -79,7 +79,7 @@ class Replanner {
   // blocks the path.
   std::string trigger(const SwarmSnapshot& state, double& plan_time);
   bool windowBlocked(const SwarmSnapshot& state, double swarm_arc) const;
-  std::optional<Vec2> clearStart(Vec2 start) const;
+  std::vector<Vec2> startCandidates(Vec2 start) const;
   PlanRecord plan(const SwarmSnapshot& state, const std::string& trigger, double map_time, double swarm_arc);
 
   ReplanSpec spec_;

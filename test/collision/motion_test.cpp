@@ -1,6 +1,7 @@
 // Moving obstacles (issue 14): poses by hand, the YAML keys and their one-line errors, the
 // trajectory CSV, and the world's queries following setTime() (broad phase updated in place).
 #include "collision/motion.h"
+#include "collision/occupancy_grid.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -208,5 +209,53 @@ TEST(MovingWorld, AbsentObstaclesAreSkippedAndRotationTurnsAboutTheAnchor) {
   EXPECT_NEAR(r.nearest({5, 3}).distance, 1.5, 1e-9);
 }
 
+
+// Unknown obstacles (issue 14): a hidden obstacle is skipped by every query, as an absent one.
+TEST(MovingWorld, HiddenObstaclesAreSkippedByEveryQuery) {
+  ObstacleWorld w;
+  w.add(build("{type: box, center: [5, 5], size: [2, 2]}")[0]);
+  w.add(build("{type: circle, center: [12, 5], radius: 1}")[0]);
+  EXPECT_FALSE(w.hidden(0));
+  w.setHidden(0, true);
+  EXPECT_TRUE(w.hidden(0));
+  EXPECT_TRUE(w.discFree({5, 5}, 0.5));
+  EXPECT_TRUE(w.segmentFree({0, 5}, {9, 5}, 0.2));
+  EXPECT_EQ(w.countOverlaps({5, 5}, 0.5), 0u);
+  // The nearest is the circle: |(5,5) - (12,5)| - 1 = 6.
+  EXPECT_NEAR(w.nearest({5, 5}).distance, 6.0, 1e-12);
+  EXPECT_EQ(w.nearest({5, 5}).obstacle, 1u);
+  w.setHidden(0, false);
+  EXPECT_FALSE(w.discFree({5, 5}, 0.5));
+  EXPECT_NEAR(w.nearest({5, 5}).distance, -1.0, 1e-12);  // 1 m inside the box
+  EXPECT_THROW(w.setHidden(2, true), std::out_of_range);
+}
+
+// Bug fixed with issue 14: rasterisation read the written geometry, so a planner saw a door before
+// it closed, a moving obstacle where it started and an unknown obstacle at once.
+TEST(MovingWorld, RasterisationSeesTheWorldAsQueriesDo) {
+  ObstacleWorld w;
+  std::vector<Obstacle> cart = build("{type: box, center: [2.5, 2.5], size: [1, 1], motion: {velocity: [2, 0]}}");
+  cart[0].motion.bounce = {0, 0, 10, 10};
+  w.add(cart[0]);
+  w.add(build("{type: box, center: [2.5, 7.5], size: [1, 1], motion: {appear: 1}}")[0]);
+  w.add(build("{type: box, center: [7.5, 7.5], size: [1, 1]}")[0]);
+  w.setHidden(2, true);
+  const core::Bounds b{0, 0, 10, 10};
+  auto blocked = [&](double x, double y) {
+    const OccupancyGrid g = rasterize(w, b, 1.0, 0.0);
+    return g.blocked[static_cast<std::size_t>(std::floor(y)) * g.width + static_cast<std::size_t>(std::floor(x))] != 0;
+  };
+  // t = 0: the cart covers cell (2, 2); the door is absent; the unknown box is hidden.
+  EXPECT_TRUE(blocked(2.5, 2.5));
+  EXPECT_FALSE(blocked(2.5, 7.5));
+  EXPECT_FALSE(blocked(7.5, 7.5));
+  // t = 2: the cart's centre is at 2.5 + 2 * 2 = 6.5 (cell 6), the door is there.
+  w.setTime(2.0);
+  EXPECT_FALSE(blocked(2.5, 2.5));
+  EXPECT_TRUE(blocked(6.5, 2.5));
+  EXPECT_TRUE(blocked(2.5, 7.5));
+  w.setHidden(2, false);
+  EXPECT_TRUE(blocked(7.5, 7.5));
+}
 }  // namespace
 }  // namespace swarmform::collision

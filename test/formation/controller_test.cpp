@@ -531,3 +531,61 @@ TEST(Safety, HeadOnCrossingAndDenseStart) {
     EXPECT_GT(crowdLoop(name, {}, dense, centre, nullptr, 600).agents, 0.4) << name;
   }
 }
+
+// Moving obstacles (issue 14): the avoidance shared by the laws escapes an obstacle that closes in,
+// and the safety filter bounds the closing speed relative to the obstacle.
+TEST(MovingObstacleAvoidance, EscapeVelocityAndRelativeSafetyBound) {
+  namespace col = swarmform::collision;
+  auto cart = [](Vec2 centre, Vec2 velocity) {
+    col::Obstacle o;
+    o.circles.push_back({centre, 0.5});
+    if (velocity != Vec2{}) {
+      o.motion.kind = col::Motion::Kind::kVelocity;
+      o.motion.velocity = velocity;
+    }
+    return o;
+  };
+  sf::AgentParams a;
+  a.body_radius = 0.2, a.r_avoid = 1.5, a.v_max = 5.0, a.dt = 0.01;
+  const sf::detail::ContactRanges r = sf::detail::contactRanges(a, true, 0.02);
+  const std::vector<Vec2> pos{{0, 0}}, vel{{0, 0}};
+  sf::Neighbours nb;
+  nb.offset = {0, 0};
+  auto visit = [&](const col::ObstacleWorld& w, std::vector<sf::detail::SafetyConstraint>& cs) {
+    sf::SwarmView view;
+    view.position = pos;
+    view.velocity = vel;
+    view.sensed = &nb;
+    view.world = &w;
+    std::vector<col::NearestPoint> scratch;
+    return sf::detail::visitContacts(
+        view, 0, nb.of(0), r, scratch, cs, [](Vec2, double, double) {}, [](Vec2, double) {});
+  };
+  std::vector<sf::detail::SafetyConstraint> cs;
+  // A disc whose surface is 0.5 m to the right (centre (1, 0)), driving left at 1 m/s: the escape
+  // is dir * closing = (-1, 0) * ((-1, 0) . (-1, 0)) = (-1, 0). Static, it is exactly zero.
+  col::ObstacleWorld moving, still;
+  moving.add(cart({1, 0}, {-1, 0}));
+  still.add(cart({1, 0}, {}));
+  EXPECT_EQ(visit(moving, cs), Vec2(-1, 0));
+  EXPECT_EQ(visit(still, cs), Vec2(0, 0));
+  // Driving away (+x) it does not push the agent.
+  col::ObstacleWorld leaving;
+  leaving.add(cart({1, 0}, {1, 0}));
+  EXPECT_EQ(visit(leaving, cs), Vec2(0, 0));
+  // Surface 0.23 m away, closing at 2 m/s: b = (0.23 - 0.22) / 0.01 - 2 = -1, so the filter turns a
+  // standing agent into one that backs off at 1 m/s; static, b = 1 and standing still is allowed.
+  col::ObstacleWorld close_moving, close_still;
+  close_moving.add(cart({0.73, 0}, {-2, 0}));
+  close_still.add(cart({0.73, 0}, {}));
+  visit(close_moving, cs);
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_NEAR(cs[0].b, -1.0, 1e-9);
+  const Vec2 v = sf::detail::safetyFilter({0, 0}, cs);
+  EXPECT_NEAR(v.x, -1.0, 1e-9);
+  EXPECT_NEAR(v.y, 0.0, 1e-12);
+  visit(close_still, cs);
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_NEAR(cs[0].b, 1.0, 1e-9);
+  EXPECT_EQ(sf::detail::safetyFilter({0, 0}, cs), Vec2(0, 0));
+}

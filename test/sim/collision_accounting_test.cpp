@@ -168,3 +168,30 @@ TEST(CollisionAccounting, RandomWalksMatchTheBruteForceRecount) {
 
 }  // namespace
 }  // namespace swarmform::sim
+
+namespace swarmform::sim {
+namespace {
+
+// Bug fixed with issue 14: the clearance bound (shrunk only by the agent's own motion) let an agent
+// that stands still skip its exact query while an obstacle drove into it.
+TEST(CollisionAccounting, AnObstacleThatMovesIntoAStillAgentIsCounted) {
+  collision::ObstacleWorld world;
+  collision::Obstacle cart = test::circleObstacle(0, 0, 0.5);
+  cart.motion.kind = collision::Motion::Kind::kVelocity;
+  cart.motion.velocity = {1, 0};
+  world.add(cart);
+  world.add(test::circleObstacle(10, 10, 0.0));  // a point, 0.5 m from agent 1: run minimum 0.5
+  SafetyMonitor m(&world, 0.2);
+  const std::vector<Vec2> p{{3, 0}, {10, 10.5}};
+  const formation::Neighbours none = test::bruteForceNeighbours(p, 1.0);
+  m.update(p, none, 1.0);  // agent 0: 3 - 0.5 = 2.5 m from the cart, bound 2.5 > max(0.5, 0.2)
+  EXPECT_EQ(m.obstacleCollisions(), 0u);
+  world.setTime(2.6);  // the cart's centre at (2.6, 0): 0.4 - 0.5 = -0.1 < 0.2, a contact
+  m.update(p, none, 1.0);
+  EXPECT_EQ(m.obstacleCollisions(), 1u);
+  EXPECT_EQ(m.movingObstacleCollisions(), 1u);
+  EXPECT_NEAR(m.minObstacleClearance(), -0.1, 1e-12);
+}
+
+}  // namespace
+}  // namespace swarmform::sim

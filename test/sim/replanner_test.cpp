@@ -1,0 +1,281 @@
+// Replanning during a run (issue 14): discovery of unknown obstacles, the triggers, the start of a
+// replan, and the run around them (plans, summary, determinism).
+#include "sim/replanner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "collision/world.h"
+#include "core/error.h"
+#include "planners/grid_astar_planner.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+#include "sim_fixtures.h"
+
+namespace swarmform::sim {
+namespace {
+
+using collision::Obstacle;
+
+Obstacle box(Vec2 lo, Vec2 hi, bool known = true) {
+  Obstacle o;
+  o.convex_pieces.push_back({{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}});
+  o.known = known;
+  return o;
+}
+
+// A 20 x 20 m map, start (2, 10), goal (18, 10), the given obstacles; the replanner's parts.
+struct Rig {
+  Scenario s;
+  collision::ObstacleWorld map, truth;
+  std::unique_ptr<planners::GridAStarPlanner> planner;
+  std::unique_ptr<Replanner> replanner;
+  std::vector<Vec2> pos;
+
+  explicit Rig(const std::vector<Obstacle>& obstacles, ReplanSpec spec = {}) {
+    s.bounds = {0, 0, 20, 20};
+    s.start = {2, 10};
+    s.goal = {18, 10};
+    s.agents.body_radius = 0.2;
+    s.agents.r_sense = 2.0;
+    s.replan = spec;
+    s.obstacles = obstacles;
+    for (const Obstacle& o : obstacles) map.add(o), truth.add(o);
+    planners::PlanningSpace space;
+    space.world = &map;
+    space.bounds = s.bounds;
+    planner = std::make_unique<planners::GridAStarPlanner>(space, planners::GridAStarPlannerOptions{});
+    planners::PlanRequest req;
+    req.start = s.start;
+    req.goal = s.goal;
+    req.clearance = 1.0;
+    replanner = std::make_unique<Replanner>(s, map, truth, *planner, req);
+  }
+  // One check with every agent at `p`, the reference `ref` at `arc` on `path`.
+  std::optional<std::vector<Vec2>> at(double t, Vec2 p, Vec2 ref, double arc, const PathReference& path) {
+    pos.assign(3, p);
+    SwarmSnapshot snap;
+    snap.t = t;
+    snap.positions = pos;
+    snap.reference = ref;
+    snap.reference_arc = arc;
+    snap.path = &path;
+    return replanner->update(snap);
+  }
+};
+
+ReplanSpec on() {
+  ReplanSpec r;
+  r.enabled = true;
+  return r;
+}
+
+TEST(Replanner, UnknownObstacleIsOffTheMapUntilAnAgentSensesIt) {
+  // A wall x in [9, 10], y in [5, 15], unknown: the first plan goes straight through it.
+  Rig rig({box({9, 5}, {10, 15}, false)});
+  const PlanRecord& first = rig.replanner->planInitial();
+  ASSERT_TRUE(first.adopted);
+  EXPECT_NEAR(first.result.length, 16.0, 1e-9);  // (2, 10) -> (18, 10)
+  EXPECT_TRUE(rig.map.hidden(0));
+  const PathReference path(first.result.path);
+  // Agents at x = 6.9: 2.1 m from the wall, beyond r_sense = 2; then at x = 7.1 (1.9 m): sensed.
+  rig.at(0.5, {6.9, 10}, {6.9, 10}, 4.9, path);
+  EXPECT_TRUE(rig.replanner->discoveries().empty());
+  rig.at(0.6, {7.1, 10}, {7.1, 10}, 5.1, path);
+  ASSERT_EQ(rig.replanner->discoveries().size(), 1u);
+  EXPECT_EQ(rig.replanner->discoveries()[0].obstacle, 0u);
+  EXPECT_DOUBLE_EQ(rig.replanner->discoveries()[0].t_s, 0.6);
+  EXPECT_EQ(rig.replanner->discoveries()[0].agent, 0u);
+  EXPECT_FALSE(rig.map.hidden(0));
+  // Replanning is off: the wall is on the map, but nobody plans again.
+  EXPECT_EQ(rig.replanner->plans().size(), 1u);
+}
+
+TEST(Replanner, DiscoveredWallOnTheLookAheadTriggersAPlanFromTheNegotiatedReference) {
+  Rig rig({box({9, 5}, {10, 15}, false)}, on());
+  const PathReference path(rig.replanner->planInitial().result.path);
+  // Sensed at t = 0.6 with the reference at (7.5, 10): the window [5.1, 5.5 + 10] crosses the wall.
+  const auto next = rig.at(0.6, {7.1, 10}, {7.5, 10}, 5.5, path);
+  ASSERT_TRUE(next.has_value());
+  ASSERT_EQ(rig.replanner->plans().size(), 2u);
+  const PlanRecord& re = rig.replanner->plans()[1];
+  EXPECT_EQ(re.trigger, "blocked");
+  EXPECT_DOUBLE_EQ(re.t_s, 0.6);
+  EXPECT_TRUE(re.adopted);
+  EXPECT_EQ(next->front(), (Vec2{7.5, 10}));  // from the negotiated reference, 1.5 m from the wall
+  EXPECT_EQ(next->back(), (Vec2{18, 10}));
+  // Around the wall's end: through y >= 15 + 1 or y <= 5 - 1, so longer than the straight 10 m.
+  EXPECT_GT(re.result.length, 2.0 * std::hypot(1.5, 6.0));
+  for (std::size_t k = 0; k + 1 < next->size(); ++k) EXPECT_TRUE(rig.map.segmentFree((*next)[k], (*next)[k + 1], 0.99));
+  // The same window, still blocked on the old path, does not fire twice.
+  EXPECT_FALSE(rig.at(0.7, {7.2, 10}, {7.6, 10}, 5.6, path).has_value());
+  EXPECT_EQ(rig.replanner->replans(), 1u);
+}
+
+TEST(Replanner, ADoorThatClosesTriggersAtItsTimeAndPredictionSeesItEarlier) {
+  Obstacle door = box({9, 0}, {10, 20});
+  door.motion.appear = 2.0;
+  {
+    Rig rig({door}, on());
+    const PathReference path(rig.replanner->planInitial().result.path);
+    EXPECT_FALSE(rig.at(1.9, {4, 10}, {5, 10}, 3.0, path).has_value());
+    // t = 2.0: the door spans the whole map, so the replan finds no path; the swarm keeps its path.
+    EXPECT_FALSE(rig.at(2.0, {4, 10}, {5, 10}, 3.0, path).has_value());
+    ASSERT_EQ(rig.replanner->plans().size(), 2u);
+    EXPECT_EQ(rig.replanner->plans()[1].trigger, "blocked");
+    EXPECT_FALSE(rig.replanner->plans()[1].adopted);
+  }
+  {
+    ReplanSpec spec = on();
+    spec.horizon_s = 0.4;  // looks at t + 0.1, 0.2, 0.3, 0.4
+    Rig rig({door}, spec);
+    const PathReference path(rig.replanner->planInitial().result.path);
+    EXPECT_FALSE(rig.at(1.5, {4, 10}, {5, 10}, 3.0, path).has_value());  // 1.9 < 2
+    rig.at(1.7, {4, 10}, {5, 10}, 3.0, path);                             // 1.7 + 0.3 = 2.0
+    ASSERT_EQ(rig.replanner->plans().size(), 2u);
+    EXPECT_EQ(rig.replanner->plans()[1].trigger, "predicted");
+    EXPECT_DOUBLE_EQ(rig.replanner->plans()[1].t_s, 1.7);
+  }
+}
+
+TEST(Replanner, StallAndPeriodTriggers) {
+  ReplanSpec spec = on();
+  spec.stall_s = 2.0;
+  spec.check_period_s = 0.5;
+  Rig rig({}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  // The swarm sits at x = 4 (arc 2) while the reference runs on: 2 s without progress, 3 m behind.
+  std::optional<std::vector<Vec2>> got;
+  double fired = -1;
+  for (double t = 0.5; t <= 4.0 + 1e-9 && fired < 0; t += 0.5) {
+    got = rig.at(t, {4, 10}, {4, 10}, 2.0 + 2.0 * t, path);
+    if (rig.replanner->plans().size() > 1) fired = t;
+  }
+  // Samples from t = 0.5: at t = 2.5 the sample of t = 0.5 is 2 s old and progress is 0 < 0.5 m,
+  // the lag 2 + 5 - 2 = 5 m > 3 m.
+  EXPECT_DOUBLE_EQ(fired, 2.5);
+  EXPECT_EQ(rig.replanner->plans()[1].trigger, "stall");
+  EXPECT_TRUE(got.has_value());
+  // Moving on, no stall: a period of 1.5 s fires 1.5 s after the last adopted plan.
+  ReplanSpec per = on();
+  per.stall_s = 0;
+  per.period_s = 1.5;
+  per.check_period_s = 0.5;
+  Rig r2({}, per);
+  const PathReference p2(r2.replanner->planInitial().result.path);
+  for (double t = 0.5; t <= 3.0 + 1e-9; t += 0.5) r2.at(t, {2 + t, 10}, {2 + t, 10}, t, p2);
+  ASSERT_EQ(r2.replanner->plans().size(), 3u);  // at 1.5 and at 3.0
+  EXPECT_EQ(r2.replanner->plans()[1].trigger, "period");
+  EXPECT_DOUBLE_EQ(r2.replanner->plans()[1].t_s, 1.5);
+  EXPECT_DOUBLE_EQ(r2.replanner->plans()[2].t_s, 3.0);
+}
+
+TEST(Replanner, AStartInsideTheClearanceMovesOutAndKeepsTheSwarmsPoint) {
+  // A box x in [9, 10] y in [0, 9.5]; the swarm and its reference at (8.5, 8), 0.5 m from it (the
+  // clearance is 1 m). Period trigger to force a plan.
+  ReplanSpec spec = on();
+  spec.period_s = 0.1;
+  spec.stall_s = 0;
+  Rig rig({box({9, 0}, {10, 9.5})}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  const auto next = rig.at(0.5, {8.5, 8}, {8.5, 8}, 7.0, path);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->front(), (Vec2{8.5, 8}));  // the reference itself comes first ...
+  // ... then a point of the 0.25 m rings that keeps 1 m from the box (0.5 m out at least), within
+  // twice the clearance, in straight sight of the reference.
+  const double moved = distance((*next)[1], {8.5, 8});
+  EXPECT_GE(moved, 0.5 - 1e-9);
+  EXPECT_LE(moved, 2.0 + 1e-9);
+  EXPECT_NEAR(moved / 0.25, std::round(moved / 0.25), 1e-9);
+  EXPECT_TRUE(rig.map.discFree((*next)[1], 1.0));
+  EXPECT_TRUE(rig.map.segmentFree({8.5, 8}, (*next)[1], 0.2));
+}
+
+// The minimal fixture scenario with a wall across the first path. `extra` is appended.
+std::string wallScenario(const std::filesystem::path& dir, bool known, bool replan) {
+  std::string text = test::minimalScenario(dir);
+  const std::string from = "  - {type: point, position: [15, 12]}\n";
+  const std::string to = std::string("  - {type: box, name: wall, center: [14, 14], size: [1, 8]") +
+                         (known ? "" : ", known: false") + "}\n";
+  text.replace(text.find(from), from.size(), to);
+  text += "replan: {enabled: " + std::string(replan ? "true" : "false") + "}\n";
+  return text;
+}
+
+RunResult runText(const std::string& text, const std::filesystem::path& dir, int threads = 1) {
+  const Scenario s = loadScenarioFromString(text, "mini.yaml", dir.string(), {"duration=4.0"});
+  RunOptions o;
+  o.threads = threads;
+  return runScenario(s, o);
+}
+
+TEST(ReplanRun, UnknownWallIsFoundAndTheSwarmReplansDeterministically) {
+  const auto dir = test::tempDir("replan_run");
+  const std::string text = wallScenario(dir, false, true);
+  const RunResult a = runText(text, dir, 1), b = runText(text, dir, 2);
+  EXPECT_TRUE(a.dynamic);
+  ASSERT_EQ(a.discoveries.size(), 1u);
+  ASSERT_GE(a.plans.size(), 2u);
+  EXPECT_EQ(a.plans[0].trigger, "initial");
+  EXPECT_EQ(a.plans[1].trigger, "blocked");
+  EXPECT_EQ(a.summary.replans, a.plans.size() - 1);
+  EXPECT_GT(a.summary.flown_path_m, 0.0);
+  EXPECT_EQ(a.plan.path, a.plans[0].result.path);
+  // Same seed, any thread count: the same plans and trajectories.
+  EXPECT_EQ(a.record_pos, b.record_pos);
+  ASSERT_EQ(a.plans.size(), b.plans.size());
+  for (std::size_t k = 0; k < a.plans.size(); ++k) EXPECT_EQ(a.plans[k].result.path, b.plans[k].result.path);
+  // Known from the start, the wall is planned around at t = 0 and never replanned for.
+  const RunResult known = runText(wallScenario(dir, true, true), dir);
+  EXPECT_EQ(known.plans.size(), 1u);
+  EXPECT_TRUE(known.discoveries.empty());
+}
+
+TEST(ReplanRun, StaticRunsAreNotDynamic) {
+  const auto dir = test::tempDir("replan_static");
+  const Scenario s = loadScenarioFromString(test::minimalScenario(dir), "mini.yaml", dir.string(), {});
+  const RunResult r = runScenario(s);
+  EXPECT_FALSE(r.dynamic);
+  EXPECT_TRUE(r.plans.empty());
+  EXPECT_EQ(r.summary.replans, 0u);
+}
+
+TEST(ReplanRun, ScenarioKeysAndOneLineErrors) {
+  const auto dir = test::tempDir("replan_keys");
+  const std::string base = test::minimalScenario(dir);
+  const Scenario s = loadScenarioFromString(
+      base + "replan: {enabled: true, lookahead_m: 4, stall_s: 0, period_s: 2.5, horizon_s: 1, sense_range: 3}\n",
+      "mini.yaml", dir.string(), {});
+  EXPECT_TRUE(s.replan.enabled);
+  EXPECT_EQ(s.replan.lookahead_m, 4.0);
+  EXPECT_EQ(s.replan.stall_s, 0.0);
+  EXPECT_EQ(s.replan.period_s, 2.5);
+  EXPECT_EQ(s.replan.horizon_s, 1.0);
+  EXPECT_EQ(s.replan.sense_range, 3.0);
+  auto error = [&](const std::string& section) {
+    try {
+      loadScenarioFromString(base + section, "mini.yaml", dir.string(), {});
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const auto& [section, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"replan: {enabeld: true}\n", "unknown key 'replan.enabeld'"},
+           {"replan: {enabled: maybe}\n", "replan.enabled = 'maybe' is not a boolean"},
+           {"replan: {check_period_s: 0}\n", "replan.check_period_s = 0 is not positive"},
+           {"replan: {stall_s: -1}\n", "replan.stall_s = -1 is negative"},
+           {"replan: 3\n", "replan is not a mapping"}}) {
+    const std::string e = error(section);
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    EXPECT_NE(e.find("mini.yaml:"), std::string::npos) << e;
+    EXPECT_NE(e.find(needle), std::string::npos) << e;
+  }
+}
+
+}  // namespace
+}  // namespace swarmform::sim
