@@ -22,6 +22,7 @@
 #include "planners/movingai.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
+#include "sim/replanner.h"
 #include "sim/run_setup.h"
 #include "core/rng.h"
 #include "sim/scenario.h"
@@ -123,7 +124,11 @@ int planScenario(const PlanArgs& a) {
   if (!a.planner.empty()) edit = [&a](sim::Scenario& s) { sim::selectPlanner(s, a.planner); };
   const sim::RunSetup setup = sim::loadRunSetup(a.scenario, a.sets, edit);
   const sim::Scenario& s = setup.scenario;
-  planners::PlanningSpace space{setup.world.get(), nullptr, s.bounds};
+  // Unknown obstacles are not on the map the swarm plans on at t = 0 (docs/dynamic.md).
+  collision::ObstacleWorld map;
+  const bool unknown = sim::hasUnknownObstacles(s);
+  if (unknown) sim::buildSwarmMap(s, map);
+  planners::PlanningSpace space{unknown ? &map : setup.world.get(), nullptr, s.bounds};
   const std::unique_ptr<planners::Planner> planner = sim::makePlanner(setup, space);
   // The same request `swarmform run` makes, so the path here is the path of the run.
   const planners::PlanRequest req = sim::planRequest(s, a.seed_given ? a.seed : s.seed);

@@ -85,6 +85,17 @@ int runCommand(const RunArgs& a) {
           seconds(s.t_enter95_s).c_str(), seconds(s.t_cover95_s).c_str(), s.collisions, s.min_separation_m,
           s.min_obstacle_clearance_m, s.path_tracking_error_m);
     }
+    if (result.dynamic) {
+      // One line per later plan: when, why, and whether the swarm took it (docs/dynamic.md).
+      std::printf("dynamic: %zu replans, %zu obstacles discovered, %zu collisions with moving obstacles\n", s.replans,
+                  result.discoveries.size(), s.moving_obstacle_collisions);
+      for (std::size_t k = 1; k < result.plans.size(); ++k) {
+        const sim::PlanRecord& p = result.plans[k];
+        std::printf("  replan at %.2f s (%s): %s, %.2f m%s\n", p.t_s, p.trigger.c_str(),
+                    std::string(planners::toString(p.result.status)).c_str(), p.result.length,
+                    p.adopted ? "" : ", kept the old path");
+      }
+    }
     std::printf("wall %.3f s; outputs in %s\n", s.wall_time_s, dir.c_str());
     if (planned && !s.success) std::printf("failed: the swarm missed the scenario's success criterion (exit 1)\n");
   }

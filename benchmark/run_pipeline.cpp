@@ -36,6 +36,7 @@ sim::RunSetup benchSetup(const BenchConfig& config, const RunSpec& spec) {
     s.planner.type = bp.type;
     s.planner.params = bp.params;
     if (bp.time_budget_s > 0.0) s.planner.time_budget_s = bp.time_budget_s;
+    if (bp.replan) s.replan.enabled = *bp.replan;
     s.success.entering = bs.success.entering;
     s.success.coverage = bs.success.coverage.value_or(0.0);
     s.success.within_s = bs.success.within_s;

@@ -252,6 +252,13 @@ BenchConfig readBenchConfig(const std::string& path) {
           p.time_budget_s = r.number(param.second, key, 1e-6, 1e6);
           continue;
         }
+        if (key == "replan") {
+          bool on = false;
+          if (!param.second.IsScalar() || !YAML::convert<bool>::decode(param.second, on))
+            r.fail(param.second, "planner '" + p.id + "': replan is not a boolean", "replan: true or replan: false");
+          p.replan = on;
+          continue;
+        }
         p.params[key] = r.scalar(param.second, key);
       }
     }

@@ -43,6 +43,9 @@ struct BenchPlanner {
   planners::ParamValues params;  // as given (defaults are the type's)
   // Planning time budget (s); <= 0 = the scenario's own.
   double time_budget_s = 0.0;
+  // `replan: true|false`: replanning during the run on or off for this instance (the scenario's
+  // replan.enabled otherwise), so one planner can run with and without it side by side.
+  std::optional<bool> replan;
   int line = 0;
   // "k=v;k=v" in key order, "" with no parameters.
   std::string paramsText() const;

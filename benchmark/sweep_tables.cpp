@@ -80,7 +80,9 @@ json configJson(const BenchConfig& c, bool with_files) {
   for (const auto& p : c.planners) {
     json params = json::object();
     for (const auto& [k, v] : p.params) params[k] = v;
-    planners.push_back({{"id", p.id}, {"type", p.type}, {"params", params}, {"time_budget_s", p.time_budget_s}});
+    json entry = {{"id", p.id}, {"type", p.type}, {"params", params}, {"time_budget_s", p.time_budget_s}};
+    if (p.replan) entry["replan"] = *p.replan;
+    planners.push_back(std::move(entry));
   }
   j["planners"] = planners;
   json scenarios = json::array();
@@ -308,6 +310,7 @@ BenchConfig readBenchMeta(const std::string& path) {
       bp.type = p.at("type").get<std::string>();
       for (const auto& [k, v] : p.at("params").items()) bp.params[k] = v.get<std::string>();
       bp.time_budget_s = p.value("time_budget_s", 0.0);
+      if (p.contains("replan")) bp.replan = p.at("replan").get<bool>();
       c.planners.push_back(std::move(bp));
     }
     for (const auto& s : j.at("scenarios")) {

@@ -156,8 +156,8 @@ faults:
   - id: sim-clearance-skip-ignores-body
     hole: collision-accounting
     file: sim/metrics.cpp
-    find: "if (lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;"
-    replace: "if (lower_bound_[i] > min_clear_run_) continue;"
+    find: "if (!dynamic_ && lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;"
+    replace: "if (!dynamic_ && lower_bound_[i] > min_clear_run_) continue;"
   - id: sim-clearance-bound-not-shrunk
     hole: collision-accounting
     file: sim/metrics.cpp
@@ -447,8 +447,8 @@ faults:
     replace: "if (false) return false;"
   - id: motion-broad-phase-not-updated
     file: collision/world.cpp
-    find: "im.manager.update(touched);\n  im.cover_stale.store(true"
-    replace: "im.cover_stale.store(true"
+    find: "  if (!im.dirty.load(std::memory_order_relaxed)) im.manager.update(touched);\n  im.cover_stale.store(true, std::memory_order_release);\n}\n\nvoid ObstacleWorld::setHidden"
+    replace: "  im.cover_stale.store(true, std::memory_order_release);\n}\n\nvoid ObstacleWorld::setHidden"
   - id: motion-start-on-swarm-unchecked
     file: sim/scenario.cpp
     find: "    if (d < reach)\n"
@@ -540,6 +540,74 @@ faults:
     find: "if (pts.size() == n) {"
     replace: "if (pts.size() == n + 1000000) {"
 
+  - id: replan-hidden-not-skipped
+    file: collision/world.cpp
+    find: "      pc.active = pose.present && !hidden[obstacle];"
+    replace: "      pc.active = pose.present;"
+  - id: raster-ignores-presence
+    file: collision/occupancy_grid.cpp
+    find: "if (!world.present(index) || world.hidden(index)) continue;"
+    replace: "if (false) continue;"
+  - id: raster-moving-where-written
+    file: collision/occupancy_grid.cpp
+    find: "const Obstacle& ob = moves ? moved : world.obstacles()[index];"
+    replace: "const Obstacle& ob = world.obstacles()[index];"
+  - id: safety-bound-ignores-moving
+    file: sim/metrics.cpp
+    find: "if (!dynamic_ && lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;"
+    replace: "if (lower_bound_[i] > std::max(min_clear_run_, body_radius_)) continue;"
+  - id: moving-collisions-not-counted
+    file: sim/metrics.cpp
+    find: "if ((a == prev.size() || prev[a] != k) && moves[k & 0xffffffffULL]) ++count;"
+    replace: "if ((a == prev.size() || prev[a] != k) && !moves[k & 0xffffffffULL]) ++count;"
+  - id: replan-discovery-range-ignored
+    file: sim/replanner.cpp
+    find: "truth_.nearestWithin(state.positions[i], sense_range_, near);"
+    replace: "truth_.nearestWithin(state.positions[i], 2.0 * sense_range_, near);"
+  - id: replan-blocked-fires-every-check
+    file: sim/replanner.cpp
+    find: "const bool fire_blocked = blocked && !was_blocked_;"
+    replace: "const bool fire_blocked = blocked;"
+  - id: replan-stall-ignores-lag
+    file: sim/replanner.cpp
+    find: "state.reference_arc - swarm_arc > spec_.stall_lag_m)"
+    replace: "state.reference_arc - swarm_arc > -1.0)"
+  - id: replan-period-from-start
+    file: sim/replanner.cpp
+    find: "if (spec_.period_s > 0.0 && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
+    replace: "if (spec_.period_s > 0.0 && state.t >= spec_.period_s - 1e-9) return \"period\";"
+  - id: replan-start-from-centroid
+    file: sim/replanner.cpp
+    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
+    replace: "starts.push_back(centroid);"
+  - id: replan-start-not-prepended
+    file: sim/replanner.cpp
+    find: "rec.result.path.insert(rec.result.path.begin(), start);"
+    replace: "(void)start;"
+  - id: replan-prediction-at-now
+    file: sim/replanner.cpp
+    find: "const double tj = state.t + spec_.horizon_s * j / 4.0;"
+    replace: "const double tj = state.t;"
+  - id: replan-raster-kept
+    file: planners/grid_astar_planner.cpp
+    find: "void GridAStarPlanner::mapChanged() { rasters_.clear(); }"
+    replace: "void GridAStarPlanner::mapChanged() {}"
+  - id: switch-path-keeps-old-time
+    file: sim/simulation.cpp
+    find: "  path_t0_ = time();"
+    replace: "  path_t0_ = 0.0;"
+  - id: escape-ignores-moving
+    file: formation/controller_internal.h
+    find: "if (closing > 0.0 && o.distance < r.avoid) escape += dir * closing;"
+    replace: "if (closing > 0.0 && o.distance < 0.0) escape += dir * closing;"
+  - id: safety-filter-static-bound-for-moving
+    file: formation/controller_internal.h
+    find: "if (o.velocity.x != 0.0 || o.velocity.y != 0.0) b -= closing;  // (v - v_o) . n <= gap / dt"
+    replace: "if (false) b -= closing;"
+  - id: bench-replan-flag-ignored
+    file: benchmark/run_pipeline.cpp
+    find: "if (bp.replan) s.replan.enabled = *bp.replan;"
+    replace: "(void)bp.replan;"
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

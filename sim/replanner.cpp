@@ -46,6 +46,19 @@ Vec2 healthyCentroid(std::span<const Vec2> positions, std::span<const FaultKind>
   return k ? c / static_cast<double>(k) : c;
 }
 
+void buildSwarmMap(const Scenario& s, collision::ObstacleWorld& out) {
+  for (const collision::Obstacle& o : s.obstacles) {
+    const std::size_t i = out.add(o);
+    if (!o.known) out.setHidden(i, true);
+  }
+}
+
+bool hasUnknownObstacles(const Scenario& s) {
+  for (const collision::Obstacle& o : s.obstacles)
+    if (!o.known) return true;
+  return false;
+}
+
 Replanner::Replanner(const Scenario& s, collision::ObstacleWorld& map, const collision::ObstacleWorld& truth,
                      planners::Planner& planner, planners::PlanRequest request)
     : spec_(s.replan),

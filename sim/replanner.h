@@ -53,6 +53,11 @@ struct SwarmSnapshot {
 // The centroid of the healthy agents (all agents when `health` is empty; zero when none is healthy).
 Vec2 healthyCentroid(std::span<const Vec2> positions, std::span<const FaultKind> health);
 
+// The swarm's map at t = 0 (into an empty `out`): every obstacle of the scenario, those with
+// `known: false` hidden. `swarmform plan` and the run's first plan both plan on it.
+void buildSwarmMap(const Scenario& scenario, collision::ObstacleWorld& out);
+bool hasUnknownObstacles(const Scenario& scenario);
+
 class Replanner {
  public:
   // `map` holds the scenario's obstacles (the same indices as `truth`); the replanner hides those with

@@ -703,14 +703,9 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
 
   // Plan. With unknown obstacles or replanning the planner plans on the swarm's map, a world of its
   // own (sim/replanner.h); otherwise on the run's world, once.
-  bool any_unknown = false;
-  for (const collision::Obstacle& o : s.obstacles) any_unknown = any_unknown || !o.known;
-  const bool replanning = any_unknown || s.replan.enabled;
+  const bool replanning = hasUnknownObstacles(s) || s.replan.enabled;
   std::optional<collision::ObstacleWorld> map_world;
-  if (replanning) {
-    map_world.emplace();
-    for (const collision::Obstacle& o : s.obstacles) map_world->add(o);
-  }
+  if (replanning) buildSwarmMap(s, map_world.emplace());
   result.dynamic = replanning || moving_world.has_value();
   planners::PlanningSpace space;
   space.world = map_world ? &*map_world : &world;

@@ -1,5 +1,7 @@
 // CLI tests: run the built `swarmform` executable and check exit codes, messages and files.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -126,6 +128,19 @@ TEST_F(Cli, PlanGivesThePathOfTheRun) {
   const nlohmann::json planned = nlohmann::json::parse(plan.out);
   const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_DOUBLE_EQ(planned["length"].get<double>(), summary["plan"]["length"].get<double>());
+  // An obstacle the swarm does not know is not on the map of either (issue 14): both go straight
+  // through the circle, |(20, 20) - (8, 8)| = 12 sqrt(2) = 16.9706 m.
+  std::string hidden = text;
+  hidden.replace(hidden.find("radius: 1.0}"), 12, "radius: 1.0, known: false}");
+  writeText(dir / "unknown.yaml", hidden + "success: {entering: 0, coverage: 0}\n");
+  const fs::path out2 = dir / "plan_vs_run_unknown";
+  fs::remove_all(out2);
+  const Result plan2 = run("plan '" + (dir / "unknown.yaml").string() + "' --json");
+  ASSERT_EQ(plan2.code, 0) << plan2.err;
+  ASSERT_EQ(run("run '" + (dir / "unknown.yaml").string() + "' --quiet --no-figures --out '" + out2.string() + "'").code, 0);
+  const double straight = nlohmann::json::parse(plan2.out)["length"].get<double>();
+  EXPECT_NEAR(straight, 12.0 * std::sqrt(2.0), 1e-9);
+  EXPECT_DOUBLE_EQ(straight, nlohmann::json::parse(slurp(out2 / "summary.json"))["plan"]["length"].get<double>());
 }
 
 TEST_F(Cli, NoPathExitsWith1AndStillWritesOutputs) {

@@ -156,6 +156,48 @@ TEST(BenchConfig, ResolvesTimeLimitAndSuccessWindow) {
   fs::remove_all(dir);
 }
 
+// `replan: true|false` on a planner entry: the same planner with and without replanning (issue 14).
+TEST(BenchConfig, ReplanFlagPerPlannerInstance) {
+  const fs::path dir = tempDir("replan_flag");
+  // The tiny scenario with a wall across the diagonal that is not on the map.
+  std::ifstream in(kFixtures + "/tiny.yaml");
+  std::string tiny((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string disc = "  - {type: circle, center: [10, 10], radius: 1.5}\n";
+  tiny.replace(tiny.find(disc), disc.size(),
+               "  - {type: polygon, vertices: [[6, 13], [13, 6], [13.7, 6.7], [6.7, 13.7]], known: false}\n");
+  writeFile(dir / "wall.yaml", tiny);
+  writeFile(dir / "bench.yaml",
+            "seeds: [1]\nplanners:\n  plain: {type: grid_astar, replan: false}\n"
+            "  again: {type: grid_astar, replan: true}\n  scenario_default: grid_astar\n"
+            "scenarios:\n  - file: wall.yaml\n    time_limit_s: 12\n");
+  BenchConfig c = loadBenchConfig((dir / "bench.yaml").string());
+  ASSERT_EQ(c.planners.size(), 3u);
+  EXPECT_EQ(c.planners[0].replan, std::optional<bool>(false));
+  EXPECT_EQ(c.planners[1].replan, std::optional<bool>(true));
+  EXPECT_FALSE(c.planners[2].replan.has_value());
+  validateScenarios(c);
+  const std::atomic<bool> cancel{false};
+  const std::vector<RunSpec> runs = enumerateRuns(c);
+  ASSERT_EQ(runs.size(), 3u);
+  const RunRow plain = executePipelineRun(c, runs[0], cancel), again = executePipelineRun(c, runs[1], cancel),
+               fallback = executePipelineRun(c, runs[2], cancel);
+  // Without replanning the swarm stays behind the wall; with it, it goes around and forms.
+  EXPECT_FALSE(plain.success);
+  EXPECT_TRUE(again.success);
+  EXPECT_FALSE(fallback.success);  // the scenario's own replan.enabled (false)
+  // A value that is not a boolean is a one-line error naming the line.
+  writeFile(dir / "bad.yaml", "seeds: [1]\nplanners:\n  a: {type: grid_astar, replan: maybe}\nscenarios: [wall.yaml]\n");
+  try {
+    loadBenchConfig((dir / "bad.yaml").string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml:3: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("replan is not a boolean"), std::string::npos) << msg;
+  }
+  fs::remove_all(dir);
+}
+
 // ---- CSV -----------------------------------------------------------------------------------------
 
 TEST(BenchCsv, RoundTripIsByteIdentical) {
