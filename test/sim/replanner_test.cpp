@@ -128,6 +128,10 @@ TEST(Replanner, ADoorThatClosesTriggersAtItsTimeAndPredictionSeesItEarlier) {
     ASSERT_EQ(rig.replanner->plans().size(), 2u);
     EXPECT_EQ(rig.replanner->plans()[1].trigger, "blocked");
     EXPECT_FALSE(rig.replanner->plans()[1].adopted);
+    // Still blocked past min_interval_s (1 s): a window that stays blocked does not fire again
+    // (the stall trigger needs 4 s of samples, which it does not have yet).
+    EXPECT_FALSE(rig.at(3.1, {4, 10}, {5, 10}, 3.0, path).has_value());
+    EXPECT_EQ(rig.replanner->plans().size(), 2u);
   }
   {
     ReplanSpec spec = on();
@@ -160,6 +164,12 @@ TEST(Replanner, StallAndPeriodTriggers) {
   EXPECT_DOUBLE_EQ(fired, 2.5);
   EXPECT_EQ(rig.replanner->plans()[1].trigger, "stall");
   EXPECT_TRUE(got.has_value());
+  // A swarm that does not move but keeps up with the reference (lag 1 m < stall_lag_m = 3 m) has
+  // not stalled: it is where the reference is (at the goal, say).
+  Rig r3({}, spec);
+  const PathReference p3(r3.replanner->planInitial().result.path);
+  for (double t = 0.5; t <= 6.0 + 1e-9; t += 0.5) r3.at(t, {12, 10}, {12, 10}, 11.0, p3);
+  EXPECT_EQ(r3.replanner->plans().size(), 1u);
   // Moving on, no stall: a period of 1.5 s fires 1.5 s after the last adopted plan.
   ReplanSpec per = on();
   per.stall_s = 0;
@@ -193,6 +203,25 @@ TEST(Replanner, AStartInsideTheClearanceMovesOutAndKeepsTheSwarmsPoint) {
   EXPECT_NEAR(moved / 0.25, std::round(moved / 0.25), 1e-9);
   EXPECT_TRUE(rig.map.discFree((*next)[1], 1.0));
   EXPECT_TRUE(rig.map.segmentFree({8.5, 8}, (*next)[1], 0.2));
+}
+
+TEST(ReplanRun, SwitchingPathsRestartsTheReferenceOnTheNewPath) {
+  const auto dir = test::tempDir("replan_switch");
+  const Scenario s = loadScenarioFromString(test::minimalScenario(dir), "mini.yaml", dir.string(), {});
+  collision::ObstacleWorld world;
+  for (const Obstacle& o : s.obstacles) world.add(o);
+  Simulation sim(s, world, {{8, 8}, {20, 20}});
+  for (int k = 0; k < 50; ++k) sim.advance();  // t = 0.5 s
+  const std::vector<Vec2> next{{10, 8}, {20, 8}};
+  sim.switchPath(next);
+  // The reference starts at the new path's first point at the time of the switch ...
+  EXPECT_DOUBLE_EQ(sim.referenceArc(), 0.0);
+  EXPECT_EQ(sim.referencePosition(), (Vec2{10, 8}));
+  // ... and moves along it at reference.speed (v_max = 5 m/s by default): 0.05 m after one 0.01 s step.
+  sim.advance();
+  EXPECT_NEAR(sim.referenceArc(), s.reference.speed * 0.01, 1e-12);
+  EXPECT_NEAR(sim.referencePosition().x, 10.0 + s.reference.speed * 0.01, 1e-12);
+  EXPECT_EQ(sim.path().points(), next);
 }
 
 // The minimal fixture scenario with a wall across the first path. `extra` is appended.
