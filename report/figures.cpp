@@ -54,6 +54,15 @@ Bounds effectiveBounds(const FigureData& d) {
   for (const auto& v : d.final_positions) grow(b, any, v);
   for (const auto& c : d.shape_cells)
     for (const auto& v : c) grow(b, any, v);
+  for (const auto& o : d.dynamic_obstacles) {
+    for (const auto& c : o.shape.circles) {
+      grow(b, any, c.center - Vec2{c.radius, c.radius});
+      grow(b, any, c.center + Vec2{c.radius, c.radius});
+    }
+    for (const auto& p : o.shape.convex_pieces)
+      for (const auto& v : p.vertices) grow(b, any, v);
+    for (const auto& v : o.track) grow(b, any, v);
+  }
   if (!any) return {0.0, 0.0, 1.0, 1.0};
   const double m = 0.05 * std::max({b.width(), b.height(), 1.0});
   return {b.min_x - m, b.min_y - m, b.max_x + m, b.max_y + m};
@@ -96,10 +105,113 @@ void drawObstacles(PlotCanvas& c, const Axes& ax, const FigureData& d, Color fil
   }
 }
 
+// A dynamic obstacle drawn like a static one: known, not moving, there at the end (a door that appeared).
+bool drawnPlain(const FigureData::DynamicObstacle& o) { return o.known && !o.moves && o.present_at_end; }
+
 bool hasObstacles(const FigureData& d) {
   for (const auto& o : d.obstacles)
     if (!o.circles.empty() || !o.convex_pieces.empty() || !o.outline.empty()) return true;
+  for (const auto& o : d.dynamic_obstacles)
+    if (drawnPlain(o)) return true;
   return false;
+}
+
+// The edge of an obstacle as closed rings: its outline rings when it has them, else its convex pieces,
+// and its circles as 48-gons (a point obstacle as a square of side `point`).
+std::vector<std::vector<Vec2>> edgeRings(const collision::Obstacle& o, double point) {
+  std::vector<std::vector<Vec2>> rings = o.outline;
+  if (rings.empty())
+    for (const auto& p : o.convex_pieces) rings.push_back(p.vertices);
+  for (const auto& c : o.circles) {
+    std::vector<Vec2> ring;
+    if (c.radius <= 0.0) {
+      const double h = point / 2.0;
+      ring = {{c.center.x - h, c.center.y - h}, {c.center.x + h, c.center.y - h}, {c.center.x + h, c.center.y + h},
+              {c.center.x - h, c.center.y + h}};
+    } else {
+      for (int k = 0; k < 48; ++k) {
+        const double a = 2.0 * M_PI * k / 48.0;
+        ring.push_back(c.center + Vec2{c.radius * std::cos(a), c.radius * std::sin(a)});
+      }
+    }
+    rings.push_back(ring);
+  }
+  for (auto& r : rings)
+    if (!r.empty()) r.push_back(r.front());
+  return rings;
+}
+
+// The colours of a map figure's obstacles.
+struct ObstacleColors {
+  Color fill, edge;
+  Color moving_fill, track;
+};
+const ObstacleColors kPathFigureObstacles{Color{0.08, 0.08, 0.08, 1.0}, colors::kBlack, Color{0.93, 0.55, 0.10, 1.0},
+                                          Color{0.60, 0.33, 0.02, 0.9}};
+const ObstacleColors kTrajectoryFigureObstacles{Color{0.85, 0.12, 0.10, 1.0}, Color{0.5, 0.0, 0.0, 1.0},
+                                                Color{0.55, 0.25, 0.70, 1.0}, Color{0.35, 0.12, 0.45, 0.9}};
+const Color kUnknownFill{0.55, 0.55, 0.55, 0.30};
+const Color kDiscoveryColor{0.80, 0.05, 0.70, 1.0};
+
+// The dynamic obstacles (FigureData::dynamic_obstacles): each moving one's track (a thin line) and the
+// obstacle at its final pose; one gone at the end as a dashed outline at its last pose; an unknown one
+// lightly filled with a dashed outline, and a diamond where the agent that discovered it was. With
+// `legend`, appends the entries for what was drawn (nothing for a static run).
+void drawDynamicObstacles(PlotCanvas& c, const Axes& ax, const FigureData& d, const ObstacleColors& col,
+                          std::vector<LegendEntry>* legend) {
+  if (d.dynamic_obstacles.empty()) return;
+  const double point = pointSize(d, effectiveBounds(d));
+  bool tracks = false, moving = false, gone = false, unknown = false;
+  for (const auto& o : d.dynamic_obstacles) {
+    if (o.moves && o.track.size() >= 2) {
+      c.drawPolyline(ax, o.track, LineStyle{col.track, 1.0, false});
+      tracks = true;
+    }
+  }
+  for (const auto& o : d.dynamic_obstacles) {
+    const std::vector<std::vector<Vec2>> rings = edgeRings(o.shape, point);
+    if (!o.present_at_end) {
+      for (const auto& r : rings) c.drawPolyline(ax, r, LineStyle{col.edge, 1.4, true});
+      gone = true;
+      continue;
+    }
+    if (!o.known) {
+      for (const auto& r : rings) c.fillPolygon(ax, r, kUnknownFill);
+      for (const auto& r : rings) c.drawPolyline(ax, r, LineStyle{col.edge, 1.6, true});
+      unknown = true;
+      continue;
+    }
+    if (o.moves) {
+      for (const auto& r : rings) c.fillPolygon(ax, r, col.moving_fill, col.edge, 1.0);
+      moving = true;
+      continue;
+    }
+    FigureData one;
+    one.bounds = d.bounds;
+    one.point_obstacle_size = point;
+    one.obstacles = {o.shape};
+    drawObstacles(c, ax, one, col.fill, col.edge);
+  }
+  for (const auto& o : d.dynamic_obstacles)
+    if (o.discovered_s) c.drawMarker(ax, o.discovered_at, Marker::kDiamond, 13.0, kDiscoveryColor, colors::kBlack, 1.0);
+  if (!legend) return;
+  if (moving)
+    legend->push_back({.label = "moving obstacle (at the end)", .color = col.moving_fill, .has_fill = true,
+                       .fill = col.moving_fill});
+  if (tracks) legend->push_back({.label = "moving obstacle's track", .color = col.track, .line_width_px = 1.0});
+  if (gone)
+    legend->push_back({.label = "gone at the end (last pose)", .color = col.edge, .line_width_px = 1.4, .dashed = true});
+  if (unknown)
+    legend->push_back({.label = "unknown obstacle", .color = col.edge, .line_width_px = 1.6, .dashed = true,
+                       .has_fill = true, .fill = kUnknownFill});
+  for (const auto& o : d.dynamic_obstacles) {
+    if (!o.discovered_s) continue;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s discovered at %.2f s", o.shape.name.empty() ? "obstacle" : o.shape.name.c_str(),
+                  *o.discovered_s);
+    legend->push_back({.label = buf, .color = kDiscoveryColor, .has_marker = true, .marker = Marker::kDiamond,
+                       .marker_px = 11.0});
+  }
 }
 
 double pathLength(const std::vector<Vec2>& p) {
@@ -143,6 +255,7 @@ std::vector<Vec2> decimate(const std::vector<Vec2>& t, std::size_t k) {
 }
 
 const LineStyle kPathStyle{colors::kBlue, 2.8, false};
+const LineStyle kEarlierPathStyle{Color{0.45, 0.62, 1.0, 0.55}, 1.4, false};
 
 // Metrics figure, top panel: time range from the samples, rates on [-0.03, 1.05] so 0 and 1 stay
 // clear of the frame.
@@ -186,10 +299,17 @@ void drawPathFigure(const FigureData& d, const std::string& png_path) {
   std::vector<LegendEntry> legend;
   if (hasObstacles(d))
     legend.push_back({.label = "obstacles", .color = obstacle_fill, .has_fill = true, .fill = obstacle_fill});
+  drawDynamicObstacles(c, ax, d, kPathFigureObstacles, &legend);
+  for (const auto& p : d.earlier_paths) c.drawPolyline(ax, p, kEarlierPathStyle);
+  if (!d.earlier_paths.empty())
+    legend.push_back({.label = fmt("earlier plans (%.0f)", double(d.earlier_paths.size())),
+                      .color = kEarlierPathStyle.color,
+                      .line_width_px = kEarlierPathStyle.width_px});
   if (d.path.size() >= 2) {
     c.drawPolyline(ax, d.path, kPathStyle);
     for (const Vec2& v : d.path) c.drawMarker(ax, v, Marker::kCircle, 6.0, colors::kBlue, colors::kWhite, 0.8);
-    legend.push_back({.label = fmt("planned path (%.1f m)", pathLength(d.path)),
+    legend.push_back({.label = (d.path_label.empty() ? std::string("planned path") : d.path_label) +
+                                   fmt(" (%.1f m)", pathLength(d.path)),
                       .color = colors::kBlue,
                       .line_width_px = kPathStyle.width_px});
   } else {
@@ -231,7 +351,10 @@ void drawTrajectoriesFigure(const FigureData& d, const std::string& png_path) {
   for (const auto& q : d.shape_cells) cells.push_back({q[0], q[1], q[2], q[3]});
   c.fillPolygons(ax, cells, cell_fill);
   drawObstacles(c, ax, d, obstacle_fill, Color{0.5, 0.0, 0.0, 1.0});
+  std::vector<LegendEntry> dynamic_legend;
+  drawDynamicObstacles(c, ax, d, kTrajectoryFigureObstacles, &dynamic_legend);
   const LineStyle path_style{path_color, 1.8, true};
+  const LineStyle earlier_style{Color{path_color.r, path_color.g, path_color.b, 0.35}, 1.0, true};
 
   const std::size_t n_traj = d.trajectories.size();
   const std::vector<std::size_t> drawn = spread(n_traj, kMaxDrawnTrajectories);
@@ -256,6 +379,7 @@ void drawTrajectoriesFigure(const FigureData& d, const std::string& png_path) {
     }
   };
   // The path on top of the trajectories, so one can judge how closely the swarm followed it.
+  for (const auto& p : d.earlier_paths) c.drawPolyline(ax, p, earlier_style);
   if (d.path.size() >= 2) c.drawPolyline(ax, d.path, path_style);
   drawFinal(ax);
   if (d.has_start) c.drawMarker(ax, d.start, Marker::kCircle, 12.0, colors::kGreen, colors::kBlack, 1.0);
@@ -264,8 +388,17 @@ void drawTrajectoriesFigure(const FigureData& d, const std::string& png_path) {
   std::vector<LegendEntry> legend;
   if (hasObstacles(d))
     legend.push_back({.label = "obstacles", .color = obstacle_fill, .has_fill = true, .fill = obstacle_fill});
+  legend.insert(legend.end(), dynamic_legend.begin(), dynamic_legend.end());
+  if (!d.earlier_paths.empty())
+    legend.push_back({.label = fmt("earlier plans (%.0f)", double(d.earlier_paths.size())),
+                      .color = earlier_style.color,
+                      .line_width_px = earlier_style.width_px,
+                      .dashed = true});
   if (d.path.size() >= 2)
-    legend.push_back({.label = "planned path", .color = path_color, .line_width_px = 1.6, .dashed = true});
+    legend.push_back({.label = d.path_label.empty() ? std::string("planned path") : d.path_label,
+                      .color = path_color,
+                      .line_width_px = 1.6,
+                      .dashed = true});
   if (!cells.empty())
     legend.push_back({.label = "target shape cells", .color = cell_fill, .has_fill = true, .fill = cell_fill});
   if (n_traj > 0) {
@@ -309,6 +442,7 @@ void drawTrajectoriesFigure(const FigureData& d, const std::string& png_path) {
       c.drawAxes(inset, io);
       c.fillPolygons(inset, cells, cell_fill);
       drawObstacles(c, inset, d, obstacle_fill, Color{0.5, 0.0, 0.0, 1.0});
+      drawDynamicObstacles(c, inset, d, kTrajectoryFigureObstacles, nullptr);
       drawFinal(inset);
       // Mark the zoomed region on the map.
       c.drawPolyline(ax,

@@ -40,6 +40,22 @@ struct FigureData {
   // times; otherwise the first recorded sample >= 0.95 of `series`.
   std::array<std::optional<double>, sim::kStepMetricCount> crossing95{};
   bool crossings_given = false;
+  // Dynamic runs only (docs/dynamic.md, "What the figures and the replay show"); all empty for a
+  // static run, which draws as it always has. The adopted plans before `path` (then the last adopted
+  // one), oldest first, drawn lighter and thinner; `path_label` names `path` in the legend then.
+  std::vector<std::vector<core::Vec2>> earlier_paths;
+  std::string path_label;  // e.g. "plan at 2.51 s, blocked"
+  // The obstacles that move, appear, disappear or are unknown (`obstacles` then holds the others).
+  struct DynamicObstacle {
+    collision::Obstacle shape;      // at its pose at the end, or at its last present pose
+    std::vector<core::Vec2> track;  // a moving one: its anchor at the recorded times it was present
+    bool moves = false;             // drawn in the moving obstacles' colour, with its track
+    bool present_at_end = true;     // false (it disappeared): an outline, dashed, at its last pose
+    bool known = true;              // false: a light fill with a dashed outline
+    std::optional<double> discovered_s;  // unknown ones an agent sensed: when, and where that agent was
+    core::Vec2 discovered_at;
+  };
+  std::vector<DynamicObstacle> dynamic_obstacles;
   std::string title;     // e.g. "paper: snowflake, 30 agents"
   std::string subtitle;  // e.g. "seed 1 | planner astar8 | controller discrete_layers"
 };

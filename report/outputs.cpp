@@ -11,6 +11,7 @@
 
 #include "core/csv.h"
 #include "formation/shape_layers.h"
+#include "report/dynamic_obstacles.h"
 #include "report/figures.h"
 #include "report/replay.h"
 #include "sim/metric_table.h"
@@ -48,6 +49,45 @@ nlohmann::json summaryValue(const sim::RunFigureInfo& info, double v) {
       break;
   }
   return v;
+}
+
+// A dynamic run's figures (docs/dynamic.md): every adopted plan (the last one as `path`), and the
+// obstacles that move, appear or are unknown where they were at the end of the recording.
+void addDynamicFigureData(const Scenario& s, const RunResult& r, FigureData& fig) {
+  const std::vector<const sim::PlanRecord*> adopted = adoptedPlans(r);
+  if (!adopted.empty()) {
+    fig.path = adopted.back()->result.path;
+    for (std::size_t k = 0; k + 1 < adopted.size(); ++k) fig.earlier_paths.push_back(adopted[k]->result.path);
+    if (adopted.size() >= 2) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "plan at %.2f s, %s", adopted.back()->t_s, adopted.back()->trigger.c_str());
+      fig.path_label = buf;
+    }
+  }
+  const std::vector<ObstacleTimeline> timelines = obstacleTimelines(s, r, r.record_t);
+  if (timelines.empty()) return;
+  std::vector<std::uint8_t> special(s.obstacles.size(), 0);
+  for (const ObstacleTimeline& tl : timelines) special[tl.obstacle] = 1;
+  fig.obstacles.clear();
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    if (!special[i]) fig.obstacles.push_back(s.obstacles[i]);
+  for (const ObstacleTimeline& tl : timelines) {
+    const std::optional<std::size_t> last = lastPresent(tl.poses);
+    if (!last) continue;  // never there while the run was recorded
+    FigureData::DynamicObstacle o;
+    o.shape = posedObstacle(s.obstacles[tl.obstacle], tl.anchor, tl.poses[*last]);
+    o.moves = tl.moves;
+    o.present_at_end = *last + 1 == tl.poses.size();
+    o.known = tl.known;
+    if (tl.moves)
+      for (const collision::Pose& p : tl.poses)
+        if (p.present) o.track.push_back(posedAnchor(tl.anchor, p));
+    if (tl.discovered_s) {
+      o.discovered_s = tl.discovered_s;
+      o.discovered_at = agentPositionAt(r, tl.discovered_by, *tl.discovered_s);
+    }
+    fig.dynamic_obstacles.push_back(std::move(o));
+  }
 }
 
 }  // namespace
@@ -118,6 +158,7 @@ FigureData runFigureData(const Scenario& s, const RunResult& r) {
   fig.crossing95[sim::kStepCoverage] = r.summary.t_cover95_s;
   fig.subtitle = "seed " + std::to_string(r.seed) + " | planner " + r.planner_id + " | controller " + r.controller +
                  " | plan " + std::string(planners::toString(r.plan.status));
+  if (r.dynamic) addDynamicFigureData(s, r, fig);
   return fig;
 }
 

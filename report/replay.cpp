@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "formation/shape_layers.h"
+#include "report/dynamic_obstacles.h"
 #include "sim/metric_table.h"
 
 namespace swarmform::report {
@@ -36,6 +37,66 @@ void putInt16(std::vector<std::uint8_t>& out, std::int16_t v) {
   const auto u = static_cast<std::uint16_t>(v);
   out.push_back(static_cast<std::uint8_t>(u & 0xffu));
   out.push_back(static_cast<std::uint8_t>(u >> 8));
+}
+
+void appendGeometry(const collision::Obstacle& o, json& circles, json& polys) {
+  for (const auto& c : o.circles) circles.push_back(json::array({r4(c.center.x), r4(c.center.y), r4(c.radius)}));
+  for (const auto& piece : o.convex_pieces) {
+    json poly = json::array();
+    for (Vec2 p : piece.vertices) poly.push_back(point(p));
+    polys.push_back(poly);
+  }
+}
+
+std::string bitsBase64(const std::vector<bool>& flags) {
+  std::vector<std::uint8_t> bits((flags.size() + 7) / 8, 0);
+  for (std::size_t k = 0; k < flags.size(); ++k)
+    if (flags[k]) bits[k / 8] |= static_cast<std::uint8_t>(1u << (k % 8));
+  return base64(bits.data(), bits.size());
+}
+
+// Only for dynamic runs (docs/replay.md), so a static run's page keeps its bytes: "plans", the adopted
+// plans with their times and triggers, and "obstacles", each moving, timed or unknown obstacle with
+// its geometry as written, its anchor, per kept frame its pose (moving ones: the anchor quantised like
+// the agents, theta on int16 steps of "theta_step") and whether it is there (timed ones), and the time
+// an unknown one was discovered.
+void addDynamicReplayData(const sim::Scenario& s, const sim::RunResult& r, const std::vector<ObstacleTimeline>& timelines,
+                          const ReplayQuant& quant, json& j) {
+  json plans = json::array();
+  for (const sim::PlanRecord* p : adoptedPlans(r)) {
+    json path = json::array();
+    for (Vec2 v : p->result.path) path.push_back(point(v));
+    plans.push_back({{"t", r4(p->t_s)}, {"trigger", p->trigger}, {"path", path}});
+  }
+  j["plans"] = plans;
+  json obstacles = json::array();
+  for (const ObstacleTimeline& tl : timelines) {
+    const collision::Obstacle& o = s.obstacles[tl.obstacle];
+    json circles = json::array(), polys = json::array();
+    appendGeometry(o, circles, polys);
+    json e = {{"name", o.name}, {"circles", circles}, {"polygons", polys}, {"anchor", point(tl.anchor)},
+              {"known", tl.known}};
+    if (tl.moves) {
+      std::vector<std::uint8_t> pose;
+      pose.reserve(tl.poses.size() * 6);
+      for (const collision::Pose& p : tl.poses) {
+        const Vec2 a = posedAnchor(tl.anchor, p);
+        putInt16(pose, quantise(a.x, quant.cx, quant.step));
+        putInt16(pose, quantise(a.y, quant.cy, quant.step));
+        putInt16(pose, quantise(std::remainder(p.theta, 2.0 * M_PI), 0.0, kReplayThetaStep));
+      }
+      e["pose"] = base64(pose.data(), pose.size());
+    }
+    if (tl.timed) {
+      std::vector<bool> present;
+      for (const collision::Pose& p : tl.poses) present.push_back(p.present);
+      e["present"] = bitsBase64(present);
+    }
+    if (tl.discovered_s) e["discovered"] = r4(*tl.discovered_s);
+    obstacles.push_back(e);
+  }
+  j["obstacles"] = obstacles;
+  j["theta_step"] = kReplayThetaStep;
 }
 
 std::string replace(std::string text, const std::string& marker, const std::string& with) {
@@ -110,14 +171,19 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
   for (Vec2 p : r.plan.path) path.push_back(point(p));
   j["path"] = path;
 
+  // A dynamic run's moving, timed and unknown obstacles go into "obstacles" (below), the others here.
+  const std::size_t n = r.n;
+  const std::size_t recorded = n == 0 ? 0 : std::min(r.record_t.size(), r.record_pos.size() / n);
+  const std::vector<std::size_t> kept = replayFrames(recorded, n, options.max_samples);
+  std::vector<double> kept_t;
+  for (std::size_t k : kept) kept_t.push_back(r.record_t[k]);
+  const std::vector<ObstacleTimeline> timelines = obstacleTimelines(s, r, kept_t);
+  std::vector<std::uint8_t> special(s.obstacles.size(), 0);
+  for (const ObstacleTimeline& tl : timelines) special[tl.obstacle] = 1;
   json circles = json::array(), polys = json::array();
-  for (const collision::Obstacle& o : s.obstacles) {
-    for (const auto& c : o.circles) circles.push_back(json::array({r4(c.center.x), r4(c.center.y), r4(c.radius)}));
-    for (const auto& piece : o.convex_pieces) {
-      json poly = json::array();
-      for (Vec2 p : piece.vertices) poly.push_back(point(p));
-      polys.push_back(poly);
-    }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (special[i]) continue;
+    appendGeometry(s.obstacles[i], circles, polys);
   }
   j["circles"] = circles;
   j["polygons"] = polys;
@@ -146,9 +212,6 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
   j["pose"] = {r4(r.final_pose.center.x), r4(r.final_pose.center.y), r4(r.final_pose.heading)};
   const double enter_limit = 1.0 / layers.levels() + 1e-6;
 
-  const std::size_t n = r.n;
-  const std::size_t recorded = n == 0 ? 0 : std::min(r.record_t.size(), r.record_pos.size() / n);
-  const std::vector<std::size_t> kept = replayFrames(recorded, n, options.max_samples);
   const ReplayQuant quant = replayQuant(s.bounds);
   j["quant"] = {{"cx", quant.cx}, {"cy", quant.cy}, {"step", quant.step}};
   j["recorded_frames"] = recorded;
@@ -187,6 +250,8 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
       failed.push_back({{"agent", f.agent}, {"t", r4(f.at_s)}, {"kind", sim::toString(f.kind)}});
     j["failed"] = failed;
   }
+
+  if (r.dynamic) addDynamicReplayData(s, r, timelines, quant, j);
 
   // The step metrics of the metrics figure, per recorded row (kept rows only when decimated).
   json mt = json::array(), series = json::array();

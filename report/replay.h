@@ -9,6 +9,8 @@
 // quantised to int16 on a grid of the map's extent / 65,000 (under 1 mm for a 50 m map), packed
 // little-endian and base64-encoded, frame by frame. Runs with more than max_samples agent-frames are
 // decimated in time (every d-th recorded frame, always keeping the last one); the page says so.
+// Dynamic runs (moving, timed or unknown obstacles, or replanning; docs/replay.md) add the adopted plans
+// and, per moving obstacle, its pose at each kept frame; a static run's page has neither.
 // Same run, same bytes.
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +31,8 @@ struct ReplayQuant {
   double cx = 0.0, cy = 0.0, step = 1.0;
 };
 ReplayQuant replayQuant(const core::Bounds& bounds);
+// A moving obstacle's rotation in the page (dynamic runs): int16 steps of pi / 32767 rad.
+inline constexpr double kReplayThetaStep = 3.14159265358979323846 / 32767.0;
 std::int16_t quantise(double v, double centre, double step);
 
 // The recorded frames kept for a run with `frames` recorded states of `n` agents: every d-th, with

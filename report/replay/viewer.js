@@ -6,7 +6,7 @@
   window.addEventListener('error', function (e) { errors.push(String(e.message)); });
 
   var COLORS = { agent: '#1f5fbf', entered: '#2a9d3a', informed: '#e07b00', failed: '#8c2d8c', cell: '#d8d8d8',
-    obstacle: '#000000', path: '#3070ff', start: '#1a9e1a', goal: '#d02020', trail: '31,95,191' };
+    obstacle: '#000000', moving: '#e8830f', unknown: 'rgba(120,120,120,0.3)', path: '#3070ff', oldPath: 'rgba(48,112,255,0.3)', start: '#1a9e1a', goal: '#d02020', trail: '31,95,191' };
   var TRAIL_S = 2.0;          // trail length, seconds
   var TRAIL_BUCKETS = 6;      // alpha steps of a trail
   var MAX_TRAILS = 400;       // agents with a trail (evenly chosen) above this many
@@ -41,6 +41,21 @@
     (d.failed || []).forEach(function (f) {
       if (f.agent < d.n && f.t < d.failedAt[f.agent]) { d.failedAt[f.agent] = f.t; d.vanishes[f.agent] = f.kind === 'vanish' ? 1 : 0; }
     });
+    // Dynamic runs: each moving obstacle's pose per frame (anchor x, y and theta, int16), each timed one's
+    // presence per frame (bits), and the adopted plans with their times.
+    d.dynObstacles = (d.obstacles || []).map(function (o) {
+      if (o.pose) {
+        var rawPose = bytes(o.pose), dv = new DataView(rawPose.buffer);
+        o.xyt = new Float32Array(rawPose.length / 2);
+        for (var j = 0; j < o.xyt.length; j += 3) {
+          o.xyt[j] = q.cx + dv.getInt16(2 * j, true) * q.step;
+          o.xyt[j + 1] = q.cy + dv.getInt16(2 * j + 2, true) * q.step;
+          o.xyt[j + 2] = dv.getInt16(2 * j + 4, true) * d.theta_step;
+        }
+      }
+      if (o.present) o.presentBits = bytes(o.present);
+      return o;
+    });
     d.stride = Math.ceil(d.n / 8);
     d.trailAgents = [];
     var every = Math.max(1, Math.ceil(d.n / MAX_TRAILS));
@@ -71,6 +86,25 @@
     return [x, y];
   }
   function bit(bits, offset, i) { return (bits[offset + (i >> 3)] >> (i & 7)) & 1; }
+  // A dynamic obstacle at a frame: [anchor x, anchor y, theta] (between frames: interpolated) and
+  // whether it is there.
+  function obstaclePose(o, loc) {
+    if (!o.xyt) return [o.anchor[0], o.anchor[1], 0];
+    var a = 3 * loc.k, x = o.xyt[a], y = o.xyt[a + 1], th = o.xyt[a + 2];
+    if (loc.f > 0 && a + 5 < o.xyt.length) {
+      var dth = o.xyt[a + 5] - th;
+      dth -= 2 * Math.PI * Math.round(dth / (2 * Math.PI));
+      x += (o.xyt[a + 3] - x) * loc.f; y += (o.xyt[a + 4] - y) * loc.f; th += dth * loc.f;
+    }
+    return [x, y, th];
+  }
+  function obstaclePresent(o, loc) { return o.presentBits ? bit(o.presentBits, 0, loc.k) === 1 : true; }
+  // The adopted plan the swarm follows at time t: the last one started by then (-1: none).
+  function planAt(r, t) {
+    var k = -1;
+    (r.plans || []).forEach(function (p, i) { if (p.t <= t) k = i; });
+    return k;
+  }
 
   // ---- layout ----
   var views = document.getElementById('views');
@@ -141,12 +175,48 @@
       if (o[2] > 0) { g.beginPath(); g.arc(px(T, o[0]), py(T, o[1]), o[2] * T.s, 0, 2 * Math.PI); g.fill(); }
       else { var h = Math.max(2, r.point_size * T.s) / 2; g.fillRect(px(T, o[0]) - h, py(T, o[1]) - h, 2 * h, 2 * h); }
     });
-    // planned path, start, goal
-    if (r.path.length) {
+    // planned path (dynamic runs: the plan followed now bold, earlier ones faded), start, goal
+    if (r.plans) {
+      var cur = planAt(r, state.t);
+      r.planShown = cur;
+      for (var pi = 0; pi <= cur; pi++) {
+        g.strokeStyle = pi === cur ? COLORS.path : COLORS.oldPath; g.lineWidth = pi === cur ? 2.5 : 1.2;
+        g.beginPath();
+        r.plans[pi].path.forEach(function (v, j) { if (j) g.lineTo(px(T, v[0]), py(T, v[1])); else g.moveTo(px(T, v[0]), py(T, v[1])); });
+        g.stroke();
+      }
+    } else if (r.path.length) {
       g.strokeStyle = COLORS.path; g.lineWidth = 2; g.beginPath();
       r.path.forEach(function (v, j) { if (j) g.lineTo(px(T, v[0]), py(T, v[1])); else g.moveTo(px(T, v[0]), py(T, v[1])); });
       g.stroke();
     }
+    // moving, timed and unknown obstacles at this frame's pose, over the path (dynamic runs): moving ones orange,
+    // unknown ones dashed until an agent discovers them, absent ones not drawn
+    r.obstacleDrawn = [];
+    r.dynObstacles.forEach(function (o) {
+      if (!obstaclePresent(o, loc)) { r.obstacleDrawn.push(null); return; }
+      var P = obstaclePose(o, loc), cs = Math.cos(P[2]), sn = Math.sin(P[2]);
+      var X = function (v) { return px(T, P[0] + cs * (v[0] - o.anchor[0]) - sn * (v[1] - o.anchor[1])); };
+      var Y = function (v) { return py(T, P[1] + sn * (v[0] - o.anchor[0]) + cs * (v[1] - o.anchor[1])); };
+      g.beginPath();
+      o.polygons.forEach(function (poly) {
+        poly.forEach(function (v, j) { if (j) g.lineTo(X(v), Y(v)); else g.moveTo(X(v), Y(v)); });
+        g.closePath();
+      });
+      o.circles.forEach(function (ci) {
+        var cx = X(ci), cy = Y(ci);
+        if (ci[2] > 0) { g.moveTo(cx + ci[2] * T.s, cy); g.arc(cx, cy, ci[2] * T.s, 0, 2 * Math.PI); }
+        else { var h = Math.max(2, r.point_size * T.s) / 2; g.rect(cx - h, cy - h, 2 * h, 2 * h); }
+      });
+      var hidden = !o.known && !(o.discovered !== undefined && state.t >= o.discovered);
+      if (hidden) {
+        g.fillStyle = COLORS.unknown; g.fill();
+        g.strokeStyle = COLORS.obstacle; g.lineWidth = 1.5; g.setLineDash([6, 4]); g.stroke(); g.setLineDash([]);
+      } else {
+        g.fillStyle = o.xyt ? COLORS.moving : COLORS.obstacle; g.fill();
+      }
+      r.obstacleDrawn.push([px(T, P[0]), py(T, P[1])]);
+    });
     [[r.start, COLORS.start], [r.goal, COLORS.goal]].forEach(function (sg) {
       g.fillStyle = sg[1]; g.beginPath(); g.arc(px(T, sg[0][0]), py(T, sg[0][1]), 5, 0, 2 * Math.PI); g.fill();
     });
@@ -333,7 +403,8 @@
   var loadMs = performance.now();
 
   // ---- self-test (#selftest): results as JSON in #selftest-result, read by the CI test ----
-  window.swarmformReplay = { runs: runs, state: state, setTime: setTime, play: play, draw: draw, locate: locate };
+  window.swarmformReplay = { runs: runs, state: state, setTime: setTime, play: play, draw: draw, locate: locate,
+    planAt: planAt, obstaclePose: obstaclePose };
   function pixelsOf(r) { return r.ctx.getImageData(0, 0, r.canvas.width, r.canvas.height).data; }
   function publish(out) {
     out.errors = errors;
@@ -350,8 +421,22 @@
     }
     var r = runs[0], at = "at" in start ? parseFloat(start.at) : Math.min(20, t1), out = { load_ms: loadMs, n: r.n, runs: runs.length,
       frames: r.frames, decimation: r.decimation, t_range: [t0, t1] };
-    setTime(t0); var a = pixelsOf(r);
-    setTime(at); var c = pixelsOf(r);
+    setTime(t0); var a = pixelsOf(r), drawn0 = r.obstacleDrawn.slice(), plan0 = r.planShown;
+    setTime(at); var c = pixelsOf(r), drawn1 = r.obstacleDrawn.slice(), plan1 = r.planShown;
+    // dynamic runs: where each moving / timed / unknown obstacle's anchor is drawn at t0 and at `at`,
+    // the colour there, and the plan shown at both times
+    if (r.plans) out.plan_shown = [plan0, plan1];
+    if (r.dynObstacles.length) {
+      var rgbAt = function (img, p) {
+        if (!p) return null;
+        var o = 4 * (Math.round(p[1]) * r.canvas.width + Math.round(p[0]));
+        return [img[o], img[o + 1], img[o + 2]];
+      };
+      out.obstacles = r.dynObstacles.map(function (o, oi) {
+        return { name: o.name, moves: !!o.xyt, at0: drawn0[oi], at1: drawn1[oi], rgb0: rgbAt(a, drawn0[oi]),
+                 rgb1: rgbAt(c, drawn1[oi]), rgb1_at0: rgbAt(c, drawn0[oi]) };
+      });
+    }
     // pixels that differ inside the box around the agents' drawn positions at both times
     var minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
     [t0, at].forEach(function (t) {

@@ -10,7 +10,10 @@ and writes the results as JSON into #selftest-result), dumps the DOM and checks:
     (within one pixel plus the int16 quantisation step), and the pixel there has the agent colour;
   - play advances time;
   - the page is self-contained (no http(s) reference, no external script) and under 1 MB.
-Also a two-run page (`swarmform replay DIR1 DIR2`) loads without errors, and, when --big-page is
+Also a two-run page (`swarmform replay DIR1 DIR2`) loads without errors; on traffic.yaml (10 s) each
+moving disc is drawn at different places at t = 0 and t = 10 (cart_a where its loop puts it), and on
+door.yaml (6 s) the door is absent at t = 0 and there at t = 5 and the replan is the plan shown; and,
+when --big-page is
 given, the load time of a 10,000-agent page is logged (not asserted).
 Exit 77 (CTest: skipped) when Chromium is not installed.
 """
@@ -18,6 +21,7 @@ import argparse
 import csv
 import html
 import json
+import math
 import os
 import re
 import shutil
@@ -65,6 +69,65 @@ def check(cond, what):
     if not cond:
         sys.exit("FAIL: " + what)
     print("ok:", what)
+
+
+def cart_a_anchor(t):
+    """traffic.yaml's cart_a: the loop (12, 22) -> (22, 12) -> back at 1.5 m/s (leg 10 sqrt 2 m)."""
+    leg = 10.0 * math.sqrt(2.0)
+    s = (1.5 * t) % (2.0 * leg)
+    if s > leg:
+        s = 2.0 * leg - s
+    return 12.0 + s / math.sqrt(2.0), 22.0 - s / math.sqrt(2.0)
+
+
+def check_dynamic(args, browser, work):
+    """A dynamic run's page: traffic.yaml's moving discs move, door.yaml shows its plans in turn."""
+    traffic = os.path.join(work, "traffic")
+    subprocess.run([args.swarmform, "run", os.path.join(args.source, "data", "scenarios", "traffic.yaml"),
+                    "--out", traffic, "--no-figures", "--quiet", "--set", "duration=10"],
+                   check=False)  # exit 1: the shape is not formed yet at 10 s
+    check(os.path.exists(os.path.join(traffic, "replay.html")), "the 10 s traffic run wrote replay.html")
+    result, stderr, _ = open_page(browser, os.path.join(traffic, "replay.html"), "t=0&selftest&at=10")
+    check(result["errors"] == [] and console_errors(stderr) == [], "the traffic page loads without errors")
+    obstacles = result.get("obstacles") or []
+    check(len(obstacles) == 3 and all(o["moves"] for o in obstacles), "the traffic page has 3 moving obstacles")
+    v = result["view"]
+    moving = (232, 131, 15)  # the viewer's '#e8830f'
+    for o in obstacles:
+        (x0, y0), (x1, y1) = o["at0"], o["at1"]
+        check(math.hypot(x1 - x0, y1 - y0) > 20.0,
+              "%s is drawn at different places at t = 0 and t = 10 ((%.0f, %.0f) -> (%.0f, %.0f) px)" %
+              (o["name"], x0, y0, x1, y1))
+        for key in ("rgb0", "rgb1"):
+            check(max(abs(p - q) for p, q in zip(o[key], moving)) <= 24,
+                  "%s's pixel is the moving-obstacle orange (%s: %s)" % (o["name"], key, o[key]))
+        check(max(abs(p - q) for p, q in zip(o["rgb1_at0"], moving)) > 24,
+              "at t = 10 %s is no longer drawn where it was at t = 0 (%s)" % (o["name"], o["rgb1_at0"]))
+    # cart_a's drawn anchor at t = 10 maps back to its loop: 15 m along, 0.858 m back from (22, 12)
+    a = [o for o in obstacles if o["name"] == "cart_a"][0]
+    x = (a["at1"][0] - v["ox"]) / v["s"]
+    y = (v["oy"] - a["at1"][1]) / v["s"]
+    ex, ey = cart_a_anchor(10.0)
+    tol = 1.0 / v["s"] + 50.0 / 65000.0 + 1e-6
+    check(abs(x - ex) <= tol and abs(y - ey) <= tol,
+          "cart_a drawn at (%.3f, %.3f) at t = 10, its loop puts it at (%.3f, %.3f), tolerance %.3f m" %
+          (x, y, ex, ey, tol))
+
+    door = os.path.join(work, "door")
+    subprocess.run([args.swarmform, "run", os.path.join(args.source, "data", "scenarios", "door.yaml"),
+                    "--out", door, "--no-figures", "--quiet", "--set", "duration=6"], check=False)
+    check(os.path.exists(os.path.join(door, "replay.html")), "the 6 s door run wrote replay.html")
+    with open(os.path.join(door, "summary.json")) as f:
+        plans = [p for p in json.load(f)["dynamic"]["plans"] if p["adopted"]]
+    result, stderr, _ = open_page(browser, os.path.join(door, "replay.html"), "t=0&selftest&at=5")
+    check(result["errors"] == [] and console_errors(stderr) == [], "the door page loads without errors")
+    check(len(plans) >= 2 and plans[1]["t_s"] < 5.0, "door.yaml replans before t = 5 (%s)" %
+          [p["t_s"] for p in plans])
+    check(result.get("plan_shown") == [0, len([p for p in plans if p["t_s"] <= 5.0]) - 1],
+          "the door page shows the initial plan at t = 0 and the replan at t = 5 (%s)" % result.get("plan_shown"))
+    door_obstacle = (result.get("obstacles") or [None])[0]
+    check(door_obstacle is not None and door_obstacle["at0"] is None and door_obstacle["at1"] is not None,
+          "the door is not drawn at t = 0 and drawn at t = 5 (%s)" % door_obstacle)
 
 
 def main():
@@ -133,6 +196,8 @@ def main():
         check(result2["errors"] == [] and console_errors(stderr2) == [], "the two-run page loads without errors")
         check(result2["runs"] == 2, "the two-run page plays 2 runs")
         check(abs(result2["t_range"][1] - 20.0) < 1e-9, "its time range is the longer run's (%s)" % result2["t_range"])
+
+        check_dynamic(args, browser, work)
 
         if args.big_page:
             result3, stderr3, seconds3 = open_page(browser, args.big_page, "t=0&selftest&loadonly", budget_ms=20000)
