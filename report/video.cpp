@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "formation/shape_layers.h"
+#include "report/dynamic_obstacles.h"
 #include "report/replay.h"
 
 namespace swarmform::report {
@@ -96,6 +97,22 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
   FILE* pipe = ::popen(cmd.c_str(), "w");
   if (!pipe) throw std::runtime_error("--video '" + file + "': cannot start ffmpeg");
 
+  // Dynamic runs: the moving, timed and unknown obstacles at each kept frame, and the adopted plans.
+  std::vector<double> kept_t;
+  for (std::size_t k : kept) kept_t.push_back(r.record_t[k]);
+  const std::vector<ObstacleTimeline> timelines = obstacleTimelines(s, r, kept_t);
+  std::vector<const collision::Obstacle*> drawn_static;
+  {
+    std::vector<std::uint8_t> special(s.obstacles.size(), 0);
+    for (const ObstacleTimeline& tl : timelines) special[tl.obstacle] = 1;
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+      if (!special[i]) drawn_static.push_back(&s.obstacles[i]);
+  }
+  std::vector<const sim::PlanRecord*> plans;
+  if (r.dynamic) plans = adoptedPlans(r);
+  std::vector<double> plan_times;
+  for (const sim::PlanRecord* p : plans) plan_times.push_back(p->t_s);
+
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
   cairo_t* cr = cairo_create(surface);
   const std::size_t trail_every = std::max<std::size_t>(1, (n + kMaxTrails - 1) / kMaxTrails);
@@ -121,7 +138,22 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);  // obstacles
     const double point_half = std::max(2.0, 0.012 * std::max(bw, bh) * v.s) / 2;
-    for (const collision::Obstacle& o : s.obstacles) {
+    std::vector<collision::Obstacle> posed;  // dynamic runs: the special obstacles present at this frame
+    std::vector<int> styles;                 // 0 as the others, 1 moving (orange), 2 unknown, not yet discovered
+    for (const ObstacleTimeline& tl : timelines) {
+      if (!tl.poses[f].present) continue;
+      posed.push_back(posedObstacle(s.obstacles[tl.obstacle], tl.anchor, tl.poses[f]));
+      const bool hidden = !tl.known && !(tl.discovered_s && r.record_t[k] >= *tl.discovered_s);
+      styles.push_back(hidden ? 2 : tl.moves ? 1 : 0);
+    }
+    std::vector<const collision::Obstacle*> frame_obstacles = drawn_static;
+    for (const collision::Obstacle& o : posed) frame_obstacles.push_back(&o);
+    for (std::size_t oi = 0; oi < frame_obstacles.size(); ++oi) {
+      const collision::Obstacle& o = *frame_obstacles[oi];
+      const int style = oi < drawn_static.size() ? 0 : styles[oi - drawn_static.size()];
+      if (style == 1) cairo_set_source_rgb(cr, 0.910, 0.514, 0.059);
+      else if (style == 2) cairo_set_source_rgba(cr, 0.47, 0.47, 0.47, 0.3);
+      else cairo_set_source_rgb(cr, 0, 0, 0);
       for (const auto& piece : o.convex_pieces) {
         for (std::size_t j = 0; j < piece.vertices.size(); ++j) {
           const Vec2 p = piece.vertices[j];
@@ -141,7 +173,20 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
         cairo_fill(cr);
       }
     }
-    if (!r.plan.path.empty()) {  // planned path
+    if (!plans.empty()) {  // dynamic runs: the plan followed at this frame bold, the earlier ones faded
+      const std::optional<std::size_t> current = planAt(plan_times, r.record_t[k]);
+      for (std::size_t pi = 0; current && pi <= *current; ++pi) {
+        if (pi == *current) cairo_set_source_rgb(cr, 0.188, 0.439, 1.0);
+        else cairo_set_source_rgba(cr, 0.188, 0.439, 1.0, 0.3);
+        cairo_set_line_width(cr, pi == *current ? 2.5 : 1.2);
+        const std::vector<Vec2>& path = plans[pi]->result.path;
+        for (std::size_t j = 0; j < path.size(); ++j) {
+          if (j == 0) cairo_move_to(cr, v.x(path[j].x), v.y(path[j].y));
+          else cairo_line_to(cr, v.x(path[j].x), v.y(path[j].y));
+        }
+        cairo_stroke(cr);
+      }
+    } else if (!r.plan.path.empty()) {  // planned path
       cairo_set_source_rgb(cr, 0.188, 0.439, 1.0);
       cairo_set_line_width(cr, 2.0);
       for (std::size_t j = 0; j < r.plan.path.size(); ++j) {

@@ -122,6 +122,11 @@
                 r.frames + ' of ' + r.recorded_frames + ')');
   });
   document.getElementById('note').textContent = note.join('; ');
+  // dynamic runs: the legend's keys for moving and unknown obstacles and earlier plans, when there are any
+  function anyRun(f) { return runs.some(f); }
+  document.getElementById('legend-moving').hidden = !anyRun(function (r) { return r.dynObstacles.some(function (o) { return !!o.xyt; }); });
+  document.getElementById('legend-unknown').hidden = !anyRun(function (r) { return r.dynObstacles.some(function (o) { return !o.known; }); });
+  document.getElementById('legend-plans').hidden = !anyRun(function (r) { return r.plans && r.plans.length > 1; });
   var b = runs[0].bounds, bw = Math.max(b[2] - b[0], 1e-3), bh = Math.max(b[3] - b[1], 1e-3);
   function sizeCanvases() {
     var avail = Math.max(300, (window.innerWidth || 900) - 40);
