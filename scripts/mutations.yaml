@@ -306,6 +306,48 @@ faults:
     find: "  if (!r.faults.empty()) {"
     replace: "  if (false) {"
 
+  # ---- dynamic runs in the figures and the replay (report/dynamic_obstacles.cpp, issue 14) ----------
+  - id: dyn-anchor-unset
+    file: report/dynamic_obstacles.cpp
+    find: "tl.anchor = motion.anchor;"
+    replace: "tl.anchor = o.motion.anchor;"
+  - id: dyn-pose-at-start-time
+    file: report/dynamic_obstacles.cpp
+    find: "for (double t : times) tl.poses.push_back(collision::poseAt(motion, t));"
+    replace: "for (double t : times) tl.poses.push_back(collision::poseAt(motion, 0.0 * t));"
+  - id: dyn-plan-at-lower-bound
+    file: report/dynamic_obstacles.cpp
+    find: "const auto it = std::upper_bound(plan_times.begin(), plan_times.end(), t);"
+    replace: "const auto it = std::lower_bound(plan_times.begin(), plan_times.end(), t);"
+  - id: dyn-unadopted-plans-drawn
+    file: report/dynamic_obstacles.cpp
+    find: "if (p.adopted && p.result.path.size() >= 2) out.push_back(&p);"
+    replace: "if (p.result.path.size() >= 2) out.push_back(&p);"
+  - id: dyn-agent-position-not-interpolated
+    file: report/dynamic_obstacles.cpp
+    find: "return a + (b - a) * f;"
+    replace: "return a;"
+  - id: dyn-figure-gone-drawn-present
+    file: report/outputs.cpp
+    find: "o.present_at_end = *last + 1 == tl.poses.size();"
+    replace: "o.present_at_end = true;"
+  - id: dyn-figure-unknown-plain
+    file: report/figures.cpp
+    find: "    if (!o.known) {\n      for (const auto& r : rings) c.fillPolygon(ax, r, kUnknownFill);"
+    replace: "    if (false) {\n      for (const auto& r : rings) c.fillPolygon(ax, r, kUnknownFill);"
+  - id: dyn-replay-pose-x-from-y
+    file: report/replay.cpp
+    find: "putInt16(pose, quantise(a.x, quant.cx, quant.step));"
+    replace: "putInt16(pose, quantise(a.y, quant.cx, quant.step));"
+  - id: dyn-replay-always-present
+    file: report/replay.cpp
+    find: "for (const collision::Pose& p : tl.poses) present.push_back(p.present);"
+    replace: "for (const collision::Pose& p : tl.poses) present.push_back(p.present || true);"
+  - id: dyn-replay-special-also-static
+    file: report/replay.cpp
+    find: "    if (special[i]) continue;\n    appendGeometry(s.obstacles[i], circles, polys);"
+    replace: "    appendGeometry(s.obstacles[i], circles, polys);"
+
   # ---- apps ---------------------------------------------------------------------------------------
   - id: apps-plan-exit-code
     file: apps/cmd_plan.cpp
@@ -539,48 +581,6 @@ faults:
     file: sim/placement_file.cpp
     find: "if (pts.size() == n) {"
     replace: "if (pts.size() == n + 1000000) {"
-
-  # ---- dynamic runs in the figures and the replay (report/dynamic_obstacles.cpp, issue 14) ----------
-  - id: dyn-anchor-unset
-    file: report/dynamic_obstacles.cpp
-    find: "tl.anchor = motion.anchor;"
-    replace: "tl.anchor = o.motion.anchor;"
-  - id: dyn-pose-at-start-time
-    file: report/dynamic_obstacles.cpp
-    find: "for (double t : times) tl.poses.push_back(collision::poseAt(motion, t));"
-    replace: "for (double t : times) tl.poses.push_back(collision::poseAt(motion, 0.0 * t));"
-  - id: dyn-plan-at-lower-bound
-    file: report/dynamic_obstacles.cpp
-    find: "const auto it = std::upper_bound(plan_times.begin(), plan_times.end(), t);"
-    replace: "const auto it = std::lower_bound(plan_times.begin(), plan_times.end(), t);"
-  - id: dyn-unadopted-plans-drawn
-    file: report/dynamic_obstacles.cpp
-    find: "if (p.adopted && p.result.path.size() >= 2) out.push_back(&p);"
-    replace: "if (p.result.path.size() >= 2) out.push_back(&p);"
-  - id: dyn-agent-position-not-interpolated
-    file: report/dynamic_obstacles.cpp
-    find: "return a + (b - a) * f;"
-    replace: "return a;"
-  - id: dyn-figure-gone-drawn-present
-    file: report/outputs.cpp
-    find: "o.present_at_end = *last + 1 == tl.poses.size();"
-    replace: "o.present_at_end = true;"
-  - id: dyn-figure-unknown-plain
-    file: report/figures.cpp
-    find: "    if (!o.known) {\n      for (const auto& r : rings) c.fillPolygon(ax, r, kUnknownFill);"
-    replace: "    if (false) {\n      for (const auto& r : rings) c.fillPolygon(ax, r, kUnknownFill);"
-  - id: dyn-replay-pose-x-from-y
-    file: report/replay.cpp
-    find: "putInt16(pose, quantise(a.x, quant.cx, quant.step));"
-    replace: "putInt16(pose, quantise(a.y, quant.cx, quant.step));"
-  - id: dyn-replay-always-present
-    file: report/replay.cpp
-    find: "for (const collision::Pose& p : tl.poses) present.push_back(p.present);"
-    replace: "for (const collision::Pose& p : tl.poses) present.push_back(p.present || true);"
-  - id: dyn-replay-special-also-static
-    file: report/replay.cpp
-    find: "    if (special[i]) continue;\n    appendGeometry(s.obstacles[i], circles, polys);"
-    replace: "    appendGeometry(s.obstacles[i], circles, polys);"
 
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
