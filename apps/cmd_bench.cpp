@@ -1,4 +1,5 @@
 // `swarmform bench [CONFIG] ...` and `swarmform bench merge DIR... --out DIR` (docs/bench.md).
+#include <atomic>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +32,7 @@ struct BenchArgs {
   int jobs = 0;
   std::string shard;
   bool resume = false;
+  bool keep_runs = false;
   bool quiet = false;
   bool no_plots = false;
   bool mpi = false;
@@ -161,7 +163,12 @@ int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
   options.resume = a.resume;
   options.progress = a.quiet ? benchmark::ProgressMode::kNone : benchmark::ProgressMode::kAuto;
   options.transport = net;
-  const benchmark::RunExecutor executor = withInjectedFault(benchmark::executePipelineRun);
+  // --keep-runs: each run also writes its own folder (summary.json, CSVs, replay.html) under DIR/runs/.
+  const std::string keep_root = a.keep_runs ? options.out_dir : std::string();
+  const benchmark::RunExecutor executor = withInjectedFault(
+      [keep_root](const benchmark::BenchConfig& c, const benchmark::RunSpec& spec, const std::atomic<bool>& cancel) {
+        return benchmark::executeAndKeepRun(c, spec, cancel, keep_root);
+      });
 
   if (worker) {
     benchmark::runSweep(config, options, executor);
@@ -233,6 +240,9 @@ Command addBenchCommand(CLI::App& app) {
                    "Run only the K-th of N deterministic slices (run index % N == K-1); combine with `bench merge`")
       ->type_name("K/N");
   bench->add_flag("--resume", args->resume, "Skip runs already in DIR/runs.csv (same scenario, planner, seed)");
+  bench->add_flag("--keep-runs", args->keep_runs,
+                  "Keep each run's outputs (summary.json, CSVs, replay.html) in DIR/runs/<scenario>/<planner>/seed_<k>/; "
+                  "summary.html links every replay");
   bench->add_flag("--quiet,-q", args->quiet, "No progress output");
   bench->add_option("--seeds", args->seeds, "Override the config's seeds, e.g. 1-5 or 1,3,7")->type_name("LIST");
   bench->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");

@@ -1,11 +1,14 @@
 // The benchmark's one link to the simulator: a scenario + planner instance + seed -> runScenario ->
 // one runs.csv row. Everything else in bench_* depends only on RunRow.
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
+#include "benchmark/ompl_log.h"
 #include "benchmark/run_pipeline.h"
 #include "benchmark/sweep_runner.h"
 #include "core/error.h"
+#include "report/outputs.h"
 #include "sim/metric_table.h"
 #include "sim/run_setup.h"
 #include "sim/scenario.h"
@@ -112,6 +115,16 @@ void validateScenarios(BenchConfig& config) {
 }
 
 RunRow executePipelineRun(const BenchConfig& config, const RunSpec& spec, const std::atomic<bool>& cancel) {
+  return executeAndKeepRun(config, spec, cancel, std::string());
+}
+
+std::string keptRunFolder(const BenchConfig& config, const RunSpec& spec) {
+  return "runs/" + safeFileName(config.scenarios.at(spec.scenario).name) + "/" +
+         safeFileName(config.planners.at(spec.planner).id) + "/seed_" + std::to_string(spec.seed);
+}
+
+RunRow executeAndKeepRun(const BenchConfig& config, const RunSpec& spec, const std::atomic<bool>& cancel,
+                         const std::string& keep_root) {
   RunRow row = blankRow(config, spec);
   const sim::RunSetup setup = benchSetup(config, spec);
   RunOptions options;
@@ -125,6 +138,12 @@ RunRow executePipelineRun(const BenchConfig& config, const RunSpec& spec, const 
   if (rr.summary.cancelled || rr.plan.status == planners::PlanStatus::kCancelled) {
     row.status = "timeout";
     row.success = false;
+  }
+  if (!keep_root.empty()) {
+    report::OutputOptions out;
+    out.figures = false;  // the run's page and data; figures would cost more than the run
+    report::writeRunOutputs((std::filesystem::path(keep_root) / keptRunFolder(config, spec)).string(), setup.scenario,
+                            rr, out);
   }
   return row;
 }

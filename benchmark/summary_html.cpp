@@ -107,7 +107,8 @@ std::string markdownToHtml(const std::string& markdown) {
   return html;
 }
 
-std::string summaryHtml(const std::string& markdown, const std::vector<std::string>& plots) {
+std::string summaryHtml(const std::string& markdown, const std::vector<std::string>& plots,
+                        const std::vector<std::string>& replays) {
   std::string page =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>swarmform bench summary</title>\n"
       "<style>body{font:14px/1.4 sans-serif;margin:16px;color:#222}table{border-collapse:collapse;margin:8px 0}"
@@ -117,6 +118,23 @@ std::string summaryHtml(const std::string& markdown, const std::vector<std::stri
   if (!plots.empty()) {
     page += "<h2>Plots</h2>\n";
     for (const std::string& p : plots) page += "<p><img src=\"" + escape(p) + "\" alt=\"" + escape(p) + "\"></p>\n";
+  }
+  if (!replays.empty()) {
+    // bench --keep-runs: each run's replay, "runs/<scenario>/<planner>/seed_<k>/replay.html".
+    page += "<h2>Runs</h2>\n<table>\n<tr><th>scenario</th><th>planner</th><th>seed</th><th>replay</th></tr>\n";
+    for (const std::string& r : replays) {
+      std::vector<std::string> part;
+      for (std::size_t a = 0, b; a <= r.size(); a = b + 1) {
+        b = r.find('/', a);
+        if (b == std::string::npos) b = r.size();
+        part.push_back(r.substr(a, b - a));
+      }
+      const bool named = part.size() == 5;
+      page += "<tr><td>" + escape(named ? part[1] : r) + "</td><td>" + escape(named ? part[2] : "") + "</td><td>" +
+              escape(named ? part[3].substr(part[3].find('_') + 1) : "") + "</td><td><a href=\"" + escape(r) +
+              "\">replay.html</a></td></tr>\n";
+    }
+    page += "</table>\n";
   }
   return page + "</body>\n</html>\n";
 }
@@ -134,9 +152,24 @@ void writeSummaryHtml(const std::string& dir) {
     for (const auto& entry : fs::directory_iterator(root / "plots", ec))
       if (entry.path().extension() == ".png") plots.push_back("plots/" + entry.path().filename().string());
   std::sort(plots.begin(), plots.end());
+  // Kept runs (bench --keep-runs): runs/<scenario>/<planner>/seed_<k>/replay.html.
+  std::vector<std::string> replays;
+  if (fs::is_directory(root / "runs", ec))
+    for (const auto& entry : fs::recursive_directory_iterator(root / "runs", ec))
+      if (entry.path().filename() == "replay.html")
+        replays.push_back(entry.path().lexically_relative(root).generic_string());
+  // Seeds in numeric order within a scenario and planner (seed_2 before seed_10).
+  auto key = [](const std::string& r) {
+    const std::size_t at = r.rfind("/seed_");
+    const std::string head = at == std::string::npos ? r : r.substr(0, at);
+    const std::size_t end = r.find('/', at + 1);
+    const std::string num = at == std::string::npos ? "" : r.substr(at + 6, end - at - 6);
+    return std::make_pair(head, std::string(20 - std::min<std::size_t>(20, num.size()), '0') + num);
+  };
+  std::sort(replays.begin(), replays.end(), [&](const std::string& a, const std::string& b) { return key(a) < key(b); });
   const fs::path path = root / "summary.html";
   std::ofstream out(path, std::ios::binary);
-  out << summaryHtml(md.str(), plots);
+  out << summaryHtml(md.str(), plots, replays);
   out.close();
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
 }

@@ -36,6 +36,12 @@ RunRow blankRow(const BenchConfig& config, const RunSpec& spec);
 using RunExecutor = std::function<RunRow(const BenchConfig&, const RunSpec&, const std::atomic<bool>& cancel)>;
 // The real pipeline (runScenario through the adapter in run_pipeline.cpp).
 RunRow executePipelineRun(const BenchConfig& config, const RunSpec& spec, const std::atomic<bool>& cancel);
+// The same, keeping the run's own outputs (summary.json, the CSVs, replay.html; no figures) in
+// keep_root / keptRunFolder(...) (`bench --keep-runs`); an empty keep_root keeps nothing.
+RunRow executeAndKeepRun(const BenchConfig& config, const RunSpec& spec, const std::atomic<bool>& cancel,
+                         const std::string& keep_root);
+// "runs/<scenario>/<planner id>/seed_<seed>" (names made file-safe), relative to the bench folder.
+std::string keptRunFolder(const BenchConfig& config, const RunSpec& spec);
 // Loads every scenario once with its overrides, so an invalid scenario stops the sweep before any
 // run, and resolves each scenario's time_limit_s (0 -> the file's duration) and success.within_s
 // (0 -> the time limit). Throws InputError.

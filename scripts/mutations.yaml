@@ -650,6 +650,14 @@ faults:
     file: benchmark/run_pipeline.cpp
     find: "if (bp.replan) s.replan.enabled = *bp.replan;"
     replace: "(void)bp.replan;"
+  - id: bench-kept-runs-not-linked
+    file: benchmark/summary_html.cpp
+    find: "if (entry.path().filename() == \"replay.html\")"
+    replace: "if (entry.path().filename() == \"replay.htm\")"
+  - id: bench-kept-seeds-in-text-order
+    file: benchmark/summary_html.cpp
+    find: "return std::make_pair(head, std::string(20 - std::min<std::size_t>(20, num.size()), '0') + num);"
+    replace: "return std::make_pair(head, num);"
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

@@ -114,6 +114,37 @@ TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
   fs::remove_all(dir);
 }
 
+// bench --keep-runs (issue 17): every run's folder with its replay, linked from summary.html.
+TEST(BenchCli, KeepRunsWritesEachRunsReplayAndLinksIt) {
+  const fs::path dir = tempDir("keep_runs");
+  const fs::path out = dir / "out";
+  const Result r = run("bench " + q(kFixtures + "/tiny_bench.yaml") + " --quiet --no-plots --keep-runs --out " +
+                           q(out.string()),
+                       dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = readFile(out / "summary.html");
+  // 1 scenario x 2 planners x 3 seeds: 6 folders, 6 links, in scenario / planner / seed order.
+  std::size_t last = 0;
+  for (const char* planner : {"astar", "straight"})
+    for (int seed = 1; seed <= 3; ++seed) {
+      const std::string rel = std::string("runs/tiny/") + planner + "/seed_" + std::to_string(seed);
+      for (const char* f : {"replay.html", "summary.json", "trajectories.csv"})
+        EXPECT_TRUE(fs::exists(out / rel / f)) << rel << "/" << f;
+      EXPECT_FALSE(fs::exists(out / rel / "fig_path.png")) << rel;  // no figures
+      const std::size_t at = html.find("href=\"" + rel + "/replay.html\"");
+      ASSERT_NE(at, std::string::npos) << rel;
+      EXPECT_GT(at, last) << rel;
+      last = at;
+    }
+  // The kept run is the bench's run: the same seed in its summary.
+  EXPECT_NE(readFile(out / "runs/tiny/astar/seed_2/summary.json").find("\"seed\": 2"), std::string::npos);
+  // Without the flag: no runs/ folder and no Runs table.
+  const fs::path plain = dir / "plain";
+  ASSERT_EQ(run("bench " + q(kFixtures + "/tiny_bench.yaml") + " --quiet --no-plots --out " + q(plain.string()), dir).code, 0);
+  EXPECT_FALSE(fs::exists(plain / "runs"));
+  EXPECT_EQ(readFile(plain / "summary.html").find("<h2>Runs</h2>"), std::string::npos);
+}
+
 TEST(BenchCli, SweepShardsMergeAndResume) {
   const fs::path dir = tempDir("sweep");
   const std::string tiny = q(kFixtures + "/tiny_bench.yaml");
