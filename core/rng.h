@@ -30,6 +30,7 @@ enum class Stream : std::uint64_t {
   kComm = 0x636F6D6D6C696E6BULL,       // packet loss per link per step
   kActuation = 0x6163747561746521ULL,  // velocity noise, per-agent speed limits
   kFaults = 0x6661756C74732121ULL,     // which agents fail, when (rate), drift directions
+  kHeading = 0x68656164696E6721ULL,    // initial heading estimates (reference.heading_estimates: random)
 };
 
 inline std::uint64_t streamSeed(std::uint64_t master, Stream purpose) {

@@ -1,14 +1,17 @@
 #pragma once
 // Private helpers shared by the controllers (not part of the public contract).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -151,6 +154,214 @@ inline F4 min4(F4 x, F4 hi) {
 #endif
 }
 inline float sum4(F4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+// The cosine weight phi(s) = (1 + cos(pi sqrt(s))) / 2 of a cell at squared distance s = d^2 / r_w^2
+// from the agent, on 4 lanes: cos(pi sqrt(s)) = sum_k (-1)^k (pi^2 s)^k / (2k)!, truncated after k = 10
+// and evaluated in float by Horner's rule (error < 1e-6 on [0, 1], no sqrt and no cos). s > 1 must
+// be masked by the caller.
+inline F4 phi4(F4 s) {
+  static constexpr auto kC = [] {
+    std::array<float, 11> c{};
+    for (int k = 1; k <= 10; ++k)
+      c[k] = static_cast<float>(std::numbers::pi * std::numbers::pi / ((2.0 * k - 1.0) * (2.0 * k)));
+    return c;
+  }();
+  const F4 one = splat4(1.0f);
+  F4 t = one;
+  for (int k = 10; k >= 1; --k) t = one - t * s * splat4(kC[k]);
+  return splat4(0.5f) * (one + t);
+}
+
+// The same weight, cheaper (the guided law): phi(s) = cos^2(pi sqrt(s) / 2) and
+// cos(pi sqrt(s) / 2) = sum_k (-1)^k (pi^2 s / 4)^k / (2k)!, truncated after k = 6 (the first term
+// left out is below 2.47^7 / 14! < 7e-9 on [0, 1]) and evaluated in float by Horner's rule in s:
+// 6 multiply-adds and one square per 4 cells instead of phi4's 10 rounds. Error < 1e-6 on [0, 1]
+// (float rounding; test/formation/guided_controller_test.cpp checks it against std::cos). s > 1 must
+// be masked by the caller.
+inline F4 phiHalfCos4(F4 s) {
+  static constexpr auto kA = [] {
+    std::array<float, 7> a{};
+    double c = 1.0;  // (-1)^k (pi^2 / 4)^k / (2k)!
+    for (int k = 0; k <= 6; ++k) {
+      a[k] = static_cast<float>(c);
+      c *= -(std::numbers::pi * std::numbers::pi / 4.0) / ((2.0 * k + 1.0) * (2.0 * k + 2.0));
+    }
+    return a;
+  }();
+  F4 c = splat4(kA[6]);
+  for (int k = 5; k >= 0; --k) c = c * s + splat4(kA[k]);
+  return c * c;
+}
+
+inline int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+inline int ceilDiv(int a, int b) { return -floorDiv(-a, b); }
+
+// The exploration window's weighted sums around an agent in cell (col, row), `e` its offset from
+// that cell's centre (layer frame): over the black cells q within r_w, (ax, ay) = sum phi (q - p) and
+// aw = sum phi; (fx, fy, fw) the same over the black cells no sensed neighbour occupies.
+struct WindowSums {
+  double ax = 0, ay = 0, aw = 0, fx = 0, fy = 0, fw = 0;
+};
+
+// Marks in `occ` (the window's box, zeroed first) the cells each neighbour j in `nb` occupies: the
+// square of +-occupy cells around its own cell.
+// `T` uint8 (0 free, 1 occupied) or float (1 free, 0 occupied: a weight).
+template <class T>
+void markOccupied(std::vector<T>& occ, const Window& w, const ShapeLayers& layers, const LayerFrame& frame,
+                  CellIndex cell, std::span<const std::uint32_t> nb, std::span<const Vec2> position, int occupy) {
+  constexpr T kFreeCell = std::is_same_v<T, float> ? T(1) : T(0), kTaken = std::is_same_v<T, float> ? T(0) : T(1);
+  const int half = w.half, pitch = w.pitch(), stride = w.stride;
+  std::fill(occ.begin(), occ.end(), kFreeCell);
+  for (std::uint32_t j : nb) {
+    const CellIndex cj = layers.cellOf(frame, position[j]);
+    const int oc = cj.col - cell.col, orow = cj.row - cell.row;
+    const int a0 = std::max(-half, ceilDiv(oc - occupy, stride)), a1 = std::min(half, floorDiv(oc + occupy, stride));
+    const int b0 = std::max(-half, ceilDiv(orow - occupy, stride)),
+              b1 = std::min(half, floorDiv(orow + occupy, stride));
+    for (int b = b0; b <= b1; ++b)
+      for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = kTaken;
+  }
+}
+
+// 1.0f for the black cells (delta = 0) of the layers' W x H raster, 0.0f elsewhere: sweepWindow's flags.
+inline std::vector<float> blackFlags(const ShapeLayers& layers) {
+  std::vector<float> b(layers.deltas().size());
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = layers.deltas()[i] == 0.0f ? 1.0f : 0.0f;
+  return b;
+}
+
+// The window sweep: gathers the black and free flags (scalar loads from blackFlags(layers); unchecked
+// when the whole window lies in the raster), then one branch-free pass in 4-float vectors with Phi as the weight; the
+// padding cells lie outside r_w. `gather` is scratch.
+template <F4 (*Phi)(F4) = phi4>
+WindowSums sweepWindow(const Window& w, const ShapeLayers& layers, const std::vector<float>& black, CellIndex cell,
+                       Vec2 e, const std::vector<std::uint8_t>& occ, std::vector<float>& gather) {
+  const int W = layers.width(), H = layers.height();
+  const bool fast = w.interior(cell.col, cell.row, W, H);
+  const float* base = black.data() + static_cast<std::ptrdiff_t>(cell.row) * W + cell.col;
+  const float exf = static_cast<float>(e.x), eyf = static_cast<float>(e.y);
+  const float inv_rw2f = static_cast<float>(1.0 / (w.radius * w.radius));
+  const std::size_t nc = w.paddedSize();
+  const int* lin = w.lin.data();
+  const int* box = w.box.data();
+  const int *wdc = w.dc.data(), *wdr = w.dr.data();
+  const float *wdx = w.dx.data(), *wdy = w.dy.data();
+  gather.resize(2 * nc);
+  float* blk = gather.data();
+  float* fre = blk + nc;
+  if (fast && w.stride == 1) {
+    // Each box row's cells are consecutive columns of one raster row: contiguous copies.
+    for (int r = 0; r < w.side(); ++r) {
+      const int k0 = w.row_first[r], cnt = w.row_count[r];
+      if (cnt > 0) std::memcpy(blk + k0, base + lin[k0], sizeof(float) * static_cast<std::size_t>(cnt));
+    }
+    for (std::size_t k = w.size(); k < nc; ++k) blk[k] = base[lin[k]];  // padding (outside r_w)
+  } else if (fast) {
+    for (std::size_t k = 0; k < nc; ++k) blk[k] = base[lin[k]];
+  } else {
+    for (std::size_t k = 0; k < nc; ++k) {
+      const int c = cell.col + wdc[k], r = cell.row + wdr[k];
+      blk[k] = c >= 0 && r >= 0 && c < W && r < H ? black[static_cast<std::size_t>(r) * W + c] : 0.0f;
+    }
+  }
+  static constexpr float kFree[2] = {1.0f, 0.0f};  // by occ (0 or 1): no branch
+  if (w.stride == 1) {
+    // The same per box row: the occupancy bytes of a row's cells are consecutive too.
+    for (int r = 0; r < w.side(); ++r) {
+      const int k0 = w.row_first[r], cnt = w.row_count[r];
+      const std::uint8_t* o = occ.data() + box[k0];
+      for (int t = 0; t < cnt; ++t) fre[k0 + t] = o[t] ? 0.0f : blk[k0 + t];
+    }
+    for (std::size_t k = w.size(); k < nc; ++k) fre[k] = blk[k] * kFree[occ[box[k]]];
+  } else {
+    for (std::size_t k = 0; k < nc; ++k) fre[k] = blk[k] * kFree[occ[box[k]]];
+  }
+  const F4 exv = splat4(exf), eyv = splat4(eyf), inv = splat4(inv_rw2f), one = splat4(1.0f);
+  F4 aax = {}, aay = {}, aaw = {}, afx = {}, afy = {}, afw = {};
+  for (std::size_t k = 0; k < nc; k += 4) {
+    const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
+    const F4 s = (qx * qx + qy * qy) * inv;  // d^2 / r_w^2
+    const I4 in = s <= one;
+    const F4 ph = keep4(Phi(keep4(s, in)), in);  // s -> 0 outside keeps the polynomial finite
+    const F4 wb = ph * load4(blk + k), wf = ph * load4(fre + k);
+    aax += wb * qx, aay += wb * qy, aaw += wb;
+    afx += wf * qx, afy += wf * qy, afw += wf;
+  }
+  WindowSums r;
+  r.ax = sum4(aax), r.ay = sum4(aay), r.aw = sum4(aaw);
+  r.fx = sum4(afx), r.fy = sum4(afy), r.fw = sum4(afw);
+  return r;
+}
+
+// The window of a stride-1 Window re-laid for the guided law's sweep: each box row's run of cells split
+// into blocks of 4 consecutive columns (the last block of a row padded with cells far outside r_w), so
+// a block's black flags are one 4-float load from the raster and its free weights one load from the
+// float occupancy box: no gather pass.
+struct RowBlocks {
+  std::vector<int> lin, box;  // per block: raster offset (dr W + dc) and box index of its first cell
+  std::vector<int> dc, dr;    // per block: its first cell's offset
+  std::vector<float> dx, dy;  // per cell (4 per block): centre offset, padding at dx = 1e18
+  int margin = 0;             // cells a block may reach past the window's half-width on the right
+
+  RowBlocks() = default;
+  explicit RowBlocks(const Window& w, int layer_width) {
+    if (w.stride != 1) return;
+    for (int r = 0; r < w.side(); ++r) {
+      const int k0 = w.row_first[r], cnt = w.row_count[r];
+      for (int t = 0; t < cnt; t += 4) {
+        const Window::Cell& c = w.cells[static_cast<std::size_t>(k0 + t)];
+        lin.push_back(c.dr * layer_width + c.dc), box.push_back(c.box), dc.push_back(c.dc), dr.push_back(c.dr);
+        for (int u = 0; u < 4; ++u) {
+          const bool real = t + u < cnt;
+          dx.push_back(real ? w.cells[static_cast<std::size_t>(k0 + t + u)].dx : 1e18f);
+          dy.push_back(real ? w.cells[static_cast<std::size_t>(k0 + t + u)].dy : 0.0f);
+          if (!real) margin = std::max(margin, c.dc + u - w.half);
+        }
+      }
+    }
+  }
+  std::size_t blocks() const { return lin.size(); }
+};
+
+// sweepWindow<phiHalfCos4> on RowBlocks (the guided law): the same terms, summed in another lane
+// order. `freew` is the float occupancy box (markOccupied<float>, at least boxSize() + 4 entries);
+// `gather` scratch for windows that cross the raster's edge (flags looked up one by one there).
+inline WindowSums sweepRowBlocks(const Window& w, const RowBlocks& rb, const ShapeLayers& layers,
+                                 const std::vector<float>& black, CellIndex cell, Vec2 e,
+                                 const std::vector<float>& freew, std::vector<float>& gather) {
+  const int W = layers.width(), H = layers.height();
+  const int m = w.half;
+  const bool fast = cell.col - m >= 0 && cell.row - m >= 0 && cell.col + m + rb.margin < W && cell.row + m < H;
+  const std::size_t nb = rb.blocks();
+  const float* base = black.data() + static_cast<std::ptrdiff_t>(cell.row) * W + cell.col;
+  const float* flags = nullptr;  // per cell, when !fast
+  if (!fast) {
+    gather.resize(4 * nb);
+    for (std::size_t j = 0; j < nb; ++j)
+      for (int u = 0; u < 4; ++u) {
+        const int c = cell.col + rb.dc[j] + u, r = cell.row + rb.dr[j];
+        gather[4 * j + u] = c >= 0 && r >= 0 && c < W && r < H ? black[static_cast<std::size_t>(r) * W + c] : 0.0f;
+      }
+    flags = gather.data();
+  }
+  const F4 exv = splat4(static_cast<float>(e.x)), eyv = splat4(static_cast<float>(e.y));
+  const F4 inv = splat4(static_cast<float>(1.0 / (w.radius * w.radius))), one = splat4(1.0f);
+  F4 aax = {}, aay = {}, aaw = {}, afx = {}, afy = {}, afw = {};
+  const float *dx = rb.dx.data(), *dy = rb.dy.data(), *fw = freew.data();
+  for (std::size_t j = 0; j < nb; ++j) {
+    const F4 qx = load4(dx + 4 * j) - exv, qy = load4(dy + 4 * j) - eyv;
+    const F4 s = (qx * qx + qy * qy) * inv;  // d^2 / r_w^2
+    const I4 in = s <= one;
+    const F4 b = fast ? load4(base + rb.lin[j]) : load4(flags + 4 * j);
+    const F4 wb = keep4(phiHalfCos4(keep4(s, in)), in) * b, wf = wb * load4(fw + rb.box[j]);
+    aax += wb * qx, aay += wb * qy, aaw += wb;
+    afx += wf * qx, afy += wf * qy, afw += wf;
+  }
+  WindowSums r;
+  r.ax = sum4(aax), r.ay = sum4(aay), r.aw = sum4(aaw);
+  r.fx = sum4(afx), r.fy = sum4(afy), r.fw = sum4(afw);
+  return r;
+}
 
 // Caches the cosine and sine of the last pose seen (agents usually share one pose estimate, or
 // nearly: consensus), so the trigonometry runs once per distinct pose, not once per agent.

@@ -5,7 +5,6 @@
 // the same gains work on any raster resolution. See docs/controllers.md ("guided").
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,13 +13,6 @@
 #include "formation/controller_internal.h"
 
 namespace swarmform::formation::detail {
-
-namespace {
-
-int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-int ceilDiv(int a, int b) { return -floorDiv(-a, b); }
-
-}  // namespace
 
 // The unit direction `dir` with its component against `away` (the obstacle repulsion) removed, then
 // renormalised; `dir` itself when it does not point against `away` or when nothing is left of it.
@@ -53,6 +45,8 @@ class GuidedController final : public Controller {
     const double r_occ = occupy > 0 ? occupy : 0.4 * a.r_avoid;
     occupy_cells_ = std::max(1, static_cast<int>(std::lround(r_occ / l - 0.5)));
     buildTargets();
+    black_ = blackFlags(layers_);
+    rows_ = RowBlocks(window_, layers.width());
   }
 
   std::string_view name() const override { return "guided"; }
@@ -78,11 +72,12 @@ class GuidedController final : public Controller {
     thread_local std::vector<std::uint8_t> occ;
     thread_local std::vector<collision::NearestPoint> obstacles;
     thread_local std::vector<SafetyConstraint> constraints;
+    thread_local std::vector<float> gather, freew;
     occ.resize(window_.boxSize());
+    freew.resize(window_.boxSize() + 4);  // a block's last lanes may read past the box (weight 0)
     const int W = layers_.width(), K = layers_.levels();
     const double l = layers_.cellSide(), ra = agents_.r_avoid, ra2 = ra * ra;
-    const double rw = window_.radius, rw2 = rw * rw;
-    const int half = window_.half, pitch = window_.pitch(), stride = window_.stride;
+    const double rw = window_.radius;
     const ContactRanges contacts = contactRanges(agents_, safety_, safety_gap_);
     const double vmax = agents_.v_max;
     const double band = K * l;  // metres of gray band: delta = chessboard distance / (K l)
@@ -144,26 +139,18 @@ class GuidedController final : public Controller {
       // within r_w (the chessboard distance bounds it).
       if (cell.inside && (xi * K - 1.0) * l <= rw + l && (c_all_ > 0.0 || c_free_ > 0.0)) {
         const Vec2 e = local - layers_.cellCenterLocal(cell.col, cell.row);
-        std::fill(occ.begin(), occ.end(), std::uint8_t{0});
-        for (std::uint32_t j : nb) {
-          const CellIndex cj = layers_.cellOf(frame, view.position[j]);
-          const int oc = cj.col - cell.col, orow = cj.row - cell.row;
-          const int a0 = std::max(-half, ceilDiv(oc - occupy_cells_, stride)),
-                    a1 = std::min(half, floorDiv(oc + occupy_cells_, stride));
-          const int b0 = std::max(-half, ceilDiv(orow - occupy_cells_, stride)),
-                    b1 = std::min(half, floorDiv(orow + occupy_cells_, stride));
-          for (int b = b0; b <= b1; ++b)
-            for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = 1;
+        // phi = (1 + cos(pi d / r_w)) / 2 as a float polynomial in d^2 / r_w^2 on 4 lanes (the
+        // published law's sweep, shared with shape_assembly, with the cheaper phiHalfCos4; error < 1e-6
+        // against the double cosine).
+        WindowSums ws;
+        if (window_.stride == 1) {
+          markOccupied(freew, window_, layers_, frame, cell, nb, view.position, occupy_cells_);
+          ws = sweepRowBlocks(window_, rows_, layers_, black_, cell, e, freew, gather);
+        } else {
+          markOccupied(occ, window_, layers_, frame, cell, nb, view.position, occupy_cells_);
+          ws = sweepWindow<phiHalfCos4>(window_, layers_, black_, cell, e, occ, gather);
         }
-        double ax = 0, ay = 0, aw = 0, fx = 0, fy = 0, fw = 0;
-        for (const Window::Cell& c : window_.cells) {
-          if (layers_.delta(cell.col + c.dc, cell.row + c.dr) != 0.0f) continue;
-          const double qx = c.dx - e.x, qy = c.dy - e.y, d2 = qx * qx + qy * qy;
-          if (d2 > rw2) continue;
-          const double w = 0.5 * (1.0 + std::cos(std::numbers::pi * std::sqrt(d2) / rw));
-          ax += w * qx, ay += w * qy, aw += w;
-          if (!occ[static_cast<std::size_t>(c.box)]) fx += w * qx, fy += w * qy, fw += w;
-        }
+        const double ax = ws.ax, ay = ws.ay, aw = ws.aw, fx = ws.fx, fy = ws.fy, fw = ws.fw;
         Vec2 ex;  // layer frame; (rho - p) = sum w (q - p) / sum w
         if (aw > 0.0) ex += Vec2{ax, ay} * (c_all_ / aw);
         if (fw > 0.0) ex += Vec2{fx, fy} * (c_free_ / fw);
@@ -184,6 +171,8 @@ class GuidedController final : public Controller {
   Window window_;
   int occupy_cells_ = 1;
   std::vector<int> target_;
+  std::vector<float> black_;  // blackFlags(layers_)
+  RowBlocks rows_;            // window_ in blocks of 4 columns (stride 1)
 };
 
 }  // namespace

@@ -91,6 +91,7 @@ class ShapeAssemblyController final : public Controller {
     window_ = Window(window > 0 ? window : a.r_sense, l, static_cast<int>(max_cells), layers.width());
     occupy_ = std::max(1, static_cast<int>(std::floor(std::max(a.r_avoid / 2.0, 2.0 * a.body_radius) / l)));
     buildTargets();
+    black_ = blackFlags(layers_);
   }
 
   std::string_view name() const override { return "shape_assembly"; }
@@ -122,12 +123,9 @@ class ShapeAssemblyController final : public Controller {
     occ.resize(window_.boxSize());
     const int W = layers_.width(), H = layers_.height(), K = layers_.levels();
     const double l = layers_.cellSide(), ra = agents_.r_avoid, ra2 = ra * ra;
-    const double rw = window_.radius, rw2 = rw * rw;
-    const int half = window_.half, pitch = window_.pitch(), stride = window_.stride;
+    const double rw = window_.radius;
     const ContactRanges contacts = contactRanges(agents_, safety_, safety_gap_);
     const double vmax = agents_.v_max;
-    const double inv_rw2 = 1.0 / rw2;
-    const float* deltas = layers_.deltas().data();
     FrameCache frames;
     for (std::size_t i = begin; i < end; ++i) {
       const Vec2 p = view.position[i], vi = view.velocity[i];
@@ -149,52 +147,9 @@ class ShapeAssemblyController final : public Controller {
       // Exploration: only when some black cell can lie within r_w (the chessboard distance bounds it).
       if (cell.inside && (xi * K - 1.0) * l <= rw + l && (c_all_ > 0.0 || c_free_ > 0.0)) {
         const Vec2 e = local - layers_.cellCenterLocal(cell.col, cell.row);
-        std::fill(occ.begin(), occ.end(), std::uint8_t{0});
-        for (std::uint32_t j : nb) {
-          const CellIndex cj = layers_.cellOf(frame, view.position[j]);
-          const int oc = cj.col - cell.col, orow = cj.row - cell.row;
-          const int a0 = std::max(-half, ceilDiv(oc - occupy_, stride)),
-                    a1 = std::min(half, floorDiv(oc + occupy_, stride));
-          const int b0 = std::max(-half, ceilDiv(orow - occupy_, stride)),
-                    b1 = std::min(half, floorDiv(orow + occupy_, stride));
-          for (int b = b0; b <= b1; ++b)
-            for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = 1;
-        }
-        const bool fast = window_.interior(cell.col, cell.row, W, H);
-        const float* base = deltas + static_cast<std::ptrdiff_t>(cell.row) * W + cell.col;
-        const float exf = static_cast<float>(e.x), eyf = static_cast<float>(e.y);
-        const float inv_rw2f = static_cast<float>(inv_rw2);
-        const std::size_t nc = window_.paddedSize();
-        const int* lin = window_.lin.data();
-        const int* box = window_.box.data();
-        const int *wdc = window_.dc.data(), *wdr = window_.dr.data();
-        const float *wdx = window_.dx.data(), *wdy = window_.dy.data();
-        // Gather black and free flags (scalar loads; unchecked when the whole window lies in the
-        // raster), then a branch-free pass in 4-float vectors; padding cells lie outside r_w.
-        gather.resize(2 * nc);
-        float* blk = gather.data();
-        float* fre = blk + nc;
-        if (fast) {
-          for (std::size_t k = 0; k < nc; ++k) blk[k] = base[lin[k]] == 0.0f ? 1.0f : 0.0f;
-        } else {
-          for (std::size_t k = 0; k < nc; ++k)
-            blk[k] = layers_.delta(cell.col + wdc[k], cell.row + wdr[k]) == 0.0f ? 1.0f : 0.0f;
-        }
-        for (std::size_t k = 0; k < nc; ++k) fre[k] = occ[box[k]] ? 0.0f : blk[k];
-        const F4 exv = splat4(exf), eyv = splat4(eyf), inv = splat4(inv_rw2f), one = splat4(1.0f);
-        F4 aax = {}, aay = {}, aaw = {}, afx = {}, afy = {}, afw = {};
-        for (std::size_t k = 0; k < nc; k += 4) {
-          const F4 qx = load4(wdx + k) - exv, qy = load4(wdy + k) - eyv;
-          const F4 s = (qx * qx + qy * qy) * inv;  // d^2 / r_w^2
-          const I4 in = s <= one;
-          const F4 ph = keep4(phi4(keep4(s, in)), in);  // s -> 0 outside keeps the polynomial finite
-          const F4 w = ph * load4(blk + k), wf = ph * load4(fre + k);
-          aax += w * qx, aay += w * qy, aaw += w;
-          afx += wf * qx, afy += wf * qy, afw += wf;
-        }
-        const float axf = sum4(aax), ayf = sum4(aay), awf = sum4(aaw);
-        const float fxf = sum4(afx), fyf = sum4(afy), fwf = sum4(afw);
-        const double ax = axf, ay = ayf, aw = awf, fx = fxf, fy = fyf, fw = fwf;
+        markOccupied(occ, window_, layers_, frame, cell, nb, view.position, occupy_);
+        const WindowSums ws = sweepWindow(window_, layers_, black_, cell, e, occ, gather);
+        const double ax = ws.ax, ay = ws.ay, aw = ws.aw, fx = ws.fx, fy = ws.fy, fw = ws.fw;
         Vec2 ex;  // layer frame; (rho - p) = sum w (q - p) / sum w
         if (aw > 0.0) ex += Vec2{ax, ay} * (c_all_ / aw);
         if (fw > 0.0) ex += Vec2{fx, fy} * (c_free_ / fw);
@@ -225,23 +180,6 @@ class ShapeAssemblyController final : public Controller {
   }
 
  private:
-  static int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-  static int ceilDiv(int a, int b) { return -floorDiv(-a, b); }
-  // phi on 4 lanes: the same truncated series (float, error < 1e-6 on [0, 1]); s > 1 is masked by
-  // the caller.
-  static F4 phi4(F4 s) {
-    static constexpr auto kC = [] {
-      std::array<float, 11> c{};
-      for (int k = 1; k <= 10; ++k)
-        c[k] = static_cast<float>(std::numbers::pi * std::numbers::pi / ((2.0 * k - 1.0) * (2.0 * k)));
-      return c;
-    }();
-    const F4 one = splat4(1.0f);
-    F4 t = one;
-    for (int k = 10; k >= 1; --k) t = one - t * s * splat4(kC[k]);
-    return splat4(0.5f) * (one + t);
-  }
-
   ShapeLayers layers_;
   AgentParams agents_;
   double c_e_, c_ref_, c_all_, c_free_, c_rep_, c_align_, alpha_ = 0.1, safety_gap_ = 0.02;
@@ -249,6 +187,7 @@ class ShapeAssemblyController final : public Controller {
   Window window_;
   int occupy_ = 1;
   std::vector<int> target_;
+  std::vector<float> black_;  // blackFlags(layers_)
 };
 
 }  // namespace

@@ -540,6 +540,31 @@ faults:
     find: "if (pts.size() == n) {"
     replace: "if (pts.size() == n + 1000000) {"
 
+  - id: guided-phi-fewer-terms
+    file: formation/controller_internal.h
+    find: "for (int k = 0; k <= 6; ++k) {"
+    replace: "for (int k = 0; k <= 3; ++k) {"
+  - id: guided-rowblock-free-ignored
+    file: formation/controller_internal.h
+    find: "wf = wb * load4(fw + rb.box[j]);"
+    replace: "wf = wb;"
+  - id: guided-rowblock-edge-lanes-merged
+    file: formation/controller_internal.h
+    find: "const int c = cell.col + rb.dc[j] + u, r = cell.row + rb.dr[j];"
+    replace: "const int c = cell.col + rb.dc[j], r = cell.row + rb.dr[j];"
+  - id: heading-estimates-ignored
+    file: sim/simulation.cpp
+    find: "if (travel_) initialHeadings(options_, head_);"
+    replace: "if (false) initialHeadings(options_, head_);"
+  - id: heading-estimates-random-half-range
+    file: sim/simulation.cpp
+    find: "head[i] = std::numbers::pi * (2.0 * core::KeyedDraws(seed, i).uniform01() - 1.0);"
+    replace: "head[i] = std::numbers::pi * core::KeyedDraws(seed, i).uniform01();"
+  - id: heading-estimates-key-unchecked
+    file: sim/scenario.cpp
+    find: 'if (h != "zero" && h != "random" && h != "negotiated")'
+    replace: 'if (false)'
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

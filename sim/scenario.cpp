@@ -675,7 +675,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   const YAML::Node ref = root["reference"];
   if (ref.IsDefined() && !ref.IsNull()) {
     r.requireMap(ref, "reference");
-    r.checkKeys(ref, "reference", {"speed", "lookahead_steps", "informed_gain", "consensus_fraction"});
+    r.checkKeys(ref, "reference", {"speed", "lookahead_steps", "informed_gain", "consensus_fraction", "heading_estimates"});
     s.reference.speed = r.positive(ref, "reference", "speed", s.reference.speed);
     if (ref["lookahead_steps"].IsDefined()) {
       const long long m = r.integer(ref["lookahead_steps"], "reference.lookahead_steps");
@@ -693,6 +693,13 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     if (!(s.reference.consensus_fraction > 0.0 && s.reference.consensus_fraction <= 1.0)) {
       r.fail(ref["consensus_fraction"], "reference.consensus_fraction", "reference.consensus_fraction is out of range",
              "0 < fraction <= 1 (eps < 1 / d_max)");
+    }
+    if (ref["heading_estimates"].IsDefined()) {
+      const std::string h = r.text(ref["heading_estimates"], "reference.heading_estimates");
+      if (h != "zero" && h != "random" && h != "negotiated")
+        r.fail(ref["heading_estimates"], "reference.heading_estimates", "unknown heading estimates '" + h + "'",
+               "zero, random or negotiated");
+      s.reference.heading_estimates = h;
     }
   }
   if (s.reference.speed < 0.0) s.reference.speed = s.agents.v_max;

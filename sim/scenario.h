@@ -61,6 +61,10 @@ struct ReferenceSpec {
   int lookahead_steps = 100;        // m of eq. 14: the carrot is speed * dt * m metres ahead on the path
   double informed_gain = 0.1;       // per step: an informed agent's estimate x += gain * (ref - x)
   double consensus_fraction = 0.9;  // eps = fraction / (d_max + 1) (< 1 / d_max, eq. 10)
+  // Each agent's heading estimate at t = 0 when the layer travels (it is then negotiated toward
+  // shape.heading): "zero", "random" (uniform in [-pi, pi), its own seeded stream) or "negotiated"
+  // (already shape.heading, as after a negotiation before the start).
+  std::string heading_estimates = "zero";
 };
 
 struct PlannerSpec {

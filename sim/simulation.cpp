@@ -74,6 +74,23 @@ class PoissonGrid {
 
 int placementLine(const Scenario& s) { return s.placement.line; }
 
+// The heading estimates of a travelling layer at t = 0 (SwarmOptions::heading_estimates): zero (as
+// `head` comes in), random (agent i's draw uniform in [-pi, pi) from the heading stream, keyed by i) or
+// negotiated (the reference heading, as if the negotiation had converged before the start).
+void initialHeadings(const SwarmOptions& o, std::vector<double>& head) {
+  if (o.heading_estimates == "zero") return;
+  if (o.heading_estimates == "negotiated") {
+    std::fill(head.begin(), head.end(), o.heading);
+  } else if (o.heading_estimates == "random") {
+    const std::uint64_t seed = core::streamSeed(o.seed, core::Stream::kHeading);
+    for (std::size_t i = 0; i < head.size(); ++i)
+      head[i] = std::numbers::pi * (2.0 * core::KeyedDraws(seed, i).uniform01() - 1.0);
+  } else {
+    throw std::invalid_argument("Simulation: heading_estimates must be zero, random or negotiated, not '" +
+                                o.heading_estimates + "'");
+  }
+}
+
 }  // namespace
 
 std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld& world, std::size_t* resamples) {
@@ -188,6 +205,7 @@ SwarmOptions swarmOptions(const Scenario& s, int threads) {
   o.travel = resolvedPlacement(s) == "travel";
   o.goal = s.goal;
   o.heading = s.shape.heading;
+  o.heading_estimates = s.reference.heading_estimates;
   std::vector<std::uint32_t> order(s.n);
   for (std::size_t i = 0; i < s.n; ++i) order[i] = static_cast<std::uint32_t>(i);
   std::mt19937_64 rng(core::streamSeed(s.seed, core::Stream::kInformed));
@@ -263,6 +281,7 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
   west_.assign(n, Vec2{});
   west_next_.assign(n, Vec2{});
   head_.assign(n, travel_ ? 0.0 : options_.heading);
+  if (travel_) initialHeadings(options_, head_);
   head_next_.assign(n, 0.0);
   target_.assign(n, Vec2{});
   uses_path_target_ = controller_->usesPathTarget();

@@ -65,6 +65,9 @@ struct SwarmOptions {
   bool travel = false;
   Vec2 goal;
   double heading = 0.0;                // rad
+  // Initial heading estimates of a travelling layer: "zero", "random" or "negotiated" (= heading);
+  // see ReferenceSpec::heading_estimates.
+  std::string heading_estimates = "zero";
   std::vector<std::uint8_t> informed;  // per agent (1: knows the true reference); empty: every agent
   int threads = 1;                     // >= 1; results are identical for any count
   // The uncertainty models (sim/uncertainty.h; all off: the perfect simulation) and the master seed

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "formation/controller.h"
@@ -145,3 +146,92 @@ TEST(GuidedController, SlideAlongRemovesOnlyThePartIntoTheObstacle) {
 }
 
 }  // namespace
+
+// The window weight phi(s) = (1 + cos(pi sqrt s)) / 2 (s = d^2 / r_w^2) as the guided law computes it:
+// phiHalfCos4, a float polynomial. Hand-checked points: s = 0 -> 1; s = 1/9 -> (1 + cos(pi/3)) / 2 =
+// 0.75; s = 1/4 -> (1 + cos(pi/2)) / 2 = 0.5; s = 1 -> (1 + cos pi) / 2 = 0. Everywhere on [0, 1]
+// within 1e-6 of the double cosine.
+TEST(GuidedController, PhiHalfCos4MatchesTheCosineWeight) {
+  using namespace sf::detail;
+  const F4 v = phiHalfCos4(F4{0.0f, 1.0f / 9.0f, 0.25f, 1.0f});
+  EXPECT_NEAR(v[0], 1.0, 1e-6);
+  EXPECT_NEAR(v[1], 0.75, 1e-6);
+  EXPECT_NEAR(v[2], 0.5, 1e-6);
+  EXPECT_NEAR(v[3], 0.0, 1e-6);
+  double worst = 0.0;
+  for (int k = 0; k <= 4000; k += 4) {
+    F4 s;
+    for (int u = 0; u < 4; ++u) s[u] = static_cast<float>((k + u) / 4003.0);
+    const F4 w = phiHalfCos4(s);
+    for (int u = 0; u < 4; ++u)
+      worst = std::max(worst, std::abs(w[u] - 0.5 * (1.0 + std::cos(std::numbers::pi * std::sqrt(double(s[u]))))));
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+// A 23 x 17 raster with a scattered black pattern (no structure the sweep could rely on), l = 0.4 m.
+const sf::ShapeLayers& patternLayers() {
+  static const sf::ShapeLayers L = [] {
+    sf::ShapeRaster r;
+    r.width = 23, r.height = 17;
+    r.black.resize(static_cast<std::size_t>(r.width) * r.height);
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 0; x < r.width; ++x) r.black[static_cast<std::size_t>(y) * r.width + x] = (x * 7 + y * 3) % 5 < 2;
+    return sf::ShapeLayers::withCellSide(r, 2, 0.4);
+  }();
+  return L;
+}
+
+// The window sums the direct way (the guided law before the vector sweep): every window cell, a
+// double cosine weight, black cells only; the free sums skip the cells `occ` marks.
+sf::detail::WindowSums directSums(const sf::detail::Window& w, const sf::ShapeLayers& L, sf::CellIndex cell, Vec2 e,
+                                  const std::vector<std::uint8_t>& occ) {
+  sf::detail::WindowSums s;
+  const double rw = w.radius;
+  for (const auto& c : w.cells) {
+    if (L.delta(cell.col + c.dc, cell.row + c.dr) != 0.0f) continue;
+    const double qx = c.dx - e.x, qy = c.dy - e.y, d2 = qx * qx + qy * qy;
+    if (d2 > rw * rw) continue;
+    const double wt = 0.5 * (1.0 + std::cos(std::numbers::pi * std::sqrt(d2) / rw));
+    s.ax += wt * qx, s.ay += wt * qy, s.aw += wt;
+    if (!occ[static_cast<std::size_t>(c.box)]) s.fx += wt * qx, s.fy += wt * qy, s.fw += wt;
+  }
+  return s;
+}
+
+// sweepRowBlocks (blocks of 4 consecutive columns, flags loaded straight from the raster) gives the
+// direct sums within float rounding, for a window inside the raster and for windows that cross each
+// edge (the flags are looked up one by one there), with neighbours occupying cells.
+TEST(GuidedController, RowBlockSweepMatchesTheDirectSums) {
+  using namespace sf::detail;
+  const sf::ShapeLayers& L = patternLayers();
+  const Window w(1.0, L.cellSide(), 400, L.width());  // reach 1.0 + 0.28 m: 3 cells each side
+  const RowBlocks rb(w, L.width());
+  std::size_t real = 0;
+  for (float x : rb.dx) real += x < 1e17f;
+  EXPECT_EQ(real, w.size());  // every window cell in exactly one block lane
+  const std::vector<float> black = blackFlags(L);
+  const sf::LayerFrame frame(sf::Pose{});
+  std::vector<std::uint8_t> occ(w.boxSize());
+  std::vector<float> freew(w.boxSize() + 4), gather;
+  int fast_cases = 0, edge_cases = 0;
+  for (int row = 0; row < L.height(); ++row)
+    for (int col = 0; col < L.width(); ++col) {
+      const sf::CellIndex cell{col, row, true};
+      const Vec2 centre = L.cellCenterLocal(col, row);
+      const Vec2 e{0.13, -0.07};
+      // Two neighbours: one a cell to the right, one two rows up (each occupies 1 cell each side).
+      const std::vector<Vec2> pos{centre + e, centre + Vec2{0.4, 0.0}, centre + Vec2{0.0, 0.8}};
+      const std::vector<std::uint32_t> nb{1, 2};
+      markOccupied(occ, w, L, frame, cell, nb, pos, 1);
+      markOccupied(freew, w, L, frame, cell, nb, pos, 1);
+      const WindowSums want = directSums(w, L, cell, e, occ);
+      const WindowSums got = sweepRowBlocks(w, rb, L, black, cell, e, freew, gather);
+      for (auto [a, b] : {std::pair{got.ax, want.ax}, {got.ay, want.ay}, {got.aw, want.aw}, {got.fx, want.fx},
+                          {got.fy, want.fy}, {got.fw, want.fw}})
+        ASSERT_NEAR(a, b, 2e-5) << "cell " << col << ", " << row;
+      (w.interior(col, row, L.width(), L.height()) && col + w.half + rb.margin < L.width() ? fast_cases : edge_cases)++;
+    }
+  EXPECT_GT(fast_cases, 20);
+  EXPECT_GT(edge_cases, 20);
+}

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "core/error.h"
+#include "core/rng.h"
 #include "collision/world.h"
 #include "sim_fixtures.h"
 
@@ -98,6 +101,65 @@ TEST_F(SimulationTest, NegotiationTracksTheReference) {
   for (const Vec2& e : sim.estimates()) EXPECT_LT(distance(e, {20, 8}), 0.3);
   EXPECT_NEAR(pose.heading, 0.5, 0.05);
   for (const Vec2& t : sim.targets()) EXPECT_EQ(t, (Vec2{20, 8}));  // carrots clamp at the goal
+}
+
+TEST_F(SimulationTest, InitialHeadingEstimatesFollowTheScenarioKey) {
+  // A travelling layer: the layer poses at t = 0 carry each agent's heading estimate.
+  const collision::ObstacleWorld none;
+  const std::vector<Vec2> path{{8, 8}, {20, 8}};
+  auto headings = [&](const std::vector<std::string>& more) {
+    std::vector<std::string> o{"swarm.n=12", "obstacles=[]", "shape.placement=travel", "shape.heading=0.7"};
+    o.insert(o.end(), more.begin(), more.end());
+    const Scenario s = load(o);
+    Simulation sim(s, none, path, 1);
+    std::vector<double> h;
+    for (const formation::Pose& p : sim.layerPoses()) h.push_back(p.heading);
+    return h;
+  };
+  // zero (the default, and the key spelled out): every estimate 0 although shape.heading = 0.7.
+  for (double h : headings({})) EXPECT_EQ(h, 0.0);
+  EXPECT_EQ(headings({"reference.heading_estimates=zero"}), headings({}));
+  // negotiated: already the reference heading.
+  for (double h : headings({"reference.heading_estimates=negotiated"})) EXPECT_EQ(h, 0.7);
+  // random: agent i's draw pi (2 u - 1) from the heading stream keyed by i (the seed is 1 unless
+  // overridden), so in [-pi, pi), different per agent and per seed, the same for the same seed.
+  const std::vector<double> r1 = headings({"reference.heading_estimates=random"});
+  ASSERT_EQ(r1.size(), 12u);
+  for (std::size_t i = 0; i < r1.size(); ++i) {
+    const Scenario s = load({"swarm.n=12"});
+    const double u = KeyedDraws(streamSeed(s.seed, Stream::kHeading), i).uniform01();
+    EXPECT_EQ(r1[i], std::numbers::pi * (2.0 * u - 1.0));
+    EXPECT_GE(r1[i], -std::numbers::pi);
+    EXPECT_LT(r1[i], std::numbers::pi);
+  }
+  EXPECT_NE(r1[0], r1[1]);
+  EXPECT_EQ(headings({"reference.heading_estimates=random"}), r1);
+  EXPECT_NE(headings({"reference.heading_estimates=random", "seed=2"}), r1);
+  // The layer waiting at the goal has the scenario's heading whatever the key says.
+  const Scenario g = load({"swarm.n=12", "obstacles=[]", "shape.placement=goal", "shape.heading=0.7",
+                           "reference.heading_estimates=random"});
+  Simulation sim(g, none, path, 1);
+  for (const formation::Pose& p : sim.layerPoses()) EXPECT_EQ(p.heading, 0.7);
+}
+
+TEST_F(SimulationTest, RandomHeadingEstimatesStillNegotiateToTheReference) {
+  const Scenario s = load({"swarm.n=20", "obstacles=[]", "shape.placement=travel", "shape.heading=0.5",
+                           "reference.heading_estimates=random"});
+  const collision::ObstacleWorld world = worldOf(s);
+  Simulation sim(s, world, {{8, 8}, {20, 8}}, 1);
+  for (int k = 0; k < 600; ++k) sim.advance();
+  EXPECT_NEAR(sim.formationPose().heading, 0.5, 0.05);
+}
+
+TEST_F(SimulationTest, UnknownHeadingEstimatesAreAnInputErrorNamingTheKey) {
+  try {
+    load({"reference.heading_estimates=sideways"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("reference.heading_estimates"), std::string::npos) << m;
+    EXPECT_NE(m.find("zero, random or negotiated"), std::string::npos) << m;
+  }
 }
 
 TEST_F(SimulationTest, NoPathIsAResultNotAnException) {
