@@ -131,6 +131,10 @@ class GuidedController final : public Controller {
       } else if (xi > 0.0) {
         const int t = target_[static_cast<std::size_t>(cell.row) * W + cell.col];
         if (t >= 0) dir = (layers_.cellCenter(frame, t % W, t / W) - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);
+        // The darker neighbour lies beyond obstacles in range (the gradient points into them): the
+        // path, planned around them, leads on instead (an obstacle band inside a wide gray band would
+        // otherwise hold the agent where the gradient and the repulsion cancel).
+        if (t >= 0 && dir.dot(rep_obst) < 0.0) dir = (pt - p).normalized();
       }
       u += speed * slideAlong(dir, rep_obst);
 

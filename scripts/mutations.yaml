@@ -565,6 +565,11 @@ faults:
     find: 'if (h != "zero" && h != "random" && h != "negotiated")'
     replace: 'if (false)'
 
+  - id: guided-band-gradient-into-obstacles
+    file: formation/guided_controller.cpp
+    find: "if (t >= 0 && dir.dot(rep_obst) < 0.0) dir = (pt - p).normalized();"
+    replace: "if (t >= 0 && dir.dot(rep_obst) < -1e300) dir = (pt - p).normalized();"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

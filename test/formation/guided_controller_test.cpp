@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "collision/world.h"
 #include "formation/controller.h"
 #include "formation/controller_internal.h"
 #include "formation/shape_raster.h"
@@ -32,7 +33,8 @@ struct Snap {
 };
 
 // Agents at `pos` (layer at the origin), each agent's path target `pt` (own position when empty).
-std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5) {
+std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5,
+                      const swarmform::collision::ObstacleWorld* world = nullptr) {
   Snap s;
   s.pos = pos;
   s.vel.assign(pos.size(), {});
@@ -48,6 +50,7 @@ std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vecto
   sf::SwarmView v;
   v.position = s.pos, v.velocity = s.vel, v.target = s.target, v.path_target = s.path_target;
   v.layer_pose = s.pose, v.reference_velocity = s.refv, v.sensed = &s.nb;
+  v.world = world;
   std::vector<Vec2> out(pos.size());
   c.computeCommands(v, 0, pos.size(), out);
   return out;
@@ -118,6 +121,33 @@ TEST(GuidedController, ExplorationPullsTowardTheWeightedMeanOfFreeBlackCells) {
   EXPECT_NEAR(out[0].x, -10.0, 1e-9);
   EXPECT_NEAR(out[0].y, 0.0, 1e-9);
   EXPECT_NEAR(out[1].norm(), 0.0, 1e-9);
+}
+
+TEST(GuidedController, InTheBandThePathLeadsWhenTheGradientPointsIntoObstacles) {
+  // Agent at local (2, 0): delta 2/3, band speed min(5, 1 x 3 m x 2/3) = 2. Its darker neighbour is
+  // cell (1, 0), straight toward -x; the path target (2, 3) lies in a white cell (delta 1, not
+  // darker), so without obstacles the law takes the gradient: (-2, 0).
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*c, {{2, 0}}, {{2, 3}})[0].x, -2.0, 1e-6);
+  // A point obstacle at (1, 0), 1 m away (< r_avoid 1.5), between the agent and its darker
+  // neighbour: the repulsion points +x, the gradient against it (sliding would leave nothing of
+  // it), so the agent follows the path target instead: unit((2, 3) - (2, 0)) x 2 = (0, 2) (sliding
+  // keeps it: it does not point into the obstacle).
+  swarmform::collision::ObstacleWorld world;
+  swarmform::collision::Obstacle o;
+  o.type = "point";
+  o.circles.push_back({{1, 0}, 0.0});
+  world.add(o);
+  const Vec2 v = run(*c, {{2, 0}}, {{2, 3}}, 2.5, &world)[0];
+  EXPECT_NEAR(v.x, 0.0, 1e-6);
+  EXPECT_NEAR(v.y, 2.0, 1e-6);
+  // The obstacle behind the agent (at (3, 0)): the gradient points away from it, unchanged (-2, 0).
+  swarmform::collision::ObstacleWorld behind;
+  o.circles = {{{3, 0}, 0.0}};
+  behind.add(o);
+  const Vec2 b = run(*c, {{2, 0}}, {{2, 3}}, 2.5, &behind)[0];
+  EXPECT_NEAR(b.x, -2.0, 1e-6);
+  EXPECT_NEAR(b.y, 0.0, 1e-6);
 }
 
 TEST(GuidedController, RepulsionGrowsAsRAvoidOverDMinusOne) {
