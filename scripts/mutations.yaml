@@ -531,15 +531,6 @@ faults:
     file: formation/guided_controller.cpp
     find: "} else if (xi > 0.0 && carrot_delta < xi) {"
     replace: "} else if (xi > 0.0 && carrot_delta < 0.0) {"
-  - id: placement-file-overlap-unchecked
-    file: sim/placement_file.cpp
-    find: "if (core::distance(pts[a], pts[b]) >= contact) continue;"
-    replace: "if (core::distance(pts[a], pts[b]) >= 0.0) continue;"
-  - id: placement-file-extra-rows-accepted
-    file: sim/placement_file.cpp
-    find: "if (pts.size() == n) {"
-    replace: "if (pts.size() == n + 1000000) {"
-
   - id: guided-phi-fewer-terms
     file: formation/controller_internal.h
     find: "for (int k = 0; k <= 6; ++k) {"
@@ -564,11 +555,18 @@ faults:
     file: sim/scenario.cpp
     find: 'if (h != "zero" && h != "random" && h != "negotiated")'
     replace: 'if (false)'
-
   - id: guided-band-gradient-into-obstacles
     file: formation/guided_controller.cpp
     find: "if (t >= 0 && dir.dot(rep_obst) < 0.0) dir = (pt - p).normalized();"
     replace: "if (t >= 0 && dir.dot(rep_obst) < -1e300) dir = (pt - p).normalized();"
+  - id: placement-file-overlap-unchecked
+    file: sim/placement_file.cpp
+    find: "if (core::distance(pts[a], pts[b]) >= contact) continue;"
+    replace: "if (core::distance(pts[a], pts[b]) >= 0.0) continue;"
+  - id: placement-file-extra-rows-accepted
+    file: sim/placement_file.cpp
+    find: "if (pts.size() == n) {"
+    replace: "if (pts.size() == n + 1000000) {"
 
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
