@@ -509,12 +509,12 @@ faults:
   # ---- guided controller and placement file (issue 12) ----------------------------------------------
   - id: guided-band-speed-ignores-distance
     file: formation/guided_controller.cpp
-    find: "normalized(), speed = std::min(c1_, k_enter_ * band * xi);\n      }\n"
-    replace: "normalized(), speed = std::min(c1_, k_enter_ * xi);\n      }\n"
+    find: "if (t >= 0) dir = (layers_.cellCenter(frame, t % W, t / W) - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);"
+    replace: "if (t >= 0) dir = (layers_.cellCenter(frame, t % W, t / W) - p).normalized(), speed = std::min(c1_, k_enter_ * xi);"
   - id: guided-free-ignores-occupancy
-    file: formation/guided_controller.cpp
-    find: "if (!occ[static_cast<std::size_t>(c.box)]) fx += w * qx"
-    replace: "if (true) fx += w * qx"
+    file: formation/controller_internal.h
+    find: "for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = kTaken;"
+    replace: "for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = kFreeCell;"
   - id: guided-repulsion-linear
     file: formation/guided_controller.cpp
     find: "if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);"
