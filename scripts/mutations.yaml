@@ -551,12 +551,12 @@ faults:
   # ---- guided controller and placement file (issue 12) ----------------------------------------------
   - id: guided-band-speed-ignores-distance
     file: formation/guided_controller.cpp
-    find: "normalized(), speed = std::min(c1_, k_enter_ * band * xi);\n      }\n"
-    replace: "normalized(), speed = std::min(c1_, k_enter_ * xi);\n      }\n"
+    find: "if (t >= 0) dir = (layers_.cellCenter(frame, t % W, t / W) - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);"
+    replace: "if (t >= 0) dir = (layers_.cellCenter(frame, t % W, t / W) - p).normalized(), speed = std::min(c1_, k_enter_ * xi);"
   - id: guided-free-ignores-occupancy
-    file: formation/guided_controller.cpp
-    find: "if (!occ[static_cast<std::size_t>(c.box)]) fx += w * qx"
-    replace: "if (true) fx += w * qx"
+    file: formation/controller_internal.h
+    find: "for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = kTaken;"
+    replace: "for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = kFreeCell;"
   - id: guided-repulsion-linear
     file: formation/guided_controller.cpp
     find: "if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);"
@@ -573,6 +573,34 @@ faults:
     file: formation/guided_controller.cpp
     find: "} else if (xi > 0.0 && carrot_delta < xi) {"
     replace: "} else if (xi > 0.0 && carrot_delta < 0.0) {"
+  - id: guided-phi-fewer-terms
+    file: formation/controller_internal.h
+    find: "for (int k = 0; k <= 6; ++k) {"
+    replace: "for (int k = 0; k <= 3; ++k) {"
+  - id: guided-rowblock-free-ignored
+    file: formation/controller_internal.h
+    find: "wf = wb * load4(fw + rb.box[j]);"
+    replace: "wf = wb;"
+  - id: guided-rowblock-edge-lanes-merged
+    file: formation/controller_internal.h
+    find: "const int c = cell.col + rb.dc[j] + u, r = cell.row + rb.dr[j];"
+    replace: "const int c = cell.col + rb.dc[j], r = cell.row + rb.dr[j];"
+  - id: heading-estimates-ignored
+    file: sim/simulation.cpp
+    find: "if (travel_) initialHeadings(options_, head_);"
+    replace: "if (false) initialHeadings(options_, head_);"
+  - id: heading-estimates-random-half-range
+    file: sim/simulation.cpp
+    find: "head[i] = std::numbers::pi * (2.0 * core::KeyedDraws(seed, i).uniform01() - 1.0);"
+    replace: "head[i] = std::numbers::pi * core::KeyedDraws(seed, i).uniform01();"
+  - id: heading-estimates-key-unchecked
+    file: sim/scenario.cpp
+    find: 'if (h != "zero" && h != "random" && h != "negotiated")'
+    replace: 'if (false)'
+  - id: guided-band-gradient-into-obstacles
+    file: formation/guided_controller.cpp
+    find: "if (t >= 0 && dir.dot(rep_obst) < 0.0) dir = (pt - p).normalized();"
+    replace: "if (t >= 0 && dir.dot(rep_obst) < -1e300) dir = (pt - p).normalized();"
   - id: placement-file-overlap-unchecked
     file: sim/placement_file.cpp
     find: "if (core::distance(pts[a], pts[b]) >= contact) continue;"

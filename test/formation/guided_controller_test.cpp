@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
+#include "collision/world.h"
 #include "formation/controller.h"
 #include "formation/controller_internal.h"
 #include "formation/shape_raster.h"
@@ -31,7 +33,8 @@ struct Snap {
 };
 
 // Agents at `pos` (layer at the origin), each agent's path target `pt` (own position when empty).
-std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5) {
+std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5,
+                      const swarmform::collision::ObstacleWorld* world = nullptr) {
   Snap s;
   s.pos = pos;
   s.vel.assign(pos.size(), {});
@@ -47,6 +50,7 @@ std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vecto
   sf::SwarmView v;
   v.position = s.pos, v.velocity = s.vel, v.target = s.target, v.path_target = s.path_target;
   v.layer_pose = s.pose, v.reference_velocity = s.refv, v.sensed = &s.nb;
+  v.world = world;
   std::vector<Vec2> out(pos.size());
   c.computeCommands(v, 0, pos.size(), out);
   return out;
@@ -119,6 +123,33 @@ TEST(GuidedController, ExplorationPullsTowardTheWeightedMeanOfFreeBlackCells) {
   EXPECT_NEAR(out[1].norm(), 0.0, 1e-9);
 }
 
+TEST(GuidedController, InTheBandThePathLeadsWhenTheGradientPointsIntoObstacles) {
+  // Agent at local (2, 0): delta 2/3, band speed min(5, 1 x 3 m x 2/3) = 2. Its darker neighbour is
+  // cell (1, 0), straight toward -x; the path target (2, 3) lies in a white cell (delta 1, not
+  // darker), so without obstacles the law takes the gradient: (-2, 0).
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*c, {{2, 0}}, {{2, 3}})[0].x, -2.0, 1e-6);
+  // A point obstacle at (1, 0), 1 m away (< r_avoid 1.5), between the agent and its darker
+  // neighbour: the repulsion points +x, the gradient against it (sliding would leave nothing of
+  // it), so the agent follows the path target instead: unit((2, 3) - (2, 0)) x 2 = (0, 2) (sliding
+  // keeps it: it does not point into the obstacle).
+  swarmform::collision::ObstacleWorld world;
+  swarmform::collision::Obstacle o;
+  o.type = "point";
+  o.circles.push_back({{1, 0}, 0.0});
+  world.add(o);
+  const Vec2 v = run(*c, {{2, 0}}, {{2, 3}}, 2.5, &world)[0];
+  EXPECT_NEAR(v.x, 0.0, 1e-6);
+  EXPECT_NEAR(v.y, 2.0, 1e-6);
+  // The obstacle behind the agent (at (3, 0)): the gradient points away from it, unchanged (-2, 0).
+  swarmform::collision::ObstacleWorld behind;
+  o.circles = {{{3, 0}, 0.0}};
+  behind.add(o);
+  const Vec2 b = run(*c, {{2, 0}}, {{2, 3}}, 2.5, &behind)[0];
+  EXPECT_NEAR(b.x, -2.0, 1e-6);
+  EXPECT_NEAR(b.y, 0.0, 1e-6);
+}
+
 TEST(GuidedController, RepulsionGrowsAsRAvoidOverDMinusOne) {
   // Two agents 1 m apart outside the layer, no pull: c_rep (1.5 / 1 - 1) = 25 * 0.5 = 12.5 apart.
   const auto c = sf::makeController("guided", only({{"c_rep", 25}}), dotLayers(), fast());
@@ -145,3 +176,92 @@ TEST(GuidedController, SlideAlongRemovesOnlyThePartIntoTheObstacle) {
 }
 
 }  // namespace
+
+// The window weight phi(s) = (1 + cos(pi sqrt s)) / 2 (s = d^2 / r_w^2) as the guided law computes it:
+// phiHalfCos4, a float polynomial. Hand-checked points: s = 0 -> 1; s = 1/9 -> (1 + cos(pi/3)) / 2 =
+// 0.75; s = 1/4 -> (1 + cos(pi/2)) / 2 = 0.5; s = 1 -> (1 + cos pi) / 2 = 0. Everywhere on [0, 1]
+// within 1e-6 of the double cosine.
+TEST(GuidedController, PhiHalfCos4MatchesTheCosineWeight) {
+  using namespace sf::detail;
+  const F4 v = phiHalfCos4(F4{0.0f, 1.0f / 9.0f, 0.25f, 1.0f});
+  EXPECT_NEAR(v[0], 1.0, 1e-6);
+  EXPECT_NEAR(v[1], 0.75, 1e-6);
+  EXPECT_NEAR(v[2], 0.5, 1e-6);
+  EXPECT_NEAR(v[3], 0.0, 1e-6);
+  double worst = 0.0;
+  for (int k = 0; k <= 4000; k += 4) {
+    F4 s;
+    for (int u = 0; u < 4; ++u) s[u] = static_cast<float>((k + u) / 4003.0);
+    const F4 w = phiHalfCos4(s);
+    for (int u = 0; u < 4; ++u)
+      worst = std::max(worst, std::abs(w[u] - 0.5 * (1.0 + std::cos(std::numbers::pi * std::sqrt(double(s[u]))))));
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+// A 23 x 17 raster with a scattered black pattern (no structure the sweep could rely on), l = 0.4 m.
+const sf::ShapeLayers& patternLayers() {
+  static const sf::ShapeLayers L = [] {
+    sf::ShapeRaster r;
+    r.width = 23, r.height = 17;
+    r.black.resize(static_cast<std::size_t>(r.width) * r.height);
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 0; x < r.width; ++x) r.black[static_cast<std::size_t>(y) * r.width + x] = (x * 7 + y * 3) % 5 < 2;
+    return sf::ShapeLayers::withCellSide(r, 2, 0.4);
+  }();
+  return L;
+}
+
+// The window sums the direct way (the guided law before the vector sweep): every window cell, a
+// double cosine weight, black cells only; the free sums skip the cells `occ` marks.
+sf::detail::WindowSums directSums(const sf::detail::Window& w, const sf::ShapeLayers& L, sf::CellIndex cell, Vec2 e,
+                                  const std::vector<std::uint8_t>& occ) {
+  sf::detail::WindowSums s;
+  const double rw = w.radius;
+  for (const auto& c : w.cells) {
+    if (L.delta(cell.col + c.dc, cell.row + c.dr) != 0.0f) continue;
+    const double qx = c.dx - e.x, qy = c.dy - e.y, d2 = qx * qx + qy * qy;
+    if (d2 > rw * rw) continue;
+    const double wt = 0.5 * (1.0 + std::cos(std::numbers::pi * std::sqrt(d2) / rw));
+    s.ax += wt * qx, s.ay += wt * qy, s.aw += wt;
+    if (!occ[static_cast<std::size_t>(c.box)]) s.fx += wt * qx, s.fy += wt * qy, s.fw += wt;
+  }
+  return s;
+}
+
+// sweepRowBlocks (blocks of 4 consecutive columns, flags loaded straight from the raster) gives the
+// direct sums within float rounding, for a window inside the raster and for windows that cross each
+// edge (the flags are looked up one by one there), with neighbours occupying cells.
+TEST(GuidedController, RowBlockSweepMatchesTheDirectSums) {
+  using namespace sf::detail;
+  const sf::ShapeLayers& L = patternLayers();
+  const Window w(1.0, L.cellSide(), 400, L.width());  // reach 1.0 + 0.28 m: 3 cells each side
+  const RowBlocks rb(w, L.width());
+  std::size_t real = 0;
+  for (float x : rb.dx) real += x < 1e17f;
+  EXPECT_EQ(real, w.size());  // every window cell in exactly one block lane
+  const std::vector<float> black = blackFlags(L);
+  const sf::LayerFrame frame(sf::Pose{});
+  std::vector<std::uint8_t> occ(w.boxSize());
+  std::vector<float> freew(w.boxSize() + 4), gather;
+  int fast_cases = 0, edge_cases = 0;
+  for (int row = 0; row < L.height(); ++row)
+    for (int col = 0; col < L.width(); ++col) {
+      const sf::CellIndex cell{col, row, true};
+      const Vec2 centre = L.cellCenterLocal(col, row);
+      const Vec2 e{0.13, -0.07};
+      // Two neighbours: one a cell to the right, one two rows up (each occupies 1 cell each side).
+      const std::vector<Vec2> pos{centre + e, centre + Vec2{0.4, 0.0}, centre + Vec2{0.0, 0.8}};
+      const std::vector<std::uint32_t> nb{1, 2};
+      markOccupied(occ, w, L, frame, cell, nb, pos, 1);
+      markOccupied(freew, w, L, frame, cell, nb, pos, 1);
+      const WindowSums want = directSums(w, L, cell, e, occ);
+      const WindowSums got = sweepRowBlocks(w, rb, L, black, cell, e, freew, gather);
+      for (auto [a, b] : {std::pair{got.ax, want.ax}, {got.ay, want.ay}, {got.aw, want.aw}, {got.fx, want.fx},
+                          {got.fy, want.fy}, {got.fw, want.fw}})
+        ASSERT_NEAR(a, b, 2e-5) << "cell " << col << ", " << row;
+      (w.interior(col, row, L.width(), L.height()) && col + w.half + rb.margin < L.width() ? fast_cases : edge_cases)++;
+    }
+  EXPECT_GT(fast_cases, 20);
+  EXPECT_GT(edge_cases, 20);
+}
