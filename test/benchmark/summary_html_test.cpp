@@ -50,5 +50,26 @@ TEST(SummaryHtml, PageLinksThePlotsAndIsWrittenFromTheFolder) {
   EXPECT_EQ(page.find("<h1>T</h1>"), page.find("<h1>"));
 }
 
+// bench --keep-runs: a table of the kept runs' replays, seeds in numeric order (2 before 10).
+TEST(SummaryHtml, KeptRunsAreLinkedByScenarioPlannerAndSeed) {
+  const std::filesystem::path dir = test::tempDir("summary_html_runs");
+  test::writeText(dir / "summary.md", "# T\n");
+  for (const char* run : {"runs/door/astar/seed_10", "runs/door/astar/seed_2", "runs/door/a_replan/seed_1"}) {
+    std::filesystem::create_directories(dir / run);
+    test::writeText(dir / run / "replay.html", "x");
+  }
+  std::filesystem::create_directories(dir / "runs/door/astar/seed_3");  // no page: not listed
+  writeSummaryHtml(dir.string());
+  std::ifstream in(dir / "summary.html", std::ios::binary);
+  const std::string page((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(page, summaryHtml("# T\n", {},
+                              {"runs/door/a_replan/seed_1/replay.html", "runs/door/astar/seed_2/replay.html",
+                               "runs/door/astar/seed_10/replay.html"}));
+  EXPECT_NE(page.find("<tr><td>door</td><td>astar</td><td>10</td><td><a href=\"runs/door/astar/seed_10/replay.html\">"),
+            std::string::npos)
+      << page;
+  EXPECT_EQ(page.find("seed_3"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace swarmform::benchmark
