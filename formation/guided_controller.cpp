@@ -32,6 +32,8 @@ class GuidedController final : public Controller {
  public:
   GuidedController(const Gains& g, const ShapeLayers& layers, const AgentParams& a) : layers_(layers), agents_(a) {
     c1_ = g.at("c1"), k_enter_ = g.at("k_enter"), c_ref_ = g.at("c_ref");
+    rep_range_ = g.at("rep_range") > 0 ? std::min(g.at("rep_range"), a.r_avoid) : a.r_avoid;
+    rep_band_ = g.at("rep_band") > 0 ? std::min(g.at("rep_band"), rep_range_) : rep_range_;
     c_all_ = g.at("c_all"), c_free_ = g.at("c_free"), c_rep_ = g.at("c_rep"), c_align_ = g.at("c_align");
     safety_ = g.at("safety") != 0.0, safety_gap_ = g.at("safety_gap");
     const double lag = g.at("lag"), window = g.at("window"), max_cells = g.at("max_window_cells");
@@ -76,7 +78,7 @@ class GuidedController final : public Controller {
     occ.resize(window_.boxSize());
     freew.resize(window_.boxSize() + 4);  // a block's last lanes may read past the box (weight 0)
     const int W = layers_.width(), K = layers_.levels();
-    const double l = layers_.cellSide(), ra = agents_.r_avoid, ra2 = ra * ra;
+    const double l = layers_.cellSide(), ra = agents_.r_avoid;
     const double rw = window_.radius;
     const ContactRanges contacts = contactRanges(agents_, safety_, safety_gap_);
     const double vmax = agents_.v_max;
@@ -89,17 +91,21 @@ class GuidedController final : public Controller {
       const CellIndex cell = layers_.cellOfLocal(local);
       const double xi = cell.inside ? layers_.delta(cell.col, cell.row) : 1.0;
       const auto nb = view.sensed ? view.sensed->of(i) : std::span<const std::uint32_t>{};
+      // Repulsion range from other agents: rep_band in the gray band (0 < xi < 1), rep_range elsewhere
+      // (both r_avoid by default). A shorter rep_band lets an agent at the shape's edge past the
+      // neighbours already inside, which a full shape (eq. 3) otherwise presses outward.
+      const double rr = xi > 0.0 && xi < 1.0 ? rep_band_ : rep_range_, rr2 = rr * rr;
 
-      // Interaction first (the entering direction slides along obstacles): c_rep (r_avoid / d - 1) away
-      // from each neighbour and obstacle nearest point within r_avoid (unbounded as d -> 0: the law's own
-      // avoidance), plus velocity alignment.
+      // Interaction first (the entering direction slides along obstacles): c_rep (r / d - 1) away from
+      // each neighbour within r = rr and each obstacle nearest point within r = r_avoid (unbounded as
+      // d -> 0: the law's own avoidance), plus velocity alignment.
       constexpr double kMinD = 1e-6;
       Vec2 rep, rep_obst, align;
       for (std::uint32_t j : nb) align += view.velocity[j] - vi;
       const Vec2 escape = visitContacts(
           view, i, nb, contacts, obstacles, constraints,
           [&](Vec2 dir, double d, double d2) {
-            if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);
+            if (d2 < rr2) rep += dir * (rr / std::max(d, kMinD) - 1.0);
           },
           [&](Vec2 dir, double d) {
             if (d < ra) rep_obst += dir * (ra / std::max(d, kMinD) - 1.0);
@@ -170,6 +176,7 @@ class GuidedController final : public Controller {
  private:
   ShapeLayers layers_;
   AgentParams agents_;
+  double rep_range_ = 1.5, rep_band_ = 1.5;
   double c1_, k_enter_, c_ref_, c_all_, c_free_, c_rep_, c_align_, alpha_ = 0.1, safety_gap_ = 0.02;
   bool safety_ = false;
   Window window_;
@@ -208,6 +215,11 @@ void registerGuidedController(ControllerRegistry& registry) {
            "0 = 0.4 r_avoid"),
       gain("c_rep", "25", 0, 1000, "m/s",
            "repulsion gain (m/s) of (r_avoid/d - 1) per neighbour or obstacle point within r_avoid"),
+      gain("rep_range", "0", 0, 100, "m",
+           "range (m) of the repulsion between agents, c_rep (rep_range/d - 1) within it (at most r_avoid); 0 = r_avoid"),
+      gain("rep_band", "0", 0, 100, "m",
+           "repulsion range (m) from agents for an agent in the gray band (0 < delta < 1; at most rep_range); "
+           "0 = rep_range"),
       gain("c_align", "1", 0, 100, "", "velocity alignment gain on mean_j(v_j - v_i) over the sensed neighbours"),
       gain("lag", "0.1", 0, 1, "",
            "first-order lag weight per 0.01 s: v <- a u + (1 - a) v, a = lag dt / 0.01 (clipped to 1)",

@@ -559,8 +559,8 @@ faults:
     replace: "for (int a = a0; a <= a1; ++a) occ[static_cast<std::size_t>(b + half) * pitch + (a + half)] = kFreeCell;"
   - id: guided-repulsion-linear
     file: formation/guided_controller.cpp
-    find: "if (d2 < ra2) rep += dir * (ra / std::max(d, kMinD) - 1.0);"
-    replace: "if (d2 < ra2) rep += dir * (ra - d);"
+    find: "if (d2 < rr2) rep += dir * (rr / std::max(d, kMinD) - 1.0);"
+    replace: "if (d2 < rr2) rep += dir * (rr - d);"
   - id: guided-slide-keeps-into-part
     file: formation/guided_controller.cpp
     find: "const Vec2 t = dir - n * into;"
@@ -702,3 +702,16 @@ faults:
     find: "return pc.active && (*d->f)(pc);"
     replace: "return (*d->f)(pc);"
     equivalent: "an absent piece's box is parked at 1e15, so the broad phase never offers it to an in-map query; the check is a second guard"
+  # ---- guided: repulsion ranges (issue 12, fine rasters) -------------------------------------------
+  - id: guided-rep-band-everywhere
+    file: formation/guided_controller.cpp
+    find: "const double rr = xi > 0.0 && xi < 1.0 ? rep_band_ : rep_range_, rr2 = rr * rr;"
+    replace: "const double rr = rep_band_, rr2 = rr * rr;"
+  - id: guided-rep-band-ignored
+    file: formation/guided_controller.cpp
+    find: "const double rr = xi > 0.0 && xi < 1.0 ? rep_band_ : rep_range_, rr2 = rr * rr;"
+    replace: "const double rr = rep_range_, rr2 = rr * rr;"
+  - id: guided-rep-range-unclipped
+    file: formation/guided_controller.cpp
+    find: 'rep_range_ = g.at("rep_range") > 0 ? std::min(g.at("rep_range"), a.r_avoid) : a.r_avoid;'
+    replace: 'rep_range_ = g.at("rep_range") > 0 ? g.at("rep_range") : a.r_avoid;'

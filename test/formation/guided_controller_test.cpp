@@ -161,6 +161,30 @@ TEST(GuidedController, RepulsionGrowsAsRAvoidOverDMinusOne) {
   EXPECT_NEAR(out[1].x, 50.0, 1e-9);
 }
 
+TEST(GuidedController, RepulsionRangeFromAgentsIsRepRangeAndRepBandInTheBand) {
+  // Outside the layer, 1 m apart: rep_range 1.2 -> 25 (1.2 / 1 - 1) = 5 apart; rep_range 2 is clipped
+  // to r_avoid = 1.5 -> 25 (1.5 - 1) = 12.5.
+  auto c = sf::makeController("guided", only({{"c_rep", 25}, {"rep_range", 1.2}}), dotLayers(), fast());
+  auto out = run(*c, {{100, 0}, {101, 0}}, {});
+  EXPECT_NEAR(out[0].x, -5.0, 1e-9);
+  c = sf::makeController("guided", only({{"c_rep", 25}, {"rep_range", 2.0}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*c, {{100, 0}, {101, 0}}, {})[0].x, -12.5, 1e-9);
+  // Agent 0 on the black cell (delta 0), agent 1 at (1.4, 0) in the band (cell (1, 0), delta 1/3),
+  // 1.4 m apart. Default ranges: each gets 25 (1.5 / 1.4 - 1) = 25 * 0.0714286 = 1.785714.
+  c = sf::makeController("guided", only({{"c_rep", 25}}), dotLayers(), fast());
+  out = run(*c, {{0, 0}, {1.4, 0}}, {});
+  EXPECT_NEAR(out[0].x, -1.785714, 1e-6);
+  EXPECT_NEAR(out[1].x, 1.785714, 1e-6);
+  // rep_band 1.3 < 1.4: the band agent no longer feels it, the black one still does.
+  c = sf::makeController("guided", only({{"c_rep", 25}, {"rep_band", 1.3}}), dotLayers(), fast());
+  out = run(*c, {{0, 0}, {1.4, 0}}, {});
+  EXPECT_NEAR(out[0].x, -1.785714, 1e-6);
+  EXPECT_NEAR(out[1].x, 0.0, 1e-12);
+  // rep_band 1.45: 25 (1.45 / 1.4 - 1) = 25 * 0.0357143 = 0.892857 on the band agent.
+  c = sf::makeController("guided", only({{"c_rep", 25}, {"rep_band", 1.45}}), dotLayers(), fast());
+  EXPECT_NEAR(run(*c, {{0, 0}, {1.4, 0}}, {})[1].x, 0.892857, 1e-6);
+}
+
 TEST(GuidedController, SlideAlongRemovesOnlyThePartIntoTheObstacle) {
   using sf::detail::slideAlong;
   // dir (1, 0) against away (-1, 1): n = (-1, 1)/sqrt2, dir.n = -1/sqrt2, t = (1, 0) + (-1/2, 1/2) =
