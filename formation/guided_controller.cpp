@@ -32,6 +32,7 @@ class GuidedController final : public Controller {
  public:
   GuidedController(const Gains& g, const ShapeLayers& layers, const AgentParams& a) : layers_(layers), agents_(a) {
     c1_ = g.at("c1"), k_enter_ = g.at("k_enter"), c_ref_ = g.at("c_ref");
+    c_obst_ = g.at("c_obst") > 0 ? g.at("c_obst") : g.at("c_rep");
     rep_range_ = g.at("rep_range") > 0 ? std::min(g.at("rep_range"), a.r_avoid) : a.r_avoid;
     rep_band_ = g.at("rep_band") > 0 ? std::min(g.at("rep_band"), rep_range_) : rep_range_;
     c_all_ = g.at("c_all"), c_free_ = g.at("c_free"), c_rep_ = g.at("c_rep"), c_align_ = g.at("c_align");
@@ -110,7 +111,7 @@ class GuidedController final : public Controller {
           [&](Vec2 dir, double d) {
             if (d < ra) rep_obst += dir * (ra / std::max(d, kMinD) - 1.0);
           });
-      Vec2 u = c_rep_ * (rep + rep_obst);
+      Vec2 u = c_obst_ == c_rep_ ? c_rep_ * (rep + rep_obst) : c_rep_ * rep + c_obst_ * rep_obst;
       if (escape.x != 0.0 || escape.y != 0.0) u += escape;  // moving obstacles in range
       if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;
 
@@ -176,7 +177,7 @@ class GuidedController final : public Controller {
  private:
   ShapeLayers layers_;
   AgentParams agents_;
-  double rep_range_ = 1.5, rep_band_ = 1.5;
+  double rep_range_ = 1.5, rep_band_ = 1.5, c_obst_ = 25.0;
   double c1_, k_enter_, c_ref_, c_all_, c_free_, c_rep_, c_align_, alpha_ = 0.1, safety_gap_ = 0.02;
   bool safety_ = false;
   Window window_;
@@ -213,11 +214,14 @@ void registerGuidedController(ControllerRegistry& registry) {
       gain("occupy", "0", 0, 100, "m",
            "half-width (m) of the square a neighbour occupies (max(1, round(occupy/l - 1/2)) cells each side); "
            "0 = 0.4 r_avoid"),
-      gain("c_rep", "25", 0, 1000, "m/s",
-           "repulsion gain (m/s) of (r_avoid/d - 1) per neighbour or obstacle point within r_avoid"),
+      gain("c_rep", "80", 0, 1000, "m/s",
+           "repulsion gain (m/s) of (rep_range/d - 1) per neighbour within rep_range (stiff: a formed swarm "
+           "keeps nearly equal spacings under the shape's packing pressure)"),
+      gain("c_obst", "25", 0, 1000, "m/s",
+           "repulsion gain (m/s) of (r_avoid/d - 1) per obstacle point within r_avoid; 0 = c_rep"),
       gain("rep_range", "0", 0, 100, "m",
            "range (m) of the repulsion between agents, c_rep (rep_range/d - 1) within it (at most r_avoid); 0 = r_avoid"),
-      gain("rep_band", "0", 0, 100, "m",
+      gain("rep_band", "1.3", 0, 100, "m",
            "repulsion range (m) from agents for an agent in the gray band (0 < delta < 1; at most rep_range); "
            "0 = rep_range"),
       gain("c_align", "1", 0, 100, "", "velocity alignment gain on mean_j(v_j - v_i) over the sensed neighbours"),

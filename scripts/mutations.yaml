@@ -715,3 +715,7 @@ faults:
     file: formation/guided_controller.cpp
     find: 'rep_range_ = g.at("rep_range") > 0 ? std::min(g.at("rep_range"), a.r_avoid) : a.r_avoid;'
     replace: 'rep_range_ = g.at("rep_range") > 0 ? g.at("rep_range") : a.r_avoid;'
+  - id: guided-obstacle-gain-is-c-rep
+    file: formation/guided_controller.cpp
+    find: 'c_obst_ = g.at("c_obst") > 0 ? g.at("c_obst") : g.at("c_rep");'
+    replace: 'c_obst_ = g.at("c_rep");'

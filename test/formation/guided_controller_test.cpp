@@ -64,7 +64,9 @@ sf::AgentParams fast() {
 
 // Only the named terms: everything else switched off, lag 1 (the command is the law itself).
 sf::Gains only(sf::Gains g) {
-  sf::Gains base{{"c1", 0}, {"k_enter", 0}, {"c_all", 0}, {"c_free", 0}, {"c_rep", 0}, {"c_align", 0}, {"lag", 1}};
+  // c_obst 0 = c_rep; rep_band 1.5 = r_avoid (the shorter default range in the band is tested on its own).
+  sf::Gains base{{"c1", 0},     {"k_enter", 0}, {"c_all", 0},      {"c_free", 0},   {"c_rep", 0},
+                 {"c_obst", 0}, {"c_align", 0}, {"rep_band", 1.5}, {"lag", 1}};
   for (const auto& [k, v] : g) base[k] = v;
   return base;
 }
@@ -175,14 +177,44 @@ TEST(GuidedController, RepulsionRangeFromAgentsIsRepRangeAndRepBandInTheBand) {
   out = run(*c, {{0, 0}, {1.4, 0}}, {});
   EXPECT_NEAR(out[0].x, -1.785714, 1e-6);
   EXPECT_NEAR(out[1].x, 1.785714, 1e-6);
-  // rep_band 1.3 < 1.4: the band agent no longer feels it, the black one still does.
+  // rep_band 1.3 < 1.4: the band agent no longer feels it, the black one still does. 1.3 is the
+  // default (the only() helper sets 1.5; gains given as {} take the registry's defaults).
   c = sf::makeController("guided", only({{"c_rep", 25}, {"rep_band", 1.3}}), dotLayers(), fast());
+  out = run(*c, {{0, 0}, {1.4, 0}}, {});
+  EXPECT_NEAR(out[0].x, -1.785714, 1e-6);
+  EXPECT_NEAR(out[1].x, 0.0, 1e-12);
+  sf::Gains defaults = only({{"c_rep", 25}});
+  defaults.erase("rep_band");
+  c = sf::makeController("guided", defaults, dotLayers(), fast());
   out = run(*c, {{0, 0}, {1.4, 0}}, {});
   EXPECT_NEAR(out[0].x, -1.785714, 1e-6);
   EXPECT_NEAR(out[1].x, 0.0, 1e-12);
   // rep_band 1.45: 25 (1.45 / 1.4 - 1) = 25 * 0.0357143 = 0.892857 on the band agent.
   c = sf::makeController("guided", only({{"c_rep", 25}, {"rep_band", 1.45}}), dotLayers(), fast());
   EXPECT_NEAR(run(*c, {{0, 0}, {1.4, 0}}, {})[1].x, 0.892857, 1e-6);
+}
+
+TEST(GuidedController, ObstacleRepulsionHasItsOwnGain) {
+  // A point obstacle at (101, 0), 1 m from the agent at (100, 0) (outside the layer), a neighbour at
+  // (100, 1.2), 1.2 m away. Defaults c_rep 80, c_obst 25: obstacle 25 (1.5 / 1 - 1) = 12.5 toward -x,
+  // neighbour 80 (1.5 / 1.2 - 1) = 80 * 0.25 = 20 toward -y.
+  swarmform::collision::ObstacleWorld world;
+  swarmform::collision::Obstacle o;
+  o.type = "point";
+  o.circles.push_back({{101, 0}, 0.0});
+  world.add(o);
+  sf::Gains g = only({});
+  g.erase("c_rep"), g.erase("c_obst");
+  auto c = sf::makeController("guided", g, dotLayers(), fast());
+  Vec2 v = run(*c, {{100, 0}, {100, 1.2}}, {}, 2.5, &world)[0];
+  EXPECT_NEAR(v.x, -12.5, 1e-9);
+  EXPECT_NEAR(v.y, -20.0, 1e-9);
+  // c_obst 0 = c_rep: 80 * 0.5 = 40 toward -x.
+  g["c_obst"] = 0;
+  c = sf::makeController("guided", g, dotLayers(), fast());
+  v = run(*c, {{100, 0}, {100, 1.2}}, {}, 2.5, &world)[0];
+  EXPECT_NEAR(v.x, -40.0, 1e-9);
+  EXPECT_NEAR(v.y, -20.0, 1e-9);
 }
 
 TEST(GuidedController, SlideAlongRemovesOnlyThePartIntoTheObstacle) {

@@ -111,9 +111,14 @@ constexpr const char* kGoldenRawState = "554fcbf474367e2d";
 // sweepRowBlocks, 2.4x cheaper) instead of a double std::cos per window cell: the weights differ by
 // < 1e-6, the trajectories by float noise, and check_formation.py's table for paper.yaml seeds 1-10
 // is the same to its printed 3 decimals (was 27937c4705869cd7, f23aee8a44a8fb53, ce13010a4c49cdd2).
-constexpr const char* kGuidedMetricsCsv = "dab07cb769c14071";
-constexpr const char* kGuidedTrajectoriesCsv = "d73a2759081d6747";
-constexpr const char* kGuidedRawState = "f07e70048056d566";
+// Re-recorded again the same day on purpose (issue 12, fine rasters): the guided defaults became
+// c_rep 80 between agents, c_obst 25 for obstacles (the old shared c_rep) and rep_band 1.3 m in the
+// gray band, so the snowflake at 4x and 8x cells meets the strict paper criteria too; paper.yaml
+// seeds 1-10 still pass --strict-paper (docs/controllers.md has both tables). Was dab07cb769c14071,
+// d73a2759081d6747, f07e70048056d566.
+constexpr const char* kGuidedMetricsCsv = "c3b15532e4726746";
+constexpr const char* kGuidedTrajectoriesCsv = "40425c368fc27139";
+constexpr const char* kGuidedRawState = "c946cd1882b748bb";
 
 TEST(PerfEquivalence, DefaultControllerGivesTheRecordedBytes) {
   const Digest d = runPaper(1);
