@@ -326,14 +326,7 @@ void Simulation::switchPath(const std::vector<Vec2>& path) {
 }
 
 Vec2 Simulation::negotiatedReference() const {
-  Vec2 c;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < est_.size(); ++i) {
-    if (health_[i] != FaultKind::kHealthy) continue;
-    c += est_[i];
-    ++k;
-  }
-  return k ? c / static_cast<double>(k) : referencePosition();
+  return healthyCount() ? healthyCentroid(est_, health_) : referencePosition();
 }
 
 Vec2 Simulation::centroid() const {

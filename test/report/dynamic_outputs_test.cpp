@@ -17,38 +17,14 @@
 #include "sim/scenario.h"
 #include "sim/sim_fixtures.h"
 #include "sim/simulation.h"
+#include "report/replay_decode.h"
 
 namespace swarmform::report {
 namespace {
 
 using core::Vec2;
-
-std::vector<std::uint8_t> unbase64(const std::string& s) {
-  auto value = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    return c == '+' ? 62 : c == '/' ? 63 : -1;
-  };
-  std::vector<std::uint8_t> out;
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (char c : s) {
-    const int v = value(c);
-    if (v < 0) break;
-    acc = (acc << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xffu));
-    }
-  }
-  return out;
-}
-
-std::int16_t int16At(const std::vector<std::uint8_t>& b, std::size_t at) {
-  return static_cast<std::int16_t>(b[at] | (b[at + 1] << 8));
-}
+using test::int16At;
+using test::unbase64;
 
 // A 1 s run on a 30 m map (record every 10 steps of 0.01 s: frames at 0, 0.1, ..., 1.0) with, besides
 // the mini scenario's static point obstacle (index 0):
