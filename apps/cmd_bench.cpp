@@ -4,13 +4,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <stdexcept>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/parse_error.h"
 #include "core/error.h"
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_tables.h"
@@ -19,6 +22,7 @@
 #include "benchmark/slurm_script.h"
 #include "benchmark/sweep_mpi.h"
 #include "report/figures.h"
+#include "report/output_folder.h"
 
 namespace swarmform::apps {
 
@@ -32,17 +36,38 @@ struct BenchArgs {
   int jobs = 0;
   std::string shard;
   bool resume = false;
+  bool force = false;
   bool keep_runs = false;
   bool quiet = false;
   bool no_plots = false;
   bool mpi = false;
-  int emit_slurm = 0;
+  int emit_slurm = 0;                 // parsed from emit_slurm_text (parseTaskCount)
+  std::string emit_slurm_text;
   std::vector<std::string> formats = {"png"};
   std::string seeds;
+  bool seeds_given = false;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge = nullptr;
+  CLI::App* bench = nullptr;
 };
+
+// --emit-slurm N: a whole number of array tasks, 1 to 10^6 (the tasks-versus-runs check comes with
+// the config). CLI11's int conversion would leak its own wording ("Could not convert").
+int parseTaskCount(const std::string& text) {
+  const std::string who = "--emit-slurm " + quotedForMessage(text);
+  const std::string expected = "a whole number of tasks >= 1, e.g. --emit-slurm 8";
+  if (text.empty()) throw core::InputError("--emit-slurm", 0, "the task count is empty", expected);
+  if (text.size() > 7 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw core::InputError(who, 0, text.size() > 7 && text.find_first_not_of("0123456789") == std::string::npos
+                                       ? "more than 1000000 tasks"
+                                       : "not a whole number of tasks",
+                           expected);
+  const int n = std::stoi(text);
+  if (n < 1) throw core::InputError(who, 0, "at least one task is needed", expected);
+  if (n > 1000000) throw core::InputError(who, 0, "more than 1000000 tasks", expected);
+  return n;
+}
 
 // The bundled suite: ./data/bench/default.yaml, else next to the executable's source tree.
 std::string defaultConfig() {
@@ -142,12 +167,14 @@ int emitSlurm(const BenchArgs& a, const benchmark::BenchConfig& config, const st
   return 0;
 }
 
-int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
+// `validated` is called on every rank once every input has been checked, before anything is written.
+int runBench(const BenchArgs& a, benchmark::SweepTransport* net, const std::function<void()>& validated) {
   const bool worker = net != nullptr && net->rank() != 0;
   // Everything that can be wrong with the input is checked before the first run.
   const std::string path = a.config.empty() ? defaultConfig() : a.config;
   benchmark::BenchConfig config = benchmark::loadBenchConfig(path);
-  if (!a.seeds.empty()) config.seeds = benchmark::parseSeedList(a.seeds, "--seeds", 0);
+  // `--seeds ''` is an empty list, refused, not "no override".
+  if (a.seeds_given) config.seeds = benchmark::parseSeedList(a.seeds, "--seeds", 0);
   benchmark::SweepOptions options;
   if (!a.shard.empty()) options.shard = benchmark::parseShard(a.shard);
   if (a.jobs < 0) throw core::InputError("--jobs", 0, "negative job count", "N >= 1, or 0 for all cores");
@@ -155,9 +182,30 @@ int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
     throw core::InputError("--emit-slurm", 0, "writes scripts that shard or use MPI themselves",
                            "--emit-slurm N without --shard and --mpi");
   benchmark::validateScenarios(config);
+  if (a.emit_slurm != 0) {
+    // A task without a run would be refused by its own shard check on the cluster: say so now.
+    const std::size_t runs = benchmark::enumerateRuns(config).size();
+    if (static_cast<std::size_t>(a.emit_slurm) > runs)
+      throw core::InputError("--emit-slurm " + a.emit_slurm_text, 0,
+                             "more tasks than the sweep has runs (" + std::to_string(runs) + ")",
+                             "a task count from 1 to " + std::to_string(runs));
+  }
   options.out_dir = a.out.empty() ? "bench_" + benchmark::safeFileName(config.name) : a.out;
-  if (a.emit_slurm != 0) return emitSlurm(a, config, path, options.out_dir);
-  if (!worker) benchmark::ensureWritableDir(options.out_dir);
+  // The folder is swarmform's whole (report/output_folder.h): an earlier sweep's only with --force
+  // (or --resume), nobody else's ever. Workers leave it to rank 0, which alone writes.
+  std::optional<report::OutputFolder> folder;
+  if (!worker) folder = report::OutputFolder::check(options.out_dir, report::FolderKind::kBench, a.force, a.resume);
+  validated();
+  if (a.emit_slurm != 0) {
+    folder->prepare();
+    const int code = emitSlurm(a, config, path, options.out_dir);
+    folder->commit();
+    return code;
+  }
+  if (!worker) {
+    benchmark::ensureWritableDir(options.out_dir);
+    folder->prepare();
+  }
   // Under MPI one thread per rank unless told otherwise: a launcher starts one rank per core.
   options.jobs = a.jobs == 0 && net != nullptr && net->size() > 1 ? 1 : a.jobs;
   options.resume = a.resume;
@@ -194,12 +242,18 @@ int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
                    1e6 * c.recording_s * remote);
     }
   }
+  folder->commit();
   std::printf("%s\n", (fs::path(options.out_dir) / "summary.md").string().c_str());
   return result.failed > 0 ? 1 : 0;
 }
 
-// Under MPI every rank runs the command; a rank that fails ends the whole job (the others would
-// otherwise wait for it forever), after printing its error (ranks other than 0 name themselves).
+// Thrown on the ranks that found nothing wrong when another rank found an input error.
+struct AnotherRankRefused {};
+
+// Under MPI every rank runs the command. Bad input (found before the sweep starts) is reported once,
+// by the lowest rank that found it, and every rank exits 2; a rank that fails later ends the whole
+// job (the others would otherwise wait for it forever), after printing its error (ranks other than 0
+// name themselves).
 int runBenchCommand(const BenchArgs& a) {
   std::unique_ptr<benchmark::SweepTransport> net;
   if (a.mpi || benchmark::mpiLaunched()) {
@@ -208,10 +262,26 @@ int runBenchCommand(const BenchArgs& a) {
                              "a build with MPI (-DSWARMFORM_WITH_MPI=ON), or no mpirun");
     net = benchmark::startMpi();
   }
-  if (net == nullptr || net->size() == 1) return runBench(a, net.get());
+  if (net == nullptr || net->size() == 1) return runBench(a, net.get(), [] {});
+  bool validated = false;
+  const auto agree = [&] {
+    validated = true;
+    if (net->firstFailedRank(false) >= 0) throw AnotherRankRefused{};
+  };
   try {
-    return runBench(a, net.get());
+    return runBench(a, net.get(), agree);
+  } catch (const AnotherRankRefused&) {
+    return 2;
   } catch (const std::exception& e) {
+    if (!validated) {
+      if (net->firstFailedRank(true) == net->rank()) {
+        if (net->rank() == 0)
+          std::fprintf(stderr, "error: %s\n", e.what());
+        else
+          std::fprintf(stderr, "error: rank %d: %s\n", net->rank(), e.what());
+      }
+      return 2;
+    }
     if (net->rank() == 0)
       std::fprintf(stderr, "error: %s\n", e.what());
     else
@@ -240,6 +310,8 @@ Command addBenchCommand(CLI::App& app) {
                    "Run only the K-th of N deterministic slices (run index % N == K-1); combine with `bench merge`")
       ->type_name("K/N");
   bench->add_flag("--resume", args->resume, "Skip runs already in DIR/runs.csv (same scenario, planner, seed)");
+  bench->add_flag("--force", args->force,
+                  "Replace the --out folder of an earlier sweep (only the files it lists in swarmform-files.txt)");
   bench->add_flag("--keep-runs", args->keep_runs,
                   "Keep each run's outputs (summary.json, CSVs, replay.html) in DIR/runs/<scenario>/<planner>/seed_<k>/; "
                   "summary.html links every replay");
@@ -249,16 +321,16 @@ Command addBenchCommand(CLI::App& app) {
   bench->add_flag("--mpi", args->mpi,
                   "Run over MPI (implied under mpirun): rank 0 hands out runs one at a time and writes the outputs");
   bench
-      ->add_option("--emit-slurm", args->emit_slurm,
+      ->add_option("--emit-slurm", args->emit_slurm_text,
                    "Write Slurm scripts into DIR/slurm (an N-task array + a dependent merge, and an N-rank MPI job), "
                    "run nothing")
-      ->type_name("N")
-      ->check(CLI::PositiveNumber);
+      ->type_name("N");
   bench->add_option("--format", args->formats, "Plot formats, comma-separated: png (default), svg, pdf")
       ->delimiter(',')
       ->check(CLI::IsMember(report::kFigureFormats))
       ->type_name("png,svg,pdf");
 
+  args->bench = bench;
   args->merge = bench->add_subcommand(
       "merge", "Combine the output folders of shards (or resumed partial sweeps) into one set of tables");
   args->merge->add_option("dirs", args->merge_dirs, "Bench output folders")->required()->type_name("DIR...");
@@ -272,6 +344,8 @@ Command addBenchCommand(CLI::App& app) {
   Command command;
   command.subcommand = bench;
   command.run = [args](const GlobalOptions&) {
+    args->seeds_given = args->bench->count("--seeds") > 0;
+    if (args->bench->count("--emit-slurm") > 0) args->emit_slurm = parseTaskCount(args->emit_slurm_text);
     if (args->merge->parsed()) return runMerge(*args);
     return runBenchCommand(*args);
   };

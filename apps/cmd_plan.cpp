@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "apps/commands.h"
@@ -121,7 +122,14 @@ std::unique_ptr<planners::Planner> makePlanner(const std::string& type, const pl
 
 int planScenario(const PlanArgs& a) {
   sim::ScenarioEdit edit;
-  if (!a.planner.empty()) edit = [&a](sim::Scenario& s) { sim::selectPlanner(s, a.planner); };
+  if (!a.planner.empty())
+    edit = [&a](sim::Scenario& s) {
+      try {
+        sim::selectPlanner(s, a.planner);
+      } catch (const core::InputError& e) {  // name the option as typed, not the scenario file
+        throw core::InputError("--planner " + a.planner, 0, e.problem(), e.expected());
+      }
+    };
   const sim::RunSetup setup = sim::loadRunSetup(a.scenario, a.sets, edit);
   const sim::Scenario& s = setup.scenario;
   // Unknown obstacles are not on the map the swarm plans on at t = 0 (docs/dynamic.md).
@@ -148,8 +156,16 @@ int planMap(const PlanArgs& a) {
   const std::string type = a.planner.empty() ? "grid_astar" : a.planner;
   auto planner = makePlanner(type, parseSets(a.sets), gridSpace(g));
   const collision::GridCell s = parseCell(a.start, "--start"), t = parseCell(a.goal, "--goal");
+  // A cell off the map is a mistake in the input (exit 2, as a scenario's start or goal outside its
+  // map is); a cell on the map that is blocked is the planner's invalid start / goal (exit 1).
+  for (const auto& [cell, option, text] : {std::tuple{s, "--start", a.start}, std::tuple{t, "--goal", a.goal}})
+    if (cell.x < 0 || cell.y < 0 || cell.x >= g.width || cell.y >= g.height)
+      throw InputError(std::string(option) + " " + text, 0,
+                       "cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") is outside the " +
+                           std::to_string(g.width) + " x " + std::to_string(g.height) + " map",
+                       "a column from 0 to " + std::to_string(g.width - 1) + " and a row from 0 to " +
+                           std::to_string(g.height - 1));
   planners::PlanRequest req;
-  // Out-of-map cells become points outside the bounds, which the planner reports as invalid.
   req.start = g.cellCenter(planners::fromMovingAi(g, s.x, s.y));
   req.goal = g.cellCenter(planners::fromMovingAi(g, t.x, t.y));
   req.clearance = a.clearance;

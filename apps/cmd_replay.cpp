@@ -10,6 +10,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "report/output_folder.h"
 #include "report/replay.h"
 
 namespace swarmform::apps {
@@ -20,9 +21,11 @@ struct ReplayArgs {
   std::vector<std::string> dirs;
   std::string out = "replay.html";
   std::string title;
+  bool force = false;
 };
 
 int replayCommand(const ReplayArgs& a) {
+  report::checkOutputPage(a.out, a.force);  // before reading anything: a refused page costs nothing
   std::vector<std::string> runs;
   for (const std::string& dir : a.dirs) {
     const std::filesystem::path page = std::filesystem::path(dir) / "replay.html";
@@ -54,6 +57,7 @@ Command addReplayCommand(CLI::App& app) {
   cmd->add_option("dirs", args->dirs, "Run folders (each with the replay.html that `swarmform run` writes)")
       ->required();
   cmd->add_option("--out", args->out, "The page to write (default replay.html)");
+  cmd->add_flag("--force", args->force, "Replace an earlier page of `swarmform replay` (never any other file)");
   cmd->add_option("--title", args->title, "Page title (default \"swarmform replay: N runs\")");
   return {cmd, [args](const GlobalOptions&) { return replayCommand(*args); }};
 }

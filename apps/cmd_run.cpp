@@ -4,10 +4,13 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/commands.h"
+#include "core/error.h"
 #include "formation/controller.h"
+#include "report/output_folder.h"
 #include "report/outputs.h"
 #include "report/video.h"
 #include "sim/run_setup.h"
@@ -44,14 +47,26 @@ std::string seconds(const std::optional<double>& t) {
 
 int runCommand(const RunArgs& a) {
   std::vector<std::string> overrides = a.sets;
-  // Explicit flags win over --set (applied after it).
-  if (a.seed >= 0) overrides.push_back("seed=" + std::to_string(a.seed));
-  if (!a.planner.empty()) overrides.push_back("planner.id=" + a.planner);
-  if (!a.controller.empty()) overrides.push_back("controller.name=" + a.controller);
-  const sim::RunSetup setup = sim::loadRunSetup(a.scenario, overrides);
+  // Explicit flags win over --set (applied after it); their errors name the flag as typed.
+  std::vector<std::pair<std::string, std::string>> flags;  // {the --set it became, the flag}
+  if (a.seed >= 0) flags.push_back({"seed=" + std::to_string(a.seed), "--seed " + std::to_string(a.seed)});
+  if (!a.planner.empty()) flags.push_back({"planner.id=" + a.planner, "--planner " + a.planner});
+  if (!a.controller.empty()) flags.push_back({"controller.name=" + a.controller, "--controller " + a.controller});
+  for (const auto& f : flags) overrides.push_back(f.first);
+  const sim::RunSetup setup = [&] {
+    try {
+      return sim::loadRunSetup(a.scenario, overrides);
+    } catch (const core::InputError& e) {
+      for (const auto& [set, flag] : flags)
+        if (e.file() == "--set " + set) throw core::InputError(flag, 0, e.problem(), e.expected());
+      throw;
+    }
+  }();
   const sim::Scenario& scenario = setup.scenario;
   const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
-  report::checkOutputFolder(dir, a.force);  // before the run: a refused folder costs nothing
+  // Every option is checked before the run: a refused folder or video name costs nothing.
+  report::OutputFolder folder = report::OutputFolder::check(dir, report::FolderKind::kRun, a.force);
+  if (!a.video.empty()) report::checkVideoTarget(a.video, a.force);
   sim::RunOptions options;
   options.threads = a.threads;
   for (const std::string& w : sim::scenarioWarnings(scenario)) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -61,8 +76,10 @@ int runCommand(const RunArgs& a) {
   out_options.figures = !a.no_figures;
   out_options.replay = !a.no_replay;
   out_options.figure_formats = a.formats;
+  folder.prepare();  // the earlier run's files go, the user's stay
   report::writeRunOutputs(dir, scenario, result, out_options);
   if (!a.video.empty()) report::writeVideo(a.video, scenario, result);
+  folder.commit();
 
   const sim::RunSummary& s = result.summary;
   const bool planned = planners::solved(result.plan.status);
@@ -73,7 +90,7 @@ int runCommand(const RunArgs& a) {
     if (planned) {
       std::printf(", %.2f m in %.3f s\n", result.plan.length, result.plan.time_s);
     } else {
-      std::printf("%s%s\n", result.plan.message.empty() ? "" : ": ", result.plan.message.c_str());
+      std::printf("\n");
     }
     if (planned) {
       std::printf("controller %s, layer %s: final entering %.3f, coverage %.3f, uniformity %.3f at t = %.2f s\n",
@@ -97,7 +114,15 @@ int runCommand(const RunArgs& a) {
       }
     }
     std::printf("wall %.3f s; outputs in %s\n", s.wall_time_s, dir.c_str());
-    if (planned && !s.success) std::printf("failed: the swarm missed the scenario's success criterion (exit 1)\n");
+  }
+  // Why a run failed, for every kind of failure, on stderr (also with --quiet): one line.
+  if (!planned) {
+    std::fprintf(stderr, "failed: plan %s%s%s (exit 1; outputs in %s)\n",
+                 std::string(planners::toString(result.plan.status)).c_str(), result.plan.message.empty() ? "" : ": ",
+                 result.plan.message.c_str(), dir.c_str());
+  } else if (!s.success) {
+    std::fprintf(stderr, "failed: the swarm missed the scenario's success criterion (exit 1; outputs in %s)\n",
+                 dir.c_str());
   }
   // 1 for a failed run: no path, or the swarm missed the scenario's success criterion.
   return planned && s.success ? 0 : 1;

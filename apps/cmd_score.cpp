@@ -17,6 +17,7 @@
 #include "apps/commands.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/param_spec.h"
 #include "core/parse_number.h"
 #include "formation/shape_layers.h"
 #include "formation/shape_raster.h"
@@ -117,6 +118,18 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
   if (ct >= 0) {
     if (time) {
       pick = *time;
+      double first = rows.front().t, last = rows.front().t;
+      for (const Row& r : rows) {
+        first = std::min(first, r.t);
+        last = std::max(last, r.t);
+      }
+      // Past either end there is no recorded state to score (the nearest one would be a silent guess).
+      const double slack = 1e-9 * std::max(1.0, std::abs(pick));
+      if (pick < first - slack || pick > last + slack)
+        throw InputError("--time " + core::messageNumber(pick), 0,
+                         "is outside the times in " + path + " (t = " + core::messageNumber(first) + " to " +
+                             core::messageNumber(last) + " s)",
+                         "a time from " + core::messageNumber(first) + " to " + core::messageNumber(last) + " s");
     } else {
       pick = rows.front().t;
       for (const Row& r : rows) pick = std::max(pick, r.t);
@@ -148,7 +161,13 @@ int scoreCommand(const ScoreArgs& a) {
   if (c.size() != 2 || !core::parseFiniteNumber(c[0], center.x) || !core::parseFiniteNumber(c[1], center.y)) {
     throw InputError("--center", 0, "'" + a.center + "' is not a point", "X,Y in metres, e.g. --center 40,40");
   }
-  if (!(a.r_avoid > 0.0) || !(a.r_sense > 0.0)) {
+  if (!std::isfinite(a.heading))
+    throw InputError("--heading " + core::messageNumber(a.heading), 0, "the heading is not a finite number",
+                     "radians, e.g. --heading 0.5");
+  if (a.time_given && !std::isfinite(a.time))
+    throw InputError("--time " + core::messageNumber(a.time), 0, "the time is not a finite number",
+                     "seconds within the positions file's t column");
+  if (!(a.r_avoid > 0.0) || !(a.r_sense > 0.0) || !std::isfinite(a.r_avoid) || !std::isfinite(a.r_sense)) {
     throw InputError("--r-avoid/--r-sense", 0, "radii must be positive", "r_avoid > 0 and r_sense > 0");
   }
   const std::vector<Vec2> pos = readPositions(a.positions, a.time_given ? std::optional<double>(a.time) : std::nullopt);

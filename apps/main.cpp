@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -17,6 +18,16 @@
 namespace {
 
 constexpr int kExitBadInput = 2;
+
+// Under an MPI launcher every rank parses the same command line: only the first one reports a
+// mistake in it (the launcher's own variables say which rank this is, before MPI is started).
+bool quietMpiRank() {
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}) {
+    const char* v = std::getenv(var);
+    if (v != nullptr) return std::string(v) != "0";
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -45,6 +56,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0 (CLI11 prints them); real parse errors exit 2 with one line.
     if (e.get_exit_code() == 0) return app.exit(e);
+    if (quietMpiRank()) return kExitBadInput;
     std::fprintf(stderr, "error: %s\n",
                  describeParseError(e, app, std::vector<std::string>(argv + 1, argv + argc)).c_str());
     return kExitBadInput;

@@ -76,8 +76,9 @@ std::optional<RangeMessage> parseRangeMessage(const std::string& what) {
       from = space + 1;
     }
     bool ok = words.size() == 7 && words[1] == "not" && words[2] == "in" && words[3] == "range" && words[5] == "to";
-    for (const std::string& w : words) {
-      ok = ok && !w.empty();
+    for (std::size_t k = 0; ok && k < words.size(); ++k) {
+      const std::string& w = words[k];
+      ok = k == 0 || !w.empty();  // the value itself may be empty (`--emit-slurm ''`)
       for (const char c : w) ok = ok && std::isspace(static_cast<unsigned char>(c)) == 0;
     }
     if (!ok) continue;
@@ -89,9 +90,78 @@ std::optional<RangeMessage> parseRangeMessage(const std::string& what) {
   return std::nullopt;
 }
 
+// Every word longer than the quoting limit cut (CLI11 echoes the argument as typed).
+std::string cutLongWords(const std::string& line) {
+  std::string out, word;
+  const auto flush = [&] {
+    out += quotedForMessage(word);
+    word.clear();
+  };
+  for (const char c : line) {
+    if (c == ' ' || c == ':') {
+      flush();
+      out += c;
+    } else {
+      word += c;
+    }
+  }
+  flush();
+  return out;
+}
+
+bool isNumber(const std::string& s) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+// What a CLI11 type name asks for, in words.
+std::string typeInWords(const std::string& type_name) {
+  if (type_name == "INT") return "a whole number";
+  if (type_name == "UINT") return "a whole number >= 0";
+  if (type_name == "FLOAT") return "a number";
+  if (type_name.empty()) return "a value of the option's kind";
+  return "a valid " + type_name;
+}
+
+// The innermost parsed (sub)command.
+const CLI::App* innermost(const CLI::App& app) {
+  const CLI::App* at = &app;
+  for (;;) {
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : at->get_subcommands([](const CLI::App*) { return true; }))
+      if (sub->parsed()) next = sub;
+    if (next == nullptr) return at;
+    at = next;
+  }
+}
+
+// "INT" for an int option ("INT:INT in [1 - 256]" with its validators), "" when not found.
+std::string optionType(const CLI::App& app, const std::string& name) {
+  const CLI::Option* opt = innermost(app)->get_option_no_throw(name);
+  if (opt == nullptr) return "";
+  const std::string full = opt->get_type_name();
+  return full.substr(0, full.find(':'));
+}
+
+std::string describe(const CLI::ParseError& e, const CLI::App& app, const std::vector<std::string>& args);
+
 }  // namespace
 
+std::string quotedForMessage(const std::string& text) {
+  constexpr std::size_t kLimit = 80;
+  if (text.size() <= kLimit) return text;
+  return text.substr(0, kLimit) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
 std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, const std::vector<std::string>& args) {
+  return cutLongWords(describe(e, app, args));
+}
+
+namespace {
+
+std::string describe(const CLI::ParseError& e, const CLI::App& app, const std::vector<std::string>& args) {
   const std::string hint = helpHint(app);
   std::string what = oneLine(e.what());
   bool any_parsed = false;
@@ -117,7 +187,27 @@ std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, co
     } else {
       expected = "in [" + lo + ", " + hi + "]";
     }
-    return name + " = " + r->value + " is out of range (expected " + expected + "; " + hint + ")";
+    if (r->value.empty()) return name + ": the value is empty (expected a number " + expected + "; " + hint + ")";
+    const std::string type = optionType(app, name);
+    const bool whole = type == "INT" || type == "UINT";
+    if (!isNumber(r->value) || (whole && r->value.find_first_not_of("+-0123456789") != std::string::npos))
+      return name + " " + r->value + ": not " + (whole ? "a whole number" : "a number") + " (expected " +
+             (whole ? "a whole number " : "a number ") + expected + "; " + hint + ")";
+    // A value equal to the lower bound fails only a strict bound (CLI11's PositiveNumber).
+    if (r->value == r->lo || std::strtod(r->value.c_str(), nullptr) == std::strtod(r->lo.c_str(), nullptr))
+      if (isHuge(hi)) expected = "> " + lo;
+    return name + " " + r->value + ": out of range (expected " + expected + "; " + hint + ")";
+  }
+  // "Could not convert: --threads = 1.5" -> "--threads 1.5: not a whole number (...)".
+  const std::string convert = "Could not convert: ";
+  if (what.rfind(convert, 0) == 0) {
+    const std::string rest = what.substr(convert.size());
+    const std::size_t eq = rest.find(" = ");
+    const std::string name = eq == std::string::npos ? rest : rest.substr(0, eq);
+    const std::string value = eq == std::string::npos ? std::string() : rest.substr(eq + 3);
+    const std::string type = optionType(app, name);
+    const bool whole = type == "INT" || type == "UINT";
+    return name + " " + value + ": not " + typeInWords(type) + (whole ? " (or too large)" : "") + " (" + hint + ")";
   }
   // "The following argument(s) was/were not expected: --frob" -> "unknown argument --frob".
   for (const char* prefix : {"The following argument was not expected: ", "The following arguments were not expected: ",
@@ -127,4 +217,5 @@ std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, co
   return what + " (" + hint + ")";
 }
 
+}  // namespace
 }  // namespace swarmform::apps

@@ -11,6 +11,10 @@ class ParseError;
 
 namespace swarmform::apps {
 
+// `text` as a message quotes it: at most 80 characters, then "... (N bytes)", so a 10 MB argument
+// does not make a 10 MB error line.
+std::string quotedForMessage(const std::string& text);
+
 // One line (no trailing newline) for a CLI11 parse error of `app` given `args` (argv without argv[0]).
 std::string describeParseError(const CLI::ParseError& e, const CLI::App& app, const std::vector<std::string>& args);
 

@@ -122,7 +122,7 @@ std::vector<std::uint64_t> readSeeds(const Reader& r, const YAML::Node& node) {
   for (const auto& item : node) {
     const std::string s = r.scalar(item, "seeds");
     std::uint64_t v = 0;
-    if (!parseUnsigned(s, v) || v == 0) r.fail(item, "seed '" + s + "' is not a positive integer");
+    if (!parseUnsigned(s, v)) r.fail(item, "seed '" + s + "' is not an integer >= 0");
     joined += (joined.empty() ? "" : ",") + s;
   }
   return parseSeedList(joined, r.file(), core::yamlLine(node));
@@ -148,8 +148,9 @@ std::string BenchPlanner::paramsText() const {
 std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& file, int line) {
   std::vector<std::uint64_t> seeds;
   std::set<std::uint64_t> seen;
-  const std::string expected = "a list of positive integers and ranges, e.g. 1,2,5 or 1-5";
-  if (trim(text).empty()) throw InputError(file, line, "empty seed list", expected);
+  // Seed 0 is a seed like any other (`run --seed 0` and a scenario's `seed: 0` take it too).
+  const std::string expected = "a list of integers >= 0 and ranges, e.g. 0,2,5 or 1-5";
+  if (trim(text).empty()) throw InputError(file, line, "the seed list is empty", expected);
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
@@ -165,7 +166,6 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::str
         throw InputError(file, line, "seed range '" + item + "' is not FROM-TO", expected);
       if (hi < lo) throw InputError(file, line, "seed range '" + item + "' is reversed", expected);
     }
-    if (lo == 0) throw InputError(file, line, "seed 0 is not allowed", expected);
     if (hi - lo >= 100000 || seeds.size() + (hi - lo) >= 100000)
       throw InputError(file, line, "more than 100000 seeds", expected);
     for (std::uint64_t s = lo; s <= hi; ++s) {

@@ -59,6 +59,12 @@ class MpiTransport final : public SweepTransport {
           "MPI_Recv");
     return m;
   }
+  int firstFailedRank(bool failed) override {
+    const int mine = failed ? rank_ : size_;
+    int lowest = size_;
+    check(MPI_Allreduce(&mine, &lowest, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+    return lowest < size_ ? lowest : -1;
+  }
   [[noreturn]] void abort(int code) override {
     MPI_Abort(MPI_COMM_WORLD, code);
     std::_Exit(code);

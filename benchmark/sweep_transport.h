@@ -29,6 +29,9 @@ class SweepTransport {
   virtual void send(int dest, WireTag tag, const std::string& payload) = 0;
   // A message to this rank that has arrived, if any; never blocks.
   virtual std::optional<WireMessage> poll() = 0;
+  // A collective (every rank calls it): the lowest rank that passes `failed` = true, or -1 when none
+  // does. Lets exactly one rank report an input error found before the sweep starts.
+  virtual int firstFailedRank(bool failed) { return failed ? rank() : -1; }
   // Ends every rank of the job with `code` (a rank that cannot go on would leave the others waiting).
   [[noreturn]] virtual void abort(int code) = 0;
 };

@@ -11,10 +11,17 @@ class InputError : public std::runtime_error {
   // line <= 0 means "no line": the message reads "file: problem (expected ...)".
   // An empty `expected` drops the parenthesis.
   InputError(const std::string& file, int line, const std::string& problem, const std::string& expected = "")
-      : std::runtime_error(format(file, line, problem, expected)), file_(file), line_(line) {}
+      : std::runtime_error(format(file, line, problem, expected)),
+        file_(file),
+        line_(line),
+        problem_(problem),
+        expected_(expected) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
+  // The parts of the message, so a caller can report the same problem against another place.
+  const std::string& problem() const { return problem_; }
+  const std::string& expected() const { return expected_; }
 
   static std::string format(const std::string& file, int line, const std::string& problem,
                             const std::string& expected) {
@@ -29,6 +36,7 @@ class InputError : public std::runtime_error {
  private:
   std::string file_;
   int line_;
+  std::string problem_, expected_;
 };
 
 }  // namespace swarmform::core

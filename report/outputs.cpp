@@ -92,30 +92,6 @@ void addDynamicFigureData(const Scenario& s, const RunResult& r, FigureData& fig
 
 }  // namespace
 
-void checkOutputFolder(const std::string& dir, bool force) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path root(dir);
-  if (!fs::exists(root, ec)) return;
-  if (!fs::is_directory(root, ec))
-    throw std::runtime_error("output folder '" + dir + "' is a file, not a folder (choose another --out)");
-  if (fs::directory_iterator(root, ec) == fs::directory_iterator()) return;  // empty
-  bool earlier_run = false;
-  std::ifstream in(root / "summary.json", std::ios::binary);
-  if (in) {
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-    earlier_run = j.is_object() && j.contains("version") && j.contains("seed") && j.contains("scenario");
-  }
-  if (!earlier_run)
-    throw std::runtime_error("output folder '" + dir +
-                             "' is not empty and was not written by swarmform; refusing to overwrite it (choose "
-                             "another --out)");
-  if (!force)
-    throw std::runtime_error("output folder '" + dir +
-                             "' holds an earlier run (summary.json); pass --force to overwrite it or choose another "
-                             "--out");
-}
-
 std::string fixed6(double v) {
   std::string s;
   appendFixed(s, v, 6);

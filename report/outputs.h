@@ -25,12 +25,6 @@ struct OutputOptions {
 void writeRunOutputs(const std::string& dir, const sim::Scenario& scenario, const sim::RunResult& result,
                      const OutputOptions& options = {});
 
-// Whether `dir` may receive a run's files: a missing or empty folder may; a folder holding an
-// earlier run (a summary.json that swarmform wrote: an object with "version", "seed" and "scenario")
-// only with `force`; any other non-empty folder (or a file of that name) never. Throws
-// std::runtime_error with a one-line message saying which and what to do.
-void checkOutputFolder(const std::string& dir, bool force);
-
 // The data of the run's three figures; the metrics figure's 0.95 crossings are summary.json's
 // t_enter95_s / t_cover95_s (measured every step), not the first recorded row above 0.95.
 FigureData runFigureData(const sim::Scenario& scenario, const sim::RunResult& result);

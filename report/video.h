@@ -15,6 +15,11 @@ namespace swarmform::report {
 void writeVideo(const std::string& file, const sim::Scenario& scenario, const sim::RunResult& result,
                 int width = 800);
 
+// Checks before the run that `file` can be written: a name ending in .mp4 or .gif, ffmpeg on PATH,
+// and no existing file unless it is one a swarmform run folder lists as its own (replaced only with
+// `force`). Throws core::InputError naming --video.
+void checkVideoTarget(const std::string& file, bool force);
+
 // The absolute path of `program` found on PATH, "" when there is none.
 std::string findOnPath(const std::string& program);
 

@@ -65,6 +65,7 @@ bad=0; n=0
 for root,_,files in os.walk(A):
     for fn in files:
         pa=os.path.join(root,fn); rel=os.path.relpath(pa,A); pb=os.path.join(B,rel); n+=1
+        if fn=='swarmform-files.txt': n-=1; continue  # the manifest: which files were written is compared file by file
         if not os.path.exists(pb): print('missing',rel); bad+=1; continue
         a=open(pa,'rb').read(); b=open(pb,'rb').read()
         if a==b: continue

@@ -12,6 +12,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/param_spec.h"
+#include "core/yaml_read.h"
 #include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
@@ -26,21 +27,69 @@ std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llrou
 namespace {
 
 
+// Longest piece of a typed value quoted back in a message (a 10 MB value must not make a 10 MB line).
+constexpr std::size_t kQuotedValueChars = 80;
+
+std::string quotedValue(const std::string& v) {
+  return v.size() <= kQuotedValueChars ? v : v.substr(0, kQuotedValueChars) + "... (" + std::to_string(v.size()) + " bytes)";
+}
+
+// "obstacles[0].radius" -> "obstacles.0.radius", the spelling of a --set key.
+std::string dottedPath(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == '[') {
+      out += '.';
+    } else if (c != ']') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// One --set as applied: what the user typed and every node it put into the tree.
+struct AppliedOverride {
+  std::string key, value;
+  std::vector<YAML::Node> nodes;  // the parsed value and everything under it
+  std::string label() const { return "--set " + key + "=" + quotedValue(value); }
+};
+
+void collectNodes(const YAML::Node& n, std::vector<YAML::Node>& out) {
+  out.push_back(n);
+  if (out.size() > 100000) return;  // a huge value: its top nodes are enough to recognise it
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) collectNodes(n[i], out);
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      collectNodes(it->first, out);
+      collectNodes(it->second, out);
+    }
+  }
+}
+
 // Reads the YAML tree with the dotted key path of every node, for "file:line: key ..." messages.
 class Reader {
  public:
-  Reader(std::string file, std::vector<std::pair<std::string, std::string>> overrides)
+  Reader(std::string file, std::vector<AppliedOverride> overrides)
       : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& problem,
                          const std::string& expected = "") const {
-    for (const auto& [key, value] : overrides_) {
-      if (path == key || path.rfind(key + ".", 0) == 0) {
-        throw InputError("--set " + key + "=" + value, 0, problem, expected);
-      }
-    }
+    if (const AppliedOverride* o = overrideOf(node, path)) throw InputError(o->label(), 0, problem, expected);
     throw InputError(file_, line(node), problem, expected);
   }
+  // The --set that wrote `node` (or the key `path`, "obstacles[0].radius" or "obstacles.0.radius"),
+  // so its errors name what the user typed rather than a line of the file.
+  const AppliedOverride* overrideOf(const YAML::Node& node, const std::string& path) const {
+    for (const AppliedOverride& o : overrides_)
+      for (const YAML::Node& n : o.nodes)
+        if (node.IsDefined() && n.is(node)) return &o;
+    const std::string dotted = dottedPath(path);
+    for (const AppliedOverride& o : overrides_)
+      if (dotted == o.key || dotted.rfind(o.key + ".", 0) == 0) return &o;
+    return nullptr;
+  }
+  const std::vector<AppliedOverride>& overrides() const { return overrides_; }
   int line(const YAML::Node& node) const {
     if (!node.IsDefined()) return 0;
     const YAML::Mark m = node.Mark();
@@ -72,9 +121,10 @@ class Reader {
     try {
       v = n.as<double>();
     } catch (const YAML::Exception&) {
-      fail(n, path, path + " = '" + n.Scalar() + "' is not a number", "a real number");
+      fail(n, path, path + " = '" + quotedValue(n.Scalar()) + "' is not a number", "a real number");
     }
-    if (!std::isfinite(v)) fail(n, path, path + " = '" + n.Scalar() + "' is not finite", "a finite real number");
+    if (!std::isfinite(v))
+      fail(n, path, path + " = '" + quotedValue(n.Scalar()) + "' is not finite", "a finite real number");
     return v;
   }
   long long integer(const YAML::Node& n, const std::string& path) const {
@@ -83,7 +133,13 @@ class Reader {
     try {
       v = n.as<long long>();
     } catch (const YAML::Exception&) {
-      fail(n, path, path + " = '" + n.Scalar() + "' is not an integer", "a whole number");
+      // 1e9 is a whole number written as a real: take it, so a limit can say what is wrong with it.
+      double d = 0.0;
+      const bool real_number = core::readYamlNumber(n, d) == core::YamlNumber::kOk;
+      if (real_number && d == std::floor(d) && std::abs(d) < 9.2e18) return static_cast<long long>(d);
+      if (real_number && d == std::floor(d))
+        fail(n, path, path + " = " + quotedValue(n.Scalar()) + " is too large", "a whole number below 9.2e18");
+      fail(n, path, path + " = '" + quotedValue(n.Scalar()) + "' is not an integer", "a whole number");
     }
     return v;
   }
@@ -119,7 +175,7 @@ class Reader {
 
  private:
   std::string file_;
-  std::vector<std::pair<std::string, std::string>> overrides_;
+  std::vector<AppliedOverride> overrides_;
 };
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -146,32 +202,45 @@ bool isIndex(const std::string& s) {
 }
 
 // --set key.path=value: the value is parsed as YAML and put into the tree (maps are created).
-std::pair<std::string, std::string> applyOverride(YAML::Node& root, const std::string& kv) {
+AppliedOverride applyOverride(YAML::Node& root, const std::string& kv) {
   const std::size_t eq = kv.find('=');
+  const std::string who = "--set " + quotedValue(kv);
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set " + kv, 0, "override '" + kv + "' has no key", "key.path=value, e.g. swarm.n=50");
+    throw InputError(who, 0, eq == 0 ? "the key before '=' is empty" : "no '=' between the key and the value",
+                     "key.path=value, e.g. swarm.n=50");
   }
-  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  AppliedOverride applied;
+  applied.key = kv.substr(0, eq);
+  applied.value = kv.substr(eq + 1);
+  const std::string& key = applied.key;
+  const std::string label = applied.label();
   YAML::Node parsed;
   try {
-    parsed = YAML::Load(value);
+    parsed = YAML::Load(applied.value);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + kv, 0, "value '" + value + "' is not valid YAML: " + e.msg, "a YAML scalar or list");
+    throw InputError(label, 0, "the value is not valid YAML: " + e.msg, "a YAML scalar, list or mapping");
   }
   const std::vector<std::string> parts = split(key, '.');
   for (const std::string& p : parts) {
-    if (p.empty()) throw InputError("--set " + kv, 0, "key '" + key + "' has an empty part", "key.path=value");
+    if (p.empty()) throw InputError(label, 0, "the key '" + quotedValue(key) + "' has an empty part", "key.path=value");
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // "obstacles.20" where the list has 10 entries.
+  const auto noSuchIndex = [&](std::size_t upto, const std::string& index, std::size_t size) {
+    std::string list;
+    for (std::size_t k = 0; k < upto; ++k) list += (k ? "." : "") + parts[k];
+    return InputError(label, 0,
+                      "there is no " + list + "." + quotedValue(index) + ": " + (list.empty() ? "the list" : list) +
+                          " has " + std::to_string(size) + (size == 1 ? " entry" : " entries"),
+                      size == 0 ? "a key path into an existing entry"
+                                : "an index from 0 to " + std::to_string(size - 1));
+  };
   YAML::Node node;
   node.reset(root);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node next;
     if (node.IsSequence()) {
-      if (!isIndex(parts[i]) || std::stoul(parts[i]) >= node.size()) {
-        throw InputError("--set " + kv, 0, "'" + parts[i] + "' is not an index of the list " + parts[i],
-                         "an index below " + std::to_string(node.size()));
-      }
+      if (!isIndex(parts[i]) || std::stoul(parts[i]) >= node.size()) throw noSuchIndex(i, parts[i], node.size());
       next.reset(node[std::stoul(parts[i])]);
     } else {
       if (!node[parts[i]].IsDefined() || node[parts[i]].IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -181,17 +250,15 @@ std::pair<std::string, std::string> applyOverride(YAML::Node& root, const std::s
   }
   const std::string& last = parts.back();
   if (node.IsSequence()) {
-    if (!isIndex(last) || std::stoul(last) >= node.size()) {
-      throw InputError("--set " + kv, 0, "'" + last + "' is not an index of the list",
-                       "an index below " + std::to_string(node.size()));
-    }
+    if (!isIndex(last) || std::stoul(last) >= node.size()) throw noSuchIndex(parts.size() - 1, last, node.size());
     node[std::stoul(last)] = parsed;
   } else if (node.IsMap()) {
     node[last] = parsed;
   } else {
-    throw InputError("--set " + kv, 0, "'" + key + "' goes through a value that is not a mapping", "a key path");
+    throw InputError(label, 0, "the key goes through a value that is not a mapping", "a key path into mappings and lists");
   }
-  return {key, value};
+  collectNodes(parsed, applied.nodes);
+  return applied;
 }
 
 std::string resolvePath(const std::string& base_dir, const std::string& p) {
@@ -359,6 +426,30 @@ void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
   }
 }
 
+// What a geometry builder reported about obstacle entry `index`, reworded to name what the user
+// wrote: the entry's `name:` beside its key path, and the --set that wrote the entry (or the key the
+// error is on) instead of a line of the file.
+InputError obstacleEntryError(const Reader& r, const YAML::Node& entry, std::size_t index, const std::string& label,
+                              const InputError& e) {
+  std::string problem = e.problem();
+  const YAML::Node name = entry["name"];
+  if (name.IsDefined() && name.IsScalar() && !name.Scalar().empty() && problem.rfind(label, 0) == 0)
+    problem = label + " '" + quotedValue(name.Scalar()) + "'" + problem.substr(label.size());
+  const bool in_this_file = e.file() == r.file();
+  const AppliedOverride* by = in_this_file ? r.overrideOf(entry, label) : nullptr;
+  if (by == nullptr && in_this_file) {
+    // A --set of one key of the entry: its value's nodes carry the lines of the --set text.
+    const std::string entry_key = "obstacles." + std::to_string(index) + ".";
+    for (const AppliedOverride& o : r.overrides()) {
+      if (o.key.rfind(entry_key, 0) != 0 || o.nodes.empty()) continue;
+      const std::string last = o.key.substr(o.key.rfind('.') + 1);
+      if (r.line(o.nodes.front()) == e.line() || problem.find("'" + last + "'") != std::string::npos) by = &o;
+    }
+  }
+  if (by != nullptr) return InputError(by->label(), 0, problem, e.expected());
+  return InputError(e.file(), e.line(), problem, e.expected());
+}
+
 // controller: {name, gains: {...} (for the selected controller), <controller name>: {...} (a gain set
 // per controller, used when that controller is selected, so --controller can switch between tuned sets)}.
 void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
@@ -388,6 +479,13 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
     for (auto it = g.begin(); it != g.end(); ++it) {
       const std::string key = it->first.Scalar();
       const double v = r.real(it->second, path + "." + key);
+      // The range here, on the gain's own key, so the message names its line (or its --set).
+      for (const core::ParamSpec& spec : t.params)
+        if (spec.name == key && !core::inRange(spec, v))
+          r.fail(it->second, path + "." + key,
+                 path + "." + key + " = " + core::messageNumber(v) + " is out of range " + core::rangeText(spec) +
+                     " for controller '" + t.name + "'",
+                 "gains in the ranges of docs/controllers.md");
       if (into) (*into)[key] = v;
     }
   };
@@ -752,8 +850,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
       const std::size_t first = s.obstacles.size();
       try {
         collision::buildObstacles(obs[i], collision::GeometrySource{r.file(), s.base_dir, label}, s.obstacles);
-      } catch (const InputError&) {
-        throw;
+      } catch (const InputError& e) {
+        throw obstacleEntryError(r, obs[i], i, label, e);
       } catch (const std::exception& e) {
         r.fail(obs[i], label, label + ": " + e.what());
       }
@@ -825,7 +923,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
 
 Scenario loadFromNode(YAML::Node root, const std::string& file, const std::string& base_dir,
                       const std::vector<std::string>& overrides, ScenarioParts* parts) {
-  std::vector<std::pair<std::string, std::string>> applied;
+  std::vector<AppliedOverride> applied;
   for (const std::string& kv : overrides) applied.push_back(applyOverride(root, kv));
   Reader reader(file, applied);
   Scenario s;
