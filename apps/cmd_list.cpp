@@ -1,5 +1,6 @@
 // swarmform list planners|geometries|controllers: what the registries hold, with parameters,
-// defaults, ranges and units, so a scenario can be written without reading the source.
+// defaults, ranges and units, so a scenario can be written without reading the source. In --json
+// every entry is named by "id" (the name a scenario uses) and every parameter says "required".
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -36,6 +37,7 @@ nlohmann::json paramsJson(const std::vector<core::ParamSpec>& specs) {
     nlohmann::json pj = {{"name", p.name},
                          {"kind", core::kindName(p.kind)},
                          {"default", p.default_value},
+                         {"required", p.default_value.empty()},  // an empty default marks a required key
                          {"description", p.description},
                          {"unit", p.unit}};
     if (core::hasRange(p)) {
@@ -93,7 +95,7 @@ void listGeometries(bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& [type, g] : all)
-      j.push_back({{"type", type}, {"description", g.description}, {"params", paramsJson(g.params)}});
+      j.push_back({{"id", type}, {"description", g.description}, {"params", paramsJson(g.params)}});
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -109,7 +111,7 @@ void listControllers(bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& c : all)
-      j.push_back({{"name", c.name},
+      j.push_back({{"id", c.name},
                    {"description", c.description},
                    {"default", c.name == formation::defaultControllerName()},
                    {"placement", c.placement},

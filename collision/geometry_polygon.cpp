@@ -13,7 +13,7 @@ void registerPolygonGeometry(GeometryRegistry& registry) {
   registry.add({"polygon",
                 "a simple polygon, convex or not, optionally with holes (split into convex pieces)",
                 {build::key("vertices", ParamKind::kPoints, "", "m", "the outer ring, >= 3 vertices, any orientation"),
-                 build::key("holes", ParamKind::kList, "", "m",
+                 build::key("holes", ParamKind::kList, "[]", "m",
                             "[[[x, y], ...], ...]: rings of free space inside the outer ring (none by default)")},
                 [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   const std::vector<Vec2> outer = entry.points("vertices");

@@ -98,7 +98,7 @@ void registerOccupancyImageGeometry(GeometryRegistry& registry) {
   std::vector<core::ParamSpec> keys = mapServerKeys("the image file (PGM/PNG)");
   keys.push_back(build::key("unknown_occupied", ParamKind::kBool, "false", "", "unknown pixels count as occupied"));
   keys.push_back(
-      build::key("mode", ParamKind::kText, "", "", "map_server's mode; accepted and ignored (trinary reading)"));
+      build::key("mode", ParamKind::kText, "trinary", "", "map_server's mode; accepted and ignored (trinary reading)"));
   registry.add({"occupancy_image", "an occupancy-grid image (PGM/PNG) in the ROS map_server convention", keys,
                 [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   buildFromParams(entry, readParams(entry, "image"), "occupancy_image", out);

@@ -8,7 +8,9 @@
 
 #include "collision/entry_reader.h"
 #include "core/error.h"
+#include "core/param_spec.h"
 #include "core/parse_number.h"
+#include "core/text_input.h"
 
 namespace swarmform::collision {
 
@@ -110,6 +112,9 @@ Pose poseAt(const Motion& m, double t) {
   return p;
 }
 
+// Faster than any vehicle a swarm shares a map with; positions stay finite for any run length.
+constexpr double kMaxObstacleSpeed = 1e5;  // m/s
+
 Motion parseMotion(const EntryReader& e) {
   if (!e.isMapping()) e.fail("", "motion is not a mapping", "motion: {velocity: [vx, vy]} or {waypoints: ..., speed: s} or {trajectory: file.csv}, with optional appear/disappear");
   e.checkKeys({"velocity", "waypoints", "speed", "trajectory", "appear", "disappear"});
@@ -118,6 +123,10 @@ Motion parseMotion(const EntryReader& e) {
   if (e.has("velocity")) {
     m.kind = Motion::Kind::kVelocity;
     m.velocity = e.point("velocity");
+    // Finite is not enough: 1.7e308 m/s leaves every double after one step.
+    if (!(std::hypot(m.velocity.x, m.velocity.y) <= kMaxObstacleSpeed))
+      e.fail("velocity", "motion 'velocity' is faster than " + core::messageNumber(kMaxObstacleSpeed) + " m/s",
+             "a velocity [vx, vy] in m/s below " + core::messageNumber(kMaxObstacleSpeed));
     ++kinds;
   }
   if (e.has("waypoints")) {
@@ -128,6 +137,10 @@ Motion parseMotion(const EntryReader& e) {
     m.speed = e.number("speed");
     if (!(m.speed > 0.0))
       e.fail("speed", "motion 'speed' " + *e.scalar("speed") + " is not positive", "a number > 0 (m/s)");
+    if (!(m.speed <= kMaxObstacleSpeed))
+      e.fail("speed", "motion 'speed' " + *e.scalar("speed") + " is faster than " +
+                          core::messageNumber(kMaxObstacleSpeed) + " m/s",
+             "a number > 0 (m/s) below " + core::messageNumber(kMaxObstacleSpeed));
     ++kinds;
   } else if (e.has("speed")) {
     e.fail("speed", "motion 'speed' without 'waypoints'", "waypoints: [[x, y], ...] with speed");
@@ -135,7 +148,16 @@ Motion parseMotion(const EntryReader& e) {
   if (e.has("trajectory")) {
     m.kind = Motion::Kind::kTrajectory;
     const std::string path = e.resolve(e.text("trajectory"));
-    m.samples = loadTrajectoryCsv(path);
+    try {
+      m.samples = loadTrajectoryCsv(path);
+    } catch (const InputError& err) {
+      // A problem with the file as a whole: say which scenario line named it.
+      if (err.line() > 0 || err.file() != path) throw;
+      throw InputError(path, 0,
+                       err.problem() + " (referenced from " + e.source().file + ":" + std::to_string(e.line("trajectory")) +
+                           ")",
+                       err.expected());
+    }
     ++kinds;
   }
   if (kinds > 1)
@@ -191,8 +213,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::istream& in, const std::st
 }
 
 std::vector<TrajectorySample> loadTrajectoryCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the trajectory file");
+  std::istringstream in(core::readTextInput(path, "trajectory file", "a CSV file of rows t,x,y,theta"));
   return parseTrajectoryCsv(in, path);
 }
 

@@ -24,8 +24,12 @@ int lineOf(const YAML::Node& node) { return core::yamlLine(node); }
 
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
+  if (node.IsScalar()) {
+    const std::string& v = node.Scalar();
+    return "'" + (v.size() <= 80 ? v : v.substr(0, 80) + "... (" + std::to_string(v.size()) + " bytes)") + "'";
+  }
+  // Where a point is expected, the length is what is wrong with a list: "a list of 1 value".
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size()) + (node.size() == 1 ? " value" : " values");
   return "a mapping";
 }
 

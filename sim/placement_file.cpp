@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "core/error.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
+#include "core/text_input.h"
 
 namespace swarmform::sim {
 
@@ -29,12 +31,7 @@ bool skipped(const std::string& t) { return t.empty() || t[0] == '#'; }
 
 std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius) {
   using core::InputError;
-  errno = 0;
-  std::ifstream in(path);
-  if (!in) {
-    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    throw InputError(path, 0, "cannot open the placement file" + reason, "a CSV file with a header row x,y");
-  }
+  std::istringstream in(core::readTextInput(path, "placement file", "a CSV file with a header row x,y"));
   std::string line;
   int line_no = 0;
   std::vector<std::string> f;

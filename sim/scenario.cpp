@@ -12,6 +12,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/param_spec.h"
+#include "core/text_input.h"
 #include "core/yaml_read.h"
 #include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
@@ -97,7 +98,8 @@ class Reader {
   }
 
   void requireMap(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsMap()) fail(node, path, path + " is not a mapping", "key: value pairs");
+    if (!node.IsMap())
+      fail(node, path, path.empty() ? "the top level is not a mapping" : path + " is not a mapping", "key: value pairs");
   }
   // Unknown keys are errors (a typo must not silently fall back to a default).
   void checkKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) const {
@@ -447,6 +449,15 @@ InputError obstacleEntryError(const Reader& r, const YAML::Node& entry, std::siz
     }
   }
   if (by != nullptr) return InputError(by->label(), 0, problem, e.expected());
+  if (!in_this_file) {
+    // A file the entry names (a trajectory, an image): "referenced from" the --set that wrote the entry.
+    if (const AppliedOverride* o = r.overrideOf(entry, label)) {
+      const std::string from = "(referenced from " + r.file() + ":";
+      const std::size_t at = problem.find(from);
+      const std::size_t close = at == std::string::npos ? at : problem.find(')', at);
+      if (close != std::string::npos) problem.replace(at, close + 1 - at, "(referenced from " + o->label() + ")");
+    }
+  }
   return InputError(e.file(), e.line(), problem, e.expected());
 }
 
@@ -978,13 +989,9 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, ScenarioParts* parts) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the scenario file", "a readable YAML file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read the scenario file", "a readable YAML file");
+  const std::string text = core::readTextInput(path, "scenario file", "a readable YAML file");
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return loadScenarioFromString(text.str(), path, base, overrides, parts);
+  return loadScenarioFromString(text, path, base, overrides, parts);
 }
 
 }  // namespace swarmform::sim

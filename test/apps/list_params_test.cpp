@@ -52,7 +52,7 @@ TEST(ListParams, JsonForEveryTopic) {
   const auto c = nlohmann::json::parse(listed("controllers --json"));
   ASSERT_TRUE(c.is_array());
   ASSERT_GE(c.size(), 2u);
-  EXPECT_EQ(c[0]["name"], "guided");  // issue 12: the default controller
+  EXPECT_EQ(c[0]["id"], "guided");  // issue 12: the default controller
   EXPECT_EQ(c[0]["default"], true);
   EXPECT_EQ(c[2]["placement"], "travel");
   EXPECT_EQ(c[0]["params"][0]["name"], "c1");
@@ -61,17 +61,36 @@ TEST(ListParams, JsonForEveryTopic) {
   const auto g = nlohmann::json::parse(listed("geometries --json"));
   bool saw_circle = false;
   for (const auto& t : g) {
-    if (t["type"] != "circle") continue;
+    if (t["id"] != "circle") continue;
     saw_circle = true;
     ASSERT_EQ(t["params"].size(), 2u);
     EXPECT_EQ(t["params"][0]["kind"], "point");
     EXPECT_EQ(t["params"][1]["name"], "radius");
     EXPECT_EQ(t["params"][1]["default"], "");
+    EXPECT_EQ(t["params"][1]["required"], true);
   }
   EXPECT_TRUE(saw_circle);
   const auto p = nlohmann::json::parse(listed("planners --json"));
   ASSERT_TRUE(p.is_array());
   EXPECT_TRUE(p[0]["params"].is_array());
+  // Issue 31: one key names every entry, and every parameter says whether it is required.
+  for (const auto& topic : {c, g, p})
+    for (const auto& entry : topic) {
+      EXPECT_TRUE(entry.contains("id") && entry["id"].is_string()) << entry.dump();
+      for (const auto& param : entry["params"]) EXPECT_TRUE(param["required"].is_boolean()) << param.dump();
+    }
+}
+
+// Issue 31: keys a builder treats as optional are not listed as required (holes, mode).
+TEST(ListParams, OptionalKeysAreNotRequired) {
+  const std::string text = listed("geometries");
+  EXPECT_EQ(text.find("holes (list, required"), std::string::npos) << text;
+  EXPECT_EQ(text.find("mode (text, required"), std::string::npos) << text;
+  EXPECT_NE(text.find("  vertices (points, required"), std::string::npos) << text;
+  const auto g = nlohmann::json::parse(listed("geometries --json"));
+  for (const auto& t : g)
+    for (const auto& param : t["params"])
+      if (param["name"] == "holes" || param["name"] == "mode") EXPECT_EQ(param["required"], false) << t["id"];
 }
 
 std::string doc(const std::string& name) { return slurp(fs::path(SWARMFORM_SOURCE_DIR) / "docs" / name); }
