@@ -213,6 +213,7 @@ BenchConfig readBenchConfig(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::refuseDuplicateKeys(root, path);
   if (!root.IsMap())
     throw InputError(path, 1, "the bench config is not a mapping", "keys name, seeds, planners, scenarios");
   r.checkKeys(root, {"name", "seeds", "wall_limit_s", "planners", "scenarios", "description", "sweep"},

@@ -121,6 +121,7 @@ class YamlEntryReader final : public EntryReader {
     } catch (const YAML::Exception& e) {
       throw core::yamlSyntaxError(path, e);
     }
+    core::refuseDuplicateKeys(doc, path);
     return std::make_unique<YamlEntryReader>(
         doc, GeometrySource{path, std::filesystem::path(path).parent_path().string(), source().name}, type());
   }

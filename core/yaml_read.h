@@ -24,6 +24,11 @@ int yamlLine(const YAML::Node& node);
 InputError yamlSyntaxError(const std::string& file, const YAML::Exception& e);
 
 // A scalar read as a number the way YAML reads it (yaml-cpp's as<double>: "1e3", "0x10", ".inf").
+// Refuses a mapping that gives one key twice anywhere in the document under `root` (yaml-cpp keeps
+// the first and silently drops the second): InputError(file, line of the second, "key 'k' is given
+// twice (lines A and B)"). Each node is visited once, however often an alias repeats it.
+void refuseDuplicateKeys(const YAML::Node& root, const std::string& file);
+
 enum class YamlNumber {
   kOk,
   kNotScalar,  // a list, a mapping, or nothing

@@ -64,6 +64,7 @@ ShapeRaster readShapeFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path, 0, std::string("cannot read shape file: ") + e.what());
   }
+  core::refuseDuplicateKeys(root, path);
   if (!root.IsMap()) throw InputError(path, lineOf(root), "shape file is not a mapping", "keys polygon, cell_size");
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -310,6 +311,49 @@ void writeReplay(const std::string& dir, const sim::Scenario& s, const sim::RunR
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "' (disk full?)");
 }
 
+namespace {
+
+// The viewer trusts these (counts size its buffers, bounds its view): a page edited into wrong types
+// or negative counts is refused here, not played as a broken page.
+void checkReplayData(const json& j, const std::string& file) {
+  const auto bad = [&](const std::string& key, const std::string& expected) {
+    throw core::InputError(file, 0, "run data \"" + key + "\" has a wrong type or value", expected);
+  };
+  const auto count = [&](const char* key, bool required) {
+    const auto it = j.find(key);
+    if (it == j.end()) {
+      if (required) bad(key, "a whole number >= 0");
+      return std::uint64_t{0};
+    }
+    if (!it->is_number_unsigned()) bad(key, "a whole number >= 0");
+    return it->get<std::uint64_t>();
+  };
+  const std::uint64_t n = count("n", true);
+  if (n > 100'000'000) bad("n", "an agent count up to 1e8");
+  count("recorded_frames", false);
+  count("decimation", false);
+  const json& t = j["t"];
+  if (!t.is_array()) bad("t", "a list of times");
+  double last = -std::numeric_limits<double>::infinity();
+  for (const json& v : t) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < last) bad("t", "a list of increasing times");
+    last = v.get<double>();
+  }
+  const json& bounds = j["bounds"];
+  if (!bounds.is_array() || bounds.size() != 4) bad("bounds", "[min_x, min_y, max_x, max_y]");
+  for (const json& v : bounds)
+    if (!v.is_number() || !std::isfinite(v.get<double>())) bad("bounds", "[min_x, min_y, max_x, max_y]");
+  if (!(bounds[0].get<double>() < bounds[2].get<double>() && bounds[1].get<double>() < bounds[3].get<double>()))
+    bad("bounds", "[min_x, min_y, max_x, max_y] with min < max");
+  // 2 int16 per agent and frame, base64: 4 characters per 3 bytes.
+  if (!j["pos"].is_string()) bad("pos", "a base64 string");
+  const std::uint64_t bytes = 4 * n * static_cast<std::uint64_t>(t.size());
+  if (j["pos"].get_ref<const std::string&>().size() != (bytes + 2) / 3 * 4)
+    bad("pos", "the positions of n agents in every frame of t");
+}
+
+}  // namespace
+
 std::string extractReplayData(const std::string& text, const std::string& file) {
   const std::size_t open = text.find(kDataOpen);
   if (open == std::string::npos)
@@ -328,6 +372,7 @@ std::string extractReplayData(const std::string& text, const std::string& file) 
                            "a replay.html written by this version");
   for (const char* key : {"n", "t", "pos", "bounds"})
     if (!j.contains(key)) throw core::InputError(file, 0, std::string("run data lacks \"") + key + "\"");
+  checkReplayData(j, file);
   return data;
 }
 

@@ -49,14 +49,17 @@ void checkVideoTarget(const std::string& file, bool force) {
   const std::string who = "--video '" + file + "'";
   if (!endsWith(file, ".gif") && !endsWith(file, ".mp4"))
     throw core::InputError(who, 0, "not a video file name", "a name ending in .mp4 or .gif");
-  if (findOnPath("ffmpeg").empty())
-    throw core::InputError(who, 0, "ffmpeg was not found on PATH", "Debian's ffmpeg package installed");
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw core::InputError(who, 0, "is a folder", "a file name");
-  if (!std::filesystem::exists(file, ec)) return;
-  if (!listedInManifest(file))
-    throw core::InputError(who, 0, "the file exists and was not written by swarmform; refusing to overwrite it (choose another --video)");
-  if (!force) throw core::InputError(who, 0, "holds an earlier video; pass --force to replace it or choose another --video");
+  if (std::filesystem::exists(file, ec)) {
+    if (!listedInManifest(file))
+      throw core::InputError(
+          who, 0, "the file exists and was not written by swarmform; refusing to overwrite it (choose another --video)");
+    if (!force)
+      throw core::InputError(who, 0, "holds an earlier video; pass --force to replace it or choose another --video");
+  }
+  if (findOnPath("ffmpeg").empty())
+    throw core::InputError(who, 0, "ffmpeg was not found on PATH", "Debian's ffmpeg package installed");
 }
 
 std::string findOnPath(const std::string& program) {

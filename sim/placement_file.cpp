@@ -29,7 +29,8 @@ bool skipped(const std::string& t) { return t.empty() || t[0] == '#'; }
 
 }  // namespace
 
-std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius) {
+std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius,
+                                          std::vector<int>* lines_out) {
   using core::InputError;
   std::istringstream in(core::readTextInput(path, "placement file", "a CSV file with a header row x,y"));
   std::string line;
@@ -106,6 +107,7 @@ std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n
                        "centres at least 2 body_radius = " + core::messageNumber(contact) + " m apart");
     }
   }
+  if (lines_out) *lines_out = lines;
   return pts;
 }
 

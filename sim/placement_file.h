@@ -14,6 +14,8 @@ namespace swarmform::sim {
 // and line: a row with too few fields, a field that is not a finite number (NaN, inf, text), a row
 // count other than `n` (naming the first extra row, or the last row when too few), or two bodies of
 // radius `body_radius` that overlap (centres closer than 2 body_radius; naming both lines).
-std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius);
+// `lines`, when given, receives each position's line in the file (for later errors about a position).
+std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius,
+                                          std::vector<int>* lines = nullptr);
 
 }  // namespace swarmform::sim

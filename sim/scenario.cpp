@@ -984,6 +984,8 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e),
                      "a YAML mapping");
   }
+  // A second `replan:` (or planner instance) would otherwise be dropped without a word.
+  core::refuseDuplicateKeys(root, file);
   // yaml-cpp's exceptions past the reader's checks (e.g. a --set path through a scalar) are input errors too.
   return core::guardYaml(file, [&] { return loadFromNode(root, file, base_dir, overrides, parts); });
 }

@@ -111,7 +111,26 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
 
   if (pl.type == "file") {
     // Exactly the file's positions, in agent order (sim/placement_file.h checks rows, count, overlaps).
-    pts = readPlacementFile(pl.path, n, body);
+    std::vector<int> lines;
+    pts = readPlacementFile(pl.path, n, body, &lines);
+    // The file's positions are taken as given, so each must be a place an agent can be: inside the
+    // map (a far-away 1e308 included) and not inside an obstacle.
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const Vec2 p = pts[k];
+      const std::string agent = "agent " + std::to_string(k) + " at (" + fmt(p.x) + ", " + fmt(p.y) + ")";
+      if (!inMap(p))
+        throw InputError(pl.path, lines[k], agent + " is outside the map (its body of radius " + fmt(body) + " m included)",
+                         "positions inside map.bounds");
+      if (world.empty()) continue;
+      const collision::NearestPoint np = world.nearest(p);
+      if (np.distance < body) {
+        const std::string name = np.obstacle < s.obstacles.size() ? "'" + s.obstacles[np.obstacle].name + "'" : "an obstacle";
+        throw InputError(pl.path, lines[k],
+                         agent + " is inside obstacle " + name + " (centre " + fmt(np.distance) +
+                             " m from it, closer than body_radius " + fmt(body) + " m)",
+                         "positions at least body_radius from every obstacle");
+      }
+    }
     if (resamples) *resamples = 0;
     return pts;
   }
@@ -670,6 +689,9 @@ StateMetrics Simulation::evaluate() {
       healthy_nearest_.push_back(nearest[i]);
     }
     StateMetrics m;
+    // No healthy agent left: nothing is covered or entered, and no two agents are close (the cap
+    // r_sense, as for an agent without a neighbour), not a separation of 0.
+    m.min_separation = agents_.r_sense;
     if (healthy_pos_.empty()) return m;
     if (!healthy_scorer_) healthy_scorer_ = std::make_unique<ShapeScorer>(*layers_, agents_.r_avoid);
     healthy_scorer_->score(meanPose(healthy_pose_), healthy_pos_, m.coverage, m.entering);
@@ -868,6 +890,8 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
     }
     sum.success = planned && e && c;
   }
+  // A swarm with no healthy agent left has formed nothing, whatever the thresholds say.
+  if (result.uncertain && sim.healthyCount() == 0) sum.success = false;
   if (result.uncertain) {
     result.healthy_agents = sim.healthyCount();
     result.informed_lost_at_s = sim.informedLostAt();
