@@ -11,8 +11,12 @@ What counts as a command, and what is checked (docs/doc_commands.md says the sam
   folder, the build's ``apps/`` first on PATH, so both ``swarmform`` and ``build/apps/swarmform``
   work), in document order. It must exit 0, and every ``--out X`` it names must exist afterwards.
   A line with a placeholder (see below) is a synopsis: checked, not run.
-* A trailing comment can annotate a command: ``# not run: REASON`` skips it (the reason is required
-  and printed); ``# exit N: REASON`` expects exit code N instead of 0.
+* What the checker needs goes in HTML comments right before the block (readers do not see them), one
+  per line: ``<!-- check all: not run: REASON -->`` skips every command of the block,
+  ``<!-- check N: not run: REASON -->`` the N-th command (1-based; blank and comment lines do not
+  count), ``<!-- check N: exit K: REASON -->`` expects exit code K, ``<!-- check N: output: json -->``
+  requires stdout to be one JSON document. A reason is required. Trailing ``#`` comments are for
+  readers and are not read.
 * Fenced blocks with any other tag (yaml, cpp, cmake, text, ...) are not commands. An untagged fence
   is an error: the writer has to say whether it is a command (sh) or not (text).
 * Relative Markdown links must point to files that exist.
@@ -46,6 +50,7 @@ ANNOT_SKIP_RE = re.compile(r"not run:\s*(.*\S)?")
 ANNOT_EXIT_RE = re.compile(r"(?:^|\s)exit (\d+):\s*(.*\S)?")
 ASSIGN_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*=\S*$")
 INLINE_SKIP_RE = re.compile(r"^\s*<!--\s*not run:\s*(.*?)\s*-->")
+DIRECTIVE_RE = re.compile(r"^\s*<!--\s*check\s+(all|\d+):\s*(.*?)\s*-->\s*$")
 
 
 class Command:
@@ -97,21 +102,47 @@ def extract(path, display):
         lines = f.read().split("\n")
     fence = None  # (marker, tag, start line)
     pending = None  # (start line, text) of a continued shell line
+    directives = []  # (line, target, text) of the <!-- check ... --> lines right before a fence
+    block_cmds = []  # the commands of the current shell block, for its directives
     for number, raw in enumerate(lines, 1):
         stripped = raw.strip()
         m = re.match(r"^(\s*)(`{3,}|~{3,})\s*([^\s`]*)", raw)
         if fence is None and m:
             tag = m.group(3).lower()
             fence = (m.group(2), tag, number)
+            block_cmds = []
             if not tag:
                 errors.append(f"{display}:{number}: untagged code block (tag it sh to run it as commands, "
                               f"text or the language otherwise)")
+            if directives and tag not in SHELL_TAGS:
+                errors.append(f"{display}:{directives[0][0]}: a check directive before a block that is not sh")
+                directives = []
             continue
+        if fence is None:
+            d = DIRECTIVE_RE.match(raw)
+            if d:
+                directives.append((number, d.group(1), d.group(2)))
+                continue
+            if directives and stripped:
+                errors.append(f"{display}:{directives[0][0]}: a check directive must come right before its sh block")
+                directives = []
         if fence is not None:
             if stripped.startswith(fence[0]) and stripped.strip(fence[0][0]) == "":
                 if pending:
                     errors.append(f"{display}:{pending[0]}: the block ends inside a continued line")
                     pending = None
+                for line_no, target, text in directives:
+                    targets = block_cmds if target == "all" else block_cmds[int(target) - 1:int(target)]
+                    if not targets:
+                        errors.append(f"{display}:{line_no}: 'check {target}' but the block has "
+                                      f"{len(block_cmds)} commands")
+                    for cmd in targets:
+                        cmd.comment = text
+                        annotate(cmd)
+                        if not (cmd.skip_reason or cmd.expect or cmd.json) and not cmd.error:
+                            cmd.error = (f"'check {target}: {text}' is not a directive (expected 'not run: REASON', "
+                                         f"'exit N: REASON' or 'output: json')")
+                directives = []
                 fence = None
                 continue
             if fence[1] in SHELL_TAGS:
@@ -133,9 +164,9 @@ def extract(path, display):
                     kind = "synopsis"  # cannot be pasted as written; its options are checked instead
                 else:
                     kind = "run"
-                cmd = Command(display, start, cmd_text, kind, comment)
-                annotate(cmd)
+                cmd = Command(display, start, cmd_text, kind)  # the trailing comment is the reader's
                 commands.append(cmd)
+                block_cmds.append(cmd)
             continue
         # Prose: links to files of the repository must resolve (the docs stand on their own).
         for link in re.finditer(r"\]\(([^)\s]+)\)", raw):

@@ -1,0 +1,148 @@
+"""Bench tables quoted in README.md and docs/: computed from runs.csv of real sweeps."""
+import os
+import statistics
+
+from _fmt import g3, table
+
+PAPER_PLANNERS = "data/bench/paper_planners.yaml"
+DYNAMIC = "data/bench/dynamic.yaml"
+ROBUSTNESS = "data/bench/robustness.yaml"
+
+
+def fnum(x):
+    return None if x in ("", None) else float(x)
+
+
+def order(rows, key):
+    """Distinct values of `key` in first-seen order (runs.csv is in config order)."""
+    out = []
+    for r in rows:
+        if r[key] not in out:
+            out.append(r[key])
+    return out
+
+
+def med(values):
+    v = [x for x in values if x is not None]
+    return statistics.median(v) if v else None
+
+
+def paper_planners(ctx):
+    """Every planner on the paper scenario, seeds 1-10: medians and the success count."""
+    rows = ctx.bench_rows(PAPER_PLANNERS)
+    out = []
+    for p in order(rows, "planner"):
+        mine = [r for r in rows if r["planner"] == p]
+        ok = sum(1 for r in mine if r["success"] == "1")
+        label = f"{p} ({mine[0]['planner_type']})" if p != mine[0]["planner_type"] else p
+        out.append([label, g3(med(fnum(r["path_length_m"]) for r in mine)),
+                    g3(med(fnum(r["path_clearance_m"]) for r in mine)),
+                    g3(med(fnum(r["t_enter95_s"]) for r in mine)), g3(med(fnum(r["t_cover95_s"]) for r in mine)),
+                    sum(int(r["collisions"]) for r in mine), f"{ok} / {len(mine)}"])
+    return table(["planner", "path length (m)", "path clearance (m)", "t_enter95 (s)", "t_cover95 (s)",
+                  "collisions (all seeds)", "success (entering >= 0.95 by 15 s)"], out)
+
+
+def success_grid(rows):
+    """planner x scenario success rates, the best of each column in bold."""
+    scenarios = order(rows, "scenario")
+    planners = order(rows, "planner")
+    rate = {}
+    for s in scenarios:
+        for p in planners:
+            mine = [r for r in rows if r["scenario"] == s and r["planner"] == p]
+            rate[s, p] = 100.0 * sum(1 for r in mine if r["success"] == "1") / len(mine) if mine else None
+    best = {s: max((rate[s, p] for p in planners if rate[s, p] is not None), default=None) for s in scenarios}
+    out = []
+    for p in planners:
+        cells = []
+        for s in scenarios:
+            v = rate[s, p]
+            text = "-" if v is None else f"{v:.0f}%"
+            cells.append(f"**{text}**" if v is not None and v == best[s] and v > 0 else text)
+        out.append([p] + cells)
+    return table(["planner"] + scenarios, out)
+
+
+def default_success(ctx):
+    return success_grid(ctx.bench_rows(None))
+
+
+def dynamic_success(ctx):
+    return success_grid(ctx.bench_rows(DYNAMIC))
+
+
+def default_size(ctx):
+    rows = ctx.bench_rows(None)
+    n_s, n_p = len(order(rows, "scenario")), len(order(rows, "planner"))
+    n_seed = len(order(rows, "seed"))
+    return f"{n_s} scenarios x {n_p} planners x {n_seed} seeds = {len(rows)} runs"
+
+
+def u_trap_excerpt(ctx):
+    """A few planners on the U-trap: medians over the seeds of the bundled suite."""
+    rows = [r for r in ctx.bench_rows(None) if r["scenario"] == "u_trap"]
+    out = []
+    for p in ["straight", "astar", "ompl_rrtstar", "ompl_bitstar"]:
+        mine = [r for r in rows if r["planner"] == p]
+        ok = sum(1 for r in mine if r["success"] == "1")
+        out.append([p, g3(med(fnum(r["path_length_m"]) for r in mine)),
+                    g3(med(fnum(r["path_clearance_m"]) for r in mine)),
+                    g3(med(fnum(r["t_enter95_s"]) for r in mine)), g3(med(fnum(r["t_cover95_s"]) for r in mine)),
+                    g3(med(fnum(r["final_entering"]) for r in mine)), sum(int(r["collisions"]) for r in mine),
+                    f"{ok} / {len(mine)}"])
+    return table(["planner", "path length (m)", "clearance (m)", "t enter95 (s)", "t cover95 (s)",
+                  "final entering", "collisions", "success"], out)
+
+
+def robustness_axis(ctx):
+    """The sweep's own robustness_axis.md, as the bench writes it (its first heading dropped)."""
+    with open(os.path.join(ctx.bench(ROBUSTNESS), "axis.md")) as f:
+        text = f.read()
+    lines = text.splitlines()
+    if lines and lines[0].startswith("# "):
+        lines = lines[1:]
+    return "\n".join(lines).strip("\n")
+
+
+BLOCKS = {
+    "bench.paper_planners": paper_planners,
+    "bench.default_success": default_success,
+    "bench.default_size": default_size,
+    "bench.u_trap": u_trap_excerpt,
+    "bench.dynamic_success": dynamic_success,
+    "bench.robustness_axis": robustness_axis,
+}
+
+
+def paper_straight(ctx):
+    """One sentence on the straight baseline of the paper-planners sweep."""
+    mine = [r for r in ctx.bench_rows(PAPER_PLANNERS) if r["planner"] == "straight"]
+    ok = sum(1 for r in mine if r["success"] == "1")
+    fe = med(fnum(r["final_entering"]) for r in mine)
+    if ok == len(mine):
+        return (f"On the paper's map the straight baseline also succeeds ({ok} / {len(mine)}): the band of ten "
+                f"points is thin enough for the agents' local avoidance to slide around it.")
+    return (f"On the paper's map the straight baseline succeeds on {ok} of {len(mine)} seeds (final entering "
+            f"median {g3(fe)}): the straight line runs into the band of points, and the default controller "
+            f"follows its path rather than sliding around what blocks it.")
+
+
+BLOCKS["bench.paper_straight"] = paper_straight
+
+
+DEFAULT_SCENARIOS = [("paper", "data/scenarios/paper.yaml")] + [
+    (n, f"data/bench/scenarios/{n}.yaml") for n in ["u_trap", "corridor", "maze", "clutter", "office"]]
+
+
+def default_controllers(ctx):
+    """Which controller each scenario of the bundled suite runs (its own `controller.name`)."""
+    runs = ctx.parallel(lambda sc: ctx.run(sc[1], 1, ["--planner", "astar"]), DEFAULT_SCENARIOS)
+    by = {}
+    for (name, _), run in zip(DEFAULT_SCENARIOS, runs):
+        by.setdefault(run.summary["controller"], []).append(name)
+    parts = [f"`{c}` on {', '.join(names)}" for c, names in sorted(by.items(), key=lambda kv: -len(kv[1]))]
+    return "; ".join(parts)
+
+
+BLOCKS["bench.default_controllers"] = default_controllers
