@@ -93,3 +93,27 @@ BLOCKS = {
     "paper.controllers": controllers,
     "paper.seed1": seed1_line,
 }
+
+
+def contrast(ctx):
+    """The sentences under the controller table: how far apart the laws are, and the travelling layer."""
+    guided = ctx.runs(PAPER, SEEDS, CONTROLLER_ROWS[0][2])
+    literal = ctx.runs(PAPER, SEEDS, CONTROLLER_ROWS[2][2])
+    ug = statistics.median(r.summary["final"]["uniformity"] for r in guided)
+    up = statistics.median(r.summary["final"]["uniformity"] for r in literal)
+    sep = min(r.summary["min_separation_m"] for r in literal)
+    travel = ctx.runs(PAPER, SEEDS, ["--controller", "shape_assembly", "--set", "shape.placement=travel"])
+    ent0 = [r.metrics[0]["entering"] for r in travel]
+    ue = [r.summary["final"]["uniformity"] for r in travel]
+    te = [r.summary["t_enter95_s"] for r in travel]
+    return (f"The literal `paper` law's final uniformity is {up / ug:.0f} times the guided law's (medians "
+            f"{up:.3f} and {ug:.3f}), and it keeps bodies apart only through the safety filter (minimum "
+            f"separation {sep:.3f} m; contact is at 0.40 m and the filter keeps a 0.02 m gap). `shape_assembly` "
+            f"has no path term: with its layer at the goal it heads straight for it and stalls at the obstacle "
+            f"band. With its layer travelling on the negotiated reference (`shape.placement: travel`, its "
+            f"`auto`), it is a different task: the layer is centred on the swarm at t = 0, so entering is "
+            f"already {span(ent0)} before anything moves (t_enter95 {span(te)} s) and final uniformity is "
+            f"{span(ue)}.")
+
+
+BLOCKS["paper.contrast"] = contrast
