@@ -43,6 +43,7 @@ struct BenchArgs {
   bool mpi = false;
   int emit_slurm = 0;                 // parsed from emit_slurm_text (parseTaskCount)
   std::string emit_slurm_text;
+  bool emit_slurm_given = false;
   std::vector<std::string> formats = {"png"};
   std::string seeds;
   bool seeds_given = false;
@@ -168,8 +169,10 @@ int emitSlurm(const BenchArgs& a, const benchmark::BenchConfig& config, const st
 }
 
 // `validated` is called on every rank once every input has been checked, before anything is written.
-int runBench(const BenchArgs& a, benchmark::SweepTransport* net, const std::function<void()>& validated) {
+int runBench(BenchArgs a, benchmark::SweepTransport* net, const std::function<void()>& validated) {
   const bool worker = net != nullptr && net->rank() != 0;
+  // Parsed here, after MPI started, so only one rank reports a bad count.
+  if (a.emit_slurm_given) a.emit_slurm = parseTaskCount(a.emit_slurm_text);
   // Everything that can be wrong with the input is checked before the first run.
   const std::string path = a.config.empty() ? defaultConfig() : a.config;
   benchmark::BenchConfig config = benchmark::loadBenchConfig(path);
@@ -345,7 +348,7 @@ Command addBenchCommand(CLI::App& app) {
   command.subcommand = bench;
   command.run = [args](const GlobalOptions&) {
     args->seeds_given = args->bench->count("--seeds") > 0;
-    if (args->bench->count("--emit-slurm") > 0) args->emit_slurm = parseTaskCount(args->emit_slurm_text);
+    args->emit_slurm_given = args->bench->count("--emit-slurm") > 0;
     if (args->merge->parsed()) return runMerge(*args);
     return runBenchCommand(*args);
   };

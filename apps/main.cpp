@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       if (command.subcommand->parsed()) return command.run(global);
     }
   } catch (const std::exception& e) {  // input errors, invalid arguments and the rest: one line, exit 2
-    std::fprintf(stderr, "error: %s\n", e.what());
+    if (!quietMpiRank()) std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
   return kExitBadInput;

@@ -127,6 +127,11 @@ OutputFolder OutputFolder::check(const std::string& dir, FolderKind kind, bool f
     for (const std::string& f : present)  // an earlier version wrote the known names only
       if (knownName(kind, f)) listed.insert(f);
   }
+  // A file swarmform would write that it did not write: the user's, never overwritten.
+  for (const std::string& f : present)
+    if (knownName(kind, f) && listed.count(f) == 0)
+      throw InputError(who, 0, "'" + f + "' was not written by swarmform (it is not in " + kManifestName +
+                                   "); refusing to overwrite it (move it away or choose another " + option + ")");
   if (!force && !resume)
     throw InputError(who, 0,
                      std::string("the folder holds ") + whatItHolds(kind) + " (" +
@@ -134,11 +139,6 @@ OutputFolder OutputFolder::check(const std::string& dir, FolderKind kind, bool f
                                                : kind == FolderKind::kRun ? "summary.json" : "bench.json") +
                          "); pass --force to replace it" + (kind == FolderKind::kBench ? ", --resume to continue it," : "") +
                          " or choose another " + option);
-  // A file swarmform would write that it did not write: the user's, never overwritten.
-  for (const std::string& f : present)
-    if (knownName(kind, f) && listed.count(f) == 0)
-      throw InputError(who, 0, "'" + f + "' was not written by swarmform (it is not in " + kManifestName +
-                                   "); refusing to overwrite it (move it away or choose another " + option + ")");
   folder.listed_ = std::move(listed);
   return folder;
 }

@@ -719,3 +719,44 @@ faults:
     file: formation/guided_controller.cpp
     find: 'c_obst_ = g.at("c_obst") > 0 ? g.at("c_obst") : g.at("c_rep");'
     replace: 'c_obst_ = g.at("c_rep");'
+  # ---- issues 31/32: output folders, messages, decisions -------------------------------------------
+  - id: report-force-removes-nothing
+    file: report/output_folder.cpp
+    find: "  if (!resume_) {\n    for (const std::string& rel : listed_) {"
+    replace: "  if (false) {\n    for (const std::string& rel : listed_) {"
+  - id: report-unlisted-known-file-overwritten
+    file: report/output_folder.cpp
+    find: "if (knownName(kind, f) && listed.count(f) == 0)"
+    replace: "if (knownName(kind, f) && listed.count(f) == 0 && false)"
+  - id: report-replay-out-run-page-replaced
+    file: report/output_folder.cpp
+    find: "bool run_page = readManifest(parent, kind, entries) && entries.count(p.filename().string()) != 0;"
+    replace: "bool run_page = false;"
+  - id: report-replay-data-negative-count
+    file: report/replay.cpp
+    find: "    if (!it->is_number_unsigned()) bad(key, \"a whole number >= 0\");"
+    replace: "    if (!it->is_number()) bad(key, \"a whole number >= 0\");"
+  - id: core-duplicate-keys-accepted
+    file: core/yaml_read.cpp
+    find: "        if (seen == key)\n"
+    replace: "        if (seen == key && false)\n"
+  - id: sim-set-blamed-on-file-line
+    file: sim/scenario.cpp
+    find: "    if (const AppliedOverride* o = overrideOf(node, path)) throw InputError(o->label(), 0, problem, expected);"
+    replace: ""
+  - id: sim-placement-file-inside-obstacle-accepted
+    file: sim/simulation.cpp
+    find: "      if (np.distance < body) {"
+    replace: "      if (np.distance < 0.0) {"
+  - id: sim-no-healthy-agent-succeeds
+    file: sim/simulation.cpp
+    find: "  if (result.uncertain && sim.healthyCount() == 0) sum.success = false;"
+    replace: ""
+  - id: apps-score-time-past-the-run
+    file: apps/cmd_score.cpp
+    find: "      if (pick < first - slack || pick > last + slack)"
+    replace: "      if (pick < first - slack)"
+  - id: benchmark-seed-zero-refused
+    file: benchmark/sweep_config.cpp
+    find: "    for (std::uint64_t s = lo; s <= hi; ++s) {"
+    replace: "    if (lo == 0) throw InputError(file, line, \"seed 0 is not allowed\", expected);\n    for (std::uint64_t s = lo; s <= hi; ++s) {"

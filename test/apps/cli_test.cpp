@@ -171,7 +171,9 @@ TEST_F(Cli, RunMissingItsSuccessCriterionExitsWith1) {
   EXPECT_EQ(s["plan"]["status"], "exact");
   EXPECT_EQ(s["success"], false);
   EXPECT_TRUE(fs::exists(out / "metrics.csv"));
-  EXPECT_NE(r.out.find("missed the scenario's success criterion"), std::string::npos) << r.out;
+  // Why it failed goes to stderr, one `failed:` line (issue 31), not to stdout.
+  EXPECT_NE(r.err.find("failed: the swarm missed the scenario's success criterion"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("failed:"), std::string::npos) << r.out;
   // The same run with a criterion it meets exits 0.
   EXPECT_EQ(run("run '" + (dir / "mini.yaml").string() + "' --quiet --no-figures --out '" +
                 (dir / "met").string() + "'")
@@ -205,7 +207,7 @@ TEST_F(Cli, RunRefusesToOverwriteAFolderItDidNotWrite) {
   ASSERT_EQ(run("run " + scenario + "'" + earlier.string() + "'").code, 0);
   const Result again = run("run " + scenario + "'" + earlier.string() + "' --seed 5");
   EXPECT_EQ(again.code, 2);
-  EXPECT_NE(again.err.find("holds an earlier run (summary.json); pass --force"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("holds an earlier run (swarmform-files.txt); pass --force"), std::string::npos) << again.err;
   EXPECT_EQ(nlohmann::json::parse(slurp(earlier / "summary.json"))["seed"], 3);  // untouched
   EXPECT_EQ(run("run " + scenario + "'" + earlier.string() + "' --seed 5 --force").code, 0);
   EXPECT_EQ(nlohmann::json::parse(slurp(earlier / "summary.json"))["seed"], 5);

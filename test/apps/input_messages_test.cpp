@@ -43,7 +43,7 @@ class InputMessages : public ::testing::Test {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("error: " + line_start, 0), 0u) << args << "\n" << r.err;
   }
-  std::string out() const { return " --quiet --no-figures --out " + shellQuote((dir / "o").string()); }
+  std::string out() const { return " --quiet --no-figures --force --out " + shellQuote((dir / "o").string()); }
   fs::path dir;
   std::string base, scenario;
 };
@@ -184,7 +184,7 @@ TEST_F(InputMessages, EmitSlurmTaskCounts) {
 TEST_F(InputMessages, CliParseErrorsNeverLeakCli11Wording) {
   for (const std::string& args : {"run " + scenario + " --threads 1.5", "run " + scenario + " --threads 0",
                                   "run " + scenario + " --seed abc", "run " + scenario + " --seed -1",
-                                  "plan --budget 0 " + scenario, "bench --jobs x"}) {
+                                  "plan --budget 0 " + scenario, std::string("bench --jobs x")}) {
     const CliResult r = run(args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -215,12 +215,12 @@ TEST_F(InputMessages, AFailedRunSaysWhyOnStderrForEveryKind) {
   EXPECT_NE(r.err.find("failed: plan no_path"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("failed:"), std::string::npos) << r.out;
   // invalid_goal: the goal within the clearance of an obstacle.
-  r = run("run " + scenario + " --set 'obstacles=[{type: circle, center: [20, 21.5], radius: 0.5}]' --set planner.clearance=1.5" + out() + " --force");
+  r = run("run " + scenario + " --set 'obstacles=[{type: circle, center: [20, 21.5], radius: 0.5}]' --set planner.clearance=1.5" + out());
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("failed: plan invalid_goal: "), std::string::npos) << r.err;
   // The success criterion missed; also with --quiet (a script still learns why).
   writeText(dir / "strict.yaml", base);
-  r = run("run " + shellQuote((dir / "strict.yaml").string()) + out() + " --force");
+  r = run("run " + shellQuote((dir / "strict.yaml").string()) + out());
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.err.rfind("failed: the swarm missed the scenario's success criterion", 0), 0u) << r.err;

@@ -89,8 +89,11 @@ TEST(ListParams, OptionalKeysAreNotRequired) {
   EXPECT_NE(text.find("  vertices (points, required"), std::string::npos) << text;
   const auto g = nlohmann::json::parse(listed("geometries --json"));
   for (const auto& t : g)
-    for (const auto& param : t["params"])
-      if (param["name"] == "holes" || param["name"] == "mode") EXPECT_EQ(param["required"], false) << t["id"];
+    for (const auto& param : t["params"]) {
+      if (param["name"] == "holes" || param["name"] == "mode") {
+        EXPECT_EQ(param["required"], false) << t["id"];
+      }
+    }
 }
 
 std::string doc(const std::string& name) { return slurp(fs::path(SWARMFORM_SOURCE_DIR) / "docs" / name); }
