@@ -90,7 +90,7 @@ TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
        "unknown_planner.yaml:4: planner 'b': unknown planner type 'warp_drive'"},
       {q((dir / "missing_scenario.yaml").string()),
        "missing_scenario.yaml:5: scenario file 'nope.yaml' does not exist"},
-      {q((dir / "bad_seeds.yaml").string()), "bad_seeds.yaml:1: seed '-2' is not a positive integer"},
+      {q((dir / "bad_seeds.yaml").string()), "bad_seeds.yaml:1: seed '-2' is not an integer >= 0"},
       {q((dir / "no_such_config.yaml").string()), "no_such_config.yaml: cannot read the bench config"},
       {q((dir / "broken_scenario.yaml").string()), "broken.yaml:"},
       {q(tiny) + " --seeds 5-1", "--seeds: seed range '5-1' is reversed"},

@@ -42,7 +42,7 @@ TEST(CliDocs, OutOfRangeSeedNamesTheBoundNotDblMax) {
   const CliResult r = run("run '" + kSource + "/data/scenarios/paper.yaml' --seed -1");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("error: --seed = -1 is out of range (expected >= 0; see swarmform run --help)"),
+  EXPECT_NE(r.err.find("error: --seed -1: out of range (expected >= 0; see swarmform run --help)"),
             std::string::npos)
       << r.err;
   EXPECT_LT(r.err.size(), 120u) << r.err;

@@ -147,7 +147,9 @@ TEST_F(Degenerate, UnreachableGoalIsAFailedRunWithOutputs) {
   // A wall across the whole map between start and goal.
   const Result r = run("--set 'obstacles=[{type: box, center: [13, 15], size: [1, 40]}]'");
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_TRUE(r.err.empty()) << r.err;
+  // Why, on stderr: one `failed:` line (issue 31).
+  EXPECT_EQ(r.err.rfind("failed: plan no_path", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.out.find("no_path"), std::string::npos) << r.out;
   const json s = summary();
   EXPECT_EQ(s["plan"]["status"], "no_path");

@@ -73,7 +73,9 @@ fs::path writeConfig(const fs::path& dir, const std::string& yaml) {
 TEST(BenchConfig, SeedListsAndRanges) {
   EXPECT_EQ(parseSeedList("1-3,7"), (std::vector<std::uint64_t>{1, 2, 3, 7}));
   EXPECT_EQ(parseSeedList(" 5 , 2 "), (std::vector<std::uint64_t>{5, 2}));
-  for (const char* bad : {"", "a", "3-1", "1,1", "0", "1-", "2.5", "1-3,2"})
+  // Seed 0 is a seed (issue 31: one rule with `run --seed 0`).
+  EXPECT_EQ(parseSeedList("0-2"), (std::vector<std::uint64_t>{0, 1, 2}));
+  for (const char* bad : {"", "a", "3-1", "1,1", "1-", "2.5", "1-3,2"})
     EXPECT_THROW(parseSeedList(bad), InputError) << bad;
   try {
     parseSeedList("3-1", "cfg.yaml", 4);
@@ -124,10 +126,10 @@ TEST(BenchConfig, ErrorsNameFileAndLine) {
        "scenario file 'missing.yaml' does not exist", 5},
       {"seeds: \"4-2\"\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n", "seed range '4-2' is reversed", 1},
       {"seeds: [1, x]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\n",
-       "seed 'x' is not a positive integer", 1},
+       "seed 'x' is not an integer >= 0", 1},
       {"seeds: [1]\nplanners:\n  a: {type: grid_astar, resolution: -1}\nscenarios: [tiny.yaml]\n", "out of range", 3},
       {"seeds: [1]\nplanners:\n  a: {type: straight}\n  a: {type: grid_astar}\nscenarios: [tiny.yaml]\n",
-       "appears twice", 4},
+       "key 'a' is given twice (lines 3 and 4)", 4},
       {"seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios: [tiny.yaml]\nbogus: 1\n", "unknown key 'bogus'", 5},
   };
   for (const Case& c : cases) {

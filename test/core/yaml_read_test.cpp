@@ -52,3 +52,36 @@ TEST(YamlRead, NumbersAsYamlReadsThem) {
 
 }  // namespace
 }  // namespace swarmform::core
+
+namespace swarmform::core {
+namespace {
+
+// Issue 32: yaml-cpp keeps both pairs of a repeated key and a lookup sees only one of them.
+TEST(YamlDuplicateKeys, RefusedNamingBothLines) {
+  const YAML::Node nested = YAML::Load("a: 1\nb:\n  c: 2\n  d: 3\n  c: 4\n");
+  try {
+    refuseDuplicateKeys(nested, "f.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "f.yaml:5: key 'c' is given twice (lines 3 and 5) (expected each key once per mapping)");
+  }
+  // The same key in two different mappings is fine; so is a list of mappings with the same keys.
+  EXPECT_NO_THROW(refuseDuplicateKeys(YAML::Load("a: {x: 1}\nb: {x: 2}\nl: [{x: 1}, {x: 2}]\n"), "f.yaml"));
+  // Inside a list, and in flow style.
+  EXPECT_THROW(refuseDuplicateKeys(YAML::Load("l:\n  - {x: 1, x: 2}\n"), "f.yaml"), InputError);
+}
+
+TEST(YamlDuplicateKeys, AnAliasIsWalkedOnce) {
+  // 3 levels of 40 aliases each would be 64000 visits if every alias were walked again.
+  std::string text = "a: &a {k: 1, l: 2}\nb: &b [";
+  for (int i = 0; i < 40; ++i) text += std::string(i ? ", " : "") + "*a";
+  text += "]\nc: &c [";
+  for (int i = 0; i < 40; ++i) text += std::string(i ? ", " : "") + "*b";
+  text += "]\nd: [";
+  for (int i = 0; i < 40; ++i) text += std::string(i ? ", " : "") + "*c";
+  text += "]\n";
+  EXPECT_NO_THROW(refuseDuplicateKeys(YAML::Load(text), "f.yaml"));
+}
+
+}  // namespace
+}  // namespace swarmform::core

@@ -64,12 +64,14 @@ def main():
         base = [swarmform, "run", scenario, "--out", os.path.join(work, "out"), "--no-figures", "--no-replay", "--quiet", "--force"]
         bad = subprocess.run(base + ["--set", "duration=0.1", "--video", os.path.join(work, "x.avi")],
                              capture_output=True, text=True)
-        check(bad.returncode == 2 and bad.stderr.count("\n") == 1 and "expected a file name ending in .mp4 or .gif"
-              in bad.stderr, "a wrong extension is a one-line error, exit 2: %r" % bad.stderr)
+        check(bad.returncode == 2 and bad.stderr.count("\n") == 1 and "not a video file name (expected a name ending in "
+              ".mp4 or .gif)" in bad.stderr, "a wrong extension is a one-line error, exit 2: %r" % bad.stderr)
+        # Refused before the run (issue 31): nothing was written.
+        check(not os.path.exists(os.path.join(work, "out")), "a refused --video name leaves no output folder")
         env = dict(os.environ, PATH=os.path.join(work, "empty"))
         none = subprocess.run(base + ["--set", "duration=0.1", "--video", os.path.join(work, "x.mp4")],
                               capture_output=True, text=True, env=env)
-        check(none.returncode == 2 and none.stderr.count("\n") == 1 and "ffmpeg not found on PATH" in none.stderr,
+        check(none.returncode == 2 and none.stderr.count("\n") == 1 and "ffmpeg was not found on PATH" in none.stderr,
               "no ffmpeg on PATH is a one-line error, exit 2: %r" % none.stderr)
         if not shutil.which("ffmpeg") or not shutil.which("ffprobe"):
             print("SKIPPED: ffmpeg/ffprobe are not installed (scripts/install_deps.sh installs ffmpeg)")

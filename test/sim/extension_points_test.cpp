@@ -132,7 +132,8 @@ TEST_F(ExtensionPoints, ControllerIsSelectedByNameAndItsGainsValidated) {
 
   const std::string range = error(base + "controller: {name: test_drift, gains: {speed: 3}}\n");
   EXPECT_NE(range.find("ext.yaml:"), std::string::npos) << range;
-  EXPECT_NE(range.find("gain 'speed' of controller 'test_drift' = 3 is out of range [0, 2]"), std::string::npos)
+  // The range is checked on the gain's own key (issue 31: so a --set is blamed, not a file line).
+  EXPECT_NE(range.find("controller.gains.speed = 3 is out of range [0, 2] for controller 'test_drift'"), std::string::npos)
       << range;
   const std::string unknown = error(base + "controller: {name: test_drift, gains: {sped: 1}}\n");
   EXPECT_NE(unknown.find("unknown key 'controller.gains.sped'"), std::string::npos) << unknown;
@@ -155,13 +156,14 @@ TEST_F(ExtensionPoints, GeometryIsSelectedByTypeAndItsKeysValidated) {
 
   std::string typo = text;
   typo.replace(typo.find("side: 2"), 7, "sid: 2");
-  EXPECT_NE(error(typo).find("ext.yaml:5: obstacles[0] (test_square): unknown key 'sid' (expected one of: center, "
+  // Errors name the entry's name: (issue 31).
+  EXPECT_NE(error(typo).find("ext.yaml:5: obstacles[0] 'sq' (test_square): unknown key 'sid' (expected one of: center, "
                              "side)"),
             std::string::npos)
       << error(typo);
   std::string bad = text;
   bad.replace(bad.find("side: 2"), 7, "side: -2");
-  EXPECT_NE(error(bad).find("obstacles[0] (test_square): side must be > 0"), std::string::npos) << error(bad);
+  EXPECT_NE(error(bad).find("obstacles[0] 'sq' (test_square): side must be > 0"), std::string::npos) << error(bad);
 }
 
 TEST_F(ExtensionPoints, PlannerTypeIsSelectedByIdAndItsParametersValidated) {

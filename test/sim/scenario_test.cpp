@@ -169,8 +169,7 @@ TEST_F(ScenarioTest, PolygonShapeAndPlannerInstances) {
 
 TEST_F(ScenarioTest, ControllerGainRangesAreCheckedAtLoad) {
   const std::string e = error(base, {"controller.gains.c1=-1"});
-  EXPECT_NE(e.find("controller: "), std::string::npos) << e;
-  EXPECT_NE(e.find("c1"), std::string::npos) << e;
+  EXPECT_NE(e.find("--set controller.gains.c1=-1: controller.gains.c1 = -1 is out of range"), std::string::npos) << e;
   // Per-controller gain sets: the selected one is used, every one is validated.
   const std::string both = base + "controller:\n  name: shape_assembly\n  paper: {c1: 7}\n  shape_assembly: {c_e: 3}\n";
   const Scenario s = load(both);

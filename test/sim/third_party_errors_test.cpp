@@ -45,7 +45,7 @@ class ScenarioThirdPartyErrors : public ::testing::Test {
 
 TEST_F(ScenarioThirdPartyErrors, HugeIntegers) {
   EXPECT_EQ(error(with("seed: 3", "seed: 99999999999999999999")),
-            "test.yaml:2: seed = '99999999999999999999' is not an integer (expected a whole number)");
+            "test.yaml:2: seed = 99999999999999999999 is too large (expected a whole number below 9.2e18)");
   EXPECT_EQ(error(with("n: 12", "n: 1e999999999")),
             "test.yaml:9: swarm.n = '1e999999999' is not an integer (expected a whole number)");
 }
