@@ -12,4 +12,4 @@ add_custom_command(OUTPUT ${REPLAY_ASSETS_CPP}
 add_library(swarmform_report STATIC ${REPORT_SOURCES} ${REPLAY_ASSETS_CPP})
 add_library(swarmform::report ALIAS swarmform_report)
 target_include_directories(swarmform_report PUBLIC ${SWARMFORM_INCLUDE_ROOT})
-target_link_libraries(swarmform_report PUBLIC swarmform_sim PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_link_libraries(swarmform_report PUBLIC swarmform_sim PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO PNG::PNG)

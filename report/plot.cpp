@@ -1,5 +1,7 @@
 #include "report/plot.h"
 
+#include "report/png_encode.h"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -841,12 +843,19 @@ void PlotCanvas::writePng(const std::string& path) {
   cairo_surface_flush(impl_->surface);
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, impl_->w, impl_->h);
   replay(impl_->surface, img);
-  cairo_status_t st = cairo_surface_status(img);
-  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(img, path.c_str());
-  cairo_surface_destroy(img);
+  const cairo_status_t st = cairo_surface_status(img);
   if (st != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(img);
     throw std::runtime_error("cannot write PNG '" + path + "': " + cairo_status_to_string(st));
   }
+  cairo_surface_flush(img);
+  try {
+    writeRgb24Png(path, cairo_image_surface_get_data(img), impl_->w, impl_->h, cairo_image_surface_get_stride(img));
+  } catch (...) {
+    cairo_surface_destroy(img);
+    throw;
+  }
+  cairo_surface_destroy(img);
 }
 
 namespace {

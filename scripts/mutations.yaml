@@ -199,6 +199,15 @@ faults:
     replace: "agent_events_ += next_pairs_.size();"
 
   # ---- report -------------------------------------------------------------------------------------
+  - id: report-png-channels-swapped
+    file: report/png_encode.cpp
+    find: "row[3 * x] = static_cast<unsigned char>(v >> 16);"
+    replace: "row[3 * x] = static_cast<unsigned char>(v);"
+  - id: report-png-stride-ignored
+    file: report/png_encode.cpp
+    find: "data + static_cast<std::size_t>(y) * stride);"
+    replace: "data + static_cast<std::size_t>(y) * width * 4);"
+    equivalent: "Cairo's RGB24 stride is always 4 bytes a pixel with no padding (4-byte alignment), so width * 4 is the stride"
   - id: report-no-trajectory-decimation
     hole: decimation
     file: report/figures.cpp

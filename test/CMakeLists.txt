@@ -36,6 +36,11 @@ foreach(suite ${test_suites})
   endif()
 endforeach()
 
+# The PNG encoder's test reads its files back with Cairo's own decoder.
+if(TARGET test_report)
+  target_link_libraries(test_report PRIVATE PkgConfig::CAIRO)
+endif()
+
 # --- ompl helper: the planner tests dlopen the example and fixture plugins (examples/) ---
 get_property(swarmform_test_plugins GLOBAL PROPERTY SWARMFORM_TEST_PLUGINS)
 if(TARGET test_planners AND swarmform_test_plugins)
