@@ -64,9 +64,12 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
   add_test(NAME docs.harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.py
            --build ${PROJECT_BINARY_DIR})
   # Every results block of README.md and docs/ is what the code produces now (scripts/doc_results.py).
-  add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
-           --build ${PROJECT_BINARY_DIR})
-  set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
+  # Checked once, in the plain build: the sanitizer build would only run the same hundreds of runs slower.
+  if(NOT SWARMFORM_SANITIZE)
+    add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
+             --build ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
+  endif()
   add_test(NAME docs.results_harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_results_test.py
            --build ${PROJECT_BINARY_DIR})
   add_test(NAME docs.facts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_facts_test.py
