@@ -739,8 +739,8 @@ faults:
     replace: "if (knownName(kind, f) && listed.count(f) == 0 && false)"
   - id: report-replay-out-run-page-replaced
     file: report/output_folder.cpp
-    find: "bool run_page = readManifest(parent, kind, entries) && entries.count(p.filename().string()) != 0;"
-    replace: "bool run_page = false;"
+    find: "  if (run_page)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+    replace: "  if (false)\n    throw InputError(who, 0, \"is a file of the swarmform \""
   - id: report-replay-data-negative-count
     file: report/replay.cpp
     find: "    if (!it->is_number_unsigned()) bad(key, \"a whole number >= 0\");"
