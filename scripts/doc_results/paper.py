@@ -93,3 +93,23 @@ BLOCKS = {
     "paper.controllers": controllers,
     "paper.seed1": seed1_line,
 }
+
+
+def t_enter95(ctx):
+    """Seed 1's t_enter95 as `swarmform run` prints it."""
+    return f"{num(ctx.run(PAPER, 1).summary['t_enter95_s'])} s"
+
+
+# docs/scenario.md's --set example (the same overrides as its command).
+OVERRIDES = ["--set", "swarm.n=50", "--set", "controller.gains.c1=3", "--set", "start=[5,5]",
+             "--set", "obstacles.0.position=[20,30]", "--set", "planner.id=ompl_rrtstar"]
+
+
+def overrides(ctx):
+    s = ctx.run(PAPER, 1, OVERRIDES).summary
+    return (f"entering {s['final']['entering']:.3f} and coverage {s['final']['coverage']:.3f} at "
+            f"{s['duration_s']:g} s")
+
+
+BLOCKS["paper.t_enter95"] = t_enter95
+BLOCKS["scenario.overrides"] = overrides
