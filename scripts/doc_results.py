@@ -398,25 +398,33 @@ def main():
                         with open(path, "w", encoding="utf-8") as f:
                             f.write(new_text)
                         print(f"wrote {os.path.relpath(path, SOURCE)}")
+            checked_images = 0
             if a.images:
                 for img, fn in sorted(images.items()):
                     if only and img not in only:
                         continue
                     dest = os.path.join(ctx.tmp, "img_" + os.path.basename(img))
-                    tolerance = fn(ctx, dest) or 0.0
+                    try:
+                        tolerance = fn(ctx, dest) or 0.0
+                    except (OSError, RuntimeError, subprocess.CalledProcessError) as e:
+                        raise UsageError(f"{img}: could not draw it: {e}")
                     target = os.path.join(SOURCE, img)
                     if a.write:
                         shutil.copyfile(dest, target)
                         print(f"wrote {img}")
-                    elif not os.path.exists(target) or image_difference(dest, target) > tolerance:
-                        stale += 1
-                        print(f"{img}: differs from what the code draws now (run scripts/doc_results.py "
-                              f"--write --images)")
+                    else:
+                        checked_images += 1
+                        share = image_difference(dest, target) if os.path.exists(target) else 1.0
+                        if share > tolerance:
+                            stale += 1
+                            print(f"{img}: differs from what the code draws now ({100 * share:.2f}% of the pixels, "
+                                  f"{100 * tolerance:.2f}% allowed; run scripts/doc_results.py --write --images)")
         finally:
             ctx.close()
         if a.check:
-            n = len(selected)
-            print(f"doc_results: {n - stale} of {n} blocks current" + (f", {stale} stale" if stale else ""))
+            n = len(selected) + checked_images
+            what = "blocks and images" if checked_images else "blocks"
+            print(f"doc_results: {n - stale} of {n} {what} current" + (f", {stale} stale" if stale else ""))
             return 1 if stale else 0
         return 0
     except UsageError as e:

@@ -146,3 +146,30 @@ def default_controllers(ctx):
 
 
 BLOCKS["bench.default_controllers"] = default_controllers
+
+
+def straight_where(ctx):
+    """Where the straight baseline reaches the shape in the bundled suite, and where the planners do."""
+    rows = ctx.bench_rows(None)
+    scenarios = order(rows, "scenario")
+
+    def ok(p, s):
+        mine = [r for r in rows if r["planner"] == p and r["scenario"] == s]
+        return sum(1 for r in mine if r["success"] == "1"), len(mine)
+    fails = [s for s in scenarios if ok("straight", s)[0] == 0]
+    some = [s for s in scenarios if ok("straight", s)[0] > 0]
+    text = "the straight baseline "
+    text += f"never succeeds on {', '.join(fails)}" if fails else "succeeds somewhere on every scenario"
+    if some:
+        text += " and succeeds on " + ", ".join(f"{s} ({ok('straight', s)[0]} / {ok('straight', s)[1]})"
+                                                 for s in some)
+    planners = [p for p in order(rows, "planner") if p != "straight"]
+    full = [p for p in planners if all(ok(p, s)[0] == ok(p, s)[1] for s in scenarios)]
+    short = [p for p in planners if p not in full]
+    text += f"; {len(full)} of the {len(planners)} planners succeed on every run of every scenario"
+    if short:
+        text += " (not: " + ", ".join(short) + ")"
+    return text + "."
+
+
+BLOCKS["bench.straight_where"] = straight_where

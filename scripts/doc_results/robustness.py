@@ -91,3 +91,45 @@ BLOCKS = {
     "robustness.combined": combined,
     "robustness.sweep": sweep,
 }
+
+
+def model_runs(ctx, controller, extra):
+    """The combined check's runs (seeds 1-10), with the same arguments as combined_row (shared cache)."""
+    args = ["--controller", controller]
+    for kv in uncertainty_models() + extra:
+        args += ["--set", kv]
+    return ctx.runs(PAPER, list(range(1, 11)), args)
+
+
+def contacts(s):
+    return s["agent_collisions"] + s["obstacle_collisions"]
+
+
+def paper_gap(ctx):
+    """The literal law under the combined models with the scenario's own safety gap (0.02 m)."""
+    runs = model_runs(ctx, "paper", [])
+    return f"{span([contacts(r.summary) for r in runs], 0)} contact events per run (seeds 1-10)"
+
+
+def assembly_stale(ctx):
+    """shape_assembly under the combined models without and with communication.stale_steps."""
+    def lost(runs):
+        return [r.summary for r in runs if r.summary["final"]["entering"] < 0.95]
+    n = 10
+    before = lost(model_runs(ctx, "shape_assembly", []))
+    after_runs = model_runs(ctx, "shape_assembly", ["communication.stale_steps=50"])
+    after = lost(after_runs)
+    spread_after = max(r.summary["uncertainty"]["max_estimate_spread_m"] for r in after_runs)
+    text = f"on {len(before)} of {n} seeds the final entering stays below 0.95"
+    if before:
+        text += (f" (estimate spread {span([s['uncertainty']['max_estimate_spread_m'] for s in before], 0)} m, "
+                 f"final entering {span([s['final']['entering'] for s in before])})")
+    text += (f"; `communication.stale_steps: 50` (an uninformed agent that heard nothing for 0.5 s lets its "
+             f"velocity estimate decay instead of extrapolating) brings that to {len(after)} of {n} seeds")
+    if after:
+        text += " (final entering " + ", ".join(f"{s['final']['entering']:.2f} on seed {s['seed']}" for s in after) + ")"
+    return text + f" and the spread to at most {spread_after:.0f} m"
+
+
+BLOCKS["robustness.paper_gap"] = paper_gap
+BLOCKS["robustness.assembly_stale"] = assembly_stale
