@@ -62,6 +62,17 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
   add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
            --build ${PROJECT_BINARY_DIR})
   set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
+  # The screenshots and figures the docs show are what the code draws now (Chromium for the replay
+  # screenshots, within a small pixel share; the Cairo figures exactly). The robustness figures rerun
+  # that sweep (a few minutes).
+  find_program(SWARMFORM_CHROMIUM chromium)
+  find_program(SWARMFORM_FFMPEG ffmpeg)
+  if(SWARMFORM_CHROMIUM AND SWARMFORM_FFMPEG)
+    add_test(NAME docs.images COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
+             --images --build ${PROJECT_BINARY_DIR} --only
+             docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_paper.png,docs/figures/robustness_faults_paper.png)
+    set_tests_properties(docs.images PROPERTIES TIMEOUT 1800)
+  endif()
   add_test(NAME docs.results_harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_results_test.py
            --build ${PROJECT_BINARY_DIR})
   add_test(NAME docs.facts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_facts_test.py
