@@ -18,15 +18,19 @@ CHROMIUM = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-fir
 
 def run_folder(ctx, scenario, figures):
     """One seed-1 run with its replay page (and figures if asked), cached in the context."""
+    key = ("images-run", scenario, figures, tuple(ctx.extra_sets))
+
     def make():
-        out = ctx._folder(("images-run", scenario, figures))
+        out = ctx._folder(key)
         cmd = [ctx.exe, "run", scenario, "--out", out, "--quiet"] + ([] if figures else ["--no-figures"])
+        for kv in ctx.extra_sets:  # --set acts on the images' runs too (a changed default)
+            cmd += ["--set", kv]
         with ctx._slots:
             p = subprocess.run(cmd, cwd=ctx_source(), capture_output=True, text=True)
         if p.returncode not in (0, 1):
             raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()[:300]}")
         return out
-    return ctx._once(("images-run", scenario, figures), make)
+    return ctx._once(key, make)
 
 
 def ctx_source():

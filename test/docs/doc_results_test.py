@@ -58,10 +58,28 @@ def main():
         with open(timing, "w") as f:
             f.write("<!-- results: perf.table -->\n| N | ns |\n<!-- /results: perf.table -->\n")
         expect("an unlabelled timing", run(build, "--check", timing), 2, "does not say where it was measured")
+
+        # Images: the pixel comparison, then a figure that a changed default redraws must be reported.
+        sys.path.insert(0, os.path.join(SOURCE, "scripts"))
+        import doc_results
+        white, boxed, wide = (os.path.join(tmp, n) for n in ("white.png", "boxed.png", "wide.png"))
+        for path, extra in ((white, []), (boxed, ["-vf", "drawbox=x=0:y=0:w=4:h=5:color=black:t=fill"]),
+                            (wide, [])):
+            size = "40x10" if path == wide else "20x10"
+            subprocess.run(["ffmpeg", "-v", "error", "-y", "-f", "lavfi", "-i", f"color=c=white:s={size}", "-frames:v",
+                            "1"] + extra + [path], check=True)
+        # 4 x 5 of 20 x 10 pixels turned black: a share of 20 / 200 = 0.1.
+        for what, a, b, share in (("the same image", white, white, 0.0), ("a black box", white, boxed, 0.1),
+                                  ("another size", white, wide, 1.0)):
+            got = doc_results.image_difference(a, b)
+            if abs(got - share) > 1e-9:
+                failures.append(f"image_difference, {what}: {got}, expected {share}")
+        expect("a redrawn figure", run(build, "--check", "--images", "--only", "docs/img/door_trajectories.png",
+                                       "--set", "reference.speed=4"), 1, "docs/img/door_trajectories.png: differs")
     if failures:
         print("\n\n".join(failures))
         return 1
-    print("doc_results harness: 7 cases passed")
+    print("doc_results harness: 11 cases passed")
     return 0
 
 
