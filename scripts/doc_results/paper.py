@@ -137,3 +137,11 @@ def contrast(ctx):
 
 
 BLOCKS["paper.contrast"] = contrast
+
+
+def first_enter(ctx):
+    """When the first agents enter on seeds 1-10 (the same runs as paper.experiment)."""
+    return span([r.first_time("entering", 1e-9) for r in ctx.runs(PAPER, SEEDS)], 1)
+
+
+BLOCKS["paper.first_enter"] = first_enter
