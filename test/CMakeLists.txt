@@ -36,6 +36,11 @@ foreach(suite ${test_suites})
   endif()
 endforeach()
 
+# The PNG encoder's test reads its files back with Cairo's own decoder.
+if(TARGET test_report)
+  target_link_libraries(test_report PRIVATE PkgConfig::CAIRO)
+endif()
+
 # --- ompl helper: the planner tests dlopen the example and fixture plugins (examples/) ---
 get_property(swarmform_test_plugins GLOBAL PROPERTY SWARMFORM_TEST_PLUGINS)
 if(TARGET test_planners AND swarmform_test_plugins)
@@ -59,19 +64,22 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
   add_test(NAME docs.harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.py
            --build ${PROJECT_BINARY_DIR})
   # Every results block of README.md and docs/ is what the code produces now (scripts/doc_results.py).
-  add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
-           --build ${PROJECT_BINARY_DIR})
-  set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
-  # The screenshots and figures the docs show are what the code draws now (Chromium for the replay
-  # screenshots, within a small pixel share; the Cairo figures exactly). The robustness figures rerun
-  # that sweep (a few minutes).
-  find_program(SWARMFORM_CHROMIUM chromium)
-  find_program(SWARMFORM_FFMPEG ffmpeg)
-  if(SWARMFORM_CHROMIUM AND SWARMFORM_FFMPEG)
-    add_test(NAME docs.images COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
-             --images --build ${PROJECT_BINARY_DIR} --only
-             docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_paper.png,docs/figures/robustness_faults_paper.png)
-    set_tests_properties(docs.images PROPERTIES TIMEOUT 1800)
+  # Checked once, in the plain build: the sanitizer build would only run the same hundreds of runs slower.
+  if(NOT SWARMFORM_SANITIZE)
+    add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
+             --build ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
+    # The screenshots and figures the docs show are what the code draws now (Chromium for the replay
+    # screenshots, within a small pixel share; the Cairo figures exactly). The robustness figures rerun
+    # that sweep (a few minutes).
+    find_program(SWARMFORM_CHROMIUM chromium)
+    find_program(SWARMFORM_FFMPEG ffmpeg)
+    if(SWARMFORM_CHROMIUM AND SWARMFORM_FFMPEG)
+      add_test(NAME docs.images COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
+               --images --build ${PROJECT_BINARY_DIR} --only
+               docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_paper.png,docs/figures/robustness_faults_paper.png)
+      set_tests_properties(docs.images PROPERTIES TIMEOUT 1800)
+    endif()
   endif()
   add_test(NAME docs.results_harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_results_test.py
            --build ${PROJECT_BINARY_DIR})
