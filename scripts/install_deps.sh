@@ -9,7 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev libpng-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  ompl-demos python3
+  ompl-demos python3 python3-scipy
   libopenmpi-dev openmpi-bin
   chromium chromium-driver ffmpeg fonts-dejavu-core
 )

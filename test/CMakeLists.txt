@@ -50,6 +50,17 @@ add_test(NAME layering.tree COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/
 add_test(NAME layering.rejects_wrong_includes COMMAND ${Python3_EXECUTABLE}
          ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_test.py)
 
+# The bench's statistics against SciPy's (Debian python3-scipy, scripts/install_deps.sh), computed at
+# test time. The Debian interpreter has SciPy; another python3 first in PATH may not.
+add_executable(stats_probe ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/stats_probe.cpp)
+target_link_libraries(stats_probe PRIVATE swarmform_benchmark)
+find_program(SCIPY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SCIPY_PYTHON)
+  set(SCIPY_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_test(NAME benchmark.statistics_scipy COMMAND ${SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/statistics_scipy_test.py
+         $<TARGET_FILE:stats_probe>)
+
 # Docs as tests (issue 13): every shell command of README.md and docs/*.md runs against this build;
 # the harness itself must catch broken commands; stated facts agree with the code.
 if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
