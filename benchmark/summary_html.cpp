@@ -150,8 +150,20 @@ void writeSummaryHtml(const std::string& dir) {
   std::error_code ec;
   if (fs::is_directory(root / "plots", ec))
     for (const auto& entry : fs::directory_iterator(root / "plots", ec))
-      if (entry.path().extension() == ".png") plots.push_back("plots/" + entry.path().filename().string());
-  std::sort(plots.begin(), plots.end());
+      // PNG, or SVG where a figure has no PNG (--format svg).
+      if (entry.path().extension() == ".png" ||
+          (entry.path().extension() == ".svg" && !fs::exists(fs::path(entry.path()).replace_extension(".png"), ec)))
+        plots.push_back("plots/" + entry.path().filename().string());
+  // The overviews (every scenario in one figure) first, then the sweep axes, then per scenario.
+  auto rank = [](const std::string& p) {
+    return p.find("_by_scenario.") != std::string::npos ? 0 : p.rfind("plots/axis_", 0) == 0 ? 1 : 2;
+  };
+  std::sort(plots.begin(), plots.end(), [&](const std::string& a, const std::string& b) {
+    return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+  });
+  // With a sweep, its tables (axis.md) follow the summary: the page is the sweep's index.
+  std::ifstream axis(root / "axis.md", std::ios::binary);
+  if (axis) md << "\n" << axis.rdbuf();
   // Kept runs (bench --keep-runs): runs/<scenario>/<planner>/seed_<k>/replay.html.
   std::vector<std::string> replays;
   if (fs::is_directory(root / "runs", ec))

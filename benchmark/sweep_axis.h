@@ -1,7 +1,8 @@
 #pragma once
 // The sweep-axis reports (docs/bench.md, "Sweep axes"): with `sweep:` in the config, axis.md and
 // axis.csv put every figure against the axis values, one row per base scenario x planner, and
-// plots/axis_*.png draw the success rate against the values. Nothing is written without a sweep.
+// plots/axis_KEY_{success,t_enter95}.png (one figure per axis and metric, every base x planner a line
+// with its 95% band) draw them against the values. Nothing is written without a sweep.
 #include <string>
 #include <vector>
 
@@ -11,6 +12,6 @@
 namespace swarmform::benchmark {
 
 void writeAxisReports(const BenchConfig& config, const std::vector<SummaryRow>& summary, const std::string& out_dir,
-                      bool plots);
+                      const std::vector<std::string>& plot_formats);  // {}: no plots
 
 }  // namespace swarmform::benchmark

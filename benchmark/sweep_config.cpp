@@ -317,10 +317,14 @@ BenchConfig readBenchConfig(const std::string& path) {
     if (!sweep.IsSequence() || sweep.size() == 0)
       r.fail(sweep, "'sweep' is not a non-empty list", "- {key: sensing.position_noise, values: [0, 0.1]}");
     std::vector<BenchScenario> expanded;
-    std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+    struct Axis {
+      std::string key, unit;
+      std::vector<std::string> values;
+    };
+    std::vector<Axis> axes;
     for (const auto& axis : sweep) {
       r.requireMap(axis, "a sweep axis");
-      r.checkKeys(axis, {"key", "values"}, "a sweep axis");
+      r.checkKeys(axis, {"key", "values", "unit"}, "a sweep axis");
       if (!axis["key"] || !axis["values"]) r.fail(axis, "a sweep axis needs 'key' and 'values'", "{key: K, values: [...]}");
       const std::string key = r.scalar(axis["key"], "key");
       if (key.empty() || key.find('=') != std::string::npos) r.fail(axis["key"], "sweep key '" + key + "' is not a key path");
@@ -329,13 +333,15 @@ BenchConfig readBenchConfig(const std::string& path) {
         r.fail(values, "sweep values of '" + key + "' are not a list of 1 to 1000 values", "[0, 0.05, 0.1]");
       std::vector<std::string> vs;
       for (const auto& v : values) vs.push_back(r.scalar(v, "values"));
-      axes.push_back({key, vs});
+      // The unit labels the plots' x axis ("sensing.neighbour_noise (m)"); optional, "" = none.
+      const std::string unit = axis["unit"] ? r.scalar(axis["unit"], "unit") : std::string();
+      axes.push_back({key, unit, vs});
     }
     for (const BenchScenario& s : config.scenarios) {
-      for (const auto& [key, vs] : axes) {
+      for (const auto& [key, unit, vs] : axes) {
         for (const std::string& v : vs) {
           BenchScenario e = s;
-          e.base = s.name, e.axis_key = key, e.axis_value = v;
+          e.base = s.name, e.axis_key = key, e.axis_value = v, e.axis_unit = unit;
           e.name = s.name + "[" + key + "=" + v + "]";
           e.overrides.push_back(key + "=" + v);
           for (const auto& other : expanded)

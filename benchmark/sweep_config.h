@@ -35,6 +35,7 @@ struct BenchScenario {
   // A sweep axis (`sweep:` in the config, docs/bench.md): this entry is `base` with axis_key set to
   // axis_value (the last override). Empty without a sweep.
   std::string base, axis_key, axis_value;
+  std::string axis_unit;  // the axis's `unit:` (for plot labels), "" when not given
 };
 
 struct BenchPlanner {

@@ -2,6 +2,9 @@
 #include "benchmark/sweep_axis.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +22,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "report/plot.h"
+#include "report/stat_charts.h"
 
 namespace swarmform::benchmark {
 
@@ -92,7 +96,10 @@ json configJson(const BenchConfig& c, bool with_files) {
     if (s.success.max_collisions) success["max_collisions"] = *s.success.max_collisions;
     json js = {{"name", s.name}, {"time_limit_s", s.time_limit_s}, {"success", success}, {"set", s.overrides}};
     if (with_files) js["file"] = s.file;
-    if (!s.axis_key.empty()) js["axis"] = {{"base", s.base}, {"key", s.axis_key}, {"value", s.axis_value}};
+    if (!s.axis_key.empty()) {
+      js["axis"] = {{"base", s.base}, {"key", s.axis_key}, {"value", s.axis_value}};
+      if (!s.axis_unit.empty()) js["axis"]["unit"] = s.axis_unit;
+    }
     scenarios.push_back(js);
   }
   j["scenarios"] = scenarios;
@@ -113,18 +120,93 @@ FigureSummary summariseValues(std::vector<double> values) {
   return f;
 }
 
+bool pathCollides(const RunRow& r) { return r.fig[kClearance] < 0.0; }  // NaN (no path): false
+
+bool validRun(const RunRow& r) { return r.success && !pathCollides(r); }
+
+const std::vector<RunFigure>& comparedFigures() {
+  static const std::vector<RunFigure> figures{kTEnter95, kPathLength};
+  return figures;
+}
+
+namespace {
+
+bool isPathFigure(RunFigure f) { return f == kPathLength || f == kClearance || f == kWaypoints || f == kSmoothness; }
+
+// A fixed bootstrap seed per table cell (FNV-1a of its names), so a cell's interval does not depend
+// on which other rows the table has.
+std::uint64_t cellSeed(const std::string& scenario, const std::string& planner, const std::string& column) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const std::string* part : {&scenario, &planner, &column}) {
+    for (unsigned char ch : *part) h = (h ^ ch) * 0x100000001b3ULL;
+    h = (h ^ 0x1f) * 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// Pairwise tests within one scenario's rows [first, end): per column every pair once, Holm over them.
+void comparePlanners(std::vector<SummaryRow>& out, std::size_t first,
+                     const std::vector<std::array<std::vector<double>, kFigureCount>>& compared) {
+  const auto& info = sim::runFigures();
+  const std::size_t end = out.size();
+  struct Pair {
+    std::size_t a, b;
+    double p;
+    int direction;  // for a
+  };
+  auto record = [&](const std::string& column, std::vector<Pair>& pairs) {
+    std::vector<double> p;
+    for (const Pair& x : pairs) p.push_back(x.p);
+    const std::vector<double> adjusted = holmAdjust(p);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const Pair& x = pairs[k];
+      out[x.a].tests.push_back({column, out[x.b].planner, x.p, adjusted[k], x.direction});
+      out[x.b].tests.push_back({column, out[x.a].planner, x.p, adjusted[k], -x.direction});
+    }
+  };
+  std::vector<Pair> success;
+  for (std::size_t a = first; a < end; ++a)
+    for (std::size_t b = a + 1; b < end; ++b) {
+      const SummaryRow &ra = out[a], &rb = out[b];
+      if (ra.runs == 0 || rb.runs == 0) continue;
+      const double p = fisherExactTwoSided(ra.successes, ra.runs - ra.successes, rb.successes, rb.runs - rb.successes);
+      const int dir = ra.success_rate > rb.success_rate ? 1 : ra.success_rate < rb.success_rate ? -1 : 0;
+      success.push_back({a, b, p, dir});
+    }
+  record("success_rate", success);
+  for (RunFigure f : comparedFigures()) {
+    std::vector<Pair> pairs;
+    for (std::size_t a = first; a < end; ++a)
+      for (std::size_t b = a + 1; b < end; ++b) {
+        const auto &x = compared[a - first][f], &y = compared[b - first][f];
+        if (x.empty() || y.empty()) continue;
+        const MannWhitney m = mannWhitneyU(x, y);
+        const double half = static_cast<double>(x.size() * y.size()) / 2.0;
+        // U1 counts pairs with x > y: below half, a's values tend to be the smaller ones.
+        int dir = m.u1 < half ? 1 : m.u1 > half ? -1 : 0;
+        if (info[f].better == sim::Better::kHigher) dir = -dir;
+        pairs.push_back({a, b, m.p, dir});
+      }
+    record(info[f].column, pairs);
+  }
+}
+
+}  // namespace
+
 std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<RunRow>& rows) {
   std::vector<SummaryRow> out;
   const auto& info = sim::runFigures();
   for (const auto& s : config.scenarios) {
     const std::size_t first = out.size();
+    // Per row: the values the pairwise tests use (path figures over collision-free paths only).
+    std::vector<std::array<std::vector<double>, kFigureCount>> compared;
     for (const auto& p : config.planners) {
       SummaryRow row;
       row.scenario = s.name;
       row.planner = p.id;
       row.planner_type = p.type;
       row.planner_params = p.paramsText();
-      std::array<std::vector<double>, kFigureCount> values;
+      std::array<std::vector<double>, kFigureCount> values, tested;
       for (const auto& r : rows) {
         if (r.scenario != s.name || r.planner != p.id) continue;
         ++row.runs;
@@ -132,71 +214,150 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
         row.errors += r.status == "error" ? 1 : 0;
         row.timeouts += r.status == "timeout" ? 1 : 0;
         row.solved += (r.plan_status == "exact" || r.plan_status == "approximate") ? 1 : 0;
-        for (RunFigure f : runsCsvFigures())
-          if (std::isfinite(r.fig[f])) values[f].push_back(r.fig[f]);
+        row.valid += validRun(r) ? 1 : 0;
+        row.collided += pathCollides(r) ? 1 : 0;
+        for (RunFigure f : runsCsvFigures()) {
+          if (!std::isfinite(r.fig[f])) continue;
+          values[f].push_back(r.fig[f]);
+          if (!isPathFigure(f) || !pathCollides(r)) tested[f].push_back(r.fig[f]);
+        }
       }
-      if (row.runs > 0) row.success_rate = static_cast<double>(row.successes) / static_cast<double>(row.runs);
-      for (RunFigure f : runsCsvFigures()) row.fig[f] = summariseValues(values[f]);
+      if (row.runs > 0) {
+        row.success_rate = static_cast<double>(row.successes) / static_cast<double>(row.runs);
+        row.success_ci = wilsonInterval(row.successes, row.runs);
+      }
+      for (RunFigure f : runsCsvFigures()) {
+        row.fig[f] = summariseValues(values[f]);
+        row.median_ci[f] = bootstrapMedianInterval(values[f], cellSeed(s.name, p.id, info[f].column));
+      }
+      compared.push_back(std::move(tested));
       out.push_back(std::move(row));
     }
-    // Best per column within the scenario.
-    auto mark = [&](auto get, bool higher, auto set) {
+    // Best per column within the scenario, among the rows allowed to rank in it.
+    auto mark = [&](auto get, bool higher, auto eligible, auto set) {
       std::size_t candidates = 0;
+      bool any_eligible = false;
       double best = higher ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
       for (std::size_t i = first; i < out.size(); ++i) {
         const double v = get(out[i]);
         if (std::isnan(v)) continue;
         ++candidates;
+        if (!eligible(out[i])) continue;
+        any_eligible = true;
         best = higher ? std::max(best, v) : std::min(best, v);
       }
-      if (candidates < 2) return;
+      if (candidates < 2 || !any_eligible) return;
       for (std::size_t i = first; i < out.size(); ++i) {
         const double v = get(out[i]);
-        if (!std::isnan(v) && std::abs(v - best) <= 1e-12 * std::max(1.0, std::abs(best))) set(out[i]);
+        if (eligible(out[i]) && !std::isnan(v) && std::abs(v - best) <= 1e-12 * std::max(1.0, std::abs(best)))
+          set(out[i]);
       }
     };
-    mark([](const SummaryRow& r) { return r.success_rate; }, true, [](SummaryRow& r) { r.best_success = true; });
-    for (RunFigure f : runsCsvFigures())
-      mark([f](const SummaryRow& r) { return r.fig[f].median; }, info[f].better == sim::Better::kHigher,
-           [f](SummaryRow& r) { r.best[f] = true; });
+    auto ranks = [](const SummaryRow& r) { return r.valid > 0; };
+    auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };
+    mark([](const SummaryRow& r) { return r.success_rate; }, true,
+         [](const SummaryRow& r) { return r.valid > 0 && r.success_rate > 0.0; },
+         [](SummaryRow& r) { r.best_success = true; });
+    for (RunFigure f : runsCsvFigures()) {
+      auto set = [f](SummaryRow& r) { r.best[f] = true; };
+      auto get = [f](const SummaryRow& r) { return r.fig[f].median; };
+      const bool higher = info[f].better == sim::Better::kHigher;
+      if (isPathFigure(f))
+        mark(get, higher, ranksOnPath, set);
+      else
+        mark(get, higher, ranks, set);
+    }
+    comparePlanners(out, first, compared);
   }
   return out;
 }
 
+namespace {
+
+// "success_rate:straight,ompl_prm;t_enter95_s:straight": the planners this row is significantly
+// better than, per compared column.
+std::string betterThanText(const SummaryRow& r, const char* column_sep, const char* list_sep, bool short_names) {
+  const auto& info = sim::runFigures();
+  std::vector<std::pair<std::string, std::string>> columns{{"success_rate", "success"}};
+  for (RunFigure f : comparedFigures()) {
+    std::string c = info[f].column;
+    columns.push_back({c, c.substr(0, c.rfind('_'))});
+  }
+  std::string out;
+  for (const auto& [column, name] : columns) {
+    std::string list;
+    for (const PairTest& t : r.tests)
+      if (t.column == column && t.significantlyBetter()) list += (list.empty() ? "" : list_sep) + t.other;
+    if (list.empty()) continue;
+    if (!out.empty()) out += column_sep;
+    out += (short_names ? name : column) + ": " + list;
+  }
+  return out;
+}
+
+std::string interval(const Interval& i, bool integer) {
+  if (std::isnan(i.lo)) return "";
+  return "[" + shortNumber(i.lo, integer) + ", " + shortNumber(i.hi, integer) + "]";
+}
+
+// A rate interval in whole percent, as the rates themselves.
+std::string percentInterval(const Interval& i) {
+  if (std::isnan(i.lo)) return "";
+  return "[" + percent(i.lo) + ", " + percent(i.hi) + "]";
+}
+
+}  // namespace
+
 void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& summary) {
   const auto& info = sim::runFigures();
   std::ostringstream out;
-  out << "scenario,planner,planner_type,planner_params,runs,successes,success_rate,solved,errors,timeouts";
+  out << "scenario,planner,planner_type,planner_params,runs,successes,success_rate,success_ci_lo,success_ci_hi,"
+         "solved,errors,timeouts,valid,path_collisions,invalid";
   for (RunFigure f : runsCsvFigures())
-    out << "," << info[f].column << "_median," << info[f].column << "_iqr," << info[f].column << "_n";
-  out << ",best\n";
+    out << "," << info[f].column << "_median," << info[f].column << "_iqr," << info[f].column << "_n,"
+        << info[f].column << "_median_ci_lo," << info[f].column << "_median_ci_hi";
+  out << ",best,better_than\n";
   for (const auto& r : summary) {
     out << csvField(r.scenario) << "," << csvField(r.planner) << "," << csvField(r.planner_type) << ","
         << csvField(r.planner_params) << "," << r.runs << "," << r.successes << "," << formatNumber(r.success_rate)
-        << "," << r.solved << "," << r.errors << "," << r.timeouts;
+        << "," << formatNumber(r.success_ci.lo) << "," << formatNumber(r.success_ci.hi) << "," << r.solved << ","
+        << r.errors << "," << r.timeouts << "," << r.valid << "," << r.collided << "," << (r.invalid() ? 1 : 0);
     std::string best = r.best_success ? "success_rate" : "";
     for (RunFigure f : runsCsvFigures()) {
-      out << "," << formatNumber(r.fig[f].median) << "," << formatNumber(r.fig[f].iqr()) << "," << r.fig[f].n;
+      out << "," << formatNumber(r.fig[f].median) << "," << formatNumber(r.fig[f].iqr()) << "," << r.fig[f].n << ","
+          << formatNumber(r.median_ci[f].lo) << "," << formatNumber(r.median_ci[f].hi);
       if (r.best[f]) {
         if (!best.empty()) best += ';';
         best += info[f].column;
       }
     }
-    out << "," << best << "\n";
+    out << "," << best << "," << csvField(betterThanText(r, ";", " ", false)) << "\n";
   }
   writeText(path, out.str());
 }
 
+// The statistics and the marks, stated under every table.
+const char* const kMethods =
+    "Methods: success = successes/runs with the Wilson 95% score interval in brackets; figures = median over "
+    "the runs where the figure exists, [percentile-bootstrap 95% interval of the median: 2000 resamples, "
+    "seeded per cell]. *Better than*: two-sided Fisher's exact test (success) and Mann-Whitney U test "
+    "(t_enter95; path length over the collision-free paths), Holm-corrected over the scenario's planner "
+    "pairs per column, adjusted p < 0.05. **Bold**: best of the scenario among the valid rows; a path "
+    "figure is bold only for a planner none of whose paths crosses an obstacle. "
+    "\xe2\x9c\x97 invalid: no run met the success rule with a collision-free path (never bold).";
+
 void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary,
                           std::size_t expected_runs, std::size_t present_runs) {
   const auto& info = sim::runFigures();
+  const std::string kInvalid = " \xe2\x9c\x97";  // U+2717 ballot x
   std::ostringstream out;
   out << "# Benchmark `" << config.name << "` (swarmform " << SWARMFORM_VERSION << ")\n\n";
   out << present_runs << " of " << expected_runs << " runs: " << config.scenarios.size()
       << (config.scenarios.size() == 1 ? " scenario x " : " scenarios x ") << config.planners.size() << " planners x "
       << config.seeds.size() << (config.seeds.size() == 1 ? " seed. " : " seeds. ");
-  out << "Cells: median (IQR) over the runs where the figure exists; **bold**: best of the scenario. "
-         "Wall-clock columns (plan time, wall) depend on the machine.\n\n";
+  out << "Cells: median [bootstrap 95% interval] over the runs where the figure exists; **bold**: best of the "
+         "scenario; \xe2\x9c\x97: invalid (below each table). Wall-clock columns (plan time, wall) depend on the "
+         "machine.\n\n";
 
   // Overview: success rate, planners x scenarios.
   out << "## Success rate\n\n| planner |";
@@ -209,12 +370,15 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
     for (const auto& s : config.scenarios)
       for (const auto& r : summary)
         if (r.scenario == s.name && r.planner == p.id) {
-          const std::string cell = percent(r.success_rate);
-          out << " " << (r.best_success ? "**" + cell + "**" : cell) << " |";
+          std::string cell = percent(r.success_rate);
+          if (r.best_success) cell = "**" + cell + "**";
+          if (r.runs > 0) cell += " " + percentInterval(r.success_ci) + " n=" + std::to_string(r.runs);
+          if (r.invalid()) cell += kInvalid;
+          out << " " << cell << " |";
         }
     out << "\n";
   }
-  out << "\n";
+  out << "\nSuccess rate [Wilson 95% interval] of n runs. " << kMethods << "\n\n";
 
   for (const auto& s : config.scenarios) {
     out << "## " << s.name << "\n\n";
@@ -222,39 +386,53 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
         << " s, success: " << s.success.describe() << ".\n\n";
     out << "| planner | type | success |";
     for (RunFigure f : runsCsvFigures()) out << " " << info[f].label << " |";
-    out << "\n|---|---|---|";
+    out << " better than |\n|---|---|---|";
     for (std::size_t i = 0; i < runsCsvFigures().size(); ++i) out << "---|";
-    out << "\n";
+    out << "---|\n";
     for (const auto& r : summary) {
       if (r.scenario != s.name) continue;
       std::string succ =
           percent(r.success_rate) + " (" + std::to_string(r.successes) + "/" + std::to_string(r.runs) + ")";
       if (r.best_success) succ = "**" + succ + "**";
+      if (r.runs > 0) succ += " " + percentInterval(r.success_ci);
       if (r.errors + r.timeouts > 0)
         succ += ", " + std::to_string(r.errors) + " err, " + std::to_string(r.timeouts) + " t/o";
-      out << "| " << r.planner << " | " << r.planner_type << " | " << succ << " |";
+      if (r.collided > 0) succ += ", " + std::to_string(r.collided) + " paths collide";
+      out << "| " << r.planner << (r.invalid() ? kInvalid : "") << " | " << r.planner_type << " | " << succ << " |";
       for (RunFigure f : runsCsvFigures()) {
         const FigureSummary& fs = r.fig[f];
-        std::string cell = fs.n == 0 ? "-" : shortNumber(fs.median, info[f].kind == sim::FigureKind::kInteger);
-        // An IQR at rounding-noise level (1e-16 between identical runs) prints as 0.
-        const double iqr = std::abs(fs.iqr()) <= 1e-9 * std::max(1.0, std::abs(fs.median)) ? 0.0 : fs.iqr();
-        if (fs.n > 1) cell += " (" + shortNumber(iqr, false) + ")";
+        const bool integer = info[f].kind == sim::FigureKind::kInteger;
+        std::string cell = fs.n == 0 ? "-" : shortNumber(fs.median, integer);
         if (r.best[f]) cell = "**" + cell + "**";
+        const Interval& ci = r.median_ci[f];
+        // An interval at rounding-noise width (1e-16 between identical runs) is a point: not printed.
+        if (fs.n > 1 && std::abs(ci.hi - ci.lo) > 1e-9 * std::max(1.0, std::abs(fs.median)))
+          cell += " " + interval(ci, integer);
         out << " " << cell << " |";
       }
-      out << "\n";
+      const std::string better = betterThanText(r, "; ", ", ", true);
+      out << " " << (better.empty() ? "-" : better) << " |\n";
     }
-    out << "\n";
+    out << "\n" << kMethods << "\n\n";
   }
   writeText(path, out.str());
 }
 
 void writeSummaryJson(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary) {
   const auto& info = sim::runFigures();
+  auto ci = [](const Interval& i) { return json::array({i.lo, i.hi}); };
   json j;
   j["version"] = SWARMFORM_VERSION;
   j["bench"] = config.name;
   j["config"] = configJson(config, true);
+  j["methods"] = {{"success_ci", "Wilson score 95%"},
+                  {"median_ci", "percentile bootstrap 95%, 2000 resamples, seeded per cell"},
+                  {"success_test", "Fisher exact, two-sided"},
+                  {"figure_test", "Mann-Whitney U, two-sided (exact without ties and a sample <= 8, else normal "
+                                  "with tie and continuity correction)"},
+                  {"correction", "Holm over the scenario's planner pairs per column"},
+                  {"alpha", 0.05},
+                  {"valid_run", "met the success rule and its path does not cross an obstacle"}};
   json scenarios = json::array();
   for (const auto& s : config.scenarios) {
     json planners = json::array();
@@ -264,20 +442,35 @@ void writeSummaryJson(const std::string& path, const BenchConfig& config, const 
       json best = json::array();
       if (r.best_success) best.push_back("success_rate");
       for (RunFigure f : runsCsvFigures()) {
-        figs[info[f].column] = figureJson(r.fig[f]);
+        json fj = figureJson(r.fig[f]);
+        fj["median_ci"] = ci(r.median_ci[f]);
+        figs[info[f].column] = fj;
         if (r.best[f]) best.push_back(info[f].column);
       }
+      json tests = json::array();
+      for (const PairTest& t : r.tests)
+        tests.push_back({{"column", t.column},
+                         {"other", t.other},
+                         {"p", t.p},
+                         {"p_holm", t.p_holm},
+                         {"better", t.direction > 0},
+                         {"significant", t.p_holm < 0.05}});
       planners.push_back({{"planner", r.planner},
                           {"type", r.planner_type},
                           {"params", r.planner_params},
                           {"runs", r.runs},
                           {"successes", r.successes},
                           {"success_rate", r.success_rate},
+                          {"success_ci", ci(r.success_ci)},
                           {"solved", r.solved},
                           {"errors", r.errors},
                           {"timeouts", r.timeouts},
+                          {"valid", r.valid},
+                          {"path_collisions", r.collided},
+                          {"invalid", r.invalid()},
                           {"figures", figs},
-                          {"best", best}});
+                          {"best", best},
+                          {"comparisons", tests}});
     }
     scenarios.push_back({{"scenario", s.name},
                          {"time_limit_s", s.time_limit_s},
@@ -328,6 +521,7 @@ BenchConfig readBenchMeta(const std::string& path) {
         bs.base = s.at("axis").at("base").get<std::string>();
         bs.axis_key = s.at("axis").at("key").get<std::string>();
         bs.axis_value = s.at("axis").at("value").get<std::string>();
+        bs.axis_unit = s.at("axis").value("unit", std::string());
       }
       c.scenarios.push_back(std::move(bs));
     }
@@ -346,7 +540,7 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
   writeSummaryJson((dir / "summary.json").string(), config, summary);
   writeBenchMeta((dir / "bench.json").string(), config);
   writeOmplLogs(out_dir, config, rows);
-  writeAxisReports(config, summary, out_dir, options.plots);
+  writeAxisReports(config, summary, out_dir, options.plots ? options.plot_formats : std::vector<std::string>{});
   if (!options.plots) {
     writeSummaryHtml(out_dir);
     return;
@@ -359,40 +553,119 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
   std::vector<RunFigure> boxed;
   for (RunFigure f : runsCsvFigures())
     if (info[f].box_plot) boxed.push_back(f);
-  for (const auto& s : config.scenarios) {
+  auto stemOf = [&](RunFigure f) {
+    const std::string column = info[f].column;
+    return column.substr(0, column.rfind('_'));  // drop the unit suffix
+  };
+  auto summaryOf = [&](const std::string& scenario, const std::string& planner) -> const SummaryRow* {
+    for (const SummaryRow& r : summary)
+      if (r.scenario == scenario && r.planner == planner) return &r;
+    return nullptr;
+  };
+  const std::string invalid_note = "\xe2\x9c\x97 invalid: no run met the success rule with a collision-free path";
+  // Scenarios of a sweep axis are drawn against the axis (sweep_axis.h), not one by one.
+  std::vector<const BenchScenario*> drawn;
+  for (const auto& s : config.scenarios)
+    if (s.axis_key.empty()) drawn.push_back(&s);
+  for (const BenchScenario* sp : drawn) {
+    const BenchScenario& s = *sp;
     std::vector<std::string> labels;
     std::vector<double> rates;
+    report::CategoryMarks marks;
+    marks.invalid_note = invalid_note;
+    marks.caption = "error bars: Wilson 95% interval; n = runs";
     std::array<std::vector<std::vector<double>>, kFigureCount> values;
     bool any = false;
     for (const auto& p : config.planners) {
       labels.push_back(p.id);
       std::array<std::vector<double>, kFigureCount> v;
-      std::size_t n = 0, ok = 0;
       for (const auto& r : rows) {
         if (r.scenario != s.name || r.planner != p.id) continue;
-        ++n;
-        ok += r.success ? 1 : 0;
         for (RunFigure f : boxed) v[f].push_back(r.fig[f]);
       }
+      const SummaryRow* sr = summaryOf(s.name, p.id);
+      const std::size_t n = sr ? sr->runs : 0;
       any = any || n > 0;
-      rates.push_back(n ? static_cast<double>(ok) / static_cast<double>(n) : 0.0);
+      rates.push_back(n ? sr->success_rate : 0.0);
+      marks.lo.push_back(n ? sr->success_ci.lo : kNaN);
+      marks.hi.push_back(n ? sr->success_ci.hi : kNaN);
+      marks.n.push_back(n);
+      marks.invalid.push_back(sr && sr->invalid());
       for (RunFigure f : boxed) values[f].push_back(std::move(v[f]));
     }
     if (!any) continue;
     const std::string stem = safeFileName(s.name);
+    report::CategoryMarks box_marks;
+    box_marks.invalid = marks.invalid;
+    box_marks.invalid_note = invalid_note;
+    box_marks.caption = "box: quartiles, line: median, whiskers: 1.5 IQR; n = runs with the figure";
     for (const std::string& format : options.plot_formats) {
       const std::string ext = "." + format;
       for (RunFigure f : boxed) {
-        std::string column = info[f].column;
-        const std::string name = column.substr(0, column.rfind('_'));  // drop the unit suffix
         // Plan times span orders of magnitude (the straight line in microseconds, RRT* in tenths of a
         // second): a log axis when they do, so the fast planners are not a flat line at 0.
         const bool log_y = f == kPlanTime && report::wantsLogAxis(values[f]);
-        drawBoxPlot((plots / (stem + "_" + name + ext)).string(), s.name + ": " + info[f].label + " per planner",
-                    info[f].label, labels, values[f], log_y);
+        drawBoxPlot((plots / (stem + "_" + stemOf(f) + "_by_planner" + ext)).string(),
+                    s.name + ": " + info[f].label + " per planner", info[f].label, labels, values[f], log_y, box_marks);
       }
-      drawBarChart((plots / (stem + "_success_rate" + ext)).string(),
-                   s.name + ": success rate (" + s.success.describe() + ")", "success rate", labels, rates, 1.0);
+      drawBarChart((plots / (stem + "_success_by_planner" + ext)).string(),
+                   s.name + ": success rate (" + s.success.describe() + ")", "success rate", labels, rates, 1.0, marks);
+    }
+  }
+  // Overviews: every drawn scenario x planner in one figure per metric, planners in the palette's order.
+  if (!drawn.empty()) {
+    report::GroupedChart success;
+    success.title = config.name + ": success rate by scenario and planner";
+    success.caption = "bars: success rate, error bars: Wilson 95% interval, n = " +
+                      std::to_string(config.seeds.size()) + " seeds per bar";
+    success.y_label = "success rate";
+    success.bars = true;
+    success.y_min = 0.0;
+    success.y_max = 1.0;
+    success.invalid_note = invalid_note;
+    for (const auto& p : config.planners) success.series.push_back(p.id);
+    std::array<report::GroupedChart, kFigureCount> medians;
+    for (RunFigure f : boxed) {
+      medians[f] = success;
+      medians[f].title = config.name + ": " + info[f].label + " by scenario and planner";
+      medians[f].caption = "markers: median over the runs with the figure, error bars: bootstrap 95% interval";
+      medians[f].y_label = info[f].label;
+      medians[f].bars = false;
+      medians[f].y_min = medians[f].y_max = kNaN;
+    }
+    for (const BenchScenario* s : drawn) {
+      success.groups.push_back(s->name);
+      success.points.emplace_back();
+      for (RunFigure f : boxed) {
+        medians[f].groups.push_back(s->name);
+        medians[f].points.emplace_back();
+      }
+      std::vector<double> plan_times;
+      for (const auto& p : config.planners) {
+        const SummaryRow* r = summaryOf(s->name, p.id);
+        report::IntervalPoint pt;
+        if (r && r->runs > 0) pt = {r->success_rate, r->success_ci.lo, r->success_ci.hi, r->runs, r->invalid()};
+        success.points.back().push_back(pt);
+        for (RunFigure f : boxed) {
+          report::IntervalPoint m;
+          if (r && r->fig[f].n > 0)
+            m = {r->fig[f].median, r->median_ci[f].lo, r->median_ci[f].hi, r->fig[f].n, r->invalid()};
+          medians[f].points.back().push_back(m);
+        }
+      }
+    }
+    for (RunFigure f : boxed) {
+      if (f != kPlanTime) continue;
+      std::vector<std::vector<double>> all{{}};
+      for (const auto& row : medians[f].points)
+        for (const auto& m : row) all[0].push_back(m.value);
+      medians[f].log_y = report::wantsLogAxis(all);
+    }
+    for (const std::string& format : options.plot_formats) {
+      const std::string ext = "." + format;
+      report::drawGroupedChart((plots / ("success_by_scenario" + ext)).string(), success);
+      for (RunFigure f : boxed)
+        report::drawGroupedChart((plots / (stemOf(f) + "_by_scenario" + ext)).string(), medians[f]);
     }
   }
   writeSummaryHtml(out_dir);

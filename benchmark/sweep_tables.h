@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmark/statistics.h"
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_runner.h"
 
@@ -21,17 +22,48 @@ struct FigureSummary {
 };
 FigureSummary summariseValues(std::vector<double> values);  // NaN values ignored
 
+// A run ranks only when it is valid: it met its scenario's success rule and its path does not cross
+// an obstacle (path clearance >= 0; no path figure counts as no crossing).
+bool pathCollides(const RunRow& r);
+bool validRun(const RunRow& r);
+
+// One pairwise test of two planners of a scenario, seen from the row that holds it.
+struct PairTest {
+  std::string column;  // "success_rate", or the figure's runs.csv column
+  std::string other;   // the other planner's id
+  double p = kNaN;     // two-sided p-value (Fisher's exact test for success, Mann-Whitney U otherwise)
+  double p_holm = kNaN;  // Holm-adjusted over the scenario's planner pairs for this column
+  int direction = 0;   // +1: this planner is better (higher rate, smaller values), -1 worse, 0 even
+  bool significantlyBetter() const { return direction > 0 && p_holm < 0.05; }
+};
+
+// The columns compared pairwise: the success rate, then these figures (path length over the
+// collision-free paths only, so a path through a wall cannot win).
+const std::vector<RunFigure>& comparedFigures();
+
 struct SummaryRow {
   std::string scenario, planner, planner_type, planner_params;
   std::size_t runs = 0, successes = 0, errors = 0, timeouts = 0, solved = 0;  // solved: plan found
+  std::size_t valid = 0;     // validRun(): the runs that rank
+  std::size_t collided = 0;  // runs whose path crosses an obstacle
   double success_rate = kNaN;                                                 // successes / runs
+  Interval success_ci{kNaN, kNaN};                                            // Wilson 95%
   std::array<FigureSummary, kFigureCount> fig;
+  std::array<Interval, kFigureCount> median_ci;  // bootstrap 95% of the median (seeded by the names)
   bool best_success = false;              // highest success rate in its scenario
   std::array<bool, kFigureCount> best{};  // best median in its scenario (direction per sim::runFigures())
+  std::vector<PairTest> tests;            // against every other planner of the scenario
+  // No valid run: marked in every table and plot, never "best".
+  bool invalid() const { return runs > 0 && valid == 0; }
+
+  SummaryRow() { median_ci.fill(Interval{kNaN, kNaN}); }
 };
 
 // One row per scenario x planner in config order. Rows of unknown scenarios/planners are ignored.
 // "Best" is marked only where at least two planners of the scenario have a value; ties are all marked.
+// Only rows with a valid run compete, and for the path figures only rows none of whose paths
+// crosses an obstacle (the best path length is the shortest collision-free one); a best success
+// rate is above 0.
 std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<RunRow>& rows);
 
 void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& summary);

@@ -107,19 +107,29 @@ class CoverageMask {
 // ---- Colours ---------------------------------------------------------------------------------------------
 
 Color paletteColor(std::size_t i) {
-  // A qualitative palette of ten well-separated, print-friendly colours.
-  static constexpr std::array<Color, 10> kPalette{{{0.122, 0.467, 0.706, 1},
-                                                   {1.000, 0.498, 0.055, 1},
-                                                   {0.173, 0.627, 0.173, 1},
-                                                   {0.839, 0.153, 0.157, 1},
-                                                   {0.580, 0.404, 0.741, 1},
-                                                   {0.549, 0.337, 0.294, 1},
-                                                   {0.890, 0.467, 0.761, 1},
-                                                   {0.498, 0.498, 0.498, 1},
-                                                   {0.737, 0.741, 0.133, 1},
-                                                   {0.090, 0.745, 0.812, 1}}};
-  return kPalette[i % kPalette.size()];
+  // Okabe & Ito (2008), ordered so the first colours contrast most on white; yellow comes last of
+  // the eight, and the second round is the same hues at 65% brightness.
+  static constexpr std::array<Color, 8> kPalette{{{0.000, 0.447, 0.698, 1},    // blue
+                                                  {0.902, 0.624, 0.000, 1},    // orange
+                                                  {0.000, 0.620, 0.451, 1},    // bluish green
+                                                  {0.835, 0.369, 0.000, 1},    // vermillion
+                                                  {0.800, 0.475, 0.655, 1},    // reddish purple
+                                                  {0.337, 0.706, 0.914, 1},    // sky blue
+                                                  {0.000, 0.000, 0.000, 1},    // black
+                                                  {0.941, 0.894, 0.259, 1}}};  // yellow
+  const Color c = kPalette[i % kPalette.size()];
+  const double k = (i / kPalette.size()) % 2 == 1 ? 0.65 : 1.0;
+  return {c.r * k, c.g * k, c.b * k, 1.0};
 }
+
+std::string colorHex(Color c) {
+  char buf[8];
+  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return buf;
+}
+
+std::string paletteHex(std::size_t i) { return colorHex(paletteColor(i)); }
 
 Color distinctColor(std::size_t i, std::size_t n) {
   if (n == 0) n = 1;
@@ -311,6 +321,9 @@ struct PlotCanvas::Impl {
   cairo_surface_t* surface = nullptr;
   cairo_t* cr = nullptr;
   int w = 0, h = 0;
+  // Every text drawn, in order: the SVG's <desc> (its glyphs are outlines, so this is the figure's
+  // text for screen readers, search and tests).
+  std::vector<std::string> texts;
 
   void clipTo(const Axes& ax) {
     const PixelRect& a = ax.area();
@@ -459,6 +472,7 @@ double PlotCanvas::textWidth(const std::string& text, double size_px, bool bold)
 void PlotCanvas::drawText(double x_px, double y_px, const std::string& text, double size_px, Color color,
                           TextAlign align, double angle_rad, bool bold) {
   if (text.empty()) return;
+  impl_->texts.push_back(text);
   cairo_t* cr = impl_->cr;
   cairo_save(cr);
   impl_->setFont(size_px, bold);
@@ -852,7 +866,7 @@ void PlotCanvas::writePng(const std::string& path) {
 namespace {
 // Cairo names SVG groups "surface<N>" after a process-wide surface counter, so the same figure drawn
 // twice in one process would differ; renumber them in order of first appearance.
-void renumberSvgSurfaceIds(const std::string& path) {
+void renumberSvgSurfaceIds(const std::string& path, const std::vector<std::string>& texts) {
   std::string text;
   {
     std::ifstream in(path, std::ios::binary);
@@ -880,6 +894,23 @@ void renumberSvgSurfaceIds(const std::string& path) {
     }
     i = e;
   }
+  // The drawn texts as a <desc> right after the opening <svg ...> tag, one per line, XML-escaped.
+  const std::size_t svg = out.find("<svg");
+  const std::size_t open_end = svg == std::string::npos ? std::string::npos : out.find('>', svg);
+  if (open_end != std::string::npos && !texts.empty()) {
+    std::string desc = "\n<desc>";
+    for (const std::string& t : texts) {
+      desc += "\n";
+      for (char c : t) {
+        if (c == '<') desc += "&lt;";
+        else if (c == '>') desc += "&gt;";
+        else if (c == '&') desc += "&amp;";
+        else desc += c;
+      }
+    }
+    desc += "\n</desc>";
+    out.insert(open_end + 1, desc);
+  }
   std::ofstream o(path, std::ios::binary | std::ios::trunc);
   o << out;
   if (!o) throw std::runtime_error("cannot write SVG '" + path + "': write failed");
@@ -903,7 +934,7 @@ void PlotCanvas::writeSvg(const std::string& path) {
   if (st != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error("cannot write SVG '" + path + "': " + cairo_status_to_string(st));
   }
-  renumberSvgSurfaceIds(path);
+  renumberSvgSurfaceIds(path, impl_->texts);
 }
 
 void PlotCanvas::writePdf(const std::string& path) {
@@ -1044,11 +1075,57 @@ void drawCategoryLabels(PlotCanvas& c, const Axes& ax, const CategoryLayout& L, 
   }
 }
 
+// Labels of invalid categories end in the mark the tables use.
+std::vector<std::string> markedLabels(const std::vector<std::string>& labels, const CategoryMarks& marks) {
+  std::vector<std::string> out = labels;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (marks.isInvalid(i)) out[i] += " \xe2\x9c\x97";
+  return out;
+}
+
+// Diagonal gray lines over a data rectangle: an invalid result reads as such in gray-scale print too.
+void hatch(PlotCanvas& c, const Axes& ax, double x0, double y0, double x1, double y1) {
+  const double px0 = ax.toPixelX(x0), px1 = ax.toPixelX(x1);
+  const double py0 = ax.toPixelY(std::max(y0, y1)), py1 = ax.toPixelY(std::min(y0, y1));
+  const double w = px1 - px0, h = py1 - py0;
+  if (!(w > 0) || !(h > 0)) return;
+  const LineStyle line{Color{0.45, 0.45, 0.45, 0.8}, 1.0, false};
+  for (double d = 0.0; d < w + h; d += 10.0) {
+    // From the left or bottom edge up and to the right, clipped to the rectangle.
+    const double ax0 = std::max(0.0, d - h), ay0 = std::min(d, h);
+    const double ax1 = std::min(d, w), ay1 = std::max(0.0, d - w);
+    // Pixel offsets from the rectangle's bottom-left corner back to data units.
+    auto data = [&](double px, double py) {
+      return Vec2{x0 + (x1 - x0) * px / w, std::min(y0, y1) + std::abs(y1 - y0) * py / h};
+    };
+    c.drawPolyline(ax, {data(ax0, ay0), data(ax1, ay1)}, line);
+  }
+}
+
+void drawErrorBar(PlotCanvas& c, const Axes& ax, double x, double lo, double hi, double cap) {
+  const LineStyle line{colors::kBlack, 1.8, false};
+  c.drawPolyline(ax, {{x, lo}, {x, hi}}, line);
+  c.drawPolyline(ax, {{x - cap, lo}, {x + cap, lo}}, line);
+  c.drawPolyline(ax, {{x - cap, hi}, {x + cap, hi}}, line);
+}
+
+void drawInvalidLegend(PlotCanvas& c, const Axes& ax, const CategoryMarks& marks, std::size_t n) {
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) any = any || marks.isInvalid(i);
+  if (!any) return;
+  LegendEntry e;
+  e.label = marks.invalid_note;
+  e.color = roles::kInvalid;
+  e.has_fill = true;
+  e.fill = Color{0.85, 0.85, 0.85, 1.0};
+  c.drawLegend(ax, {e}, LegendPos::kTopRight);
+}
+
 }  // namespace
 
 void drawBoxPlot(const std::string& png, const std::string& title, const std::string& y_label,
                  const std::vector<std::string>& group_labels, const std::vector<std::vector<double>>& raw_values,
-                 bool log_y) {
+                 bool log_y, const CategoryMarks& marks) {
   // On a log axis the boxes are drawn in log10 units (the axis labels the decades with the values).
   std::vector<std::vector<double>> logged;
   if (log_y) {
@@ -1097,9 +1174,9 @@ void drawBoxPlot(const std::string& png, const std::string& title, const std::st
     niceRange(lo, hi, 7);
     if (non_negative && lo < 0.0) lo = 0.0;  // times, lengths, rates: no negative axis for padding's sake
   }
-  const CategoryLayout layout = categoryLayout(c, W, H, 100.0, group_labels);
+  const CategoryLayout layout = categoryLayout(c, W, H, 100.0, markedLabels(group_labels, marks));
   const Axes ax(layout.area, 0.5, static_cast<double>(n) + 0.5, lo, hi);
-  c.drawTitle(title);
+  c.drawTitle(title, marks.caption);
   AxisOptions opt;
   opt.y_label = y_label;
   opt.x_ticks = 0;  // the category labels replace the x ticks
@@ -1114,18 +1191,22 @@ void drawBoxPlot(const std::string& png, const std::string& title, const std::st
     const double x = static_cast<double>(i + 1);
     sub.push_back(s.n == 0 ? "n/a" : "n=" + std::to_string(s.n));
     if (s.n == 0) continue;
-    const Color col = paletteColor(i);
-    const Color fill{col.r, col.g, col.b, 0.30};
-    const LineStyle edge{Color{0.15, 0.15, 0.15, 1}, 1.5, false};
+    const bool bad = marks.isInvalid(i);
+    const Color col = bad ? roles::kInvalid : paletteColor(i);
+    const Color fill{col.r, col.g, col.b, bad ? 0.15 : 0.30};
+    const LineStyle edge{bad ? roles::kInvalid : Color{0.15, 0.15, 0.15, 1}, 1.5, bad};
     c.drawPolyline(ax, {{x, s.whisker_lo}, {x, s.q1}}, edge);
     c.drawPolyline(ax, {{x, s.q3}, {x, s.whisker_hi}}, edge);
     c.drawPolyline(ax, {{x - half / 2, s.whisker_lo}, {x + half / 2, s.whisker_lo}}, edge);
     c.drawPolyline(ax, {{x - half / 2, s.whisker_hi}, {x + half / 2, s.whisker_hi}}, edge);
     c.fillRect(ax, x - half, s.q1, x + half, s.q3, fill, col, 1.8);
-    c.drawPolyline(ax, {{x - half, s.median}, {x + half, s.median}}, LineStyle{colors::kBlack, 2.5, false});
+    if (bad) hatch(c, ax, x - half, s.q1, x + half, s.q3);
+    c.drawPolyline(ax, {{x - half, s.median}, {x + half, s.median}},
+                   LineStyle{bad ? roles::kInvalid : colors::kBlack, 2.5, false});
     for (double o : s.outliers) c.drawMarker(ax, {x, o}, Marker::kCircle, 9.0, colors::kWhite, col, 1.5);
   }
   drawCategoryLabels(c, ax, layout, sub);
+  drawInvalidLegend(c, ax, marks, stats.size());
   c.write(png);
 }
 
@@ -1142,7 +1223,8 @@ bool wantsLogAxis(const std::vector<std::vector<double>>& values) {
 }
 
 void drawBarChart(const std::string& png, const std::string& title, const std::string& y_label,
-                  const std::vector<std::string>& labels, const std::vector<double>& values, double y_max) {
+                  const std::vector<std::string>& labels, const std::vector<double>& values, double y_max,
+                  const CategoryMarks& marks) {
   if (labels.size() != values.size()) {
     throw std::invalid_argument("drawBarChart: " + std::to_string(labels.size()) + " labels for " +
                                 std::to_string(values.size()) + " values (expected one label per value)");
@@ -1162,9 +1244,9 @@ void drawBarChart(const std::string& png, const std::string& title, const std::s
     if (hi <= lo) hi = lo + 1.0;
     niceRange(lo, hi, 6);
   }
-  const CategoryLayout layout = categoryLayout(c, W, H, 100.0, labels);
+  const CategoryLayout layout = categoryLayout(c, W, H, 100.0, markedLabels(labels, marks));
   const Axes ax(layout.area, 0.5, static_cast<double>(n) + 0.5, lo, hi);
-  c.drawTitle(title);
+  c.drawTitle(title, marks.caption);
   AxisOptions o;
   o.y_label = y_label;
   o.x_ticks = 0;
@@ -1177,20 +1259,31 @@ void drawBarChart(const std::string& png, const std::string& title, const std::s
     double ty;
     if (std::isfinite(v)) {
       const double vc = std::clamp(v, lo, hi);
-      const Color col = paletteColor(i);
+      const bool bad = marks.isInvalid(i);
+      const Color col = bad ? Color{0.85, 0.85, 0.85, 1.0} : paletteColor(i);
       c.fillRect(ax, x - half, std::max(lo, 0.0), x + half, vc, col, Color{col.r * 0.7, col.g * 0.7, col.b * 0.7, 1.0},
                  1.0);
+      if (bad) hatch(c, ax, x - half, std::max(lo, 0.0), x + half, vc);
+      double top = vc;
+      if (i < marks.lo.size() && i < marks.hi.size() && std::isfinite(marks.lo[i]) && std::isfinite(marks.hi[i])) {
+        const double a = std::clamp(marks.lo[i], lo, hi), b = std::clamp(marks.hi[i], lo, hi);
+        drawErrorBar(c, ax, x, a, b, 0.12);
+        top = std::max(top, b);
+      }
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.3g", v);
       text = buf;
-      ty = ax.toPixelY(vc) - 14.0;
+      ty = ax.toPixelY(top) - 14.0;
     } else {
       text = "n/a";
       ty = ax.toPixelY(std::max(lo, 0.0)) - 14.0;
     }
     c.drawText(ax.toPixelX(x), ty, text, 16.0, colors::kBlack, TextAlign::kCenter);
   }
-  drawCategoryLabels(c, ax, layout, {});
+  std::vector<std::string> sub;
+  for (std::size_t k : marks.n) sub.push_back("n=" + std::to_string(k));
+  drawCategoryLabels(c, ax, layout, sub);
+  drawInvalidLegend(c, ax, marks, values.size());
   c.write(png);
 }
 

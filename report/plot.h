@@ -28,8 +28,20 @@ inline constexpr Color kGreen{0.10, 0.62, 0.15, 1.0};  // start
 inline constexpr Color kRed{0.85, 0.10, 0.10, 1.0};    // goal, obstacles in the trajectory figure
 }  // namespace colors
 
-// The i-th colour of a 10-colour qualitative palette (cycles).
+// The i-th colour of the shared qualitative palette (cycles): Okabe and Ito's eight colours, which
+// stay distinct under the common colour-vision deficiencies, then the same hues darker. Figures,
+// bench plots and replay.html (which gets them as "#rrggbb" from paletteHex) use it alike.
 Color paletteColor(std::size_t i);
+std::string paletteHex(std::size_t i);
+std::string colorHex(Color c);
+// Semantic colours of the agents, shared by the figures, the replay and the video.
+namespace roles {
+inline constexpr Color kAgent{0.337, 0.706, 0.914, 1.0};    // sky blue: outside the shape
+inline constexpr Color kEntered{0.0, 0.620, 0.451, 1.0};    // bluish green: counted "entered"
+inline constexpr Color kInformed{0.902, 0.624, 0.0, 1.0};   // orange ring: knows the reference
+inline constexpr Color kFailed{0.835, 0.369, 0.0, 1.0};     // vermillion cross: failed agent
+inline constexpr Color kInvalid{0.60, 0.60, 0.60, 1.0};     // gray: an invalid result in a chart
+}  // namespace roles
 // A distinct colour for item i of n (hue wheel with varying lightness), for per-agent trajectories.
 Color distinctColor(std::size_t i, std::size_t n);
 
@@ -209,6 +221,16 @@ struct RgbImage {
 RgbImage readPng(const std::string& path);
 
 // ---- Ready-made charts for the benchmark ---------------------------------------------------------------
+// Per-category extras of the two charts below (every vector empty or one entry per category).
+struct CategoryMarks {
+  // Invalid results: drawn gray and hatched, the label followed by " \u2717", and a legend line.
+  std::vector<bool> invalid;
+  std::string invalid_note = "\xe2\x9c\x97 invalid: no run met the success rule with a collision-free path";
+  std::vector<double> lo, hi;  // bar chart: an error bar per bar (NaN: none)
+  std::vector<std::size_t> n;  // bar chart: "n=" above the frame
+  std::string caption;         // a gray line under the title (what the intervals are)
+  bool isInvalid(std::size_t i) const { return i < invalid.size() && invalid[i]; }
+};
 // Both charts write SVG / PDF instead of PNG when `png` ends in ".svg" / ".pdf".
 // One box per group (median line, IQR box, 1.5 IQR whiskers, outliers as open circles, n under the
 // label). Groups with no finite value are drawn as "n/a". Writes a 1200x800 PNG. Throws
@@ -218,12 +240,13 @@ RgbImage readPng(const std::string& path);
 // left out (n counts the drawn ones).
 void drawBoxPlot(const std::string& png, const std::string& title, const std::string& y_label,
                  const std::vector<std::string>& group_labels, const std::vector<std::vector<double>>& values,
-                 bool log_y = false);
+                 bool log_y = false, const CategoryMarks& marks = {});
 // Whether a box plot of `values` should use a log axis: every finite value positive and the largest at
 // least 100 times the smallest (plan times from microseconds to tenths of a second).
 bool wantsLogAxis(const std::vector<std::vector<double>>& values);
 // One bar per label with its value printed above it; y axis from 0 to y_max (y_max <= 0: automatic).
 void drawBarChart(const std::string& png, const std::string& title, const std::string& y_label,
-                  const std::vector<std::string>& labels, const std::vector<double>& values, double y_max);
+                  const std::vector<std::string>& labels, const std::vector<double>& values, double y_max,
+                  const CategoryMarks& marks = {});
 
 }  // namespace swarmform::report

@@ -24,6 +24,6 @@ scenarios:
     success: {entering: 0.95, within_s: 20, max_collisions: 0}
     set: {controller.name: shape_assembly, faults.at: 8, communication.stale_steps: 50}
 sweep:
-  - {key: sensing.neighbour_noise, values: [0, 0.1, 0.2, 0.4]}
-  - {key: communication.loss, values: [0, 0.3, 0.6, 0.9]}
-  - {key: faults.fraction, values: [0, 0.1, 0.2, 0.4]}
+  - {key: sensing.neighbour_noise, values: [0, 0.1, 0.2, 0.4], unit: m}
+  - {key: communication.loss, values: [0, 0.3, 0.6, 0.9], unit: probability per link and step}
+  - {key: faults.fraction, values: [0, 0.1, 0.2, 0.4], unit: fraction of agents}

@@ -158,8 +158,9 @@ TEST(BenchCli, SweepShardsMergeAndResume) {
   EXPECT_NE(r.err.find("bench: 6 runs (6 executed, 0 resumed, 0 failed)"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, (full / "summary.md").string() + "\n");
   for (const char* f : {"runs.csv", "progress.csv", "summary.md", "summary.csv", "summary.json", "bench.json",
-                        "results.log", "ompl/tiny.log", "plots/tiny_success_rate.png", "plots/tiny_plan_time.png",
-                        "plots/tiny_path_length.png", "plots/tiny_t_enter95.png"})
+                        "results.log", "ompl/tiny.log", "plots/tiny_success_by_planner.png", "plots/tiny_plan_time_by_planner.png",
+                        "plots/tiny_path_length_by_planner.png", "plots/tiny_t_enter95_by_planner.png",
+                        "plots/success_by_scenario.png", "plots/t_enter95_by_scenario.png"})
     EXPECT_TRUE(fs::exists(full / f)) << f;
   EXPECT_EQ(lineCount(readFile(full / "runs.csv")), 7u);  // header + 6 runs
 
@@ -197,3 +198,64 @@ TEST(BenchCli, HelpNamesEveryOption) {
 }
 
 }  // namespace
+
+namespace {
+
+// The first line of `text` that contains `needle`, "" when none does.
+std::string lineWith(const std::string& text, const std::string& needle) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.find(needle) != std::string::npos) return line;
+  return "";
+}
+
+}  // namespace
+
+// Issue 31 part 3 on the bundled u_trap: the straight segment runs through the cup (clearance < 0)
+// and its swarm stays in the trap (0% success). Its path is the shortest, yet it is marked invalid
+// in the tables and plots and never bold; the best path length is A*'s, the shortest collision-free
+// one. Before the fix the straight line's 27 m path was bold in summary.md.
+TEST(BenchCli, InvalidRunsAreMarkedAndNeverBest) {
+  const fs::path dir = tempDir("u_trap");
+  const fs::path config = dir / "u_trap_bench.yaml";
+  std::ofstream(config) << "name: trap\nseeds: \"1-2\"\nwall_limit_s: 120\nplanners:\n"
+                           "  straight: {type: straight}\n  astar: {type: grid_astar, resolution: 0.5}\n"
+                           "scenarios:\n  - file: "
+                        << SWARMFORM_SOURCE_DIR << "/data/bench/scenarios/u_trap.yaml\n"
+                        << "    time_limit_s: 22\n    success: {entering: 0.95, within_s: 22}\n";
+  const fs::path out = dir / "out";
+  const Result r = run("bench " + q(config.string()) + " --quiet --format svg --out " + q(out.string()), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = readFile(out / "summary.md");
+  const std::string straight = lineWith(md, "| straight \xe2\x9c\x97 | straight |");
+  const std::string astar = lineWith(md, "| astar | grid_astar |");
+  ASSERT_FALSE(straight.empty()) << md;  // marked invalid
+  ASSERT_FALSE(astar.empty()) << md;
+  EXPECT_EQ(straight.find("**"), std::string::npos) << straight;  // nothing of it bold
+  EXPECT_NE(straight.find("0% (0/2)"), std::string::npos) << straight;
+  EXPECT_NE(straight.find("2 paths collide"), std::string::npos) << straight;
+  // A*'s path-length cell (the fifth cell: planner, type, success, plan time, path length) is bold.
+  std::vector<std::string> cells;
+  for (std::size_t a = 0, b; (b = astar.find('|', a + 1)) != std::string::npos; a = b) cells.push_back(astar.substr(a + 1, b - a - 1));
+  ASSERT_GT(cells.size(), 4u) << astar;
+  EXPECT_EQ(cells[4].rfind(" **", 0), 0u) << cells[4];
+  EXPECT_NE(md.find("\xe2\x9c\x97 invalid: no run met the success rule with a collision-free path"), std::string::npos);
+  // summary.csv and summary.json carry the mark; straight is best in nothing.
+  const std::string csv = readFile(out / "summary.csv");
+  const std::string csv_straight = lineWith(csv, "u_trap,straight,");
+  EXPECT_NE(csv_straight.find(",0,0,0,2,1,"), std::string::npos) << csv_straight;  // errors, timeouts 0; valid 0, 2 collide, invalid
+  EXPECT_EQ(csv_straight.substr(csv_straight.size() - 2), ",,") << csv_straight;  // no best, better than nobody
+  EXPECT_NE(readFile(out / "summary.json").find("\"invalid\": true"), std::string::npos);
+  // The plots: the label carries the mark and a legend line says what it means (the SVG's <desc>
+  // holds the drawn text); the overview marks it too.
+  for (const char* svg : {"plots/u_trap_path_length_by_planner.svg", "plots/u_trap_success_by_planner.svg",
+                          "plots/path_length_by_scenario.svg"}) {
+    const std::string text = readFile(out / svg);
+    EXPECT_NE(text.find("\xe2\x9c\x97 invalid"), std::string::npos) << svg;
+  }
+  const std::string box = readFile(out / "plots/u_trap_path_length_by_planner.svg");
+  EXPECT_NE(box.find("\nstraight \xe2\x9c\x97\n"), std::string::npos);
+  EXPECT_NE(box.find("\nastar\n"), std::string::npos);
+  fs::remove_all(dir);
+}

@@ -116,13 +116,16 @@ TEST(MetricOutputs, SweepTablesHaveOneColumnPerTableFigure) {
   const std::vector<SummaryRow> summary = summarise(c, {r});
 
   writeSummaryCsv((dir / "summary.csv").string(), summary);
-  std::string csv = "scenario,planner,planner_type,planner_params,runs,successes,success_rate,solved,errors,timeouts";
-  for (const auto& col : tableColumns()) csv += "," + col + "_median," + col + "_iqr," + col + "_n";
-  EXPECT_EQ(firstLine(dir / "summary.csv"), csv + ",best");
+  std::string csv = "scenario,planner,planner_type,planner_params,runs,successes,success_rate,success_ci_lo,"
+                    "success_ci_hi,solved,errors,timeouts,valid,path_collisions,invalid";
+  for (const auto& col : tableColumns())
+    csv += "," + col + "_median," + col + "_iqr," + col + "_n," + col + "_median_ci_lo," + col + "_median_ci_hi";
+  EXPECT_EQ(firstLine(dir / "summary.csv"), csv + ",best,better_than");
 
   writeSummaryMarkdown((dir / "summary.md").string(), c, summary, 1, 1);
   std::string md = "| planner | type | success |";
   for (RunFigure f : runsCsvFigures()) md += std::string(" ") + sim::runFigures()[f].label + " |";
+  md += " better than |";
   std::ifstream in(dir / "summary.md");
   std::stringstream text;
   text << in.rdbuf();

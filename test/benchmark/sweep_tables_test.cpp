@@ -133,16 +133,22 @@ TEST(BenchSummary, RatesMediansAndBestMarks) {
   EXPECT_DOUBLE_EQ(alpha_line.fig[kPathLength].median, 43.5);
   EXPECT_DOUBLE_EQ(alpha_astar.fig[kTEnter95].median, 9.5);
   EXPECT_EQ(alpha_line.fig[kTEnter95].n, 0u);
-  // Best: shorter path (line), larger clearance (A*), higher success (A*); t_enter95 only A* has -> unmarked.
-  EXPECT_TRUE(alpha_line.best[kPathLength]);
-  EXPECT_FALSE(alpha_astar.best[kPathLength]);
+  // Only valid results rank (issue 31): line's path crosses an obstacle (clearance -0.5) and it never
+  // succeeds, so its shorter path (43.5 < 51.5) is not the best: A*'s, the shortest collision-free one,
+  // is. Larger clearance (A*), higher success (A*); t_enter95 only A* has -> unmarked.
+  EXPECT_TRUE(alpha_line.invalid());
+  EXPECT_EQ(alpha_line.collided, 2u);
+  EXPECT_FALSE(alpha_astar.invalid());
+  EXPECT_FALSE(alpha_line.best[kPathLength]);
+  EXPECT_TRUE(alpha_astar.best[kPathLength]);
   EXPECT_TRUE(alpha_astar.best[kClearance]);
   EXPECT_TRUE(alpha_astar.best_success);
   EXPECT_FALSE(alpha_line.best_success);
   EXPECT_FALSE(alpha_astar.best[kTEnter95]);
-  // Ties are all marked: zero collisions everywhere.
+  // Zero collisions everywhere: the tie is marked only where the row is valid.
   EXPECT_TRUE(alpha_astar.best[kCollisions]);
-  EXPECT_TRUE(alpha_line.best[kCollisions]);
+  EXPECT_FALSE(alpha_line.best[kCollisions]);
+  for (bool b : alpha_line.best) EXPECT_FALSE(b);
   // Beta: the straight planner found no path: no path figures, solved 0.
   EXPECT_EQ(beta_line.solved, 0u);
   EXPECT_EQ(beta_line.fig[kPathLength].n, 0u);
@@ -155,17 +161,27 @@ TEST(BenchSummary, FilesMarkTheBest) {
   writeReports(c, rows, dir.string(), rows.size(), {true});
   const std::string csv = readFile(dir / "summary.csv");
   EXPECT_EQ(csv.rfind("scenario,planner,planner_type,planner_params,runs,successes,success_rate,", 0), 0u);
-  EXPECT_NE(csv.find("\nalpha,astar,grid_astar,resolution=0.5,2,2,1,2,0,0,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",success_rate;plan_time_s;path_clearance_m;final_entering;collisions;sim_wall_s\n"),
+  // 2/2: Wilson 95% [0.342, 1] (centre (1 + z^2/4) / (1 + z^2/2) = 0.6712, half-width 0.3288).
+  EXPECT_NE(csv.find("\nalpha,astar,grid_astar,resolution=0.5,2,2,1,0.342380228,1,2,0,0,2,0,0,"), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",success_rate;plan_time_s;path_length_m;path_clearance_m;waypoints;smoothness_rad;"
+                     "final_entering;collisions;sim_wall_s,\n"),
             std::string::npos)
       << csv;
   const std::string md = readFile(dir / "summary.md");
-  EXPECT_NE(md.find("| astar | **100%** | **100%** |"), std::string::npos) << md;
-  EXPECT_NE(md.find("**43.5 (0.5)**"), std::string::npos) << md;  // line's shorter path in alpha
+  EXPECT_NE(md.find("| astar | **100%** [34%, 100%] n=2 | **100%** [34%, 100%] n=2 |"), std::string::npos) << md;
+  // A*'s path (51, 52: median 51.5, bootstrap medians 51, 51.5, 52) is the best; line's shorter one
+  // crosses a wall: not bold, and the row is marked.
+  EXPECT_NE(md.find("| **51.5** [51, 52] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 43.5 [43, 44] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| line \xe2\x9c\x97 | straight |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Methods: success = successes/runs with the Wilson 95% score interval"), std::string::npos);
   const std::string json = readFile(dir / "summary.json");
   EXPECT_NE(json.find("\"success_rate\": 1.0"), std::string::npos);
-  for (const char* png : {"alpha_plan_time.png", "alpha_path_length.png", "alpha_t_enter95.png",
-                          "alpha_success_rate.png", "beta_success_rate.png"})
+  for (const char* png : {"alpha_plan_time_by_planner.png", "alpha_path_length_by_planner.png",
+                          "alpha_t_enter95_by_planner.png", "alpha_success_by_planner.png",
+                          "beta_success_by_planner.png", "success_by_scenario.png", "path_length_by_scenario.png",
+                          "t_enter95_by_scenario.png", "plan_time_by_scenario.png"})
     EXPECT_GT(fs::file_size(dir / "plots" / png), 1000u) << png;
   EXPECT_TRUE(fs::exists(dir / "results.log"));
   EXPECT_TRUE(fs::exists(dir / "ompl/alpha.log"));
