@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "formation/shape_layers.h"
 #include "report/dynamic_obstacles.h"
+#include "report/plot.h"
 #include "sim/metric_table.h"
 
 namespace swarmform::report {
@@ -163,6 +164,14 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
                   " | plan " + std::string(planners::toString(r.plan.status));
   j["seed"] = r.seed;
   j["n"] = r.n;
+  // The figures' palette and agent colours (report/plot.h), so the page draws what fig_metrics does.
+  json palette = json::array();
+  for (std::size_t i = 0; i < 8; ++i) palette.push_back(paletteHex(i));
+  j["palette"] = palette;
+  j["colors"] = {{"agent", colorHex(roles::kAgent)},
+                 {"entered", colorHex(roles::kEntered)},
+                 {"informed", colorHex(roles::kInformed)},
+                 {"failed", colorHex(roles::kFailed)}};
   j["bounds"] = json::array({r4(s.bounds.min_x), r4(s.bounds.min_y), r4(s.bounds.max_x), r4(s.bounds.max_y)});
   j["body_radius"] = r4(s.agents.body_radius);
   j["start"] = point(s.start);
@@ -189,8 +198,9 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
   j["polygons"] = polys;
   j["point_size"] = r4(0.012 * std::max(s.bounds.width(), s.bounds.height()));
 
-  // The shape's black cells at the final formation pose, and per frame which agents have entered
-  // (their cell has delta <= 1/K at that pose, as the entering metric counts them).
+  // The shape's black cells at the final formation pose, and per frame which agents have entered:
+  // their cell has delta <= 1/K at that frame's formation pose (the one the metrics used), so the
+  // agents drawn entered are metrics.csv's entering x N at every frame.
   const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
   const double h = layers.cellSide() / 2.0;
   const Vec2 ax = core::rotate({h, 0.0}, r.final_pose.heading);
@@ -224,7 +234,7 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
   for (std::size_t f = 0; f < kept.size(); ++f) {
     const std::size_t k = kept[f];
     times.push_back(r4(r.record_t[k]));
-    const formation::LayerFrame frame(r.final_pose);
+    const formation::LayerFrame frame(k < r.record_pose.size() ? r.record_pose[k] : r.final_pose);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p = r.record_pos[k * n + i];
       putInt16(pos, quantise(p.x, quant.cx, quant.step));
@@ -235,6 +245,18 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
     }
   }
   j["t"] = times;
+  // Each kept frame's formation pose (centre x, y, heading): the shape cells are drawn there, so the
+  // cells and the entered colours agree at every frame.
+  if (!r.record_pose.empty()) {
+    json poses = json::array();
+    for (std::size_t k : kept) {
+      const formation::Pose& p = k < r.record_pose.size() ? r.record_pose[k] : r.final_pose;
+      poses.push_back(r4(p.center.x));
+      poses.push_back(r4(p.center.y));
+      poses.push_back(r4(p.heading));
+    }
+    j["frame_pose"] = poses;
+  }
   j["pos"] = base64(pos.data(), pos.size());
   j["entered"] = base64(entered.data(), entered.size());
   std::vector<std::uint8_t> informed(bytes_per_frame, 0);

@@ -1,4 +1,5 @@
 #include "report/video.h"
+#include "report/plot.h"
 
 #include <cairo.h>
 #include <sys/stat.h>
@@ -14,6 +15,7 @@
 #include "formation/shape_layers.h"
 #include "report/dynamic_obstacles.h"
 #include "report/replay.h"
+#include "sim/metric_table.h"
 
 namespace swarmform::report {
 
@@ -59,6 +61,110 @@ std::string findOnPath(const std::string& program) {
   return "";
 }
 
+namespace {
+
+void setRgb(cairo_t* cr, Color c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
+
+// The strip under the map: a legend row, then entering and coverage (fig_metrics' colours: the rate
+// series take the palette in order) from t = 0 up to t_now on [0, 1], the whole run's time on x.
+void drawStrip(cairo_t* cr, int w, int top, int height, const sim::RunResult& r, double t_now, bool failed) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_rectangle(cr, 0, top, w, height);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+  cairo_set_line_width(cr, 1.0);
+  cairo_move_to(cr, 0, top + 0.5);
+  cairo_line_to(cr, w, top + 0.5);
+  cairo_stroke(cr);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 13);
+  struct Key {
+    const char* label;
+    Color color;
+    int kind;  // 0 disc, 1 ring, 2 cross, 3 line
+  };
+  std::vector<Key> keys{{"agent", roles::kAgent, 0},    {"entered", roles::kEntered, 0},
+                        {"informed", roles::kInformed, 1}, {"path", Color{0.188, 0.439, 1.0, 1}, 3}};
+  if (failed) keys.push_back({"failed", colors::kBlack, 2});
+  double x = 10.0;
+  const double y = top + 16.0;
+  for (const Key& k : keys) {
+    cairo_new_path(cr);  // no stray segment from the previous label's current point
+    setRgb(cr, k.color);
+    if (k.kind == 0) {
+      cairo_arc(cr, x + 5, y - 4, 5, 0, 2 * M_PI);
+      cairo_fill(cr);
+    } else if (k.kind == 1) {
+      cairo_set_line_width(cr, 2.0);
+      cairo_arc(cr, x + 5, y - 4, 5, 0, 2 * M_PI);
+      cairo_stroke(cr);
+    } else if (k.kind == 2) {
+      cairo_set_line_width(cr, 1.5);
+      cairo_move_to(cr, x, y - 9), cairo_line_to(cr, x + 10, y + 1);
+      cairo_move_to(cr, x, y + 1), cairo_line_to(cr, x + 10, y - 9);
+      cairo_stroke(cr);
+    } else {
+      cairo_set_line_width(cr, 2.5);
+      cairo_move_to(cr, x - 2, y - 4), cairo_line_to(cr, x + 14, y - 4);
+      cairo_stroke(cr);
+    }
+    cairo_set_source_rgb(cr, 0.13, 0.13, 0.13);
+    cairo_move_to(cr, x + 18, y);
+    cairo_show_text(cr, k.label);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, k.label, &e);
+    x += 18 + e.x_advance + 18;
+  }
+  // The metric plot.
+  const double L = 130, R = 10, T = top + 30, H = height - 44;
+  const double pw = w - L - R;
+  const double t_end = r.metrics.empty() ? 1.0 : std::max(r.metrics.back().t, 1e-9);
+  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, L, T, pw, H);
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+  cairo_set_font_size(cr, 11);
+  cairo_move_to(cr, L - 14, T + 8), cairo_show_text(cr, "1");
+  cairo_move_to(cr, L - 14, T + H), cairo_show_text(cr, "0");
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.0f s", t_end);
+  cairo_move_to(cr, L + pw - 24, T + H + 12), cairo_show_text(cr, buf);
+  cairo_move_to(cr, L, T + H + 12), cairo_show_text(cr, "0 s");
+  std::size_t series = 0;
+  double legend_y = T + 10;
+  for (const sim::StepMetricInfo& m : sim::stepMetrics()) {
+    if (m.panel != sim::Panel::kRates) continue;
+    setRgb(cr, paletteColor(series++));
+    cairo_set_line_width(cr, 2.0);
+    bool started = false;
+    double last = 0.0;
+    for (const sim::MetricsRow& row : r.metrics) {
+      if (row.t > t_now + 1e-9) break;
+      last = row.*m.value;
+      const double px = L + row.t / t_end * pw, py = T + H - std::clamp(last, 0.0, 1.0) * H;
+      if (!started) cairo_move_to(cr, px, py), started = true;
+      else cairo_line_to(cr, px, py);
+    }
+    cairo_stroke(cr);
+    std::snprintf(buf, sizeof buf, "%s %.2f", m.label, last);
+    cairo_set_font_size(cr, 12);
+    cairo_move_to(cr, 4, legend_y);
+    cairo_show_text(cr, buf);
+    legend_y += 16;
+  }
+  // the 0.95 line of the success rule
+  cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.7);
+  const double dash[] = {4.0, 3.0};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1.0);
+  cairo_move_to(cr, L, T + H - 0.95 * H), cairo_line_to(cr, L + pw, T + H - 0.95 * H);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+}  // namespace
+
 void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunResult& r, int width) {
   const bool gif = endsWith(file, ".gif");
   if (!gif && !endsWith(file, ".mp4"))
@@ -70,11 +176,14 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
   const core::Bounds& b = s.bounds;
   const double bw = std::max(b.width(), 1e-3), bh = std::max(b.height(), 1e-3);
   const int w = std::max(64, width / 2 * 2);
-  const int h = std::max(64, static_cast<int>(std::lround(w * bh / bw)) / 2 * 2);  // even sides for yuv420p
+  const int map_h = std::max(64, static_cast<int>(std::lround(w * bh / bw)) / 2 * 2);  // even sides for yuv420p
+  // Under the map: a legend row and a strip of the rate metrics up to the frame's time.
+  const int strip_h = 120;
+  const int h = map_h + strip_h;
   View v;
-  v.s = std::min((w - 20) / bw, (h - 20) / bh);
+  v.s = std::min((w - 20) / bw, (map_h - 20) / bh);
   v.ox = w / 2.0 - (b.min_x + bw / 2) * v.s;
-  v.oy = h / 2.0 + (b.min_y + bh / 2) * v.s;
+  v.oy = map_h / 2.0 + (b.min_y + bh / 2) * v.s;
 
   const std::size_t n = r.n;
   const std::size_t recorded = n == 0 ? 0 : std::min(r.record_t.size(), r.record_pos.size() / n);
@@ -84,10 +193,8 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
   const int fps = std::clamp(static_cast<int>(std::lround(1.0 / std::max(frame_dt, 1e-6))), 1, 60);
 
   const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
-  const formation::LayerFrame pose(r.final_pose);
   const double enter_limit = 1.0 / layers.levels() + 1e-6;
   const double half = layers.cellSide() / 2.0;
-  const Vec2 ax = core::rotate({half, 0.0}, r.final_pose.heading), ay = core::rotate({0.0, half}, r.final_pose.heading);
 
   std::string cmd = shellQuote(ffmpeg) + " -y -loglevel error -f rawvideo -pix_fmt bgra -s " + std::to_string(w) + "x" +
                     std::to_string(h) + " -r " + std::to_string(fps) + " -i - ";
@@ -125,11 +232,14 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
     cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
     cairo_rectangle(cr, v.x(b.min_x), v.y(b.max_y), bw * v.s, bh * v.s);
     cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.847, 0.847, 0.847);  // shape cells
+    // shape cells at the frame's formation pose (the one the metrics and the entered colours use)
+    const formation::Pose& frame_pose = k < r.record_pose.size() ? r.record_pose[k] : r.final_pose;
+    const Vec2 ax = core::rotate({half, 0.0}, frame_pose.heading), ay = core::rotate({0.0, half}, frame_pose.heading);
+    cairo_set_source_rgb(cr, 0.847, 0.847, 0.847);
     for (int row = 0; row < layers.height(); ++row)
       for (int col = 0; col < layers.width(); ++col) {
         if (!layers.isBlack(col, row)) continue;
-        const Vec2 c = layers.cellCenter(r.final_pose, col, row);
+        const Vec2 c = layers.cellCenter(frame_pose, col, row);
         const Vec2 q[4] = {c - ax - ay, c + ax - ay, c + ax + ay, c - ax + ay};
         cairo_move_to(cr, v.x(q[0].x), v.y(q[0].y));
         for (int j = 1; j < 4; ++j) cairo_line_to(cr, v.x(q[j].x), v.y(q[j].y));
@@ -214,11 +324,13 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
       }
       cairo_stroke(cr);
     }
-    // agents to scale: green once entered, blue before; informed ones ringed orange
-    const double rad = std::max(1.5, s.agents.body_radius * v.s);
+    // agents to scale in the shared colours: entered at this frame's formation pose (the metrics'
+    // rule, as in replay.html), before that sky blue; informed ones ringed orange; failed ones crossed
+    const double rad = std::max(2.0, s.agents.body_radius * v.s);
+    const formation::LayerFrame pose(frame_pose);
+    const double t_now = r.record_t[k];
     for (int entered = 0; entered < 2; ++entered) {
-      if (entered) cairo_set_source_rgb(cr, 0.165, 0.616, 0.227);
-      else cairo_set_source_rgb(cr, 0.122, 0.373, 0.749);
+      setRgb(cr, entered ? roles::kEntered : roles::kAgent);
       for (std::size_t i = 0; i < n; ++i) {
         const Vec2 p = r.record_pos[k * n + i];
         const formation::CellIndex c = layers.cellOf(pose, p);
@@ -229,15 +341,46 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
       }
       cairo_fill(cr);
     }
-    cairo_set_source_rgb(cr, 0.878, 0.482, 0.0);
-    cairo_set_line_width(cr, std::max(1.0, rad / 3));
+    setRgb(cr, roles::kInformed);
+    cairo_set_line_width(cr, std::max(1.5, rad / 2.5));
+    const double ring = rad + std::max(1.5, rad / 3);
     for (std::size_t i = 0; i < n && i < r.informed.size(); ++i) {
       if (!r.informed[i]) continue;
       const Vec2 p = r.record_pos[k * n + i];
       cairo_new_sub_path(cr);
-      cairo_arc(cr, v.x(p.x), v.y(p.y), rad, 0, 2 * M_PI);
+      cairo_arc(cr, v.x(p.x), v.y(p.y), ring, 0, 2 * M_PI);
     }
     cairo_stroke(cr);
+    bool any_failed = false;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1.5);
+    for (const sim::FaultEvent& fe : r.faults) {
+      if (fe.agent >= n || t_now < fe.at_s) continue;
+      any_failed = true;
+      const Vec2 p = r.record_pos[k * n + fe.agent];
+      const double c = std::max(4.0, rad * 1.3);
+      cairo_move_to(cr, v.x(p.x) - c, v.y(p.y) - c);
+      cairo_line_to(cr, v.x(p.x) + c, v.y(p.y) + c);
+      cairo_move_to(cr, v.x(p.x) - c, v.y(p.y) + c);
+      cairo_line_to(cr, v.x(p.x) + c, v.y(p.y) - c);
+    }
+    cairo_stroke(cr);
+    // start and goal, labelled
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 13);
+    for (int g = 0; g < 2; ++g) {
+      const Vec2 p = g == 0 ? s.start : s.goal;
+      setRgb(cr, g == 0 ? colors::kGreen : colors::kRed);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, v.x(p.x), v.y(p.y), 6, 0, 2 * M_PI);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+      cairo_move_to(cr, v.x(p.x) + 9, v.y(p.y) - 7);
+      cairo_show_text(cr, g == 0 ? "start" : "goal");
+    }
+    drawStrip(cr, w, map_h, strip_h, r, t_now, any_failed || !r.faults.empty());
     char label[64];
     std::snprintf(label, sizeof label, "%s   t = %.2f s", s.name.c_str(), r.record_t[k]);
     cairo_set_source_rgb(cr, 0.13, 0.13, 0.13);

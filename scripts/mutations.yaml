@@ -268,6 +268,69 @@ faults:
     find: "std::snprintf(buf, sizeof buf, \"%.9g\", v);"
     replace: "std::snprintf(buf, sizeof buf, \"%.6g\", v);"
 
+  # ---- benchmark: intervals, tests and valid-only ranking (issues 27, 31) ------------------------------
+  - id: stats-wilson-no-z2-centre
+    file: benchmark/statistics.cpp
+    find: "const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);"
+    replace: "const double centre = p;"
+  - id: stats-fisher-one-sided
+    file: benchmark/statistics.cpp
+    find: "if (lp <= observed + 1e-7) p += std::exp(lp);"
+    replace: "if (lp <= observed + 1e-7 && x >= static_cast<double>(a)) p += std::exp(lp);"
+  - id: stats-mwu-no-continuity
+    file: benchmark/statistics.cpp
+    find: "const double z = (u - mm * nn / 2.0 - 0.5) / sd;"
+    replace: "const double z = (u - mm * nn / 2.0) / sd;"
+  - id: stats-mwu-no-tie-correction
+    file: benchmark/statistics.cpp
+    find: "((nt + 1.0) - tie_term / (nt * (nt - 1.0))));"
+    replace: "(nt + 1.0));"
+  - id: stats-mwu-exact-one-sided
+    file: benchmark/statistics.cpp
+    find: "out.p = std::min(1.0, 2.0 * exactUpperTail(m, n, u));"
+    replace: "out.p = std::min(1.0, exactUpperTail(m, n, u));"
+  - id: stats-holm-bonferroni
+    file: benchmark/statistics.cpp
+    find: "running = std::max(running, std::min(1.0, (m - static_cast<double>(j)) * p[order[j]]));"
+    replace: "running = std::min(1.0, m * p[order[j]]);"
+  - id: stats-bootstrap-unseeded
+    file: benchmark/statistics.cpp
+    find: "core::KeyedDraws draws(core::splitmix64(seed), values.size());"
+    replace: "core::KeyedDraws draws(core::splitmix64(seed ^ reinterpret_cast<std::uintptr_t>(&values)), values.size());"
+  - id: rank-collided-path-can-be-best
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };"
+    replace: "auto ranksOnPath = [](const SummaryRow& r) { return r.collided >= 0; };"
+  - id: rank-invalid-row-can-be-best
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "auto ranks = [](const SummaryRow& r) { return r.valid > 0; };"
+    replace: "auto ranks = [](const SummaryRow& r) { return r.runs > 0; };"
+  - id: rank-collision-ignored
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "bool validRun(const RunRow& r) { return r.success && !pathCollides(r); }"
+    replace: "bool validRun(const RunRow& r) { return r.success; }"
+  - id: rank-invalid-unmarked-in-table
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "out << \"| \" << r.planner << (r.invalid() ? kInvalid : \"\") << \" | \""
+    replace: "out << \"| \" << r.planner << \" | \""
+  - id: plot-invalid-label-unmarked
+    hole: valid-ranking
+    file: report/plot.cpp
+    find: "if (marks.isInvalid(i)) out[i] += \" \\xe2\\x9c\\x97\";"
+    replace: "if (false) out[i] += \" \\xe2\\x9c\\x97\";"
+  - id: replay-entered-at-final-pose
+    file: report/replay.cpp
+    find: "const formation::LayerFrame frame(k < r.record_pose.size() ? r.record_pose[k] : r.final_pose);"
+    replace: "const formation::LayerFrame frame(r.final_pose);"
+  - id: axis-plot-per-controller
+    file: benchmark/sweep_axis.cpp
+    find: "const std::string stem = safeFileName(\"axis_\" + a.key + \"_\" + m.stem);"
+    replace: "const std::string stem = safeFileName(\"axis_\" + a.key + \"_\" + m.stem + std::to_string(chart.series.size()));"
+
   # ---- report: replay.html data writer (issue 17) ----------------------------------------------------
   - id: replay-quant-step
     file: report/replay.cpp

@@ -657,6 +657,14 @@ void Simulation::advanceUncertain() {
   rebuildNeighbours();
 }
 
+formation::Pose Simulation::metricPose() const {
+  if (!any_fault_) return formationPose();
+  std::vector<formation::Pose> healthy;
+  for (std::size_t i = 0; i < pose_.size(); ++i)
+    if (health_[i] == FaultKind::kHealthy) healthy.push_back(pose_[i]);
+  return healthy.empty() ? formationPose() : meanPose(healthy);
+}
+
 StateMetrics Simulation::evaluate() {
   if (any_fault_) {
     // Over the healthy agents only (docs/uncertainty.md).
@@ -795,6 +803,7 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       result.record_t.push_back(t);
       result.record_pos.insert(result.record_pos.end(), sim.positions().begin(), sim.positions().end());
       result.record_vel.insert(result.record_vel.end(), sim.velocities().begin(), sim.velocities().end());
+      result.record_pose.push_back(sim.metricPose());
     }
   };
 

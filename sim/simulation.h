@@ -115,6 +115,9 @@ class Simulation {
   const PathReference& path() const { return path_; }
   const SafetyMonitor& safety() const { return safety_; }
   formation::Pose formationPose() const { return meanPose(pose_); }
+  // The pose the shape metrics of evaluate() use: formationPose(), or the mean over the healthy agents
+  // once one has failed.
+  formation::Pose metricPose() const;
   // Replanning (sim/replanner.h): from now on the reference moves along `path` from its first point,
   // which should be near the negotiated reference, at reference_speed; carrots follow the new path.
   void switchPath(const std::vector<Vec2>& path);
@@ -242,6 +245,9 @@ struct RunResult {
   // Recorded states: record_t[k], and agent i at record_pos[k * n + i] / record_vel[k * n + i].
   std::vector<double> record_t;
   std::vector<Vec2> record_pos, record_vel;
+  // Per recorded state, the formation pose the metrics used (Simulation::metricPose()): replay.html
+  // counts an agent "entered" at that frame's pose, as metrics.csv does.
+  std::vector<formation::Pose> record_pose;
   std::vector<Vec2> final_positions;
   formation::Pose final_pose;  // formation pose (mean of estimates) at the end
   std::vector<std::uint8_t> informed;

@@ -5,7 +5,7 @@
   var errors = [];
   window.addEventListener('error', function (e) { errors.push(String(e.message)); });
 
-  var COLORS = { agent: '#1f5fbf', entered: '#2a9d3a', informed: '#e07b00', failed: '#8c2d8c', cell: '#d8d8d8',
+  var COLORS = { agent: '#56b4e9', entered: '#009e73', informed: '#e69f00', failed: '#d55e00', cell: '#d8d8d8',
     obstacle: '#000000', moving: '#e8830f', unknown: 'rgba(120,120,120,0.3)', path: '#3070ff', oldPath: 'rgba(48,112,255,0.3)', start: '#1a9e1a', goal: '#d02020', trail: '31,95,191' };
   var TRAIL_S = 2.0;          // trail length, seconds
   var TRAIL_BUCKETS = 6;      // alpha steps of a trail
@@ -67,6 +67,13 @@
     return decodeRun(JSON.parse(e.textContent));
   });
   if (!runs.length) throw new Error('no run data in this page');
+  // The figures' palette and agent colours come with the data (report/plot.h), so page and figures agree.
+  var PALETTE = runs[0].palette || ['#0072b2', '#e69f00', '#009e73', '#d55e00', '#cc79a7', '#56b4e9', '#000000', '#f0e442'];
+  if (runs[0].colors) Object.keys(runs[0].colors).forEach(function (k) { COLORS[k] = runs[0].colors[k]; });
+  [['blue', COLORS.agent], ['green', COLORS.entered]].forEach(function (sw) {
+    Array.prototype.forEach.call(document.querySelectorAll('.sw.' + sw[0]), function (e) { e.style.background = sw[1]; });
+  });
+  Array.prototype.forEach.call(document.querySelectorAll('.sw.ring'), function (e) { e.style.borderColor = COLORS.informed; });
   var t0 = Infinity, t1 = -Infinity;
   runs.forEach(function (r) { t0 = Math.min(t0, r.t[0]); t1 = Math.max(t1, r.t[r.frames - 1]); });
   var state = { t: t0, playing: false, speed: 1, zoom: 1, panX: 0, panY: 0, follow: false, last: 0 };
@@ -128,22 +135,74 @@
   document.getElementById('legend-unknown').hidden = !anyRun(function (r) { return r.dynObstacles.some(function (o) { return !o.known; }); });
   document.getElementById('legend-plans').hidden = !anyRun(function (r) { return r.plans && r.plans.length > 1; });
   var b = runs[0].bounds, bw = Math.max(b[2] - b[0], 1e-3), bh = Math.max(b[3] - b[1], 1e-3);
+  // The maps share the window's width and most of its height (the metrics strip and controls below);
+  // MARGIN leaves room for the axes' tick labels.
+  var MARGIN = { l: 52, r: 14, t: 12, b: 40 };
   function sizeCanvases() {
-    var avail = Math.max(300, (window.innerWidth || 900) - 40);
-    var w = Math.min(900, Math.floor((avail - 10 * (runs.length - 1)) / runs.length));
-    var h = Math.floor(w * bh / bw), hmax = Math.max(300, Math.floor((window.innerHeight || 800) * 0.62));
-    if (h > hmax) { h = hmax; w = Math.max(200, Math.floor(h * bw / bh)); }
-    runs.forEach(function (r) { r.canvas.width = w; r.canvas.height = h; });
+    var nr = runs.length, availW = Math.max(300, (window.innerWidth || 900) - 40);
+    var availH = Math.max(300, (window.innerHeight || 800) - 150);  // title, controls and legend
     var m = document.getElementById('metrics');
-    m.width = Math.max(600, Math.min(avail, runs.length * w + 10 * (runs.length - 1)));
+    // Landscape: the maps as tall as the window, the metrics beside them when that leaves room.
+    var h = availH, w = Math.floor((h - MARGIN.t - MARGIN.b) * bw / bh) + MARGIN.l + MARGIN.r;
+    var wmax = Math.floor((availW - 10 * (nr - 1)) / nr);
+    if (w > wmax) { w = wmax; h = Math.floor((w - MARGIN.l - MARGIN.r) * bh / bw) + MARGIN.t + MARGIN.b; }
+    var side = availW - (nr * w + 10 * (nr - 1)) - 12;
+    if (side >= 380) {
+      m.width = side; m.height = Math.min(h, 420);
+    } else {
+      // Portrait or several runs: the metrics below, the maps what is left of the height.
+      var hmax = Math.max(300, availH - 270);
+      if (h > hmax) { h = hmax; w = Math.max(200, Math.floor((h - MARGIN.t - MARGIN.b) * bw / bh) + MARGIN.l + MARGIN.r); }
+      m.width = Math.max(600, Math.min(availW, nr * w + 10 * (nr - 1))); m.height = 260;
+    }
+    runs.forEach(function (r) { r.canvas.width = w; r.canvas.height = h; });
   }
   sizeCanvases();
 
   // World -> canvas: scale s pixels per metre, y up.
   function transform(c) {
-    var s = Math.min((c.width - 20) / bw, (c.height - 20) / bh) * state.zoom;
+    var aw = c.width - MARGIN.l - MARGIN.r, ah = c.height - MARGIN.t - MARGIN.b;
+    var s = Math.min(aw / bw, ah / bh) * state.zoom;
     var cx = b[0] + bw / 2 + state.panX, cy = b[1] + bh / 2 + state.panY;
-    return { s: s, ox: c.width / 2 - cx * s, oy: c.height / 2 + cy * s };
+    return { s: s, ox: MARGIN.l + aw / 2 - cx * s, oy: MARGIN.t + ah / 2 + cy * s };
+  }
+  // 1, 2 or 5 times a power of ten near x.
+  function niceStep(x) {
+    var e = Math.pow(10, Math.floor(Math.log10(x))), f = x / e;
+    return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * e;
+  }
+  // Axes in metres along the visible map's left and bottom edges, and a scale bar.
+  function drawAxes(g, c, T) {
+    var xa = (MARGIN.l - T.ox) / T.s, xb = (c.width - MARGIN.r - T.ox) / T.s;
+    var ya = (T.oy - (c.height - MARGIN.b)) / T.s, yb = (T.oy - MARGIN.t) / T.s;
+    var step = niceStep(Math.max(xb - xa, yb - ya) / 6), v;
+    g.fillStyle = '#fff';
+    g.fillRect(0, 0, MARGIN.l, c.height); g.fillRect(0, c.height - MARGIN.b, c.width, MARGIN.b);
+    g.strokeStyle = '#444'; g.lineWidth = 1; g.fillStyle = '#222'; g.font = '12px sans-serif';
+    g.strokeRect(MARGIN.l, MARGIN.t, c.width - MARGIN.l - MARGIN.r, c.height - MARGIN.t - MARGIN.b);
+    g.textAlign = 'center';
+    for (v = Math.ceil(xa / step) * step; v <= xb + 1e-9; v += step) {
+      var X = px(T, v);
+      g.beginPath(); g.moveTo(X, c.height - MARGIN.b); g.lineTo(X, c.height - MARGIN.b + 5); g.stroke();
+      g.fillText(String(+v.toPrecision(6)), X, c.height - MARGIN.b + 17);
+    }
+    g.fillText('x (m)', MARGIN.l + (c.width - MARGIN.l - MARGIN.r) / 2, c.height - 6);
+    g.textAlign = 'right';
+    for (v = Math.ceil(ya / step) * step; v <= yb + 1e-9; v += step) {
+      var Y = py(T, v);
+      g.beginPath(); g.moveTo(MARGIN.l - 5, Y); g.lineTo(MARGIN.l, Y); g.stroke();
+      g.fillText(String(+v.toPrecision(6)), MARGIN.l - 7, Y + 4);
+    }
+    g.save(); g.translate(12, MARGIN.t + (c.height - MARGIN.t - MARGIN.b) / 2); g.rotate(-Math.PI / 2);
+    g.textAlign = 'center'; g.fillText('y (m)', 0, 0); g.restore();
+    // scale bar: a nice length near a fifth of the visible width, bottom right inside the map
+    var len = niceStep((xb - xa) / 5), x1 = c.width - MARGIN.r - 14, x0 = x1 - len * T.s, y0 = c.height - MARGIN.b - 14;
+    g.fillStyle = 'rgba(255,255,255,0.85)'; g.fillRect(x0 - 8, y0 - 20, x1 - x0 + 16, 28);
+    g.strokeStyle = '#000'; g.lineWidth = 3;
+    g.beginPath(); g.moveTo(x0, y0); g.lineTo(x1, y0); g.stroke();
+    g.lineWidth = 1.5; g.beginPath(); g.moveTo(x0, y0 - 5); g.lineTo(x0, y0 + 4); g.moveTo(x1, y0 - 5); g.lineTo(x1, y0 + 4); g.stroke();
+    g.fillStyle = '#000'; g.textAlign = 'center'; g.fillText(String(+len.toPrecision(6)) + ' m', (x0 + x1) / 2, y0 - 8);
+    g.textAlign = 'left';
   }
   function px(T, x) { return T.ox + x * T.s; }
   function py(T, y) { return T.oy - y * T.s; }
@@ -161,12 +220,19 @@
     g.fillStyle = '#ffffff'; g.fillRect(0, 0, c.width, c.height);
     g.strokeStyle = '#999'; g.lineWidth = 1;
     g.strokeRect(px(T, b[0]), py(T, b[3]), bw * T.s, bh * T.s);
-    // shape cells at the formation pose
+    // shape cells at this frame's formation pose (the cells are given at the final pose r.pose)
+    var cellX = function (x, y) { return px(T, x); }, cellY = function (x, y) { return py(T, y); };
+    if (r.frame_pose) {
+      var fp = 3 * loc.k, dth = r.frame_pose[fp + 2] - r.pose[2], cs = Math.cos(dth), sn = Math.sin(dth);
+      var fx = r.frame_pose[fp], fy = r.frame_pose[fp + 1];
+      cellX = function (x, y) { return px(T, fx + cs * (x - r.pose[0]) - sn * (y - r.pose[1])); };
+      cellY = function (x, y) { return py(T, fy + sn * (x - r.pose[0]) + cs * (y - r.pose[1])); };
+    }
     g.fillStyle = COLORS.cell;
     g.beginPath();
     r.cells.forEach(function (q) {
-      g.moveTo(px(T, q[0]), py(T, q[1])); g.lineTo(px(T, q[2]), py(T, q[3]));
-      g.lineTo(px(T, q[4]), py(T, q[5])); g.lineTo(px(T, q[6]), py(T, q[7])); g.closePath();
+      g.moveTo(cellX(q[0], q[1]), cellY(q[0], q[1])); g.lineTo(cellX(q[2], q[3]), cellY(q[2], q[3]));
+      g.lineTo(cellX(q[4], q[5]), cellY(q[4], q[5])); g.lineTo(cellX(q[6], q[7]), cellY(q[6], q[7])); g.closePath();
     });
     g.fill();
     // obstacles
@@ -222,8 +288,10 @@
       }
       r.obstacleDrawn.push([px(T, P[0]), py(T, P[1])]);
     });
-    [[r.start, COLORS.start], [r.goal, COLORS.goal]].forEach(function (sg) {
-      g.fillStyle = sg[1]; g.beginPath(); g.arc(px(T, sg[0][0]), py(T, sg[0][1]), 5, 0, 2 * Math.PI); g.fill();
+    [[r.start, COLORS.start, 'start'], [r.goal, COLORS.goal, 'goal']].forEach(function (sg) {
+      var X = px(T, sg[0][0]), Y = py(T, sg[0][1]);
+      g.fillStyle = sg[1]; g.strokeStyle = '#000'; g.lineWidth = 1; g.beginPath(); g.arc(X, Y, 6, 0, 2 * Math.PI); g.fill(); g.stroke();
+      g.fillStyle = '#000'; g.font = 'bold 12px sans-serif'; g.fillText(sg[2], X + 9, Y - 7);
     });
     // fading trails: the last TRAIL_S seconds, older segments lighter
     var kFirst = locate(r, state.t - TRAIL_S).k;
@@ -244,9 +312,11 @@
         g.stroke();
       }
     }
-    // agents: to scale (at least 1.5 px), green once entered, purple once failed (a vanished agent is
-    // not drawn), orange ring when informed
-    var rad = Math.max(1.5, r.body_radius * T.s), eo = loc.k * r.stride;
+    // agents: to scale (at least 2 px), green once entered at this frame's formation pose (the
+    // metrics' rule), a vermillion cross once failed (a vanished agent is not drawn), an orange ring
+    // when informed
+    var rad = Math.max(2, r.body_radius * T.s), eo = loc.k * r.stride;
+    r.enteredDrawn = 0;
     r.drawn = new Float32Array(2 * r.n).fill(NaN);
     var groups = [[COLORS.agent, 0], [COLORS.entered, 1], [COLORS.failed, 2]];
     var agentClass = function (j) {
@@ -259,28 +329,47 @@
         if (agentClass(j) !== grp[1]) continue;
         var q = agentAt(r, loc, j), X = px(T, q[0]), Y = py(T, q[1]);
         r.drawn[2 * j] = X; r.drawn[2 * j + 1] = Y;
+        if (grp[1] === 1) r.enteredDrawn++;
         if (r.n > DOT_AGENTS) g.rect(X - rad, Y - rad, 2 * rad, 2 * rad);
         else { g.moveTo(X + rad, Y); g.arc(X, Y, rad, 0, 2 * Math.PI); }
       }
       g.fill();
     });
     if (r.n <= DOT_AGENTS) {
-      g.strokeStyle = COLORS.informed; g.lineWidth = Math.max(1, rad / 3); g.beginPath();
+      var ring = rad + Math.max(1.5, rad / 3);
+      g.strokeStyle = COLORS.informed; g.lineWidth = Math.max(1.5, rad / 2.5); g.beginPath();
       for (var j2 = 0; j2 < r.n; j2++) {
         if (!bit(r.informedBits, 0, j2) || isNaN(r.drawn[2 * j2])) continue;
-        g.moveTo(r.drawn[2 * j2] + rad, r.drawn[2 * j2 + 1]);
-        g.arc(r.drawn[2 * j2], r.drawn[2 * j2 + 1], rad, 0, 2 * Math.PI);
+        g.moveTo(r.drawn[2 * j2] + ring, r.drawn[2 * j2 + 1]);
+        g.arc(r.drawn[2 * j2], r.drawn[2 * j2 + 1], ring, 0, 2 * Math.PI);
       }
       g.stroke();
     }
+    // failed agents: a cross over the disc, readable at any zoom
+    var cross = Math.max(4, rad * 1.3);
+    g.strokeStyle = '#000'; g.lineWidth = 1.5; g.beginPath();
+    for (var j3 = 0; j3 < r.n; j3++) {
+      if (state.t < r.failedAt[j3] || r.vanishes[j3] || isNaN(r.drawn[2 * j3])) continue;
+      var fx = r.drawn[2 * j3], fy = r.drawn[2 * j3 + 1];
+      g.moveTo(fx - cross, fy - cross); g.lineTo(fx + cross, fy + cross); g.moveTo(fx - cross, fy + cross); g.lineTo(fx + cross, fy - cross);
+    }
+    g.stroke();
+    drawAxes(g, c, T);
     g.fillStyle = '#222'; g.font = '14px sans-serif';
-    g.fillText('t = ' + state.t.toFixed(2) + ' s', 8, 18);
+    g.fillText('t = ' + state.t.toFixed(2) + ' s   entered ' + r.enteredDrawn + ' / ' + r.n, MARGIN.l + 8, MARGIN.t + 18);
   }
 
   // ---- metrics plot with a cursor ----
   var mc = document.getElementById('metrics'), mg = mc.getContext('2d');
   var DASHES = [[], [6, 3], [2, 2], [8, 2, 2, 2]];
-  var LINE = { coverage: '#2a9d3a', entering: '#1f5fbf' };
+  // Line colours as in fig_metrics: the rate panel's series take the palette in order, the own-scale
+  // panel's continue after them.
+  function lineColour(r, s) {
+    var rates = r.metrics.series.filter(function (x) { return x.panel === 'rates'; });
+    var own = r.metrics.series.filter(function (x) { return x.panel === 'own'; });
+    var k = s.panel === 'rates' ? rates.indexOf(s) : rates.length + own.indexOf(s);
+    return PALETTE[k % PALETTE.length];
+  }
   function drawMetrics() {
     var W = mc.width, H = mc.height, L = 50, R = 150, pw = W - L - R;
     mg.setTransform(1, 0, 0, 1, 0, 0);
@@ -305,7 +394,7 @@
       runs.forEach(function (r, ri) {
         r.metrics.series.forEach(function (s) {
           if (s.panel !== pn.key) return;
-          mg.strokeStyle = LINE[s.column] || '#7a3fb0'; mg.setLineDash(DASHES[ri % DASHES.length]); mg.lineWidth = 1.5;
+          mg.strokeStyle = lineColour(r, s); mg.setLineDash(DASHES[ri % DASHES.length]); mg.lineWidth = 1.5;
           mg.beginPath();
           s.values.forEach(function (v, k) {
             var x = X(r.metrics.t[k]), y = pn.top + pn.h - (v - lo) / (hi - lo) * pn.h;
@@ -463,6 +552,9 @@
     setTime(at);
     out.at = state.t;
     out.view = r.view;
+    // the agents drawn "entered" at `at` and the frame they come from (its recorded time)
+    out.entered_drawn = r.enteredDrawn;
+    out.frame_t = r.t[locate(r, state.t).k];
     out.canvas = [W, H];
     out.agents = [];
     for (var i = 0; i < Math.min(r.n, 5); i++) {

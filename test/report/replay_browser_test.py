@@ -130,6 +130,27 @@ def check_dynamic(args, browser, work):
           "the door is not drawn at t = 0 and drawn at t = 5 (%s)" % door_obstacle)
 
 
+def check_entered_per_frame(args, browser, work):
+    """At t = 8 s of a shape_assembly run, mid-way into the shape, the agents drawn "entered" are
+    metrics.csv's entering x N at that frame: the page colours an agent entered at that frame's
+    formation pose, as the metric counts it (not at the final pose, which counts nearly all)."""
+    out = os.path.join(work, "assembly")
+    subprocess.run([args.swarmform, "run", os.path.join(args.source, "data", "scenarios", "paper.yaml"), "--out", out,
+                    "--no-figures", "--quiet", "--controller", "shape_assembly", "--set", "duration=12"], check=False)
+    with open(os.path.join(out, "metrics.csv")) as f:
+        rows = [r for r in csv.DictReader(f) if abs(float(r["t"]) - 8.0) < 1e-9]
+    check(len(rows) == 1, "metrics.csv has a row at t = 8")
+    result, stderr, _ = open_page(browser, os.path.join(out, "replay.html"), "t=0&selftest&at=8")
+    n = result["n"]
+    expected = float(rows[0]["entering"]) * n
+    check(result["errors"] == [] and console_errors(stderr) == [], "the shape_assembly page loads without errors")
+    check(abs(result["frame_t"] - 8.0) < 1e-9, "the page draws the frame recorded at t = 8 (%s)" % result["frame_t"])
+    check(0 < expected < n, "at t = 8 the swarm is part-way in (entering %s of %d)" % (rows[0]["entering"], n))
+    check(result["entered_drawn"] == round(expected),
+          "agents drawn entered at t = 8: %d, metrics.csv entering x N = %s x %d = %.2f" %
+          (result["entered_drawn"], rows[0]["entering"], n, expected))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--swarmform", required=True)
@@ -179,7 +200,8 @@ def main():
                   (a["i"], x, y, ex, ey, tol))
             # Within a few levels of the plain or the entered colour: an informed agent's orange ring
             # antialiases into the centre pixel (seen: (52, 155, 54) for the entered green).
-            check(any(max(abs(p - q) for p, q in zip(a["rgb"], c)) <= 24 for c in ((31, 95, 191), (42, 157, 58))),
+            # The shared palette's agent sky blue and entered bluish green (report/plot.h roles).
+            check(any(max(abs(p - q) for p, q in zip(a["rgb"], c)) <= 24 for c in ((86, 180, 233), (0, 158, 115))),
                   "agent %d's pixel has an agent colour (%s)" % (a["i"], a["rgb"]))
         check(result["play_to"] > result["play_from"] + 0.1,
               "play advances time (%.3f -> %.3f)" % (result["play_from"], result["play_to"]))
@@ -197,6 +219,7 @@ def main():
         check(result2["runs"] == 2, "the two-run page plays 2 runs")
         check(abs(result2["t_range"][1] - 20.0) < 1e-9, "its time range is the longer run's (%s)" % result2["t_range"])
 
+        check_entered_per_frame(args, browser, work)
         check_dynamic(args, browser, work)
 
         if args.big_page:

@@ -188,6 +188,30 @@ TEST_F(ReplayRunTest, FailedAgentsAreListedWithTheirTimeAndKindOnlyWhenThereAreA
   EXPECT_EQ(j["failed"][1]["kind"], "vanish");
 }
 
+// Issue 27: the published controller on the paper map moves its formation pose while the swarm
+// arrives (the negotiated estimates settle), so judging "entered" at the final pose colours nearly
+// every agent entered at t = 8 s while metrics.csv says 0.87. Each frame's flags use that frame's
+// pose: at every frame they count entering x N.
+TEST(ReplayData, EnteredIsJudgedAtEachFramesPose) {
+  const sim::Scenario s = sim::loadScenario(std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/paper.yaml",
+                                            {"controller.name=shape_assembly", "duration=10"});
+  const sim::RunResult r = sim::runScenario(s);
+  const nlohmann::json j = nlohmann::json::parse(replayData(s, r));
+  const std::vector<std::uint8_t> entered = test::unbase64(j["entered"].get<std::string>());
+  const std::size_t n = r.n, stride = (n + 7) / 8, frames = j["t"].size();
+  ASSERT_EQ(r.metrics.size(), frames);
+  ASSERT_EQ(r.record_pose.size(), frames);
+  std::size_t partial = 0;
+  for (std::size_t k = 0; k < frames; ++k) {
+    std::size_t count = 0;
+    for (std::size_t b = k * stride; b < (k + 1) * stride; ++b) count += std::popcount(entered[b]);
+    EXPECT_EQ(static_cast<double>(count), std::round(r.metrics[k].entering * static_cast<double>(n)))
+        << "frame " << k << " t " << r.record_t[k];
+    if (count > 0 && count < n) ++partial;
+  }
+  EXPECT_GT(partial, 3u);
+}
+
 TEST(ReplayExtract, RejectsWhatIsNotAReplayPageWithTheFileNamed) {
   const std::string open = "<script type=\"application/json\" class=\"swarmform-run\">";
   const std::string good = R"({"format":"swarmform-replay-1","n":1,"t":[0],"pos":"AAAAAA==","bounds":[0,0,1,1]})";

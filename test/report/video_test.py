@@ -47,7 +47,7 @@ def check_moving_obstacles(swarmform, source, work):
         o = 3 * (y * 800 + x)
         return max(abs(raw[o + i] - orange[i]) for i in range(3)) <= 40, tuple(raw[o:o + 3])
 
-    first, last = frame_rgb(video, 0, 800, 800), frame_rgb(video, 100, 800, 800)
+    first, last = frame_rgb(video, 0, 800, 920), frame_rgb(video, 100, 800, 920)
     ok0, rgb0 = near_orange(first, 197, 447)
     check(ok0, "cart_a is orange at its start (12, 22) in frame 0 (%s)" % (rgb0,))
     ok1, rgb1 = near_orange(last, 344, 593)
@@ -78,13 +78,13 @@ def main():
         subprocess.run(base + ["--video", mp4], check=True)
         w, h, frames = probe(mp4)
         print("paper.mp4: %d bytes, %dx%d, %d frames" % (os.path.getsize(mp4), w, h, frames))
-        check((w, h) == (800, 800), "the video is 800 x 800 (a square map)")
+        check((w, h) == (800, 920), "the video is 800 x 920 (a square map, then the legend and metric strip)")
         check(frames == 201, "one frame per recorded state: 20 s / 0.1 s + 1 = 201 frames (%d)" % frames)
         gif = os.path.join(work, "short.gif")
         # A 1 s run misses the success criterion (exit 1) but writes its outputs and the video.
         subprocess.run(base + ["--set", "duration=1", "--video", gif], check=False)
         w, h, frames = probe(gif)
-        check((w, h, frames) == (800, 800, 11), "a 1 s run as GIF: 11 frames of 800 x 800 (%d, %d, %d)" % (w, h, frames))
+        check((w, h, frames) == (800, 920, 11), "a 1 s run as GIF: 11 frames of 800 x 920 (%d, %d, %d)" % (w, h, frames))
         check_moving_obstacles(swarmform, source, work)
         return 0
     finally:
