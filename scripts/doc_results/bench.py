@@ -43,23 +43,39 @@ def paper_planners(ctx):
                   "collisions (all seeds)", "success (entering >= 0.95 by 15 s)"], out)
 
 
-def success_grid(rows):
-    """planner x scenario success rates, the best of each column in bold."""
+def valid_run(r):
+    """The bench's ranking rule (docs/bench.md, "Statistics and valid results"): the run met its success
+    rule and its path does not cross an obstacle."""
+    clearance = fnum(r["path_clearance_m"])
+    return r["success"] == "1" and not (clearance is not None and clearance < 0)
+
+
+def success_grid(rows, path_rule=True):
+    """planner x scenario success rates, the best valid one of each column in bold; a planner with no
+    valid run there (its path crosses an obstacle, or it never succeeds) is marked and never bold.
+    path_rule=False: validity is success alone (dynamic scenarios, whose first plan may cross an
+    obstacle that was unknown when it was planned and that the replan avoids)."""
     scenarios = order(rows, "scenario")
     planners = order(rows, "planner")
-    rate = {}
+    rate, valid = {}, {}
     for s in scenarios:
         for p in planners:
             mine = [r for r in rows if r["scenario"] == s and r["planner"] == p]
             rate[s, p] = 100.0 * sum(1 for r in mine if r["success"] == "1") / len(mine) if mine else None
-    best = {s: max((rate[s, p] for p in planners if rate[s, p] is not None), default=None) for s in scenarios}
+            valid[s, p] = any(valid_run(r) if path_rule else r["success"] == "1" for r in mine)
+    best = {s: max((rate[s, p] for p in planners if rate[s, p] is not None and valid[s, p]), default=None)
+            for s in scenarios}
     out = []
     for p in planners:
         cells = []
         for s in scenarios:
             v = rate[s, p]
             text = "-" if v is None else f"{v:.0f}%"
-            cells.append(f"**{text}**" if v is not None and v == best[s] and v > 0 else text)
+            if v is not None and valid[s, p] and v == best[s] and v > 0:
+                text = f"**{text}**"
+            elif v is not None and not valid[s, p]:
+                text += " \u2717"
+            cells.append(text)
         out.append([p] + cells)
     return table(["planner"] + scenarios, out)
 
@@ -69,7 +85,7 @@ def default_success(ctx):
 
 
 def dynamic_success(ctx):
-    return success_grid(ctx.bench_rows(DYNAMIC))
+    return success_grid(ctx.bench_rows(DYNAMIC), path_rule=False)
 
 
 def default_size(ctx):
