@@ -68,7 +68,7 @@ for root,_,files in os.walk(A):
         if not os.path.exists(pb): print('missing',rel); bad+=1; continue
         a=open(pa,'rb').read(); b=open(pb,'rb').read()
         if a==b: continue
-        if fn.endswith('_plan_time.png'): continue  # plots of wall-clock planning times
+        if 'plan_time' in fn and fn.endswith(('.png', '.svg', '.pdf')): continue  # plots of wall-clock planning times
         ta,tb=a.decode(errors='replace'),b.decode(errors='replace')
         if fn.endswith('.json') or (fn.endswith('.stdout') and ta.lstrip().startswith('{')): f=norm_json
         elif fn.endswith('.csv'): f=norm_csv
