@@ -88,7 +88,7 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
     if(SWARMFORM_CHROMIUM AND SWARMFORM_FFMPEG)
       add_test(NAME docs.images COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
                --images --build ${PROJECT_BINARY_DIR} --only
-               docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_paper.png,docs/figures/robustness_faults_paper.png)
+               docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_success.png,docs/figures/robustness_faults_success.png)
       set_tests_properties(docs.images PROPERTIES TIMEOUT 1800)
     endif()
   endif()

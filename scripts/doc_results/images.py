@@ -63,7 +63,7 @@ def door_trajectories(ctx, dest):
 
 
 def robustness_plot(axis):
-    """The robustness sweep's success-rate plot of the paper law against one axis (bench merge draws it)."""
+    """The robustness sweep's success-rate plot against one axis, every controller overlaid (bench merge draws it)."""
     def draw(ctx, dest):
         def make():
             out = ctx._folder(("images-robustness",))
@@ -74,7 +74,7 @@ def robustness_plot(axis):
                 raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()[:300]}")
             return out
         out = ctx._once(("images-robustness",), make)
-        found = glob.glob(os.path.join(out, "plots", f"axis_{axis.replace('.', '?')}_paper_astar_success_rate.png"))
+        found = glob.glob(os.path.join(out, "plots", f"axis_{axis}_success.png"))
         if len(found) != 1:
             raise RuntimeError(f"bench merge wrote no plot for {axis} (looked for {found})")
         shutil.copyfile(found[0], dest)
@@ -88,6 +88,6 @@ IMAGES = {
     "docs/img/replay_t20.png": paper_replay(20),
     "docs/img/replay_door_t5.png": door_replay,
     "docs/img/door_trajectories.png": door_trajectories,
-    "docs/figures/robustness_neighbour_noise_paper.png": robustness_plot("sensing.neighbour_noise"),
-    "docs/figures/robustness_faults_paper.png": robustness_plot("faults.fraction"),
+    "docs/figures/robustness_neighbour_noise_success.png": robustness_plot("sensing.neighbour_noise"),
+    "docs/figures/robustness_faults_success.png": robustness_plot("faults.fraction"),
 }
