@@ -55,6 +55,17 @@ add_test(NAME layering.tree COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/
 add_test(NAME layering.rejects_wrong_includes COMMAND ${Python3_EXECUTABLE}
          ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_test.py)
 
+# The bench's statistics against SciPy's (Debian python3-scipy, scripts/install_deps.sh), computed at
+# test time. The Debian interpreter has SciPy; another python3 first in PATH may not.
+add_executable(stats_probe ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/stats_probe.cpp)
+target_link_libraries(stats_probe PRIVATE swarmform_benchmark)
+find_program(SCIPY_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SCIPY_PYTHON)
+  set(SCIPY_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_test(NAME benchmark.statistics_scipy COMMAND ${SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/statistics_scipy_test.py
+         $<TARGET_FILE:stats_probe>)
+
 # Docs as tests (issue 13): every shell command of README.md and docs/*.md runs against this build;
 # the harness itself must catch broken commands; stated facts agree with the code.
 if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
@@ -69,6 +80,17 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
     add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
              --build ${PROJECT_BINARY_DIR})
     set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
+    # The screenshots and figures the docs show are what the code draws now (Chromium for the replay
+    # screenshots, within a small pixel share; the Cairo figures exactly). The robustness figures rerun
+    # that sweep (a few minutes).
+    find_program(SWARMFORM_CHROMIUM chromium)
+    find_program(SWARMFORM_FFMPEG ffmpeg)
+    if(SWARMFORM_CHROMIUM AND SWARMFORM_FFMPEG)
+      add_test(NAME docs.images COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
+               --images --build ${PROJECT_BINARY_DIR} --only
+               docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_success.png,docs/figures/robustness_faults_success.png)
+      set_tests_properties(docs.images PROPERTIES TIMEOUT 1800)
+    endif()
   endif()
   add_test(NAME docs.results_harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_results_test.py
            --build ${PROJECT_BINARY_DIR})
