@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
@@ -80,6 +81,22 @@ bool strictlyInside(const fs::path& p, const fs::path& root) {
   return !rel.empty() && rel != "." && *rel.begin() != "..";
 }
 
+// True when every folder between root and root/rel is a real folder inside root (none a symlink):
+// the only entries --force may remove, whatever a damaged or hostile manifest lists.
+bool removableEntry(const fs::path& root, const std::string& rel) {
+  const fs::path r(rel);
+  if (rel.empty() || r.is_absolute() || r.has_root_name() || r.has_root_directory()) return false;
+  fs::path p = root;
+  std::error_code ec;
+  for (auto it = r.begin(); it != r.end(); ++it) {
+    if (*it == ".." || *it == "." || it->empty()) return false;
+    if (std::next(it) == r.end()) break;
+    p /= *it;
+    if (fs::is_symlink(p, ec) || !fs::is_directory(fs::symlink_status(p, ec))) return false;
+  }
+  return true;
+}
+
 bool knownName(FolderKind kind, const std::string& rel) {
   for (const std::string& f : knownFiles(kind))
     if (rel == f) return true;
@@ -151,11 +168,12 @@ void OutputFolder::prepare() {
     throw InputError(dir_, 0, "cannot create the output folder", "a writable folder");
   if (!resume_) {
     for (const std::string& rel : listed_) {
+      if (!removableEntry(root, rel)) continue;
       fs::path p = root / rel;
       fs::remove(p, ec);
-      // Folders the removal left empty go too (up to, not including, root).
+      // Folders the removal left empty go too (up to, not including, root; real folders only).
       for (p = p.parent_path(); strictlyInside(p, root); p = p.parent_path())
-        if (!fs::is_empty(p, ec) || !fs::remove(p, ec)) break;
+        if (fs::is_symlink(p, ec) || !fs::is_empty(p, ec) || !fs::remove(p, ec)) break;
     }
     listed_.clear();
   }

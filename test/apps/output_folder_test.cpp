@@ -171,3 +171,20 @@ TEST_F(OutputFolder, VideoNameIsCheckedBeforeTheRun) {
 }
 
 }  // namespace
+
+// A manifest is a file in the user's folder: a hostile or damaged one must not make --force delete
+// anything outside the folder, through a symlinked subfolder or a path that climbs out.
+TEST_F(OutputFolder, ForceNeverDeletesOutsideTheFolderWhateverTheManifestLists) {
+  const fs::path out = dir / "run_hostile";
+  const fs::path user = dir / "user_files";
+  fs::create_directories(user);
+  writeText(user / "notes.txt", "precious\n");
+  ASSERT_EQ(run("run " + scenario + " --quiet --no-figures --no-replay --out " + shellQuote(out.string())).code, 0);
+  fs::create_symlink(user, out / "sub");
+  std::string manifest = slurp(out / "swarmform-files.txt");
+  manifest += "sub/notes.txt\n../user_files/notes.txt\n" + (user / "notes.txt").string() + "\n";
+  writeText(out / "swarmform-files.txt", manifest);
+  ASSERT_EQ(run("run " + scenario + " --quiet --no-figures --no-replay --force --out " + shellQuote(out.string())).code, 0);
+  EXPECT_EQ(slurp(user / "notes.txt"), "precious\n");
+  EXPECT_TRUE(fs::is_symlink(out / "sub"));
+}
