@@ -2,6 +2,7 @@
 #include "report/plot.h"
 
 #include <cairo.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -60,6 +61,16 @@ void checkVideoTarget(const std::string& file, bool force) {
     if (!force)
       throw core::InputError(who, 0, "holds an earlier video; pass --force to replace it or choose another --video");
   }
+  // The folder it goes in: an existing one must be a writable folder; a missing one is created (as --out
+  // is), so its nearest existing ancestor must be.
+  std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  if (parent.empty()) parent = ".";
+  while (!std::filesystem::exists(parent, ec) && parent.has_parent_path() && parent.parent_path() != parent)
+    parent = parent.parent_path();
+  if (!std::filesystem::is_directory(parent, ec))
+    throw core::InputError(who, 0, "'" + parent.string() + "' is not a folder", "a video file name in a folder");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    throw core::InputError(who, 0, "the folder '" + parent.string() + "' is not writable", "a writable folder");
   if (findOnPath("ffmpeg").empty())
     throw core::InputError(who, 0, "ffmpeg was not found on PATH", "Debian's ffmpeg package installed");
 }
@@ -220,6 +231,20 @@ void writeVideo(const std::string& file, const sim::Scenario& s, const sim::RunR
   cmd += gif ? "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse' "
              : "-c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart ";
   cmd += shellQuote(file);
+  {
+    std::error_code ec;
+    const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  }
+  // An ffmpeg that exits early must not kill the process with SIGPIPE: the write fails instead and the
+  // error below names the file.
+  struct sigaction ignore {}, previous {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &previous);
+  struct RestoreSigpipe {
+    struct sigaction* previous;
+    ~RestoreSigpipe() { ::sigaction(SIGPIPE, previous, nullptr); }
+  } restore{&previous};
   FILE* pipe = ::popen(cmd.c_str(), "w");
   if (!pipe) throw std::runtime_error("--video '" + file + "': cannot start ffmpeg");
 

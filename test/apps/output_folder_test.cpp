@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_runner.h"
+#include "report/video.h"
 #include "sim/sim_fixtures.h"
 
 namespace {
@@ -168,6 +169,22 @@ TEST_F(OutputFolder, VideoNameIsCheckedBeforeTheRun) {
                   "the file exists and was not written by swarmform");
   EXPECT_EQ(slurp(dir / "holiday.mp4"), "not really a video\n");
   EXPECT_FALSE(fs::exists(out));
+  // A folder that cannot hold the video (a file stands where a folder would be) is refused before the
+  // run too (it was ffmpeg's raw message and a SIGPIPE, exit 141, after the run had written its outputs).
+  expectRefused(run("run " + scenario + " --quiet --out " + shellQuote(out.string()) + " --video " +
+                    shellQuote((dir / "holiday.mp4" / "v.mp4").string())),
+                "--video '" + (dir / "holiday.mp4" / "v.mp4").string() + "': ");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A video into a folder that does not exist yet: created, as --out is (ffmpeg alone cannot).
+TEST_F(OutputFolder, VideoIntoANewFolderIsWritten) {
+  if (swarmform::report::findOnPath("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path video = dir / "videos" / "new" / "v.gif";
+  const CliResult r = run("run " + scenario + " --quiet --no-figures --no-replay --out " +
+                          shellQuote((dir / "vnew").string()) + " --video " + shellQuote(video.string()));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(video)) << r.err;
 }
 
 }  // namespace
