@@ -109,6 +109,11 @@ class Reader {
       for (const std::string& a : allowed) ok = ok || a == key;
       if (!ok) {
         const std::string full = path.empty() ? key : path + "." + key;
+        // A --set whose key path runs through the unknown key made it (--set nosuch.key=1).
+        const std::string dotted = dottedPath(full);
+        for (const AppliedOverride& o : overrides_)
+          if (o.key.rfind(dotted + ".", 0) == 0)
+            throw InputError(o.label(), 0, "unknown key '" + full + "'", "one of: " + core::joined(allowed, ", "));
         fail(it->first, full, "unknown key '" + full + "'", "one of: " + core::joined(allowed, ", "));
       }
     }

@@ -55,6 +55,9 @@ TEST_F(InputMessages, OverridesAreBlamedOnTheSetNotOnAFileLine) {
   // One key of an entry.
   expectError("run " + scenario + " --set obstacles.0.radius=1" + out(),
               "--set obstacles.0.radius=1: obstacles[0] (point): unknown key 'radius'");
+  // A key the --set itself made up (before: "mini.yaml: unknown key 'nosuch'", the file blamed).
+  expectError("run " + scenario + " --set nosuch.key=1" + out(), "--set nosuch.key=1: unknown key 'nosuch'");
+  expectError("run " + scenario + " --set swarm.nosuch.deeper=1" + out(), "--set swarm.nosuch.deeper=1: unknown key 'swarm.nosuch'");
   // A gain's range (before: the controller section's file line).
   expectError("run " + scenario + " --set controller.gains.c1=-3" + out(),
               "--set controller.gains.c1=-3: controller.gains.c1 = -3 is out of range [0, 1000]");
