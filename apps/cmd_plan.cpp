@@ -315,6 +315,17 @@ Command addPlanCommand(CLI::App& app) {
           throw InputError("plan", 0,
                            "give exactly one of SCENARIO, --map with --start/--goal, or --scen "
                            "(see swarmform plan --help)");
+        // An option the chosen form does not read is a mistake, not silently dropped (plan SCENARIO
+        // --goal 500,46 planned the scenario's own goal, exit 0).
+        const auto refuse = [&](const char* option, bool given, const char* form) {
+          if (given) throw InputError(option, 0, std::string("does not apply to ") + form, "see swarmform plan --help");
+        };
+        if (!a.scenario.empty())
+          for (const char* o : {"--start", "--goal", "--budget", "--clearance", "--out"})
+            refuse(o, sub->count(o) > 0, "a scenario (its start, goal, planner and clearance are the file's)");
+        if (!a.scen.empty())
+          for (const char* o : {"--start", "--goal"}) refuse(o, sub->count(o) > 0, "--scen (its problems are the file's)");
+        if (a.scen.empty() && a.scenario.empty()) refuse("--out", sub->count("--out") > 0, "--map (only --scen writes a CSV)");
         if (!a.scenario.empty()) return planScenario(a);
         if (!a.scen.empty()) return planScen(a);
         return planMap(a);

@@ -206,6 +206,9 @@ TEST_F(InputMessages, OffMapGoalsExit2InPlanAndRun) {
               "--goal 500,46: cell (500, 46) is outside the 5 x 4 map");
   expectError("run " + scenario + " --set goal=[500,46]" + out(), "--set goal=[500,46]: goal (500, 46) is outside the map");
   EXPECT_EQ(run("plan --map " + shellQuote((dir / "m.map").string()) + " --start 0,0 --goal 4,3").code, 0);
+  // With a scenario --goal is not read: refused, not silently planned to the scenario's own goal (exit 0).
+  expectError("plan " + scenario + " --goal 500,46", "--goal: does not apply to a scenario");
+  expectError("plan " + scenario + " --clearance 2", "--clearance: does not apply to a scenario");
 }
 
 TEST_F(InputMessages, AFailedRunSaysWhyOnStderrForEveryKind) {
