@@ -11,12 +11,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/text_input.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
 #include "formation/shape_layers.h"
@@ -58,12 +60,8 @@ std::vector<std::string> splitCsv(const std::string& line) {
 // Positions from a CSV with a header naming x and y (other columns ignored). With a `t` column,
 // only the rows at `time` (default: the last time in the file) are used, so trajectories.csv works.
 std::vector<Vec2> readPositions(const std::string& path, std::optional<double> time) {
-  errno = 0;
-  std::ifstream in(path);
-  if (!in) {
-    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    throw InputError(path, 0, "cannot open the positions file" + reason, "a CSV file with a header row containing x,y");
-  }
+  // The readers' common rules: a folder named as one, a BOM ignored, CR-only line endings refused.
+  std::istringstream in(core::readTextInput(path, "positions file", "a CSV file with a header row containing x,y"));
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;
@@ -76,11 +74,15 @@ std::vector<Vec2> readPositions(const std::string& path, std::optional<double> t
   }
   if (header.empty()) throw InputError(path, 0, "the positions file is empty", "a header row containing x,y");
   int cx = -1, cy = -1, ct = -1;
-  for (std::size_t k = 0; k < header.size(); ++k) {
-    if (header[k] == "x") cx = static_cast<int>(k);
-    if (header[k] == "y") cy = static_cast<int>(k);
-    if (header[k] == "t") ct = static_cast<int>(k);
-  }
+  for (std::size_t k = 0; k < header.size(); ++k)
+    for (auto [name, column] : {std::pair{"x", &cx}, std::pair{"y", &cy}, std::pair{"t", &ct}})
+      if (header[k] == name) {
+        // Which of two x columns is meant cannot be guessed: refused, not the last one silently.
+        if (*column >= 0)
+          throw InputError(path, line_no, std::string("the header names the column '") + name + "' twice",
+                           "one x, one y and at most one t column");
+        *column = static_cast<int>(k);
+      }
   if (cx < 0 || cy < 0) throw InputError(path, line_no, "the header has no 'x' and 'y' columns", "a header like x,y");
   struct Row {
     Vec2 p;

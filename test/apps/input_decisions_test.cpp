@@ -102,6 +102,35 @@ TEST_F(InputDecisions, AByteOrderMarkIsIgnoredByEveryReader) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// score's positions CSV follows the readers' rules too (before: a BOM made its header "no 'x' and 'y'
+// columns", CR-only endings read as one line, and a second x column silently replaced the first).
+TEST_F(InputDecisions, ScorePositionsFollowTheReadersRules) {
+  writeText(dir / "mini.yaml", base + "success: {entering: 0, coverage: 0}\n");
+  ASSERT_EQ(run("run " + shellQuote((dir / "mini.yaml").string()) + " --quiet --no-figures --force --out " +
+                shellQuote((dir / "o").string()))
+                .code,
+            0);
+  const auto score = [&](const std::string& csv) {
+    writeText(dir / "pos.csv", csv);
+    return run("score --shape " + shellQuote((dir / "square.pgm").string()) + " --positions " +
+               shellQuote((dir / "pos.csv").string()) + " --center 20,20");
+  };
+  const CliResult plain = score("x,y\n20,20\n21,20\n");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  const CliResult bom = score("\xEF\xBB\xBFx,y\n20,20\n21,20\n");
+  EXPECT_EQ(bom.code, 0) << bom.err;
+  EXPECT_EQ(bom.out, plain.out);
+  const std::string pos = (dir / "pos.csv").string();
+  expectOneLine(score("x,y\r20,20\r21,20\r"), pos + ": ");
+  EXPECT_NE(score("x,y\r20,20\r").err.find("CR"), std::string::npos);
+  expectOneLine(score("x,y,x\n20,20,5\n"), pos + ":1: the header names the column 'x' twice");
+  fs::create_directories(dir / "folder.csv");
+  writeText(dir / "dummy", "");
+  const CliResult folder = run("score --shape " + shellQuote((dir / "square.pgm").string()) + " --positions " +
+                               shellQuote((dir / "folder.csv").string()) + " --center 20,20");
+  expectOneLine(folder, (dir / "folder.csv").string() + ": is a folder");
+}
+
 TEST_F(InputDecisions, ReplayPagesWithWrongTypesOrNegativeCountsAreRefused) {
   ASSERT_EQ(runFile("mini.yaml", base + "success: {entering: 0, coverage: 0}\n").code, 0);
   const std::string page = slurp(dir / "o" / "replay.html");
