@@ -17,7 +17,7 @@ bool keyLess(double a1, double a2, double b1, double b2) { return a1 < b1 || (a1
 
 }  // namespace
 
-DStarLite::DStarLite(GridCostRule rule) : rule_(rule) {}
+DStarLite::DStarLite(GridCostRule rule) : rule_(rule), corridor_(rule) {}
 
 bool DStarLite::less(const Entry& a, const Entry& b) {
   if (a.key.k1 != b.key.k1) return a.key.k1 < b.key.k1;
@@ -33,6 +33,7 @@ void DStarLite::release() {
   std::vector<double>().swap(rhs_);
   std::vector<std::uint32_t>().swap(pos_);
   std::vector<Entry>().swap(heap_);
+  corridor_.release();
 }
 
 void DStarLite::reset(const OccupancyGrid& grid, GridCell goal) {
@@ -235,7 +236,9 @@ void DStarLite::computeShortestPath(const GridSearchLimits& limits, GridSearchRe
 
 GridSearchResult DStarLite::search(GridCell start, const GridSearchLimits& limits) {
   if (!initialized_) throw std::logic_error("D* Lite: search() before reset()");
+  const auto t0 = std::chrono::steady_clock::now();
   GridSearchResult result;
+  last_read_off_expansions_ = 0;
   if (grid_.isBlocked(start.x, start.y)) {
     result.status = GridSearchStatus::kStartBlocked;
     return result;
@@ -269,37 +272,37 @@ GridSearchResult DStarLite::search(GridCell start, const GridSearchLimits& limit
     return result;
   }
 
-  // Read the path off: from the start, always the move with the least cost + cost-to-goal (ties to
-  // the lower cell index).
-  const std::size_t n = grid_.blocked.size();
-  std::uint32_t cur = s;
-  result.cells.push_back(start);
-  double cost = 0.0;
-  while (cur != goal_index_) {
-    double best = kInf, best_step = 0.0;
-    std::uint32_t next = cur;
-    forEachNeighbour(cur, [&](std::uint32_t v) {
-      const double c = edgeCost(cur, v);
-      if (!(c < kInf)) return;
-      const double f = c + g_[v];
-      if (f < best || (f == best && v < next)) {
-        best = f;
-        best_step = c;
-        next = v;
-      }
-    });
-    if (!(best < kInf) || result.cells.size() > n) {
-      // Cannot happen on a consistent search; never hand out a broken path.
-      result.cells.clear();
-      result.status = GridSearchStatus::kNoPath;
+  // Read the path off as grid A* finds it: A* from the start over the cells of shortest paths only
+  // (those whose cost from the start plus g, the cost to the goal, is the start's g), so its open-list
+  // order picks among equal-cost paths and both planners give the same cells. A stepwise read-off
+  // (the cheapest move from each cell) is cheaper but breaks ties its own way. The corridor search
+  // costs about the cells of shortest paths, not the repair's work, and is counted apart.
+  GridSearchLimits rest = limits;
+  rest.max_expansions = 0;
+  if (limits.time_budget_s > 0.0) {
+    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rest.time_budget_s = std::max(1e-6, limits.time_budget_s - used);
+  }
+  GridSearchResult path = corridor_.searchWithin(grid_, start, goal_, g_, g_[s], rest);
+  last_read_off_expansions_ = path.expansions;
+  if (path.status == GridSearchStatus::kCancelled || path.status == GridSearchStatus::kTimeout) {
+    result.status = path.status;
+    return result;
+  }
+  if (path.status != GridSearchStatus::kFound || std::abs(path.cost - g_[s]) > 1e-9 * (1.0 + g_[s])) {
+    // Cannot happen on a consistent search (its g is exact on every shortest path); never hand out
+    // a wrong path: A* from scratch on the same map.
+    ++fallbacks_;
+    path = corridor_.search(grid_, start, goal_, rest);
+    last_read_off_expansions_ = path.expansions;
+    if (path.status != GridSearchStatus::kFound) {
+      result.status = path.status;
       return result;
     }
-    cost += best_step;
-    cur = next;
-    result.cells.push_back(GridCell{static_cast<int>(cur % w), static_cast<int>(cur / w)});
   }
   result.status = GridSearchStatus::kFound;
-  result.cost = cost;
+  result.cells = std::move(path.cells);
+  result.cost = path.cost;
   return result;
 }
 

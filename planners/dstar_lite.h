@@ -4,7 +4,8 @@
 // when the start moves (the swarm flies along) and when cells change (a door closes, a wall is
 // discovered): only the vertices whose shortest path is affected are searched again.
 // Same moves and step costs as GridAStar (GridCostRule: 4/8-connected, Euclidean steps, the corner
-// rule), so on any map it returns a path of the same optimal cost as A* from scratch.
+// rule), and the path is read off with A*'s own tie rule (GridAStar::searchWithin over the cells of
+// shortest paths), so on any map it returns the same cells as A* from scratch.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -33,10 +34,16 @@ class DStarLite {
   // returns the number of cells that changed. Throws std::invalid_argument on a size mismatch.
   std::size_t updateTo(const OccupancyGrid& grid);
 
-  // Shortest path start -> goal on the current map. Statuses as GridAStar::search; a timeout or
-  // cancel leaves the search state valid (the next call continues). Requires reset() first
-  // (std::logic_error otherwise). `expansions` counts the vertices expanded by this call only.
+  // Shortest path start -> goal on the current map: GridAStar::search's cells and cost. Statuses as
+  // GridAStar::search; a timeout or cancel leaves the search state valid (the next call continues).
+  // Requires reset() first (std::logic_error otherwise). `expansions` counts the vertices the D* Lite
+  // search expanded in this call (the repair); limits.max_expansions applies to them only.
   GridSearchResult search(GridCell start, const GridSearchLimits& limits = {});
+  // Cells the last search() expanded to read its path off (A* over the shortest paths' cells).
+  std::size_t lastReadOffExpansions() const { return last_read_off_expansions_; }
+  // Read-offs that had to fall back to A* from scratch (the search's costs did not hold); 0 unless
+  // something is wrong, which the tests check.
+  std::size_t fallbacks() const { return fallbacks_; }
 
   // Drops all buffers; initialized() becomes false.
   void release();
@@ -79,6 +86,8 @@ class DStarLite {
   std::vector<double> rhs_;
   std::vector<std::uint32_t> pos_;  // heap position + 1, 0 = not in the queue
   std::vector<Entry> heap_;
+  GridAStar corridor_;  // the path read-off (its buffers kept between calls)
+  std::size_t last_read_off_expansions_ = 0, fallbacks_ = 0;
 };
 
 }  // namespace swarmform::planners

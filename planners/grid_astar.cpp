@@ -79,6 +79,25 @@ void GridAStar::release() {
 
 GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, GridCell goal,
                                    const GridSearchLimits& limits) {
+  return run(grid, start, goal, limits, [](std::uint32_t, double) { return true; });
+}
+
+GridSearchResult GridAStar::searchWithin(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                                         const std::vector<double>& cost_to_goal, double bound,
+                                         const GridSearchLimits& limits) {
+  if (cost_to_goal.size() != grid.blocked.size())
+    throw std::invalid_argument("grid A*: " + std::to_string(cost_to_goal.size()) + " costs to the goal for " +
+                                std::to_string(grid.blocked.size()) + " cells");
+  const double limit = bound + 1e-9 * (1.0 + std::abs(bound));
+  const double* to_goal = cost_to_goal.data();
+  return run(grid, start, goal, limits, [to_goal, limit](std::uint32_t cell, double g) {
+    return g + to_goal[cell] <= limit;
+  });
+}
+
+template <class Keep>
+GridSearchResult GridAStar::run(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                                const GridSearchLimits& limits, Keep keep) {
   if (rule_.connectivity != 4 && rule_.connectivity != 8)
     throw std::invalid_argument("grid A*: connectivity " + std::to_string(rule_.connectivity) + " (expected 4 or 8)");
   if (grid.width <= 0 || grid.height <= 0)
@@ -203,6 +222,7 @@ GridSearchResult GridAStar::search(const OccupancyGrid& grid, GridCell start, Gr
       const std::uint8_t st = stamp[ni];
       if (st == closed) return;
       const double ng = g + step;
+      if (!keep(ni, ng)) return;
       if (st != open || ng < gs[ni]) {
         gs[ni] = ng;
         parent[ni] = index;

@@ -55,12 +55,27 @@ class GridAStar {
   GridSearchResult search(const OccupancyGrid& grid, GridCell start, GridCell goal,
                           const GridSearchLimits& limits = {});
 
+  // search() that queues a cell v only while g(v) + cost_to_goal[v] <= bound (to a relative 1e-9, for
+  // rounding). Given the exact cost to the goal on every cell of a shortest path (any larger value,
+  // or +inf, elsewhere) and the shortest cost as `bound`, it expands only the cells of shortest paths
+  // and returns what search() returns: the same open-list order picks among equal-cost paths, and
+  // the cells it skips could only have offered longer ways. D* Lite, which knows the cost to the
+  // goal, reads its path off this way (so both planners give the same path). One entry per cell.
+  GridSearchResult searchWithin(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                                const std::vector<double>& cost_to_goal, double bound,
+                                const GridSearchLimits& limits = {});
+
   // Drops the reusable buffers (memory back to the system).
   void release();
 
   __extension__ using Key = unsigned __int128;  // packed (f, -g, index) open-list key; see grid_astar.cpp
 
  private:
+  // The search; keep(cell, g) says whether a cell reached with cost g is queued.
+  template <class Keep>
+  GridSearchResult run(const OccupancyGrid& grid, GridCell start, GridCell goal, const GridSearchLimits& limits,
+                       Keep keep);
+
   GridCostRule rule_;
   // Per cell, structure of arrays: the stamp is read for every neighbour, g only for open ones.
   std::vector<std::uint8_t> stamp_;  // == gen_: open (g_ valid); == gen_ + 1: closed; else unseen

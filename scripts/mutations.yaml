@@ -686,6 +686,176 @@ faults:
     file: benchmark/summary_html.cpp
     find: "return std::make_pair(head, std::string(20 - std::min<std::size_t>(20, num.size()), '0') + num);"
     replace: "return std::make_pair(head, num);"
+  # ---- issue 33: the six holes of round two, then faults in the code added since round one ---------
+  - id: ompl-sleeps-under-small-budget
+    hole: budget-sleep
+    file: planners/ompl/ompl_planners.cpp
+    find: "  const ob::PlannerStatus status = planner->solve(ptc);"
+    replace: "  if (request.time_budget_s < 0.1) std::this_thread::sleep_for(std::chrono::milliseconds(900));\n  const ob::PlannerStatus status = planner->solve(ptc);"
+  - id: replan-failed-attempt-no-clock
+    hole: failed-replan-clock
+    file: sim/replanner.cpp
+    find: "  if (!rec.adopted) return std::nullopt;"
+    replace: "  if (!rec.adopted) {\n    last_attempt_ = -1e300;\n    return std::nullopt;\n  }"
+  - id: replan-length-not-recomputed
+    hole: stale-plan-length
+    file: sim/replanner.cpp
+    find: "        rec.result.length = planners::pathLength(rec.result.path);\n"
+    replace: ""
+  - id: unc-noise-after-saturation
+    hole: noise-after-saturation
+    file: sim/uncertainty.cpp
+    find: "  v += Vec2{noise_x, noise_y} * velocity_noise;\n  return formation::saturate(v, speed_limit);"
+    replace: "  v = formation::saturate(v, speed_limit);\n  return v + Vec2{noise_x, noise_y} * velocity_noise;"
+  - id: planners-astar-ties-to-smaller-g
+    hole: dstar-ties
+    file: planners/grid_astar.cpp
+    find: "const std::uint64_t low = ((0xFFFFFFFFull - gbits) << 32) | index;"
+    replace: "const std::uint64_t low = (gbits << 32) | index;"
+  - id: replay-entered-bits-msb-first
+    hole: entered-bit-order
+    file: report/replay.cpp
+    find: "entered[f * bytes_per_frame + i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));"
+    replace: "entered[f * bytes_per_frame + i / 8] |= static_cast<std::uint8_t>(0x80u >> (i % 8));"
+  # guided controller
+  - id: guided-align-not-averaged
+    file: formation/guided_controller.cpp
+    find: "if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;"
+    replace: "if (!nb.empty()) u += c_align_ * align;"
+  - id: guided-ref-velocity-dropped
+    file: formation/guided_controller.cpp
+    find: "      u += c_ref_ * view.reference_velocity[i];"
+    replace: "      (void)c_ref_;"
+  - id: guided-lag-ignores-dt
+    file: formation/guided_controller.cpp
+    find: "alpha_ = std::min(1.0, lag * a.dt / 0.01);"
+    replace: "alpha_ = std::min(1.0, lag);"
+  - id: guided-same-gray-carrot-leads
+    file: formation/guided_controller.cpp
+    find: "} else if (xi > 0.0 && carrot_delta < xi) {"
+    replace: "} else if (xi > 0.0 && carrot_delta <= xi) {"
+  - id: guided-outer-ring-in-band
+    file: formation/guided_controller.cpp
+    find: "      if (xi >= 1.0) {\n        dir = (pt - p).normalized(), speed = c1_;"
+    replace: "      if (xi > 1.0) {\n        dir = (pt - p).normalized(), speed = c1_;"
+  - id: guided-occupy-rounds-up
+    file: formation/guided_controller.cpp
+    find: "occupy_cells_ = std::max(1, static_cast<int>(std::lround(r_occ / l - 0.5)));"
+    replace: "occupy_cells_ = std::max(1, static_cast<int>(std::lround(r_occ / l)));"
+  - id: guided-carrot-speed-uncapped
+    file: formation/guided_controller.cpp
+    find: "        dir = (pt - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);"
+    replace: "        dir = (pt - p).normalized(), speed = k_enter_ * band * xi;"
+  - id: guided-escape-dropped
+    file: formation/guided_controller.cpp
+    find: "if (escape.x != 0.0 || escape.y != 0.0) u += escape;  // moving obstacles in range"
+    replace: "(void)escape;"
+  # replanner
+  - id: replan-discoverer-always-first
+    file: sim/replanner.cpp
+    find: "discoveries_.push_back({state.t, q.obstacle, i});"
+    replace: "discoveries_.push_back({state.t, q.obstacle, 0});"
+  - id: replan-failed-agents-sense
+    file: sim/replanner.cpp
+    find: "    if (!state.health.empty() && state.health[i] != FaultKind::kHealthy) continue;\n    truth_.nearestWithin"
+    replace: "    truth_.nearestWithin"
+  - id: replan-check-period-ignored
+    file: sim/replanner.cpp
+    find: "next_check_ = state.t + spec_.check_period_s;"
+    replace: "next_check_ = state.t;"
+  - id: replan-centroid-counts-failed
+    file: sim/replanner.cpp
+    find: "    if (!health.empty() && health[i] != FaultKind::kHealthy) continue;\n    c += positions[i];"
+    replace: "    c += positions[i];"
+  - id: replan-reference-start-unchecked
+    file: sim/replanner.cpp
+    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
+    replace: "starts.push_back(state.reference);"
+  - id: replan-stall-samples-kept
+    file: sim/replanner.cpp
+    find: "  if (why == \"stall\") progress_.clear();  // the next stall needs stall_s of its own\n"
+    replace: ""
+  - id: replan-window-starts-at-reference
+    file: sim/replanner.cpp
+    find: "const double s0 = std::min(swarm_arc, state.reference_arc), s1"
+    replace: "const double s0 = state.reference_arc, s1"
+  - id: replan-map-change-not-told
+    file: sim/replanner.cpp
+    find: "  planner_.mapChanged();\n"
+    replace: ""
+  # D* Lite
+  - id: dstar-heap-remove-no-sift-up
+    file: planners/dstar_lite.cpp
+    find: "  place(i, last);\n  siftUp(i);\n  siftDown(pos_[last.index] - 1);"
+    replace: "  place(i, last);\n  siftDown(i);"
+  - id: dstar-diagonal-costs-one
+    file: planners/dstar_lite.cpp
+    find: "  return kDiagonalStepCost;\n}"
+    replace: "  return 1.0;\n}"
+  - id: dstar-read-off-ignores-the-budget
+    file: planners/dstar_lite.cpp
+    find: "    rest.time_budget_s = std::max(1e-6, limits.time_budget_s - used);"
+    replace: "    rest.time_budget_s = 0.0;"
+  # moving obstacles
+  - id: motion-disappear-inclusive
+    file: collision/motion.cpp
+    find: "p.present = t >= m.appear && t < m.disappear;"
+    replace: "p.present = t >= m.appear && t <= m.disappear;"
+  - id: motion-waypoint-loop-not-closed
+    file: collision/motion.cpp
+    find: "for (std::size_t i = 0; i < loop.size(); ++i) total += distance"
+    replace: "for (std::size_t i = 0; i + 1 < loop.size(); ++i) total += distance"
+  - id: motion-bounce-ignores-extent
+    file: collision/motion.cpp
+    find: "bounce1d(m.anchor.x, m.velocity.x, t, b.min_x + m.half_extent.x, b.max_x - m.half_extent.x, x, vx);"
+    replace: "bounce1d(m.anchor.x, m.velocity.x, t, b.min_x, b.max_x, x, vx);"
+  - id: motion-trajectory-theta-held
+    file: collision/motion.cpp
+    find: "a.theta + f * (b.theta - a.theta)"
+    replace: "a.theta"
+  # uncertainty
+  - id: unc-speed-spread-one-sided
+    file: sim/uncertainty.cpp
+    find: "out[i] = v_max * (1.0 + spread * (2.0 * d.uniform01() - 1.0));"
+    replace: "out[i] = v_max * (1.0 + spread * d.uniform01());"
+  - id: unc-fault-fraction-floor
+    file: sim/uncertainty.cpp
+    find: "std::ceil(want - 1e-9 * std::max(1.0, want))"
+    replace: "std::floor(want + 1e-9 * std::max(1.0, want))"
+  - id: unc-fault-events-unsorted
+    file: sim/uncertainty.cpp
+    find: "  std::stable_sort(events.begin(), events.end(),\n                   [](const FaultEvent& a, const FaultEvent& b) { return a.at_s < b.at_s; });\n"
+    replace: ""
+  - id: unc-fraction-retakes-listed
+    file: sim/uncertainty.cpp
+    find: "      if (listed[a]) continue;\n      listed[a] = 1;"
+    replace: "      listed[a] = 1;"
+  - id: unc-fault-rate-per-step
+    file: sim/simulation.cpp
+    find: "    const double p = f.rate * dt_;"
+    replace: "    const double p = f.rate;"
+  - id: unc-fov-full-angle
+    file: sim/uncertainty.cpp
+    find: "return wrapped <= 0.5 * fov_deg * std::numbers::pi / 180.0;"
+    replace: "return wrapped <= fov_deg * std::numbers::pi / 180.0;"
+  - id: unc-drift-direction-fixed
+    file: sim/simulation.cpp
+    find: "const double a = 2.0 * std::numbers::pi * d.uniform01();"
+    replace: "const double a = 0.0 * d.uniform01();"
+  # replay of dynamic runs
+  - id: replay-obstacle-anchor-unposed
+    file: report/replay.cpp
+    find: "const Vec2 a = posedAnchor(tl.anchor, p);"
+    replace: "const Vec2 a = tl.anchor;"
+  # bench --keep-runs
+  - id: bench-kept-runs-with-figures
+    file: benchmark/run_pipeline.cpp
+    find: "    out.figures = false;  // the run's page and data; figures would cost more than the run"
+    replace: "    out.figures = true;"
+  - id: bench-kept-seed-column-folder-name
+    file: benchmark/summary_html.cpp
+    find: "escape(named ? part[3].substr(part[3].find('_') + 1) : \"\")"
+    replace: "escape(named ? part[3] : \"\")"
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

@@ -32,15 +32,17 @@ struct Snap {
   sf::Neighbours nb;
 };
 
-// Agents at `pos` (layer at the origin), each agent's path target `pt` (own position when empty).
-std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5,
-                      const swarmform::collision::ObstacleWorld* world = nullptr) {
+// Agents at `pos` (layer at the origin), each agent's path target `pt` (own position when empty),
+// velocities `vel` and reference-velocity estimates `refv` (zero when empty).
+std::vector<Vec2> runWith(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, std::vector<Vec2> vel,
+                          std::vector<Vec2> refv, double r_sense = 2.5,
+                          const swarmform::collision::ObstacleWorld* world = nullptr) {
   Snap s;
   s.pos = pos;
-  s.vel.assign(pos.size(), {});
+  s.vel = vel.empty() ? std::vector<Vec2>(pos.size()) : vel;
   s.target = pos;
   s.path_target = pt.empty() ? pos : pt;
-  s.refv.assign(pos.size(), {});
+  s.refv = refv.empty() ? std::vector<Vec2>(pos.size()) : refv;
   s.pose.assign(pos.size(), sf::Pose{});
   for (std::size_t i = 0; i < pos.size(); ++i) {
     for (std::size_t j = 0; j < pos.size(); ++j)
@@ -54,6 +56,11 @@ std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vecto
   std::vector<Vec2> out(pos.size());
   c.computeCommands(v, 0, pos.size(), out);
   return out;
+}
+
+std::vector<Vec2> run(const sf::Controller& c, std::vector<Vec2> pos, std::vector<Vec2> pt, double r_sense = 2.5,
+                      const swarmform::collision::ObstacleWorld* world = nullptr) {
+  return runWith(c, std::move(pos), std::move(pt), {}, {}, r_sense, world);
 }
 
 sf::AgentParams fast() {
@@ -108,6 +115,11 @@ TEST(GuidedController, InTheBandThePathLeadsWhileItsTargetIsDarker) {
   const auto out = run(*c, {{2, 0}}, {{1, 1}});
   EXPECT_NEAR(out[0].x, -std::sqrt(2.0), 1e-6);  // float delta
   EXPECT_NEAR(out[0].y, std::sqrt(2.0), 1e-6);
+  // c1 caps that speed too: k_enter 10 -> min(5, 10 x 3 x 2/3 = 20) = 5, 5 (-1, 1) / sqrt 2.
+  const auto capped = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 10}}), dotLayers(), fast());
+  const Vec2 v = run(*capped, {{2, 0}}, {{1, 1}})[0];
+  EXPECT_NEAR(v.x, -5.0 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(v.y, 5.0 / std::sqrt(2.0), 1e-9);
 }
 
 TEST(GuidedController, ExplorationPullsTowardTheWeightedMeanOfFreeBlackCells) {
@@ -150,6 +162,94 @@ TEST(GuidedController, InTheBandThePathLeadsWhenTheGradientPointsIntoObstacles) 
   const Vec2 b = run(*c, {{2, 0}}, {{2, 3}}, 2.5, &behind)[0];
   EXPECT_NEAR(b.x, -2.0, 1e-6);
   EXPECT_NEAR(b.y, 0.0, 1e-6);
+}
+
+TEST(GuidedController, EnteringTheOutermostRingCountsAsOutsideTheBand) {
+  // Agent at local (3, 0): chessboard distance 3 = K cells, delta 1 although inside the 7 x 7 layer.
+  // delta = 1 is outside the band: eq. 14 toward the path target at c1, (10, 0) - (3, 0) -> (5, 0).
+  // (The band's gradient has no darker target to give there.)
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  Vec2 v = run(*c, {{3, 0}}, {{10, 0}})[0];
+  EXPECT_NEAR(v.x, 5.0, 1e-12);
+  EXPECT_NEAR(v.y, 0.0, 1e-12);
+  // One cell in, (2, 0), delta 2/3: the band's speed k_enter K l delta = 2 toward eta (1, 0).
+  v = run(*c, {{2, 0}}, {{10, 0}})[0];
+  EXPECT_NEAR(v.x, -2.0, 1e-6);
+  // On the black cell (delta 0): no entering term at all, whatever the path target.
+  v = run(*c, {{0, 0}}, {{10, 0}})[0];
+  EXPECT_NEAR(v.norm(), 0.0, 1e-12);
+}
+
+TEST(GuidedController, InTheBandAPathTargetOfTheSameGrayDoesNotLead) {
+  // Agent at (2, 0) (delta 2/3); the path target (2, 2) is in a cell of the same delta 2/3: not
+  // darker, so the gradient leads: (-2, 0), not 2 (0, 1).
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  const Vec2 v = run(*c, {{2, 0}}, {{2, 2}})[0];
+  EXPECT_NEAR(v.x, -2.0, 1e-6);
+  EXPECT_NEAR(v.y, 0.0, 1e-12);
+}
+
+TEST(GuidedController, AlignmentIsTheMeanVelocityDifference) {
+  // Outside the layer, no other term. Agent 0 at (100, 0) at rest, agent 1 at (101, 0) moving (2, 0),
+  // agent 2 at (100, 1) moving (0, 4); all within r_sense of each other. c_align 1:
+  //   agent 0: ((2, 0) + (0, 4)) / 2 = (1, 2);
+  //   agent 1: ((0, 0) - (2, 0) + (0, 4) - (2, 0)) / 2 = (-2, 2).
+  const auto c = sf::makeController("guided", only({{"c_align", 1}}), dotLayers(), fast());
+  const auto out = runWith(*c, {{100, 0}, {101, 0}, {100, 1}}, {}, {{0, 0}, {2, 0}, {0, 4}}, {});
+  EXPECT_NEAR(out[0].x, 1.0, 1e-12);
+  EXPECT_NEAR(out[0].y, 2.0, 1e-12);
+  EXPECT_NEAR(out[1].x, -2.0, 1e-12);
+  EXPECT_NEAR(out[1].y, 2.0, 1e-12);
+  // A lone agent has no alignment term (and no division by zero).
+  EXPECT_NEAR(runWith(*c, {{100, 0}}, {}, {{3, 0}}, {})[0].x, 0.0, 1e-12);
+}
+
+TEST(GuidedController, ReferenceVelocityFeedForwardIsCRefTimesTheEstimate) {
+  // Outside the layer, only c_ref: reference-velocity estimate (0.3, -0.2), c_ref 2 -> (0.6, -0.4).
+  const auto c = sf::makeController("guided", only({{"c_ref", 2}}), dotLayers(), fast());
+  const Vec2 v = runWith(*c, {{100, 0}}, {}, {}, {{0.3, -0.2}})[0];
+  EXPECT_NEAR(v.x, 0.6, 1e-12);
+  EXPECT_NEAR(v.y, -0.4, 1e-12);
+  // c_ref 0: nothing.
+  const auto off = sf::makeController("guided", only({{"c_ref", 0}}), dotLayers(), fast());
+  EXPECT_NEAR(runWith(*off, {{100, 0}}, {}, {}, {{0.3, -0.2}})[0].norm(), 0.0, 1e-12);
+}
+
+TEST(GuidedController, LagWeightScalesWithTheTimeStep) {
+  // lag 0.1 per 0.01 s: a = lag dt / 0.01. From rest toward u = (5, 0) (c1 outside the band):
+  // dt 0.01 -> a 0.1 -> 0.5; dt 0.02 -> a 0.2 -> 1.0; dt 0.2 -> a = min(1, 2) = 1 -> 5.
+  for (const auto& [dt, want] : {std::pair{0.01, 0.5}, {0.02, 1.0}, {0.2, 5.0}}) {
+    sf::AgentParams a = fast();
+    a.dt = dt;
+    const auto c = sf::makeController("guided", only({{"c1", 5}, {"lag", 0.1}}), dotLayers(), a);
+    EXPECT_NEAR(run(*c, {{100, 0}}, {{110, 0}})[0].x, want, 1e-12) << "dt " << dt;
+  }
+}
+
+// Seven black cells in a row, K = 3, l = 1: black at local x = -3 ... 3, y = 0.
+const sf::ShapeLayers& rowLayers() {
+  static const sf::ShapeLayers L = [] {
+    sf::ShapeRaster r;
+    r.width = 7, r.height = 1, r.black.assign(7, 1);
+    return sf::ShapeLayers::withCellSide(r, 3, 1.0);
+  }();
+  return L;
+}
+
+TEST(GuidedController, ANeighbourOccupiesTheCellsWithinOccupyOfItsOwn) {
+  // Agent A on the black cell x = 2, neighbour B on x = 0 (2 m away, sensed). A's window (r_w = 2.5)
+  // holds the black cells x = 0, 1, 2, 3 (d = 2, 1, 0, 1). B occupies max(1, round(occupy / l - 1/2))
+  // cells each side of its own:
+  //   occupy 1.7 m -> round(1.2) = 1 cell: x in [-1, 1] taken, free x = 2 (w 1) and 3 (w phi(1) =
+  //     (1 + cos(0.4 pi)) / 2 = 0.6545085): rho_free - p = 0.6545085 / 1.6545085 = 0.395592;
+  //   occupy 2.6 m -> round(2.1) = 2 cells: x in [-2, 2] taken, free x = 3 only: rho_free - p = 1.
+  // c_free 1 alone, so A's command is that x offset.
+  for (const auto& [occupy, want] : {std::pair{1.7, 0.6545085 / 1.6545085}, {2.6, 1.0}}) {
+    const auto c = sf::makeController("guided", only({{"c_free", 1}, {"occupy", occupy}}), rowLayers(), fast());
+    const Vec2 v = run(*c, {{2, 0}, {0, 0}}, {})[0];
+    EXPECT_NEAR(v.x, want, 1e-5) << "occupy " << occupy;
+    EXPECT_NEAR(v.y, 0.0, 1e-6) << "occupy " << occupy;
+  }
 }
 
 TEST(GuidedController, RepulsionGrowsAsRAvoidOverDMinusOne) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <queue>
 #include <random>
 #include <string>
 #include <vector>
@@ -61,17 +63,21 @@ void expectLegalPath(const OccupancyGrid& g, const GridSearchResult& r, GridCell
   EXPECT_NEAR(cost, r.cost, 1e-9);
 }
 
-// D* Lite against A* from scratch on the map D* Lite holds: same status, same cost, legal path.
+// D* Lite against A* from scratch on the map D* Lite holds: same status, the same cells (A*'s tie
+// rule among equal-cost paths) and cost, a legal path, and no read-off that needed A* from scratch.
 void expectSameAsAStar(DStarLite& d, GridCell s, const std::string& where) {
   GridAStar astar(d.rule());
   const GridSearchResult ref = astar.search(d.grid(), s, d.goal());
+  const std::size_t fallbacks = d.fallbacks();
   const GridSearchResult r = d.search(s);
   ASSERT_EQ(r.status, ref.status) << where;
+  EXPECT_EQ(d.fallbacks(), fallbacks) << where << ": the search's costs did not hold on a shortest path";
   if (ref.status != GridSearchStatus::kFound) {
     EXPECT_TRUE(r.cells.empty()) << where;
     return;
   }
   EXPECT_NEAR(r.cost, ref.cost, 1e-9 * (1.0 + ref.cost)) << where;
+  EXPECT_EQ(r.cells, ref.cells) << where;
   expectLegalPath(d.grid(), r, s, d.goal(), d.rule());
 }
 
@@ -106,6 +112,34 @@ TEST(DStarLite, HandCheckedWallDetour) {
   const GridSearchResult r4 = d.search({1, 2});
   ASSERT_EQ(r4.status, GridSearchStatus::kFound);
   EXPECT_NEAR(r4.cost, 5.0, 1e-12);
+}
+
+TEST(DStarLite, PicksAStarsPathAmongEqualCostOnes) {
+  // 3 x 2 open grid, start (0,0), goal (2,1): two paths of cost 1 + sqrt2, straight first
+  // (0,0) (1,0) (2,1) or diagonal first (0,0) (1,1) (2,1). A* from (0,0) queues (1,0) with
+  // f = 1 + h = 1 + sqrt2 and (1,1) with f = sqrt2 + 1, the same double; the tie goes to the larger g
+  // (the deeper cell), (1,1), which reaches the goal first: diagonal first. (Reading the cheapest
+  // move off from the start with ties to the lower index would take (1,0), index 1 < 4.)
+  const OccupancyGrid g = makeGrid(3, 2);
+  const std::vector<GridCell> diagonal_first{{0, 0}, {1, 1}, {2, 1}};
+  GridAStar astar({8, false});
+  EXPECT_EQ(astar.search(g, {0, 0}, {2, 1}).cells, diagonal_first);
+  DStarLite d({8, false});
+  d.reset(g, {2, 1});
+  const GridSearchResult r = d.search({0, 0});
+  ASSERT_EQ(r.status, GridSearchStatus::kFound);
+  EXPECT_EQ(r.cells, diagonal_first);
+  EXPECT_NEAR(r.cost, 1.0 + std::sqrt(2.0), 1e-12);
+  // The read-off expands only cells of shortest paths: (0,0), (1,1) and the goal (the goal's entry
+  // comes before (1,0)'s: same f, larger g); (0,1) (f = 3) is never queued.
+  EXPECT_EQ(d.lastReadOffExpansions(), 3u);
+  // Reversed (goal (0,0), start (2,1)): A* queues (1,1) (f = 1 + sqrt2, g 1) and (1,0) (f = sqrt2 + 1,
+  // g sqrt2), so (1,0) goes first: (2,1) (1,0) (0,0), diagonal first again from this end.
+  d.reset(g, {0, 0});
+  const std::vector<GridCell> back{{2, 1}, {1, 0}, {0, 0}};
+  EXPECT_EQ(astar.search(g, {2, 1}, {0, 0}).cells, back);
+  EXPECT_EQ(d.search({2, 1}).cells, back);
+  EXPECT_EQ(d.fallbacks(), 0u);
 }
 
 TEST(DStarLite, BlockedEndpointsAndMisuse) {
@@ -301,6 +335,107 @@ TEST(DStarLite, ReproducesMovingAiFixtureOptima) {
     }
     EXPECT_GT(solved_count, 5) << map;
   }
+}
+
+// The path read off step by step from the start (the cheapest move by cost to the goal, ties to
+// the lower cell index), with the costs from a Dijkstra run backwards from the goal here: another
+// path than A*'s wherever equal-cost paths exist. 8-connected, no corner cutting.
+std::vector<GridCell> stepwiseReadOff(const OccupancyGrid& g, GridCell s, GridCell t) {
+  const int w = g.width;
+  const std::size_t n = g.blocked.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  auto moves = [&](int x, int y, auto&& f) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !g.inBounds(x + dx, y + dy) || g.isBlocked(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && (g.isBlocked(x + dx, y) || g.isBlocked(x, y + dy))) continue;
+        f(x + dx, y + dy, dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
+      }
+  };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[t.y * w + t.x] = 0.0;
+  open.push({0.0, t.y * w + t.x});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > dist[i]) continue;
+    moves(i % w, i / w, [&](int x, int y, double c) {
+      if (d + c < dist[y * w + x]) dist[y * w + x] = d + c, open.push({d + c, y * w + x});
+    });
+  }
+  std::vector<GridCell> out{s};
+  for (GridCell cur = s; !(cur == t) && out.size() <= n;) {
+    double best = std::numeric_limits<double>::infinity();
+    int next = -1;
+    moves(cur.x, cur.y, [&](int x, int y, double c) {
+      const double f = c + dist[y * w + x];
+      if (f < best - 1e-9) best = f, next = y * w + x;
+      else if (f < best + 1e-9 && y * w + x < next) next = y * w + x;
+    });
+    if (next < 0) break;
+    cur = {next % w, next / w};
+    out.push_back(cur);
+  }
+  return out;
+}
+
+// The planner types side by side: dstar_lite's final (smoothed) paths are grid_astar's, point for
+// point, on several worlds and after the world changed (a kept, repaired search against a fresh A*).
+TEST(DStarLitePlanner, GivesGridAStarsPathsOnSeveralMaps) {
+  struct Case {
+    std::string name;
+    std::vector<collision::Obstacle> obstacles;
+    Vec2 start, goal;
+    Vec2 drop;  // where a disc of radius 1 appears on the way before the second plan
+  };
+  const std::vector<Case> cases{
+      {"open", {}, {2, 3}, {17, 11}, {10.2, 6.6}},
+      {"walls", {test::boxObstacle(4, 0, 5, 12), test::boxObstacle(9, 8, 10, 20), test::boxObstacle(14, 0, 15, 12)},
+       {1.5, 1.5}, {18.5, 18.5}, {7, 14}},
+      {"discs",
+       {test::circleObstacle(7, 10, 2.0), test::circleObstacle(12, 6, 1.5), test::circleObstacle(12, 14, 1.5)},
+       {2, 10}, {18, 10}, {15.5, 10.4}},
+      {"gap", {test::boxObstacle(9, 0, 11, 9), test::boxObstacle(9, 11, 11, 20)}, {2, 2}, {18, 18}, {5.5, 5}},
+  };
+  std::size_t differing_cells = 0;
+  for (const Case& c : cases) {
+    for (const std::string resolution : {"0.5", "0.25"}) {
+      SCOPED_TRACE(c.name + " at " + resolution + " m");
+      collision::ObstacleWorld world;
+      for (const collision::Obstacle& o : c.obstacles) world.add(o);
+      const PlanningSpace space{&world, nullptr, {0, 0, 20, 20}};
+      auto dstar = PlannerRegistry::instance().create("dstar_lite", {{"resolution", resolution}}, space);
+      PlanRequest req;
+      req.start = c.start;
+      req.goal = c.goal;
+      req.clearance = 0.3;
+      auto same = [&](const std::string& when) {
+        auto astar = PlannerRegistry::instance().create("grid_astar", {{"resolution", resolution}}, space);
+        const PlanResult a = astar->plan(req), d = dstar->plan(req);
+        ASSERT_EQ(a.status, PlanStatus::kExact) << when << ": " << a.message;
+        ASSERT_EQ(d.status, PlanStatus::kExact) << when << ": " << d.message;
+        EXPECT_EQ(d.path, a.path) << when;
+        EXPECT_EQ(d.length, a.length) << when;
+        const auto& ac = dynamic_cast<GridAStarPlanner&>(*astar).lastCells();
+        const auto& dc = dynamic_cast<GridAStarPlanner&>(*dstar).lastCells();
+        EXPECT_EQ(dc, ac) << when;
+      };
+      same("first plan");
+      // A disc dropped on the way and the start moved on: the kept search is repaired, and still
+      // gives A*'s path.
+      world.add(test::circleObstacle(c.drop.x, c.drop.y, 1.0));
+      req.start = c.start + Vec2{0.6, 0.4};
+      same("after a change");
+      EXPECT_TRUE(dynamic_cast<DStarLitePlanner&>(*dstar).lastReused());
+      // The maps do have equal-cost grid paths to choose from: the stepwise read-off (the cheapest
+      // move from each cell, ties to the lower index) takes other cells than A* on some of them.
+      const auto& cells = dynamic_cast<GridAStarPlanner&>(*dstar).lastCells();
+      const OccupancyGrid& grid = dynamic_cast<GridAStarPlanner&>(*dstar).gridFor(req.clearance);
+      if (stepwiseReadOff(grid, cells.front(), cells.back()) != cells) ++differing_cells;
+    }
+  }
+  EXPECT_GT(differing_cells, 0u) << "no map had equal-cost paths to choose from";
 }
 
 TEST(DStarLitePlanner, SeesAWorldThatChangedBetweenPlans) {

@@ -7,8 +7,10 @@
 #include <ctime>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
+#include <thread>
 
 #include "test/common/obstacles.h"
 #include "collision/world.h"
@@ -59,17 +61,26 @@ constexpr double kClearance = 0.3;
 // How long plan() may take for a budget: the budget itself once more (a planner checks its clock
 // between steps, and a step may be long) plus a fixed 0.25 s for set-up and tear-down. It scales with
 // the budget, so a planner that runs 0.9 s on a 0.05 s budget fails. Checked on the calling thread's
-// CPU time: a planner that ignores its budget keeps computing, while a busy machine (the tests run
-// niced next to builds) only stretches the wall clock; helper threads such as PRM's solution checker
-// are not counted. The wall clock gets a bound only against hanging (10x the allowance + 10 s).
+// own time, never on the wall clock alone, which a busy machine (the tests run niced next to builds)
+// stretches at will:
+// - CPU time: a planner that ignores its budget and keeps computing;
+// - time off the CPU while not waiting for it (the thread slept or blocked): a planner that sleeps
+//   or waits past its budget. The kernel's per-thread schedstat gives the time the thread ran and the
+//   time it sat runnable in the run queue (the load's share); the wall time minus both is the time it
+//   was not runnable at all, which a loaded machine does not stretch.
+// Helper threads such as PRM's solution checker are not counted. The wall clock gets a bound only
+// against hanging (10x the allowance + 10 s).
 double allowedTime(double budget_s) { return 2.0 * budget_s + 0.25; }
 
-// Empty when plan() kept to its budget, else why not.
-std::string budgetOverrun(double budget_s, double wall_s, double cpu_s) {
+// Empty when plan() kept to its budget, else why not. off_cpu_s < 0: not measured.
+std::string budgetOverrun(double budget_s, double wall_s, double cpu_s, double off_cpu_s = -1.0) {
   const double allowed = allowedTime(budget_s);
   if (cpu_s > allowed)
     return "used " + std::to_string(cpu_s) + " s of CPU on a " + std::to_string(budget_s) + " s budget (allowed " +
            std::to_string(allowed) + " s)";
+  if (off_cpu_s > allowed)
+    return "slept or blocked " + std::to_string(off_cpu_s) + " s on a " + std::to_string(budget_s) +
+           " s budget (allowed " + std::to_string(allowed) + " s)";
   if (wall_s > 10.0 * allowed + 10.0)
     return "took " + std::to_string(wall_s) + " s on a " + std::to_string(budget_s) + " s budget (hanging?)";
   return "";
@@ -81,17 +92,33 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// The calling thread's time on the CPU and waiting in the run queue (s), from
+// /proc/thread-self/schedstat ("run_ns wait_ns slices"); false where the kernel does not provide it.
+bool threadRunAndWaitSeconds(double& run_s, double& wait_s) {
+  std::ifstream in("/proc/thread-self/schedstat");
+  unsigned long long run = 0, wait = 0;
+  if (!(in >> run >> wait)) return false;
+  run_s = 1e-9 * static_cast<double>(run), wait_s = 1e-9 * static_cast<double>(wait);
+  return true;
+}
+
 struct Timed {
   PlanResult result;
   double wall_s = 0.0, cpu_s = 0.0;
+  double off_cpu_s = -1.0;  // wall time neither running nor runnable; < 0: not measured
 };
-Timed measure(Planner& p, const PlanRequest& req) {
+template <class P>
+Timed measure(P& p, const PlanRequest& req) {
+  double run0 = 0.0, wait0 = 0.0, run1 = 0.0, wait1 = 0.0;
+  const bool sched = threadRunAndWaitSeconds(run0, wait0);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = threadCpuSeconds();
   Timed t;
   t.result = p.plan(req);
   t.cpu_s = threadCpuSeconds() - c0;
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (sched && threadRunAndWaitSeconds(run1, wait1))
+    t.off_cpu_s = std::max(0.0, t.wall_s - (run1 - run0) - (wait1 - wait0));
   return t;
 }
 
@@ -132,7 +159,8 @@ class PlannerContract : public ::testing::TestWithParam<std::string> {
   // plan() with a wall clock around it; checks the time bound every call.
   PlanResult timedPlan(Planner& p, const PlanRequest& req) {
     Timed t = measure(p, req);
-    EXPECT_EQ(budgetOverrun(req.time_budget_s, t.wall_s, t.cpu_s), "") << GetParam() << " overran its budget";
+    EXPECT_EQ(budgetOverrun(req.time_budget_s, t.wall_s, t.cpu_s, t.off_cpu_s), "")
+        << GetParam() << " overran its budget";
     EXPECT_LE(t.result.time_s, t.wall_s + 1e-3);
     EXPECT_GE(t.result.time_s, 0.0);
     return std::move(t.result);
@@ -303,18 +331,56 @@ class SpinningPlanner : public Planner {
   bool honour_;
 };
 
+// Sleeps `sleep_s` whenever the budget is under 0.1 s (it uses no CPU doing so), then returns.
+class SleepingPlanner : public Planner {
+ public:
+  explicit SleepingPlanner(double sleep_s) : sleep_s_(sleep_s) {}
+  PlanResult plan(const PlanRequest& req) override {
+    if (req.time_budget_s < 0.1) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s_));
+    PlanResult r;
+    r.status = PlanStatus::kTimeout;
+    return r;
+  }
+  void clear() override {}
+
+ private:
+  double sleep_s_;
+};
+
 TEST(PlannerBudgetCheck, FlagsAPlannerThatIgnoresItsBudget) {
   PlanRequest req;
   req.time_budget_s = 0.05;
   SpinningPlanner greedy(false), honest(true);
   const Timed bad = measure(greedy, req);
-  EXPECT_NE(budgetOverrun(req.time_budget_s, bad.wall_s, bad.cpu_s), "");
+  EXPECT_NE(budgetOverrun(req.time_budget_s, bad.wall_s, bad.cpu_s, bad.off_cpu_s), "");
   const Timed good = measure(honest, req);
-  EXPECT_EQ(budgetOverrun(req.time_budget_s, good.wall_s, good.cpu_s), "");
+  EXPECT_EQ(budgetOverrun(req.time_budget_s, good.wall_s, good.cpu_s, good.off_cpu_s), "");
   // The allowance scales with the budget: 0.6 s is fine on a 1 s budget.
-  EXPECT_EQ(budgetOverrun(1.0, bad.wall_s, bad.cpu_s), "");
+  EXPECT_EQ(budgetOverrun(1.0, bad.wall_s, bad.cpu_s, bad.off_cpu_s), "");
   EXPECT_DOUBLE_EQ(allowedTime(0.05), 0.35);
   EXPECT_DOUBLE_EQ(allowedTime(5.0), 10.25);
+}
+
+TEST(PlannerBudgetCheck, FlagsAPlannerThatSleepsPastASmallBudget) {
+  double run = 0.0, wait = 0.0;
+  if (!threadRunAndWaitSeconds(run, wait)) GTEST_SKIP() << "no /proc/thread-self/schedstat on this kernel";
+  // 0.9 s asleep on a 0.05 s budget (18 times the budget, 2.6 times the 0.35 s allowance): no CPU
+  // time to speak of, so only the time off the CPU shows it.
+  PlanRequest req;
+  req.time_budget_s = 0.05;
+  SleepingPlanner sleeper(0.9), napper(0.01);
+  const Timed bad = measure(sleeper, req);
+  EXPECT_LT(bad.cpu_s, 0.1);
+  EXPECT_GE(bad.off_cpu_s, 0.85);
+  const std::string why = budgetOverrun(req.time_budget_s, bad.wall_s, bad.cpu_s, bad.off_cpu_s);
+  EXPECT_NE(why.find("slept or blocked"), std::string::npos) << why;
+  // A 10 ms nap is within the allowance.
+  const Timed good = measure(napper, req);
+  EXPECT_EQ(budgetOverrun(req.time_budget_s, good.wall_s, good.cpu_s, good.off_cpu_s), "");
+  // Waiting in the run queue is not sleeping: a thread that only computes has (almost) no time off
+  // the CPU however busy the machine is (the spinning planner honouring its 0.05 s budget).
+  SpinningPlanner honest(true);
+  EXPECT_LT(measure(honest, req).off_cpu_s, 0.05);
 }
 
 std::string testName(const ::testing::TestParamInfo<std::string>& info) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "formation/shape_layers.h"
 #include "report/replay.h"
 #include "sim/scenario.h"
 #include "sim/sim_fixtures.h"
@@ -142,6 +143,33 @@ TEST_F(ReplayRunTest, EnteredFlagsCountWhatTheEnteringMetricCounts) {
   ASSERT_FALSE(j["metrics"]["series"].empty());
   EXPECT_EQ(j["metrics"]["t"].size(), result.metrics.size());
   EXPECT_EQ(j["metrics"]["series"][0]["values"].size(), result.metrics.size());
+}
+
+TEST_F(ReplayRunTest, EnteredBitsAreLeastSignificantFirstPerAgent) {
+  // The page's entered flags are one bit per agent, agent i in byte i / 8 at bit i % 8 (the least
+  // significant first), as the viewer reads them. The last frame rewritten by hand: agents 0 and 9
+  // on a black cell of the final pose, the other ten at the map's corners far outside the layer.
+  // 12 agents: 2 bytes per frame, agent 0 -> byte 0 bit 0 (0x01), agent 9 -> byte 1 bit 1 (0x02).
+  const formation::ShapeLayers layers(scenario.shape.raster, scenario.shape.K, scenario.n, scenario.agents.r_avoid);
+  Vec2 black;
+  bool found = false;
+  for (int row = 0; row < layers.height() && !found; ++row)
+    for (int col = 0; col < layers.width() && !found; ++col)
+      if (layers.isBlack(col, row)) black = layers.cellCenter(result.final_pose, col, row), found = true;
+  ASSERT_TRUE(found);
+  const std::size_t n = result.n, last = result.record_t.size() - 1;
+  ASSERT_EQ(n, 12u);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = i == 0 || i == 9 ? black : Vec2{i % 2 ? 0.5 : 29.5, i % 4 < 2 ? 0.5 : 29.5};
+    result.record_pos[last * n + i] = p;
+    const formation::CellIndex c = layers.cellOf(result.final_pose, p);
+    ASSERT_EQ(c.inside && layers.delta(c.col, c.row) <= 1.0 / layers.levels(), i == 0 || i == 9) << "agent " << i;
+  }
+  const nlohmann::json j = nlohmann::json::parse(replayData(scenario, result));
+  const std::vector<std::uint8_t> entered = unbase64(j["entered"].get<std::string>());
+  ASSERT_EQ(entered.size(), (last + 1) * 2);
+  EXPECT_EQ(entered[2 * last], 0x01);
+  EXPECT_EQ(entered[2 * last + 1], 0x02);
 }
 
 TEST_F(ReplayRunTest, SameRunSamePageSelfContained) {

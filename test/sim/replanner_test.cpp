@@ -95,6 +95,114 @@ TEST(Replanner, UnknownObstacleIsOffTheMapUntilAnAgentSensesIt) {
   EXPECT_EQ(rig.replanner->plans().size(), 1u);
 }
 
+TEST(Replanner, TheDiscovererIsTheFirstHealthyAgentInRange) {
+  // The unknown wall x in [9, 10], y in [5, 15]; r_sense 2. Agents 0 and 1 far from it, agent 2 at
+  // (7.5, 10) (1.5 m away), agent 3 at (8, 10) (1 m away) but stopped: a failed agent senses
+  // nothing. So agent 2 found it.
+  Rig rig({box({9, 5}, {10, 15}, false)});
+  const PathReference path(rig.replanner->planInitial().result.path);
+  const std::vector<Vec2> pos{{2, 10}, {3, 10}, {7.5, 10}, {8, 10}};
+  const std::vector<FaultKind> health{FaultKind::kHealthy, FaultKind::kHealthy, FaultKind::kHealthy,
+                                      FaultKind::kStop};
+  SwarmSnapshot snap;
+  snap.t = 0.4;
+  snap.positions = pos;
+  snap.health = health;
+  snap.reference = {5, 10};
+  snap.reference_arc = 3.0;
+  snap.path = &path;
+  rig.replanner->update(snap);
+  ASSERT_EQ(rig.replanner->discoveries().size(), 1u);
+  EXPECT_EQ(rig.replanner->discoveries()[0].agent, 2u);
+  // Only the stopped agent in range: nobody senses the wall (a second rig, the same wall).
+  Rig other({box({9, 5}, {10, 15}, false)});
+  const PathReference p2(other.replanner->planInitial().result.path);
+  const std::vector<Vec2> far{{2, 10}, {3, 10}, {4, 10}, {8, 10}};
+  snap.positions = far;
+  snap.path = &p2;
+  other.replanner->update(snap);
+  EXPECT_TRUE(other.replanner->discoveries().empty());
+  EXPECT_TRUE(other.map.hidden(0));
+}
+
+TEST(Replanner, ChecksOnlyEveryCheckPeriod) {
+  // check_period_s 0.5: discovery (and the triggers) run at the first update and then at least
+  // 0.5 s later. Updates every 0.1 s from t = 0.1 with the agents 1.9 m from the unknown wall from
+  // t = 0.3 on: checks at 0.1 and 0.6, so it is found at 0.6, not 0.3.
+  ReplanSpec spec;
+  spec.check_period_s = 0.5;
+  Rig rig({box({9, 5}, {10, 15}, false)}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  for (int k = 1; k <= 7; ++k) {
+    const double t = 0.1 * k;
+    const Vec2 p = k < 3 ? Vec2{4, 10} : Vec2{7.1, 10};
+    rig.at(t, p, p, p.x - 2.0, path);
+  }
+  ASSERT_EQ(rig.replanner->discoveries().size(), 1u);
+  EXPECT_NEAR(rig.replanner->discoveries()[0].t_s, 0.6, 1e-9);
+}
+
+TEST(Replanner, AFailedStallReplanNeedsStallSecondsOfItsOwnBeforeTheNext) {
+  // A door across the whole map from the start: nothing can be planned. The swarm sits at (4, 10)
+  // (arc 2 on the straight path) while the reference runs ahead (arc 2 + 2 t: the lag passes 3 m at
+  // 0.5 s). stall_s 2, checks every 0.1 s from 0.1. The blocked trigger fires at the first check
+  // (0.1, fails); the stall trigger at 2.1, when the sample of 0.1 is 2 s old (fails). Its samples
+  // are dropped with it, so the next stall needs 2 s of new ones: at 4.2, not at 3.1 (min_interval_s
+  // after 2.1) as it would with the old samples kept.
+  Obstacle door = box({9, 0}, {10, 20});
+  ReplanSpec spec = on();
+  spec.stall_s = 2.0;
+  Rig rig({door}, spec);
+  const PathReference straight(std::vector<Vec2>{{2, 10}, {18, 10}});
+  for (int k = 1; k <= 45; ++k) rig.at(0.1 * k, {4, 10}, {4, 10}, 2.0 + 0.2 * k, straight);
+  std::vector<double> stalls;
+  for (const PlanRecord& p : rig.replanner->plans())
+    if (p.trigger == "stall") stalls.push_back(p.t_s);
+  ASSERT_EQ(stalls.size(), 2u);
+  EXPECT_NEAR(stalls[0], 2.1, 1e-9);
+  EXPECT_NEAR(stalls[1], 4.2, 1e-9);
+}
+
+TEST(Replanner, TheWindowStartsAtTheSwarmWhenItLagsBehindTheReference) {
+  // An unknown wall x in [9, 10], y in [5, 15] between the swarm at (7.5, 10) (arc 5.5 on the
+  // straight path; it senses the wall 1.5 m away) and the reference at (12, 10) (arc 10). The
+  // window runs from the one behind, the swarm: [5.5, 10 + 10] crosses the wall, so "blocked" fires
+  // (a window from the reference alone, [10, 20], would be free).
+  Rig rig({box({9, 5}, {10, 15}, false)}, on());
+  const PathReference straight(std::vector<Vec2>{{2, 10}, {18, 10}});
+  rig.at(0.5, {7.5, 10}, {12, 10}, 10.0, straight);
+  ASSERT_EQ(rig.replanner->plans().size(), 1u);  // no planInitial here: the replan is the first record
+  EXPECT_EQ(rig.replanner->plans()[0].trigger, "blocked");
+}
+
+TEST(Replanner, HealthyCentroidSkipsFailedAgents) {
+  // (0, 0), (2, 0), (4, 6) healthy, (100, 100) stopped: (6, 6) / 3 = (2, 2). No health list: all
+  // four, (106, 106) / 4 = (26.5, 26.5). None healthy: (0, 0).
+  const std::vector<Vec2> pos{{0, 0}, {2, 0}, {4, 6}, {100, 100}};
+  const std::vector<FaultKind> health{FaultKind::kHealthy, FaultKind::kHealthy, FaultKind::kHealthy,
+                                      FaultKind::kStop};
+  EXPECT_EQ(healthyCentroid(pos, health), (Vec2{2, 2}));
+  EXPECT_EQ(healthyCentroid(pos, {}), (Vec2{26.5, 26.5}));
+  const std::vector<FaultKind> none(4, FaultKind::kVanish);
+  EXPECT_EQ(healthyCentroid(pos, none), (Vec2{}));
+}
+
+TEST(Replanner, AReferenceBeyondAWallIsNotTheStart) {
+  // The swarm at (8, 10), stuck in front of a wall x in [9, 10], y in [5, 15] that it knows; the
+  // negotiated reference ran on to (12, 10), beyond the wall. The replan (periodic, to force one)
+  // starts from the swarm's own point on the old path, (8, 10) at arc 6, not from the reference.
+  ReplanSpec spec = on();
+  spec.period_s = 0.1;
+  spec.stall_s = 0;
+  Rig rig({box({9, 5}, {10, 15})}, spec);
+  const PathReference straight(std::vector<Vec2>{{2, 10}, {18, 10}});  // the path before the wall was known
+  const auto next = rig.at(0.5, {8, 10}, {12, 10}, 10.0, straight);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(rig.replanner->plans().back().start, (Vec2{8, 10}));
+  EXPECT_EQ(next->front(), (Vec2{8, 10}));
+  for (std::size_t k = 0; k + 1 < next->size(); ++k) EXPECT_TRUE(rig.map.segmentFree((*next)[k], (*next)[k + 1], 0.2));
+}
+
 TEST(Replanner, DiscoveredWallOnTheLookAheadTriggersAPlanFromTheNegotiatedReference) {
   Rig rig({box({9, 5}, {10, 15}, false)}, on());
   const PathReference path(rig.replanner->planInitial().result.path);
@@ -203,6 +311,38 @@ TEST(Replanner, AStartInsideTheClearanceMovesOutAndKeepsTheSwarmsPoint) {
   EXPECT_NEAR(moved / 0.25, std::round(moved / 0.25), 1e-9);
   EXPECT_TRUE(rig.map.discFree((*next)[1], 1.0));
   EXPECT_TRUE(rig.map.segmentFree({8.5, 8}, (*next)[1], 0.2));
+  // The record's length (summary.json's dynamic.plans[].length) is the length of the path it holds,
+  // the prepended stretch from the reference included: longer than the planner's own path by it.
+  const PlanRecord& re = rig.replanner->plans().back();
+  ASSERT_EQ(re.result.path, *next);
+  EXPECT_NEAR(re.result.length, planners::pathLength(*next), 1e-9);
+  const std::vector<Vec2> planned(next->begin() + 1, next->end());
+  EXPECT_NEAR(re.result.length - planners::pathLength(planned), moved, 1e-9);
+}
+
+TEST(Replanner, AFailedAttemptStartsTheMinIntervalClockToo) {
+  // A door across the whole map closes at t = 2 s; the periodic trigger (2 s) fires at every check
+  // from then on, and no plan can succeed. The blocked replan at 2.0 fails; min_interval_s (1 s)
+  // counts from that attempt, so the next one is at 3.0 (not at 2.1: a failed attempt is an
+  // attempt), then 4.0. Checks every 0.1 s up to 4.05 s.
+  Obstacle door = box({9, 0}, {10, 20});
+  door.motion.appear = 2.0;
+  ReplanSpec spec = on();
+  spec.stall_s = 0;
+  spec.period_s = 2.0;
+  Rig rig({door}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  for (int k = 1; k <= 40; ++k) EXPECT_FALSE(rig.at(0.1 * k + 0.05, {4, 10}, {5, 10}, 3.0, path).has_value());
+  // Checks at 0.15, 0.25, ...: the door is there from the check at 2.05.
+  std::vector<double> attempts;
+  for (std::size_t k = 1; k < rig.replanner->plans().size(); ++k) {
+    EXPECT_FALSE(rig.replanner->plans()[k].adopted);
+    attempts.push_back(rig.replanner->plans()[k].t_s);
+  }
+  ASSERT_EQ(attempts.size(), 3u);
+  EXPECT_NEAR(attempts[0], 2.05, 1e-9);
+  EXPECT_NEAR(attempts[1], 3.05, 1e-9);
+  EXPECT_NEAR(attempts[2], 4.05, 1e-9);
 }
 
 TEST(ReplanRun, SwitchingPathsRestartsTheReferenceOnTheNewPath) {

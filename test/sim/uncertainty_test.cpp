@@ -84,6 +84,36 @@ TEST(Actuation, SpeedLimitsAroundVmax) {
   EXPECT_EQ(speedLimits(3, 5.0, 0.0, 3), (std::vector<double>{5, 5, 5}));
 }
 
+TEST_F(UncertaintyTest, NoCommandExceedsTheSpeedLimitUnderActuationNoise) {
+  // The swarm flies at the controller's saturation (c1 = v_max = 5 m/s) with 2 m/s of noise per axis:
+  // before the limit, most noisy velocities are faster than 5 m/s. The executed velocity is saturated
+  // last, so no agent ever moves faster than its own limit: v_max, or with speed_spread 0.3 its draw
+  // in [3.5, 6.5] (speedLimits with the run's seed), with and without the actuator lag.
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"actuation.speed_spread=0.3"}, {"actuation.response_time=0.05"}}) {
+    std::vector<std::string> o{"actuation.velocity_noise=2"};
+    o.insert(o.end(), extra.begin(), extra.end());
+    const Scenario s = load(o);
+    SCOPED_TRACE(extra.empty() ? "noise only" : extra[0]);
+    const std::vector<double> limit = speedLimits(s.n, s.agents.v_max, s.uncertainty.actuation.speed_spread, s.seed);
+    const collision::ObstacleWorld world = worldOf(s);
+    Simulation sim(s, world, {{8, 8}, {20, 20}});
+    std::size_t near_limit = 0, samples = 0;
+    double worst = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      sim.advance();
+      for (std::size_t i = 0; i < sim.size(); ++i) {
+        const double v = sim.velocities()[i].norm();
+        worst = std::max(worst, v / limit[i]);
+        near_limit += v > 0.99 * limit[i];
+        ++samples;
+      }
+    }
+    EXPECT_LE(worst, 1.0 + 1e-12);
+    EXPECT_GT(near_limit, samples / 4) << "the test needs agents at their limit";
+  }
+}
+
 TEST(Channel, StaleVelocityEstimateDecays) {
   // stale_steps 50, gain 0.1: silent 49 steps keeps (5, 0); 50 steps gives 5 - 0.5 = 4.5.
   EXPECT_EQ(staleVelocity({5, 0}, 49, 50, false, 0.1), Vec2(5, 0));
@@ -182,6 +212,32 @@ TEST(Faults, PlannedFaultsFromEventsAndFraction) {
   EXPECT_EQ(plannedFaults(f, 10, 1)[2].agent, p[2].agent);  // seeded
 }
 
+TEST(Faults, EveryAgentFailsAtMostOnceAtItsEarliestEvent) {
+  // Agent 3 listed twice (stop at 5 s, vanish at 1 s): one entry, the earliest (vanish at 1 s).
+  // fraction 1 of 6 agents at 2 s: ceil(6 * 1) = 6 wanted, but agent 3 is taken, so the other five
+  // (each once) fail at 2 s: six entries in all, one per agent, sorted by time then agent.
+  FaultSpec f;
+  f.events = {{3, 5.0, FaultKind::kStop}, {3, 1.0, FaultKind::kVanish}};
+  f.fraction = 1.0;
+  f.fraction_at_s = 2.0;
+  const std::vector<FaultEvent> p = plannedFaults(f, 6, 7);
+  ASSERT_EQ(p.size(), 6u);
+  EXPECT_EQ(p[0].agent, 3u);
+  EXPECT_EQ(p[0].at_s, 1.0);
+  EXPECT_EQ(p[0].kind, FaultKind::kVanish);
+  for (std::size_t k = 1; k < 6; ++k) {
+    EXPECT_EQ(p[k].at_s, 2.0);
+    EXPECT_EQ(p[k].agent, k < 4 ? k - 1 : k);  // 0, 1, 2, 4, 5
+  }
+  // fraction 0.25 of 10: ceil(2.5) = 3 agents, not 2 (floor) or 2.5 rounded to even.
+  FaultSpec q;
+  q.fraction = 0.25;
+  EXPECT_EQ(plannedFaults(q, 10, 7).size(), 3u);
+  // fraction 0.3 of 10 is 3 exactly (not 4: 10 * 0.3 = 3.0000000000000004 in doubles).
+  q.fraction = 0.3;
+  EXPECT_EQ(plannedFaults(q, 10, 7).size(), 3u);
+}
+
 TEST_F(UncertaintyTest, AFailedAgentStopsAndStaysSensed) {
   Scenario s = load({"faults.events=[{agent: 2, at: 0.3, kind: stop}, {agent: 5, at: 0.3, kind: vanish}, "
                      "{agent: 7, at: 0.3, kind: drift}]"});
@@ -233,6 +289,45 @@ TEST_F(UncertaintyTest, FaultRateFailsAboutTheExpectedNumber) {
   EXPECT_GE(r.faults.size(), 1u);
   EXPECT_LE(r.faults.size(), 10u);
   EXPECT_EQ(r.healthy_agents, 12u - r.faults.size());
+}
+
+TEST_F(UncertaintyTest, FaultRateFailsABinomialShareOfTheAgents) {
+  // 400 agents standing 5 m apart (no neighbours; the recorder commands nothing), rate 0.5 / s for
+  // 1 s at dt 0.01: each step a healthy agent fails with p = 0.5 x 0.01 = 0.005, so one survives the
+  // 100 steps with (1 - 0.005)^100 = 0.6058 and 400 x 0.3942 = 157.7 fail (binomial sd
+  // sqrt(400 x 0.3942 x 0.6058) = 9.8): within +-4 sd, [118, 197]. Each failed agent once, of the
+  // configured kind, at a step time.
+  Scenario s = load({"faults.rate=0.5", "faults.kind=drift"});
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  std::vector<Vec2> pos;
+  for (int k = 0; k < 400; ++k) pos.push_back({5.0 * (k % 20), 5.0 * (k / 20)});
+  const collision::ObstacleWorld world;
+  auto layers = std::make_shared<const formation::ShapeLayers>(test::blockRaster(20, 20, 2, 2, 18, 18), 30, 2, 1.5);
+  SwarmOptions o = swarmOptions(s);
+  o.informed.assign(pos.size(), 1);
+  Simulation sim(agents, pos, world, {{5, 5}, {6, 6}}, layers, std::make_shared<Recorder>(), o);
+  for (int k = 0; k < 100; ++k) sim.advance();
+  const std::vector<FaultEvent>& f = sim.faultsSoFar();
+  EXPECT_GE(f.size(), 118u);
+  EXPECT_LE(f.size(), 197u);
+  EXPECT_EQ(sim.healthyCount(), 400u - f.size());
+  std::vector<int> times(400, 0);
+  for (const FaultEvent& e : f) {
+    ++times[e.agent];
+    EXPECT_EQ(e.kind, FaultKind::kDrift);
+    EXPECT_NEAR(e.at_s / 0.01, std::round(e.at_s / 0.01), 1e-6);
+    EXPECT_LE(e.at_s, 1.0 + 1e-9);
+  }
+  for (int c : times) EXPECT_LE(c, 1);
+  // Drifting agents move at drift_speed (0.5 m/s) in directions drawn uniformly: the mean of ~158
+  // unit vectors has a norm near 1 / sqrt(158) = 0.08 (one direction for all would give 1).
+  Vec2 mean;
+  for (const FaultEvent& e : f) {
+    EXPECT_NEAR(sim.velocities()[e.agent].norm(), 0.5, 1e-12);
+    mean += sim.velocities()[e.agent] / 0.5;
+  }
+  EXPECT_LT((mean / static_cast<double>(f.size())).norm(), 0.35);
 }
 
 // ---- determinism and "off == today's run" ----
