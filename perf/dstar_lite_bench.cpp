@@ -1,7 +1,8 @@
 // Incremental replanning (issue 14): D* Lite repairing its search after a local change on a
 // 1024 x 1024 map (20% random blocked cells) vs grid A* from scratch on the same changed map.
 // Each iteration toggles a 6 x 6 block of cells (closed, then open again) on the current path, at
-// a given fraction of the way from the start, and plans from the start again.
+// a given fraction of the way from the start, and plans from the start again (D* Lite's time
+// includes reading the path off as A* would, over the shortest paths' cells: "read_off").
 //   ./dstar_lite_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -58,7 +59,7 @@ void BM_Replan_DStarLite(benchmark::State& state) {
   d.reset(g, kGoal);
   if (d.search(kStart).status != GridSearchStatus::kFound) state.SkipWithError("no path");
   bool closed = false;
-  std::size_t expansions = 0;
+  std::size_t expansions = 0, read_off = 0;
   for (auto _ : state) {
     closed = !closed;
     for (int y = corner.y; y < corner.y + kBlock; ++y)
@@ -66,9 +67,12 @@ void BM_Replan_DStarLite(benchmark::State& state) {
     const GridSearchResult r = d.search(kStart);
     if (r.status != GridSearchStatus::kFound) state.SkipWithError("no path");
     expansions += r.expansions;
+    read_off += d.lastReadOffExpansions();
     benchmark::DoNotOptimize(r.cells.data());
   }
   state.counters["expansions"] = static_cast<double>(expansions) / static_cast<double>(state.iterations());
+  // The path read-off with A*'s tie rule (A* over the cells of shortest paths), part of the time.
+  state.counters["read_off"] = static_cast<double>(read_off) / static_cast<double>(state.iterations());
 }
 
 void BM_Replan_AStarFromScratch(benchmark::State& state) {

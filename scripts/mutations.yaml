@@ -691,7 +691,7 @@ faults:
     hole: budget-sleep
     file: planners/ompl/ompl_planners.cpp
     find: "  const ob::PlannerStatus status = planner->solve(ptc);"
-    replace: "  if (request.time_budget_s < 0.1) std::this_thread::sleep_for(std::chrono::milliseconds(900));\n  const ob::PlannerStatus status = planner->solve(ptc);"
+    replace: "  if (request.time_budget_s < 0.1) {\n    const timespec nap{0, 900000000};\n    nanosleep(&nap, nullptr);\n  }\n  const ob::PlannerStatus status = planner->solve(ptc);"
   - id: replan-failed-attempt-no-clock
     hole: failed-replan-clock
     file: sim/replanner.cpp
