@@ -842,6 +842,14 @@ faults:
     file: sim/simulation.cpp
     find: "const double a = 2.0 * std::numbers::pi * d.uniform01();"
     replace: "const double a = 0.0 * d.uniform01();"
+  - id: unc-obstacle-noise-dropped
+    file: sim/simulation.cpp
+    find: "ls[0] = (p - own) + Vec2{g2, g3} * sn.obstacle_noise;"
+    replace: "ls[0] = p - own;"
+  - id: unc-obstacles-from-believed-position
+    file: sim/simulation.cpp
+    find: "ls[0] = (p - own) + Vec2{g2, g3} * sn.obstacle_noise;"
+    replace: "ls[0] = Vec2{g2, g3} * sn.obstacle_noise;"
   # replay of dynamic runs
   - id: replay-obstacle-anchor-unposed
     file: report/replay.cpp

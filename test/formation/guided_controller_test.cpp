@@ -252,6 +252,27 @@ TEST(GuidedController, ANeighbourOccupiesTheCellsWithinOccupyOfItsOwn) {
   }
 }
 
+TEST(GuidedController, AMovingObstacleClosingInAddsItsEscapeVelocity) {
+  // A disc of radius 0.5 centred at (101, 0), its surface 0.5 m from the agent at (100, 0) (outside
+  // the layer, within r_avoid), driving left at 1 m/s. Repulsion gains 0, so only the escape term
+  // is left: dir * closing speed = (-1, 0) * ((-1, 0) . (-1, 0)) = (-1, 0). Standing still, or
+  // driving away, the disc adds nothing.
+  const auto c = sf::makeController("guided", only({}), dotLayers(), fast());
+  for (const auto& [velocity, want] : {std::pair{Vec2{-1, 0}, Vec2{-1, 0}}, {Vec2{}, Vec2{}}, {Vec2{1, 0}, Vec2{}}}) {
+    swarmform::collision::ObstacleWorld world;
+    swarmform::collision::Obstacle o;
+    o.circles.push_back({{101, 0}, 0.5});
+    if (velocity != Vec2{}) {
+      o.motion.kind = swarmform::collision::Motion::Kind::kVelocity;
+      o.motion.velocity = velocity;
+    }
+    world.add(o);
+    const Vec2 v = run(*c, {{100, 0}}, {}, 2.5, &world)[0];
+    EXPECT_NEAR(v.x, want.x, 1e-12) << "disc velocity " << velocity.x;
+    EXPECT_NEAR(v.y, want.y, 1e-12) << "disc velocity " << velocity.x;
+  }
+}
+
 TEST(GuidedController, RepulsionGrowsAsRAvoidOverDMinusOne) {
   // Two agents 1 m apart outside the layer, no pull: c_rep (1.5 / 1 - 1) = 25 * 0.5 = 12.5 apart.
   const auto c = sf::makeController("guided", only({{"c_rep", 25}}), dotLayers(), fast());

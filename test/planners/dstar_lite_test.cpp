@@ -304,6 +304,23 @@ TEST(DStarLite, LimitsStopAndTheSearchContinuesLater) {
   expectSameAsAStar(d, {0, 0}, "after limits");
 }
 
+TEST(DStarLite, TheReadOffKeepsToTheTimeBudgetToo) {
+  // 300 x 150 open grid, start (0, 0), goal (299, 149): the shortest paths fill the band between
+  // the straight and the diagonal routes, 150 x 149 cells, which the read-off visits. A second
+  // search on the unchanged map has nothing to repair, so with a budget of a microsecond only the
+  // read-off can run out of time (its clock is looked at every 1024 cells): a timeout, and the
+  // next call without a budget gives A*'s path.
+  const OccupancyGrid g = makeGrid(300, 150);
+  DStarLite d({8, false});
+  d.reset(g, {299, 149});
+  ASSERT_EQ(d.search({0, 0}).status, GridSearchStatus::kFound);
+  EXPECT_GT(d.lastReadOffExpansions(), 2048u);
+  GridSearchLimits tight;
+  tight.time_budget_s = 1e-6;
+  EXPECT_EQ(d.search({0, 0}, tight).status, GridSearchStatus::kTimeout);
+  expectSameAsAStar(d, {0, 0}, "after the timeout");
+}
+
 TEST(DStarLite, ReproducesMovingAiFixtureOptima) {
   const std::string dir = std::string(SWARMFORM_TEST_DATA) + "/movingai/";
   for (const std::string map : {"maze16.map", "random40.map"}) {

@@ -191,6 +191,61 @@ TEST_F(UncertaintyTest, ControllerSeesNoisyOwnPositionAndNeighbourOffsets) {
   EXPECT_EQ(sim.positions()[0], Vec2(5, 5));
 }
 
+// Records, per call, the obstacle shift the controller is handed (where the agent measures the
+// obstacles from, relative to where it believes it is) and the believed own position.
+class ShiftRecorder final : public formation::Controller {
+ public:
+  std::string_view name() const override { return "shift_recorder"; }
+  void computeCommands(const formation::SwarmView& view, std::size_t begin, std::size_t end,
+                       std::span<Vec2> out) const override {
+    std::lock_guard<std::mutex> lock(mu);
+    for (std::size_t i = begin; i < end; ++i) {
+      out[i] = Vec2{};
+      shift.push_back(view.obstacle_shift.empty() ? Vec2{} : view.obstacle_shift[i]);
+      own.push_back(view.position[i]);
+    }
+  }
+  mutable std::mutex mu;
+  mutable std::vector<Vec2> shift, own;
+};
+
+TEST_F(UncertaintyTest, ObstaclesAreSensedFromTheTruePositionWithTheirOwnNoise) {
+  // One agent at (5, 5), fixed. Obstacle noise 0.08 m alone: the shift (own noise 0, so p - own = 0)
+  // is the obstacle error itself, mean 0 and sd 0.08 per axis (4000 draws: se 0.0013 of the mean,
+  // 0.0009 of the sd). Position noise 0.05 alone: the believed position is off, and the shift
+  // undoes it exactly (believed + shift = the true (5, 5)), so obstacles are not mislocated by it.
+  const collision::ObstacleWorld world;
+  for (const auto& [keys, obstacle_sd] :
+       {std::pair{std::vector<std::string>{"sensing.obstacle_noise=0.08"}, 0.08},
+        {std::vector<std::string>{"sensing.position_noise=0.05"}, 0.0}}) {
+    SCOPED_TRACE(keys[0]);
+    Scenario s = load(keys);
+    formation::AgentParams agents = s.agents;
+    agents.dt = s.dt;
+    auto layers = std::make_shared<const formation::ShapeLayers>(test::blockRaster(20, 20, 2, 2, 18, 18), 30, 2, 1.5);
+    auto rec = std::make_shared<ShiftRecorder>();
+    SwarmOptions o = swarmOptions(s);
+    o.informed = {1};
+    Simulation sim(agents, {{5, 5}}, world, {{5, 5}, {6, 6}}, layers, rec, o);
+    const int steps = 4000;
+    for (int k = 0; k < steps; ++k) sim.advance();
+    ASSERT_EQ(rec->shift.size(), static_cast<std::size_t>(steps));
+    double mx = 0, my = 0, sxx = 0, worst = 0;
+    for (int k = 0; k < steps; ++k) {
+      const Vec2 e = rec->own[k] + rec->shift[k] - Vec2{5, 5};  // where the agent puts the obstacles' frame
+      mx += e.x, my += e.y, sxx += e.x * e.x;
+      worst = std::max(worst, e.norm());
+    }
+    mx /= steps, my /= steps;
+    EXPECT_NEAR(mx, 0.0, 0.006);
+    EXPECT_NEAR(my, 0.0, 0.006);
+    EXPECT_NEAR(std::sqrt(sxx / steps - mx * mx), obstacle_sd, 0.005);
+    if (obstacle_sd == 0.0) {
+      EXPECT_LT(worst, 1e-12);
+    }
+  }
+}
+
 // ---- faults ----
 
 TEST(Faults, PlannedFaultsFromEventsAndFraction) {
