@@ -157,6 +157,14 @@ int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
   benchmark::validateScenarios(config);
   options.out_dir = a.out.empty() ? "bench_" + benchmark::safeFileName(config.name) : a.out;
   if (a.emit_slurm != 0) return emitSlurm(a, config, path, options.out_dir);
+  if (!worker && a.resume) {
+    // Everything a resume reads is validated before anything is written (bench.json included), so a
+    // refused resume leaves the folder byte-identical (issue 32).
+    const fs::path meta = fs::path(options.out_dir) / "bench.json";
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(meta, ec))) benchmark::readBenchMeta(meta.string());
+    benchmark::readResumableRows(options.out_dir);
+  }
   if (!worker) benchmark::ensureWritableDir(options.out_dir);
   // Under MPI one thread per rank unless told otherwise: a launcher starts one rank per core.
   options.jobs = a.jobs == 0 && net != nullptr && net->size() > 1 ? 1 : a.jobs;

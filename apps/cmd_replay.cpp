@@ -10,6 +10,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "report/replay.h"
 
 namespace swarmform::apps {
@@ -26,6 +27,7 @@ int replayCommand(const ReplayArgs& a) {
   std::vector<std::string> runs;
   for (const std::string& dir : a.dirs) {
     const std::filesystem::path page = std::filesystem::path(dir) / "replay.html";
+    core::checkInputFile(page.string(), "the replay page", core::kMaxDataFileBytes);
     std::ifstream in(page, std::ios::binary);
     if (!in)
       throw core::InputError(page.string(), 0, "cannot read", "a run folder written by `swarmform run` (without --no-replay)");

@@ -17,6 +17,7 @@
 #include "apps/commands.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/parse_number.h"
 #include "formation/shape_layers.h"
 #include "formation/shape_raster.h"
@@ -57,6 +58,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
 // Positions from a CSV with a header naming x and y (other columns ignored). With a `t` column,
 // only the rows at `time` (default: the last time in the file) are used, so trajectories.csv works.
 std::vector<Vec2> readPositions(const std::string& path, std::optional<double> time) {
+  core::checkInputFile(path, "the positions file", core::kMaxDataFileBytes);
   errno = 0;
   std::ifstream in(path);
   if (!in) {

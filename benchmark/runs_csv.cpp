@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace swarmform::benchmark {
 
@@ -105,8 +107,16 @@ std::string toCsvLine(const RunRow& r) {
 }
 
 std::vector<RunRow> readRunsCsv(const std::string& path) {
+  core::checkInputFile(path, "runs.csv", core::kMaxDataFileBytes);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot read runs.csv");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseRunsCsv(text.str(), path);
+}
+
+std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw InputError(path, 1, "empty file", "the runs.csv header");
   std::vector<std::string> header;
@@ -186,8 +196,16 @@ void writeProgressCsv(const std::string& path, const std::vector<RunRow>& rows) 
 }
 
 void readProgressCsv(const std::string& path, std::vector<RunRow>& rows) {
+  core::checkInputFile(path, "progress.csv", core::kMaxDataFileBytes);
   std::ifstream in(path);
   if (!in) return;  // optional
+  std::ostringstream text;
+  text << in.rdbuf();
+  parseProgressCsv(text.str(), path, rows);
+}
+
+void parseProgressCsv(const std::string& text, const std::string& path, std::vector<RunRow>& rows) {
+  std::istringstream in(text);
   std::map<std::size_t, std::size_t> by_run;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     by_run[rows[i].run] = i;

@@ -19,6 +19,8 @@ std::string runCsvHeader();
 std::string toCsvLine(const RunRow& row);
 // Throws core::InputError(path:line) on a malformed file or missing column.
 std::vector<RunRow> readRunsCsv(const std::string& path);
+// The same from the file's text (`path` names it in messages): `--resume` validates without writing.
+std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& path);
 void writeRunsCsv(const std::string& path, const std::vector<RunRow>& rows);
 
 // The error column's form of a message: line breaks and tabs as spaces.
@@ -29,6 +31,7 @@ std::string oneLine(std::string s);
 std::string progressCsvHeader();
 void writeProgressCsv(const std::string& path, const std::vector<RunRow>& rows);
 void readProgressCsv(const std::string& path, std::vector<RunRow>& rows);
+void parseProgressCsv(const std::string& text, const std::string& path, std::vector<RunRow>& rows);
 // The progress.csv lines of one row (each ending in '\n'), for appending as runs complete.
 std::string progressCsvLines(const RunRow& row);
 

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_budget.h"
 #include "core/parse_number.h"
 #include "core/yaml_read.h"
 #include "core/yaml_errors.h"
@@ -166,6 +168,10 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::str
       if (hi < lo) throw InputError(file, line, "seed range '" + item + "' is reversed", expected);
     }
     if (lo == 0) throw InputError(file, line, "seed 0 is not allowed", expected);
+    // runs.csv, bench.json and the tables hold seeds as numbers that must read back exactly.
+    if (hi > kMaxSeed)
+      throw InputError(file, line, "seed " + std::to_string(hi) + " is above 2^53 = " + std::to_string(kMaxSeed),
+                       "seeds from 1 to 2^53, which every output stores exactly");
     if (hi - lo >= 100000 || seeds.size() + (hi - lo) >= 100000)
       throw InputError(file, line, "more than 100000 seeds", expected);
     for (std::uint64_t s = lo; s <= hi; ++s) {
@@ -206,6 +212,7 @@ BenchConfig readBenchConfig(const std::string& path) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::checkInputFile(path, "the bench config", core::kMaxYamlFileBytes);
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
@@ -213,6 +220,7 @@ BenchConfig readBenchConfig(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::checkYamlExpansion(root, path);
   if (!root.IsMap())
     throw InputError(path, 1, "the bench config is not a mapping", "keys name, seeds, planners, scenarios");
   r.checkKeys(root, {"name", "seeds", "wall_limit_s", "planners", "scenarios", "description", "sweep"},

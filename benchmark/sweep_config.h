@@ -71,6 +71,8 @@ BenchConfig loadBenchConfig(const std::string& path);
 // "1,2,5", "1-5", "1-3,10,20-22": ascending or not, but unique positive integers. Throws InputError
 // naming `file` and `line` (line <= 0: none) on an empty list, a non-integer, a reversed range, a
 // duplicate, or more than 100000 seeds.
+// The largest seed: 2^53, the last integer a double (JSON, runs.csv read back) holds exactly.
+inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 53;
 std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& file = "--seeds", int line = 0);
 
 // "K/N" with 1 <= K <= N. Throws InputError("--shard: ...").

@@ -20,6 +20,7 @@
 #include "benchmark/run_wire.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace swarmform::benchmark {
 
@@ -237,21 +238,28 @@ SweepResult runWorker(const BenchConfig& config, const SweepOptions& options, co
   return result;
 }
 
-// Repairs a file that an interrupted sweep left with half a line at its end (the process died while
-// appending): the partial line is dropped, so the run it belonged to runs again.
-void dropPartialLastLine(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  if (s.empty() || s.back() == '\n') return;
-  in.close();
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << s.substr(0, s.rfind('\n') + 1);
+// A file that an interrupted sweep left with half a line at its end (the process died while
+// appending), without that line: the run it belonged to runs again. Only the text: the file is
+// rewritten once everything has been read and validated.
+std::string withoutPartialLastLine(std::string s) {
+  if (s.empty() || s.back() == '\n') return s;
+  return s.substr(0, s.rfind('\n') + 1);
 }
 
 }  // namespace
+
+std::vector<RunRow> readResumableRows(const std::string& out_dir) {
+  const std::string runs_csv = (fs::path(out_dir) / "runs.csv").string();
+  const std::string progress_csv = (fs::path(out_dir) / "progress.csv").string();
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(runs_csv, ec))) return {};
+  std::vector<RunRow> rows =
+      parseRunsCsv(withoutPartialLastLine(core::readInputFile(runs_csv, "runs.csv", core::kMaxDataFileBytes)), runs_csv);
+  if (fs::exists(fs::symlink_status(progress_csv, ec)))
+    parseProgressCsv(withoutPartialLastLine(core::readInputFile(progress_csv, "progress.csv", core::kMaxDataFileBytes)),
+                     progress_csv, rows);
+  return rows;
+}
 
 SweepResult runSweep(const BenchConfig& config, const SweepOptions& options, const RunExecutor& executor) {
   SweepTransport* net = options.transport && options.transport->size() > 1 ? options.transport : nullptr;
@@ -271,13 +279,8 @@ SweepResult runSweep(const BenchConfig& config, const SweepOptions& options, con
 
   // Rows kept from a previous (interrupted) sweep, keyed by scenario, planner, seed.
   std::map<RunKey, RunRow> previous;
-  if (options.resume && fs::exists(runs_csv)) {
-    dropPartialLastLine(runs_csv);
-    dropPartialLastLine(progress_csv);
-    std::vector<RunRow> old = readRunsCsv(runs_csv);
-    readProgressCsv(progress_csv, old);
-    for (auto& r : old) previous[keyOf(r)] = std::move(r);
-  }
+  if (options.resume)
+    for (auto& r : readResumableRows(options.out_dir)) previous[keyOf(r)] = std::move(r);
 
   std::vector<RunRow> rows(runs.size());
   std::vector<bool> have(runs.size(), false);

@@ -80,6 +80,11 @@ struct SweepResult {
   CoordinatorStats coordinator;
 };
 
+// The rows `--resume` keeps from out_dir (none without a runs.csv): runs.csv and progress.csv read and
+// validated in memory, a half-written last line (an interrupted append) left out. Writes nothing, so
+// a resume refused here (InputError) leaves the folder byte-identical; runSweep calls it first.
+std::vector<RunRow> readResumableRows(const std::string& out_dir);
+
 // Creates out_dir (InputError when it cannot be created or written), then runs the sweep.
 SweepResult runSweep(const BenchConfig& config, const SweepOptions& options, const RunExecutor& executor);
 

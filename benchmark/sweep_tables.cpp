@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_errors.h"
 #include "benchmark/ompl_log.h"
 #include "benchmark/runs_csv.h"
@@ -295,6 +296,7 @@ void writeBenchMeta(const std::string& path, const BenchConfig& config) {
 }
 
 BenchConfig readBenchMeta(const std::string& path) {
+  core::checkInputFile(path, "bench.json", core::kMaxDataFileBytes);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot read bench.json", "a folder written by swarmform bench");
   BenchConfig c;

@@ -8,6 +8,7 @@
 
 #include "collision/builder_util.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_errors.h"
 #include "collision/geometry_registry.h"
 
@@ -139,6 +140,7 @@ void registerGeojsonGeometry(GeometryRegistry& registry) {
                   const GeometrySource& src = entry.source();
                   const std::string path = entry.resolve(entry.text("file"));
                   const std::string from = " (referenced from " + src.file + ":" + std::to_string(entry.line()) + ")";
+                  core::checkInputFile(path, "the GeoJSON file", core::kMaxDataFileBytes);
                   std::ifstream in(path);
                   if (!in) throw InputError(path, 0, "cannot open the GeoJSON file" + from);
                   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

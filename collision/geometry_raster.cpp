@@ -8,6 +8,7 @@
 
 #include "collision/builder_util.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "collision/geometry_registry.h"
 #include "core/error.h"
 
@@ -138,6 +139,7 @@ void registerMovingAiMapGeometry(GeometryRegistry& registry) {
          const double res = entry.number("resolution", 1.0);
          if (!(res > 0.0)) entry.fail("resolution", "resolution must be > 0", "metres per cell > 0");
          const Vec2 origin = entry.has("origin") ? entry.point("origin") : Vec2{};
+         core::checkInputFile(path, "the MovingAI map", core::kMaxDataFileBytes);
          std::ifstream in(path);
          if (!in)
            throw InputError(

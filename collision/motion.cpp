@@ -8,6 +8,7 @@
 
 #include "collision/entry_reader.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/parse_number.h"
 
 namespace swarmform::collision {
@@ -99,7 +100,7 @@ Pose poseAt(const Motion& m, double t) {
         const TrajectorySample& b = *it;
         const TrajectorySample& a = *(it - 1);
         const double f = (t - a.t) / (b.t - a.t);
-        q = {t, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta + f * (b.theta - a.theta)};
+        q = {t, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta + f * (b.theta - a.theta), a.line};
         p.velocity = {(b.x - a.x) / (b.t - a.t), (b.y - a.y) / (b.t - a.t)};
       }
       p.offset = Vec2{q.x, q.y} - m.anchor;
@@ -136,6 +137,7 @@ Motion parseMotion(const EntryReader& e) {
     m.kind = Motion::Kind::kTrajectory;
     const std::string path = e.resolve(e.text("trajectory"));
     m.samples = loadTrajectoryCsv(path);
+    m.trajectory_file = path;
     ++kinds;
   }
   if (kinds > 1)
@@ -183,7 +185,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::istream& in, const std::st
                        "trajectory time " + fields[0] + " is not after the previous row's " +
                            std::to_string(out.back().t),
                        "t strictly increasing");
-    out.push_back({v[0], v[1], v[2], v[3]});
+    out.push_back({v[0], v[1], v[2], v[3], line});
     if (out.size() > 10'000'000) throw InputError(file, line, "trajectory has more than 10000000 rows");
   }
   if (out.empty()) throw InputError(file, line, "trajectory has no rows", "rows t,x,y,theta");
@@ -191,6 +193,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::istream& in, const std::st
 }
 
 std::vector<TrajectorySample> loadTrajectoryCsv(const std::string& path) {
+  core::checkInputFile(path, "the trajectory file", core::kMaxDataFileBytes);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the trajectory file");
   return parseTrajectoryCsv(in, path);

@@ -20,6 +20,7 @@ struct TrajectorySample {
   double x = 0.0;
   double y = 0.0;
   double theta = 0.0;  // rad
+  int line = 0;        // the row's line in its file, for messages (0: made in code)
 };
 
 struct Motion {
@@ -29,6 +30,7 @@ struct Motion {
   std::vector<core::Vec2> waypoints;    // kWaypoints: the loop anchor -> w0 -> ... -> anchor
   double speed = 0.0;                   // kWaypoints, m/s
   std::vector<TrajectorySample> samples;  // kTrajectory, t strictly increasing
+  std::string trajectory_file;            // kTrajectory: where the samples came from (messages)
   double appear = -std::numeric_limits<double>::infinity();     // s: absent before
   double disappear = std::numeric_limits<double>::infinity();   // s: absent from then on
   // Set when the obstacle is known: its anchor and half size, and the box the anchor bounces in.

@@ -10,6 +10,8 @@
 
 #include "collision/geometry_registry.h"
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_budget.h"
 #include "core/yaml_errors.h"
 #include "core/yaml_read.h"
 
@@ -108,6 +110,7 @@ class YamlEntryReader final : public EntryReader {
 
   std::unique_ptr<EntryReader> openFile(const std::string& path, const std::string& what) const override {
     YAML::Node doc;
+    core::checkInputFile(path, "the " + what, core::kMaxYamlFileBytes);
     try {
       doc = YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
@@ -117,6 +120,7 @@ class YamlEntryReader final : public EntryReader {
     } catch (const YAML::Exception& e) {
       throw core::yamlSyntaxError(path, e);
     }
+    core::checkYamlExpansion(doc, path);
     return std::make_unique<YamlEntryReader>(
         doc, GeometrySource{path, std::filesystem::path(path).parent_path().string(), source().name}, type());
   }

@@ -12,6 +12,8 @@
 #include <iterator>
 #include <limits>
 
+#include "core/input_file.h"
+
 namespace swarmform::core {
 
 namespace {
@@ -245,6 +247,11 @@ GrayImage readImageFile(const std::string& path, const ImageDecodeOptions& optio
     throw ImageDecodeError("cannot open the image file (not found)", "an existing PGM or PNG file");
   if (st.type() == fs::file_type::directory)
     throw ImageDecodeError("cannot open the image file (it is a directory)", "a PGM or PNG file");
+  if (st.type() != fs::file_type::regular)
+    throw ImageDecodeError("the image file is not a regular file (a FIFO, socket or device)", "a PGM or PNG file");
+  if (fs::file_size(path, ec) > kMaxDataFileBytes)
+    throw ImageDecodeError("the image file is over the input limit of " + byteLimitText(kMaxDataFileBytes),
+                           "a file of at most " + byteLimitText(kMaxDataFileBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ImageDecodeError("cannot open the image file for reading");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_budget.h"
 #include "core/yaml_read.h"
 #include "core/yaml_errors.h"
 #include "formation/shape_raster.h"
@@ -56,6 +58,7 @@ ShapeRaster readShapeFile(const std::string& path) {
     throw InputError(path, 0, "unknown shape file type '" + ext + "'", ".pgm, .png, .yaml or .yml");
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "shape file not found", "an existing file");
+  core::checkInputFile(path, "the shape file", core::kMaxYamlFileBytes);
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -64,6 +67,7 @@ ShapeRaster readShapeFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path, 0, std::string("cannot read shape file: ") + e.what());
   }
+  core::checkYamlExpansion(root, path);
   if (!root.IsMap()) throw InputError(path, lineOf(root), "shape file is not a mapping", "keys polygon, cell_size");
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();

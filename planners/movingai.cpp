@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/parse_number.h"
 
 namespace swarmform::planners {
@@ -128,6 +129,7 @@ OccupancyGrid parseMovingAiMap(std::istream& in, const std::string& file) {
 }
 
 OccupancyGrid loadMovingAiMap(const std::string& path) {
+  core::checkInputFile(path, "the map file", core::kMaxDataFileBytes);
   errno = 0;
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the map file" + openReason());
@@ -191,6 +193,7 @@ std::vector<MovingAiProblem> parseMovingAiScenario(std::istream& in, const std::
 }
 
 std::vector<MovingAiProblem> loadMovingAiScenario(const std::string& path) {
+  core::checkInputFile(path, "the scenario file", core::kMaxDataFileBytes);
   errno = 0;
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the scenario file" + openReason());

@@ -12,6 +12,7 @@ packages=(
   ompl-demos python3
   libopenmpi-dev openmpi-bin
   chromium chromium-driver ffmpeg fonts-dejavu-core
+  slurm-wlm munge
 )
 [ "${SWARMFORM_WITH_CLANG:-0}" = 1 ] && packages+=(clang libclang-rt-dev)
 missing=()

@@ -10,6 +10,8 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
+#include "sim/world_limits.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
 
@@ -27,8 +29,10 @@ bool skipped(const std::string& t) { return t.empty() || t[0] == '#'; }
 
 }  // namespace
 
-std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius) {
+std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius,
+                                          const core::Bounds* map) {
   using core::InputError;
+  core::checkInputFile(path, "the placement file", core::kMaxDataFileBytes);
   errno = 0;
   std::ifstream in(path);
   if (!in) {
@@ -76,6 +80,10 @@ std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n
       throw InputError(path, line_no, "x = '" + sx + "' is not a finite number", "a finite real number (m)");
     if (!core::parseFiniteNumber(sy, p.y))
       throw InputError(path, line_no, "y = '" + sy + "' is not a finite number", "a finite real number (m)");
+    if (map) {
+      const std::string far = pointReachProblem(p, "agent " + std::to_string(pts.size()) + " at", *map);
+      if (!far.empty()) throw InputError(path, line_no, far, reachExpected(*map));
+    }
     pts.push_back(p);
     lines.push_back(line_no);
   }

@@ -13,7 +13,9 @@ namespace swarmform::sim {
 // skipped), one data row per agent, in agent order. Throws core::InputError, one line naming the file
 // and line: a row with too few fields, a field that is not a finite number (NaN, inf, text), a row
 // count other than `n` (naming the first extra row, or the last row when too few), or two bodies of
-// radius `body_radius` that overlap (centres closer than 2 body_radius; naming both lines).
-std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius);
+// radius `body_radius` that overlap (centres closer than 2 body_radius; naming both lines). With `map`,
+// a row far outside it (sim/world_limits.h) is refused too.
+std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius,
+                                          const core::Bounds* map = nullptr);
 
 }  // namespace swarmform::sim

@@ -11,11 +11,14 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/param_spec.h"
+#include "core/yaml_budget.h"
 #include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 #include "collision/yaml_entry_reader.h"
+#include "sim/world_limits.h"
 
 namespace swarmform::sim {
 
@@ -114,6 +117,20 @@ class Reader {
     const double v = real(n, child(path, key));
     if (v < 0.0) fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " is negative", ">= 0");
     return v;
+  }
+  // Lengths and speeds far beyond any sane world are refused by key (sim/world_limits.h): they
+  // would overflow to inf in the sums of a step or of a noise draw.
+  void capLength(const YAML::Node& map, const std::string& path, const char* key, double v, const core::Bounds& b) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull() || v <= reachSpan(b)) return;
+    fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " m is larger than the map with its margin",
+         "at most " + core::messageNumber(reachSpan(b)) + " m; " + reachExpected(b));
+  }
+  void capSpeed(const YAML::Node& map, const std::string& path, const char* key, double v) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull() || v <= kMaxSpeed) return;
+    fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " m/s is above the speed limit",
+         "at most " + core::messageNumber(kMaxSpeed) + " m/s");
   }
   const std::string& file() const { return file_; }
 
@@ -224,6 +241,10 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
   s.agents.r_avoid = r.positive(sw, "swarm", "r_avoid", s.agents.r_avoid);
   s.agents.r_sense = r.positive(sw, "swarm", "r_sense", s.agents.r_sense);
   s.agents.v_max = r.positive(sw, "swarm", "v_max", s.agents.v_max);
+  r.capLength(sw, "swarm", "body_radius", s.agents.body_radius, s.bounds);
+  r.capLength(sw, "swarm", "r_avoid", s.agents.r_avoid, s.bounds);
+  r.capLength(sw, "swarm", "r_sense", s.agents.r_sense, s.bounds);
+  r.capSpeed(sw, "swarm", "v_max", s.agents.v_max);
   if (!(s.agents.r_avoid > 2.0 * s.agents.body_radius)) {
     r.fail(sw["r_avoid"].IsDefined() ? sw["r_avoid"] : sw, "swarm.r_avoid",
            "swarm.r_avoid = " + core::messageNumber(s.agents.r_avoid) + " does not exceed the body diameter " +
@@ -275,6 +296,15 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
       }
     }
     pl.min_distance = r.positive(p, "swarm.placement", "min_distance", pl.min_distance);
+    // Far-away placements are refused before any agent is placed (sim/world_limits.h).
+    if (p["center"].IsDefined()) {
+      const std::string far = pointReachProblem(pl.center, "swarm.placement.center", s.bounds);
+      if (!far.empty()) r.fail(p["center"], "swarm.placement.center", far, reachExpected(s.bounds));
+    }
+    r.capLength(p, "swarm.placement", "radius", pl.radius, s.bounds);
+    r.capLength(p, "swarm.placement", "spacing", pl.spacing, s.bounds);
+    r.capLength(p, "swarm.placement", "min_distance", pl.min_distance, s.bounds);
+    r.capLength(p, "swarm.placement", "size", std::max(pl.size.x, pl.size.y), s.bounds);
   }
   // A placement that lets bodies overlap at t = 0 (min_distance or grid spacing <= 2 body_radius) is
   // accepted: the run reports the overlaps (a warning and summary.initial_overlaps) and the avoidance
@@ -326,6 +356,13 @@ void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
     } else {
       for (std::size_t i = 0; i < poly.size(); ++i) rings.push_back(poly[i]);
     }
+    std::size_t vertices = 0;
+    for (const YAML::Node& ring : rings) vertices += ring.IsSequence() ? ring.size() : 0;
+    if (vertices > kMaxShapeVertices)
+      r.fail(poly, "shape.polygon",
+             "shape.polygon has " + std::to_string(vertices) + " vertices, over the budget of " +
+                 std::to_string(kMaxShapeVertices),
+             "at most " + std::to_string(kMaxShapeVertices) + " vertices over all rings");
     for (std::size_t k = 0; k < rings.size(); ++k) {
       const std::string path = "shape.polygon" + (one_ring ? std::string() : "[" + std::to_string(k) + "]");
       if (!rings[k].IsSequence() || rings[k].size() < 3)
@@ -455,6 +492,9 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
     u.sensing.position_noise = r.nonNegative(sn, "sensing", "position_noise", 0.0);
     u.sensing.neighbour_noise = r.nonNegative(sn, "sensing", "neighbour_noise", 0.0);
     u.sensing.obstacle_noise = r.nonNegative(sn, "sensing", "obstacle_noise", 0.0);
+    r.capLength(sn, "sensing", "position_noise", u.sensing.position_noise, s.bounds);
+    r.capLength(sn, "sensing", "neighbour_noise", u.sensing.neighbour_noise, s.bounds);
+    r.capLength(sn, "sensing", "obstacle_noise", u.sensing.obstacle_noise, s.bounds);
     u.sensing.detection = probability(sn, "sensing", "detection_probability", 1.0);
     u.sensing.fov_deg = r.positive(sn, "sensing", "fov_deg", 360.0);
     if (u.sensing.fov_deg > 360.0)
@@ -479,6 +519,7 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
     r.requireMap(ac, "actuation");
     r.checkKeys(ac, "actuation", {"velocity_noise", "speed_spread", "response_time"});
     u.actuation.velocity_noise = r.nonNegative(ac, "actuation", "velocity_noise", 0.0);
+    r.capSpeed(ac, "actuation", "velocity_noise", u.actuation.velocity_noise);
     u.actuation.speed_spread = r.nonNegative(ac, "actuation", "speed_spread", 0.0);
     if (!(u.actuation.speed_spread < 1.0))
       r.fail(ac["speed_spread"], "actuation.speed_spread",
@@ -494,6 +535,7 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
     u.faults.rate = r.nonNegative(fa, "faults", "rate", 0.0);
     if (fa["kind"].IsDefined()) u.faults.kind = kindOf(fa["kind"], "faults.kind");
     u.faults.drift_speed = r.nonNegative(fa, "faults", "drift_speed", u.faults.drift_speed);
+    r.capSpeed(fa, "faults", "drift_speed", u.faults.drift_speed);
     const YAML::Node ev = fa["events"];
     if (ev.IsDefined() && !ev.IsNull()) {
       if (!ev.IsSequence()) r.fail(ev, "faults.events", "faults.events is not a list", "[{agent: 3, at: 8, kind: stop}, ...]");
@@ -548,6 +590,7 @@ void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
       ps.id = r.text(p["id"], "planner.id");
     }
     ps.clearance = r.nonNegative(p, "planner", "clearance", -1.0);
+    r.capLength(p, "planner", "clearance", ps.clearance, s.bounds);
     ps.time_budget_s = r.positive(p, "planner", "time_budget_s", ps.time_budget_s);
     const YAML::Node inst = p["instances"];
     if (inst.IsDefined() && !inst.IsNull()) {
@@ -621,6 +664,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   if (!(s.bounds.max_x > s.bounds.min_x && s.bounds.max_y > s.bounds.min_y)) {
     r.fail(b, "map.bounds", "map.bounds is empty", "min_x < max_x and min_y < max_y");
   }
+  if (const std::string far = mapBoundsProblem(s.bounds); !far.empty())
+    r.fail(b, "map.bounds", far, "a map within +-" + core::messageNumber(kMaxMapCoordinate) + " m (docs/reliability.md)");
   // start, goal
   for (const char* key : {"start", "goal"}) {
     const YAML::Node n = root[key];
@@ -677,6 +722,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     r.requireMap(ref, "reference");
     r.checkKeys(ref, "reference", {"speed", "lookahead_steps", "informed_gain", "consensus_fraction", "heading_estimates"});
     s.reference.speed = r.positive(ref, "reference", "speed", s.reference.speed);
+    r.capSpeed(ref, "reference", "speed", s.reference.speed);
     if (ref["lookahead_steps"].IsDefined()) {
       const long long m = r.integer(ref["lookahead_steps"], "reference.lookahead_steps");
       if (m < 0 || m > 100'000'000)
@@ -739,6 +785,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     q.horizon_s = r.nonNegative(rp, "replan", "horizon_s", q.horizon_s);
     q.min_interval_s = r.nonNegative(rp, "replan", "min_interval_s", q.min_interval_s);
     if (rp["sense_range"].IsDefined()) q.sense_range = r.positive(rp, "replan", "sense_range", 1.0);
+    r.capLength(rp, "replan", "lookahead_m", q.lookahead_m, s.bounds);
+    r.capLength(rp, "replan", "sense_range", q.sense_range, s.bounds);
   }
 
   // obstacles (each entry through the geometry registry)
@@ -746,6 +794,11 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   std::vector<std::size_t> named;  // obstacles labelled by their entry's name:
   if (obs.IsDefined() && !obs.IsNull()) {
     if (!obs.IsSequence()) r.fail(obs, "obstacles", "obstacles is not a list", "a list of {type: ..., ...} entries");
+    if (obs.size() > kMaxObstacleEntries)
+      r.fail(obs, "obstacles",
+             "obstacles has " + std::to_string(obs.size()) + " entries, over the budget of " +
+                 std::to_string(kMaxObstacleEntries),
+             "at most " + std::to_string(kMaxObstacleEntries) + " entries");
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const std::string label = "obstacles[" + std::to_string(i) + "]";
       if (!obs[i].IsMap()) r.fail(obs[i], label, label + " is not a mapping", "{type: point, position: [x, y]}");
@@ -756,6 +809,14 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
         throw;
       } catch (const std::exception& e) {
         r.fail(obs[i], label, label + ": " + e.what());
+      }
+      // Far-away geometry or motion is refused here, before the world (FCL) sees it.
+      for (std::size_t k = first; k < s.obstacles.size(); ++k) {
+        const ReachProblem far = obstacleReachProblem(s.obstacles[k], s.obstacles[k].name, s.bounds);
+        if (far.what.empty()) continue;
+        if (!far.file.empty()) throw InputError(far.file, far.line, far.what + " (referenced from " + r.file() + ":" +
+                                                    std::to_string(r.line(obs[i])) + ")", reachExpected(s.bounds));
+        r.fail(obs[i], label, far.what, reachExpected(s.bounds));
       }
       // The entry's `name:` labels its obstacles (figures, errors) in place of the key path: "door",
       // "door#1" for the pieces of one entry.
@@ -826,7 +887,9 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
 Scenario loadFromNode(YAML::Node root, const std::string& file, const std::string& base_dir,
                       const std::vector<std::string>& overrides, ScenarioParts* parts) {
   std::vector<std::pair<std::string, std::string>> applied;
+  core::checkYamlExpansion(root, file);  // before --set: an override walks the tree too
   for (const std::string& kv : overrides) applied.push_back(applyOverride(root, kv));
+  if (!overrides.empty()) core::checkYamlExpansion(root, file);
   Reader reader(file, applied);
   Scenario s;
   s.file = file;
@@ -880,6 +943,7 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, ScenarioParts* parts) {
+  core::checkInputFile(path, "the scenario file", core::kMaxYamlFileBytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the scenario file", "a readable YAML file");
   std::ostringstream text;

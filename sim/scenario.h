@@ -130,6 +130,10 @@ inline double planClearance(const Scenario& s) {
 // Refused before allocating anything (docs/reliability.md, "limits").
 inline constexpr std::size_t kMaxAgents = 10'000'000;
 inline constexpr std::size_t kMaxSteps = 100'000'000;
+// What one scenario may list (issue 32; with the YAML node budget of core/yaml_budget.h): entries of
+// `obstacles`, and vertices of `shape.polygon` over all its rings.
+inline constexpr std::size_t kMaxObstacleEntries = 100'000;
+inline constexpr std::size_t kMaxShapeVertices = 100'000;
 
 // What validating a scenario builds on the way (the obstacle world for the start/goal checks, the shape
 // layers and the controller to check the shape and the gains), handed out so a run does not build it

@@ -111,7 +111,7 @@ std::vector<Vec2> placeAgents(const Scenario& s, const collision::ObstacleWorld&
 
   if (pl.type == "file") {
     // Exactly the file's positions, in agent order (sim/placement_file.h checks rows, count, overlaps).
-    pts = readPlacementFile(pl.path, n, body);
+    pts = readPlacementFile(pl.path, n, body, &s.bounds);
     if (resamples) *resamples = 0;
     return pts;
   }

@@ -377,7 +377,7 @@ TEST(SlurmScripts, ArrayMergeSubmitAndMpiScripts) {
                            "--out '/scratch/out'/shards/\"$K\""))
       << s.array;
   EXPECT_TRUE(has(s.array, " '--seeds' '1-3'\n")) << s.array;
-  EXPECT_TRUE(has(s.array, "#SBATCH --output=/scratch/out/slurm/logs/shard_%a.out\n")) << s.array;
+  EXPECT_TRUE(has(s.array, "#SBATCH --output=\"/scratch/out/slurm/logs/shard_%a.out\"\n")) << s.array;
   EXPECT_TRUE(has(s.merge, "for k in $(seq 1 4); do")) << s.merge;
   EXPECT_TRUE(has(s.merge, "bench merge \"${shards[@]}\" --out '/scratch/out'\n")) << s.merge;
   EXPECT_TRUE(has(s.submit, "array=$(sbatch --parsable array.sbatch)\n")) << s.submit;

@@ -1,0 +1,28 @@
+#pragma once
+// Every file swarmform reads as input goes through here first (issue 32): it must be a regular file
+// (not a directory, a FIFO or a device such as /dev/zero, which would be read until memory runs out)
+// and no larger than a stated limit, checked before a byte is read. docs/reliability.md lists the limits.
+#include <cstdint>
+#include <string>
+
+namespace swarmform::core {
+
+// YAML documents (scenario, bench config, shape file, ROS map YAML): their tree costs about a hundred
+// times the text in memory, so the limit is lower than for data files.
+inline constexpr std::uintmax_t kMaxYamlFileBytes = 16u << 20;  // 16 MiB
+// Every other input: CSV (trajectories, placements, positions, runs.csv, progress.csv), images,
+// GeoJSON, MovingAI maps, replay pages.
+inline constexpr std::uintmax_t kMaxDataFileBytes = 256u << 20;  // 256 MiB
+
+// Throws InputError(path, 0, ...) naming `what` ("the scenario file") when `path` exists but is not a
+// regular file, or is larger than `max_bytes`. A missing path passes: the caller's open reports it.
+void checkInputFile(const std::string& path, const std::string& what, std::uintmax_t max_bytes);
+
+// checkInputFile, then the whole file's bytes; InputError "cannot open WHAT (reason)" when it
+// cannot be opened.
+std::string readInputFile(const std::string& path, const std::string& what, std::uintmax_t max_bytes);
+
+// "16 MiB", "256 MiB" (whole MiB), else "N bytes": the limit as messages state it.
+std::string byteLimitText(std::uintmax_t bytes);
+
+}  // namespace swarmform::core
