@@ -41,7 +41,7 @@ TEST(HostileCli, NonRegularScenarioFilesAreRefused) {
   expectOneLineRefusal(runSwarmform("run " + shellQuote(fifo.string()) + " --out " + shellQuote((dir / "o").string()), dir),
                        "the scenario file is not a regular file");
   expectOneLineRefusal(runSwarmform("plan " + shellQuote(dir.string()), dir), "the scenario file is a directory");
-  expectOneLineRefusal(runSwarmform("score --positions /dev/zero --shape " + std::string(SWARMFORM_SOURCE_DIR) + "/data/shapes/snowflake.pgm", dir), "the positions file is not a regular file");
+  expectOneLineRefusal(runSwarmform("score --positions /dev/zero --shape " + std::string(SWARMFORM_SOURCE_DIR) + "/data/shapes/snowflake.pgm --center 0,0", dir), "the positions file is not a regular file");
   EXPECT_FALSE(fs::exists(dir / "o"));
   fs::remove_all(dir);
 }
