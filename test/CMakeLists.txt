@@ -81,3 +81,11 @@ if(TARGET swarmform AND TARGET test_report)
            $<TARGET_FILE:swarmform> ${PROJECT_SOURCE_DIR})
   set_tests_properties(report.video PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# The emitted Slurm scripts under a real Slurm on localhost (issue 32): the test starts munged,
+# slurmctld and slurmd in a scratch folder and stops them; it skips (77) only without the binaries.
+if(TARGET swarmform)
+  add_test(NAME apps.slurm_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_cluster_test.sh
+           $<TARGET_FILE:swarmform> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(apps.slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
