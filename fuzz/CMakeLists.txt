@@ -7,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv
-    fuzz_shape_file fuzz_bench_results fuzz_replay_page fuzz_trajectory_csv fuzz_placement_file)
+    fuzz_shape_file fuzz_bench_results fuzz_replay_page fuzz_trajectory_csv fuzz_placement_file fuzz_slurm_script
+    fuzz_set_override)
 foreach(t ${fuzz_targets})
   add_executable(${t} ${t}.cpp)
   target_include_directories(${t} PRIVATE ${SWARMFORM_INCLUDE_ROOT})
