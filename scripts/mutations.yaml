@@ -373,8 +373,8 @@ faults:
     replace: "free_threads = 1;"
   - id: bench-resume-keeps-a-half-line
     file: benchmark/sweep_runner.cpp
-    find: "out << s.substr(0, s.rfind('\\n') + 1);"
-    replace: "out << s;"
+    find: "return s.substr(0, s.rfind('\\n') + 1);"
+    replace: "return s;"
   - id: bench-resume-skips-nothing
     file: benchmark/sweep_runner.cpp
     find: "if (it != previous.end()) {"
@@ -719,3 +719,53 @@ faults:
     file: formation/guided_controller.cpp
     find: 'c_obst_ = g.at("c_obst") > 0 ? g.at("c_obst") : g.at("c_rep");'
     replace: 'c_obst_ = g.at("c_rep");'
+
+  # ---- hostile input, round two (issue 32) ----------------------------------------------------------
+  - id: core-yaml-budget-off-by-one
+    file: core/yaml_budget.cpp
+    find: "if (++count > max_nodes)"
+    replace: "if (++count > max_nodes + 1)"
+  - id: core-input-size-limit-exclusive
+    file: core/input_file.cpp
+    find: "if (size > max_bytes)"
+    replace: "if (size > max_bytes + 1)"
+  - id: core-input-directory-not-named
+    file: core/input_file.cpp
+    find: "if (fs::is_directory(st)) throw"
+    replace: "if (false) throw"
+  - id: sim-reach-margin-no-minimum
+    file: sim/world_limits.cpp
+    find: "return std::max({map.width(), map.height(), kMinReachMargin});"
+    replace: "return std::max(map.width(), map.height());"
+  - id: sim-reach-circle-radius-ignored
+    file: sim/world_limits.cpp
+    find: "if (far(c.center + Vec2{c.radius, c.radius}) || far(c.center - Vec2{c.radius, c.radius}))"
+    replace: "if (false)"
+  - id: sim-reach-trajectory-speed-unchecked
+    file: sim/world_limits.cpp
+    find: "        if (!(v <= kMaxSpeed))"
+    replace: "        if (false)"
+  - id: sim-placement-file-far-rows-accepted
+    file: sim/simulation.cpp
+    find: "pts = readPlacementFile(pl.path, n, body, &s.bounds);"
+    replace: "pts = readPlacementFile(pl.path, n, body);"
+  - id: bench-seed-limit-off-by-one
+    file: benchmark/sweep_config.cpp
+    find: "if (hi > kMaxSeed)"
+    replace: "if (hi > kMaxSeed + 1)"
+  - id: apps-resume-meta-written-before-validation
+    file: apps/cmd_bench.cpp
+    find: "if (!worker && a.resume) {"
+    replace: "if (false) {"
+  - id: bench-slurm-output-unquoted
+    file: benchmark/slurm_script.cpp
+    find: 'auto log = [&](const std::string& name) { return sbatchQuote(logs + "/" + name); };'
+    replace: 'auto log = [&](const std::string& name) { return logs + "/" + name; };'
+  - id: bench-slurm-newline-allowed
+    file: benchmark/slurm_script.cpp
+    find: "if (c < 0x20 || c == 0x7f) {"
+    replace: "if (c < 0x0a || c == 0x7f) {"
+  - id: bench-slurm-percent-kept
+    file: benchmark/slurm_script.cpp
+    find: "    if (c == '%') out += '%';"
+    replace: ""
