@@ -227,6 +227,7 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
                     {"flown_path_m", sum.flown_path_m},
                     {"moving_obstacle_collisions", sum.moving_obstacle_collisions},
                     {"static_obstacle_collisions", sum.obstacle_collisions - sum.moving_obstacle_collisions},
+                    {"appeared_over_agents", sum.appeared_over_agents},
                     {"plans", plans},
                     {"discovered", found}};
   }

@@ -514,8 +514,8 @@ faults:
     replace: "  return slots_[(k + 1 - static_cast<std::size_t>(delay_)) % slots];"
   - id: unc-actuation-no-lag
     file: sim/uncertainty.cpp
-    find: "  Vec2 v = alpha >= 1.0 ? command : previous + (command - previous) * alpha;"
-    replace: "  Vec2 v = command;"
+    find: "a.lagged = formation::saturate(alpha >= 1.0 ? command : previous + (command - previous) * alpha, speed_limit);"
+    replace: "a.lagged = formation::saturate(command, speed_limit);"
   - id: unc-stopped-agent-moves
     file: sim/simulation.cpp
     find: "      default: vel_[i] = Vec2{}; break;"
@@ -644,11 +644,11 @@ faults:
     replace: "state.reference_arc - swarm_arc > -1.0)"
   - id: replan-period-from-start
     file: sim/replanner.cpp
-    find: "if (spec_.period_s > 0.0 && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
-    replace: "if (spec_.period_s > 0.0 && state.t >= spec_.period_s - 1e-9) return \"period\";"
+    find: "if (spec_.period_s > 0.0 && !state.formed && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
+    replace: "if (spec_.period_s > 0.0 && !state.formed && state.t >= spec_.period_s - 1e-9) return \"period\";"
   - id: replan-start-from-centroid
     file: sim/replanner.cpp
-    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
+    find: "if (why != \"stall\" && nearSwarm(state.reference)) starts.push_back(state.reference);"
     replace: "starts.push_back(centroid);"
   - id: replan-start-not-prepended
     file: sim/replanner.cpp
@@ -658,6 +658,51 @@ faults:
     file: sim/replanner.cpp
     find: "const double tj = state.t + spec_.horizon_s * j / 4.0;"
     replace: "const double tj = state.t;"
+  # issue 29: the four bugs and the "also" items
+  - id: replan-refused-blocked-lost
+    file: sim/replanner.cpp
+    find: "if (why == \"blocked\") was_blocked_ = false;"
+    replace: "(void)why;"
+  - id: replan-start-inside-needs-line
+    file: sim/replanner.cpp
+    find: "inside = !map_.discFree(start, body_radius_) && map_.nearest(start).distance < 0.0;"
+    replace: "inside = false;"
+  - id: replan-start-far-reference-kept
+    file: sim/replanner.cpp
+    find: "return distance(q, centroid) <= extent + 1e-9 &&"
+    replace: "return distance(q, centroid) <= 1e300 &&"
+  - id: replan-stall-from-reference
+    file: sim/replanner.cpp
+    find: "if (why != \"stall\" && nearSwarm(state.reference))"
+    replace: "if (nearSwarm(state.reference))"
+  - id: replan-period-after-formed
+    file: sim/replanner.cpp
+    find: "spec_.period_s > 0.0 && !state.formed && "
+    replace: "spec_.period_s > 0.0 && "
+  - id: unc-lag-integrates-noise
+    file: sim/uncertainty.cpp
+    find: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);\n"
+    replace: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);\n  a.lagged = a.executed;\n"
+  - id: unc-view-stares-while-still
+    file: sim/uncertainty.cpp
+    find: "return std::remainder(previous + scan_rate_deg_s * std::numbers::pi / 180.0 * dt, 2.0 * std::numbers::pi);"
+    replace: "return previous;"
+  - id: unc-velocity-noise-dropped
+    file: sim/simulation.cpp
+    find: "lv.push_back(vel_[j] + vnoise);"
+    replace: "lv.push_back(vel_[j]);"
+  - id: sim-door-static-in-split
+    file: sim/metrics.cpp
+    find: "moves_[i] = world_->obstacles()[i].motion.active() ? 1 : 0;"
+    replace: "moves_[i] = world_->obstacles()[i].motion.moves() ? 1 : 0;"
+  - id: sim-success-ignores-collisions
+    file: sim/simulation.cpp
+    find: "if (!s.success.allow_collisions && sum.collisions > sum.initial_overlaps) sum.success = false;"
+    replace: "(void)0;"
+  - id: sim-door-over-agents-not-pushed
+    file: sim/simulation.cpp
+    find: "if (!appeared.empty()) sum.appeared_over_agents += sim.pushOutOf(*moving_world, appeared);"
+    replace: "(void)appeared;"
   - id: replan-raster-kept
     file: planners/grid_astar_planner.cpp
     find: "void GridAStarPlanner::mapChanged() { rasters_.clear(); }"

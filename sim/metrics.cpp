@@ -187,7 +187,8 @@ SafetyMonitor::SafetyMonitor(const collision::ObstacleWorld* world, double body_
     : world_(world && !world->empty() ? world : nullptr), body_radius_(body_radius) {
   if (!world_) return;
   moves_.assign(world_->size(), 0);
-  for (std::size_t i = 0; i < world_->size(); ++i) moves_[i] = world_->obstacles()[i].motion.moves() ? 1 : 0;
+  // An obstacle that changes (moves, appears or disappears: a door) is a dynamic one in the split.
+  for (std::size_t i = 0; i < world_->size(); ++i) moves_[i] = world_->obstacles()[i].motion.active() ? 1 : 0;
   dynamic_ = world_->hasMotions();
 }
 

@@ -91,7 +91,8 @@ class SafetyMonitor {
   std::size_t collisions() const { return agent_events_ + obstacle_events_; }
   std::size_t agentCollisions() const { return agent_events_; }
   std::size_t obstacleCollisions() const { return obstacle_events_; }
-  // The part of obstacleCollisions() with obstacles that move (Obstacle::motion; issue 14).
+  // The part of obstacleCollisions() with obstacles that change: move, appear or disappear
+  // (Obstacle::motion; issues 14, 29).
   std::size_t movingObstacleCollisions() const { return moving_events_; }
   std::size_t currentContacts() const { return pairs_.size() + hits_.size(); }
   std::size_t maxSimultaneous() const { return max_simultaneous_; }

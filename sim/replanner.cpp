@@ -155,21 +155,25 @@ std::string Replanner::trigger(const SwarmSnapshot& state, double& plan_time) {
         state.reference_arc - swarm_arc > spec_.stall_lag_m)
       return "stall";
   }
-  if (spec_.period_s > 0.0 && state.t - last_adopted_ >= spec_.period_s - 1e-9) return "period";
+  if (spec_.period_s > 0.0 && !state.formed && state.t - last_adopted_ >= spec_.period_s - 1e-9) return "period";
   return "";
 }
 
-std::vector<Vec2> Replanner::startCandidates(Vec2 start) const {
+std::vector<Vec2> Replanner::startCandidates(Vec2 start, bool& inside) const {
   // The start, then rings of 16 points 0.25 m apart out to twice the clearance (angle order on each
   // ring, so it is deterministic), each free at the clearance and reachable from the start in a
   // straight line. The planner decides which is valid (a grid planner also needs the start's cell).
-  std::vector<Vec2> out{start};
-  const double c = request_.clearance, step = 0.25;
-  for (double r = step; r <= 2.0 * c + 1e-9; r += step)
+  // A start inside an obstacle (one that appeared over the swarm) has no straight line out of it:
+  // the rings then reach twice as far and need only be free themselves.
+  inside = !map_.discFree(start, body_radius_) && map_.nearest(start).distance < 0.0;
+  std::vector<Vec2> out;
+  if (!inside) out.push_back(start);
+  const double c = request_.clearance, step = 0.25, reach = (inside ? 4.0 : 2.0) * c;
+  for (double r = step; r <= reach + 1e-9; r += step)
     for (int k = 0; k < 16; ++k) {
       const double a = 2.0 * std::numbers::pi * k / 16.0;
       const Vec2 q = start + Vec2{std::cos(a), std::sin(a)} * r;
-      if (map_.discFree(q, c) && map_.segmentFree(start, q, body_radius_)) out.push_back(q);
+      if (map_.discFree(q, c) && (inside || map_.segmentFree(start, q, body_radius_))) out.push_back(q);
     }
   return out;
 }
@@ -177,11 +181,23 @@ std::vector<Vec2> Replanner::startCandidates(Vec2 start) const {
 PlanRecord Replanner::plan(const SwarmSnapshot& state, const std::string& why, double map_time, double swarm_arc) {
   if (map_time != state.t) map_.setTime(map_time);
   const Vec2 centroid = snapshotCentroid(state);
-  // From the negotiated reference; when the map puts an obstacle between the swarm and it (the
-  // reference ran past a wall the swarm is stuck behind), from the swarm's own point on the path.
+  // From the negotiated reference; when it is not where the swarm is (an obstacle between the swarm
+  // and it, or farther from the centroid than the swarm's own extent: estimates that a delayed or
+  // isolated agent dragged away), from the swarm's own point on the path, then from its centroid.
+  double extent = 2.0 * request_.clearance;
+  for (std::size_t i = 0; i < state.positions.size(); ++i)
+    if (state.health.empty() || state.health[i] == FaultKind::kHealthy)
+      extent = std::max(extent, distance(state.positions[i], centroid));
+  const bool centroid_free = map_.discFree(centroid, body_radius_);
+  auto nearSwarm = [&](Vec2 q) {
+    return distance(q, centroid) <= extent + 1e-9 && (!centroid_free || map_.segmentFree(centroid, q, body_radius_));
+  };
   std::vector<Vec2> starts;
-  if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);
-  starts.push_back(state.path->pointAt(swarm_arc));
+  // A stall means the reference ran ahead of a stuck swarm: a plan from the reference (at the goal,
+  // often) would not help the swarm, so a stall plan starts where the swarm is.
+  if (why != "stall" && nearSwarm(state.reference)) starts.push_back(state.reference);
+  const Vec2 on_path = state.path->pointAt(swarm_arc);
+  if (nearSwarm(on_path)) starts.push_back(on_path);
   starts.push_back(centroid);
   planners::PlanRequest req = request_;
   req.seed = core::splitmix64(request_.seed + plans_.size());
@@ -191,18 +207,22 @@ PlanRecord Replanner::plan(const SwarmSnapshot& state, const std::string& why, d
   planner_.mapChanged();
   for (const Vec2& start : starts) {
     // A swarm pressed against an obstacle has its reference within the clearance of it: the plan
-    // then starts from the nearest point that keeps the clearance, with the start itself prepended.
-    for (const Vec2& q : startCandidates(start)) {
+    // then starts from the nearest point that keeps the clearance, with the start itself prepended
+    // (not when the start lies inside an obstacle: the plan then starts outside it).
+    bool inside = false;
+    const std::vector<Vec2> candidates = startCandidates(start, inside);
+    for (const Vec2& q : candidates) {
       req.start = q;
-      rec.start = start;
+      rec.start = inside ? q : start;
       rec.result = planner_.plan(req);
       if (rec.result.status == planners::PlanStatus::kInvalidStart) continue;
-      if (planners::solved(rec.result.status) && q != start && !rec.result.path.empty()) {
+      if (planners::solved(rec.result.status) && q != start && !inside && !rec.result.path.empty()) {
         rec.result.path.insert(rec.result.path.begin(), start);
         rec.result.length = planners::pathLength(rec.result.path);
       }
       break;
     }
+    if (candidates.empty()) rec.result.status = planners::PlanStatus::kInvalidStart;
     if (rec.result.status != planners::PlanStatus::kInvalidStart) break;
   }
   rec.adopted = planners::solved(rec.result.status) && !rec.result.path.empty();
@@ -218,7 +238,13 @@ std::optional<std::vector<Vec2>> Replanner::update(const SwarmSnapshot& state) {
   if (!spec_.enabled || !state.path) return std::nullopt;
   double map_time = state.t;
   const std::string why = trigger(state, map_time);
-  if (why.empty() || state.t - last_attempt_ < spec_.min_interval_s - 1e-9) return std::nullopt;
+  if (why.empty()) return std::nullopt;
+  if (state.t - last_attempt_ < spec_.min_interval_s - 1e-9) {
+    // Refused by the interval: a blocked window is not yet answered, so it must fire again at the
+    // first check the interval allows (it would otherwise stay "already blocked" for good).
+    if (why == "blocked") was_blocked_ = false;
+    return std::nullopt;
+  }
   last_attempt_ = state.t;
   const double swarm_arc = progress_.empty() ? 0.0 : progress_.back().second;
   plans_.push_back(plan(state, why, map_time, swarm_arc));

@@ -48,6 +48,9 @@ struct SwarmSnapshot {
   Vec2 reference;                     // the negotiated formation reference (mean healthy estimate)
   double reference_arc = 0.0;         // the true reference's arc length on `path`
   const PathReference* path = nullptr;
+  // The swarm has formed (its reference at the path's end and the entering rate at the success
+  // threshold): the period trigger no longer fires.
+  bool formed = false;
 };
 
 // The centroid of the healthy agents (all agents when `health` is empty; zero when none is healthy).
@@ -84,7 +87,8 @@ class Replanner {
   // blocks the path.
   std::string trigger(const SwarmSnapshot& state, double& plan_time);
   bool windowBlocked(const SwarmSnapshot& state, double swarm_arc) const;
-  std::vector<Vec2> startCandidates(Vec2 start) const;
+  // `inside`: the start lies inside an obstacle of the map.
+  std::vector<Vec2> startCandidates(Vec2 start, bool& inside) const;
   PlanRecord plan(const SwarmSnapshot& state, const std::string& trigger, double map_time, double swarm_arc);
 
   ReplanSpec spec_;

@@ -451,10 +451,13 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
   const YAML::Node sn = root["sensing"];
   if (sn.IsDefined() && !sn.IsNull()) {
     r.requireMap(sn, "sensing");
-    r.checkKeys(sn, "sensing", {"position_noise", "neighbour_noise", "obstacle_noise", "detection_probability", "fov_deg"});
+    r.checkKeys(sn, "sensing", {"position_noise", "neighbour_noise", "obstacle_noise", "velocity_noise",
+                                      "detection_probability", "fov_deg", "scan_rate_deg_s"});
     u.sensing.position_noise = r.nonNegative(sn, "sensing", "position_noise", 0.0);
     u.sensing.neighbour_noise = r.nonNegative(sn, "sensing", "neighbour_noise", 0.0);
     u.sensing.obstacle_noise = r.nonNegative(sn, "sensing", "obstacle_noise", 0.0);
+    u.sensing.velocity_noise = r.nonNegative(sn, "sensing", "velocity_noise", 0.0);
+    u.sensing.scan_rate_deg_s = r.nonNegative(sn, "sensing", "scan_rate_deg_s", u.sensing.scan_rate_deg_s);
     u.sensing.detection = probability(sn, "sensing", "detection_probability", 1.0);
     u.sensing.fov_deg = r.positive(sn, "sensing", "fov_deg", 360.0);
     if (u.sensing.fov_deg > 360.0)
@@ -708,10 +711,19 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   const YAML::Node suc = root["success"];
   if (suc.IsDefined() && !suc.IsNull()) {
     r.requireMap(suc, "success");
-    r.checkKeys(suc, "success", {"entering", "coverage", "within_s"});
+    r.checkKeys(suc, "success", {"entering", "coverage", "within_s", "allow_collisions"});
     s.success.entering = r.real(suc, "success", "entering", s.success.entering);
     s.success.coverage = r.real(suc, "success", "coverage", s.success.coverage);
     s.success.within_s = r.real(suc, "success", "within_s", s.success.within_s);
+    if (suc["allow_collisions"].IsDefined()) {
+      const YAML::Node e = suc["allow_collisions"];
+      bool v = false;
+      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
+        r.fail(e, "success.allow_collisions",
+               "success.allow_collisions = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
+               "true or false");
+      s.success.allow_collisions = v;
+    }
   }
   // replan (docs/dynamic.md)
   const YAML::Node rp = root["replan"];

@@ -84,6 +84,10 @@ struct SuccessSpec {
   double entering = 0.95;  // thresholds both rates must reach ...
   double coverage = 0.95;
   double within_s = -1.0;  // ... by this time (s); < 0: by the end of the run
+  // false (the default): a run with a collision (a contact made during the run; the placement's
+  // initial overlaps and the contacts of an obstacle appearing over agents are not the swarm's) has
+  // not succeeded, whatever its rates. true: the rates alone decide.
+  bool allow_collisions = false;
 };
 
 struct Scenario {

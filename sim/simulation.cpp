@@ -301,6 +301,8 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
     drift_vel_.assign(n, Vec2{});
     silent_.assign(n, 0);
     speed_limit_ = speedLimits(n, agents_.v_max, u.actuation.speed_spread, options_.seed);
+    lagged_.assign(n, Vec2{});
+    view_head_.assign(n, options_.heading);
     informed_now_ = informed_;
     ignore_obstacles_.assign(n, 0);
     channel_ = std::make_unique<formation::MessageChannel>(n, u.comm.delay_steps, u.comm.period_steps);
@@ -323,6 +325,35 @@ bool Simulation::referenceArrived() const { return referenceArc() >= path_.lengt
 void Simulation::switchPath(const std::vector<Vec2>& path) {
   path_ = PathReference(path);
   path_t0_ = time();
+}
+
+std::size_t Simulation::pushOutOf(const collision::ObstacleWorld& world, const std::vector<std::size_t>& appeared) {
+  const double r = agents_.body_radius, margin = 0.05, gap = 2.0 * r + margin;
+  std::size_t contacts = 0;
+  bool moved = false;
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    if (health_[i] != FaultKind::kHealthy) continue;
+    for (const std::size_t o : appeared) {
+      const collision::NearestPoint np = world.nearestTo(o, pos_[i]);
+      if (!(np.distance < r)) continue;
+      ++contacts;
+      // Out of the obstacle: from inside toward the nearest boundary point, from a touching body away.
+      Vec2 out = np.distance < 0.0 ? np.point - pos_[i] : pos_[i] - np.point;
+      out = out.squaredNorm() > 1e-24 ? out.normalized() : Vec2{1, 0};
+      Vec2 q = np.point + out * (r + margin);
+      // Past the agents already there (bounded: a crowd is left as it is after 50 tries).
+      for (int tries = 0; tries < 50; ++tries) {
+        bool clash = false;
+        for (std::size_t j = 0; j < pos_.size() && !clash; ++j) clash = j != i && distance(pos_[j], q) < gap;
+        if (!clash) break;
+        q += out * gap;
+      }
+      pos_[i] = q;
+      moved = true;
+    }
+  }
+  if (moved) rebuildNeighbours();
+  return contacts;
 }
 
 Vec2 Simulation::negotiatedReference() const {
@@ -526,16 +557,23 @@ void Simulation::computeMeasured() {
       const Vec2 p = pos_[i];
       const Vec2 own = p + Vec2{g0, g1} * sn.position_noise;
       const Vec2 vi = vel_[i];
-      const double heading = vi.squaredNorm() > 1e-18 ? std::atan2(vi.y, vi.x) : options_.heading;
+      // The view follows the motion, and sweeps while the agent is still (sim/uncertainty.h); each
+      // agent writes only its own entry.
+      const double heading = view_head_[i] = viewHeading(view_head_[i], vi, dt_, sn.scan_rate_deg_s);
+      // Neighbour velocities have their own draws (a key of their own), so switching this noise on
+      // leaves every other draw as it was.
+      core::KeyedDraws dv(seed, step, (std::uint64_t{1} << 63) | i);
       lp.assign(1, own);
       lv.assign(1, vi);
       for (std::uint32_t j : nb_.of(i)) {
         const double u = d.uniform01(), h0 = d.gaussian(), h1 = d.gaussian();
+        Vec2 vnoise;
+        if (sn.velocity_noise > 0.0) vnoise = Vec2{dv.gaussian(), dv.gaussian()} * sn.velocity_noise;
         if (u >= sn.detection) continue;
         const Vec2 offset = pos_[j] - p;
         if (!inFieldOfView(offset, heading, sn.fov_deg)) continue;
         lp.push_back(own + offset + Vec2{h0, h1} * sn.neighbour_noise);
-        lv.push_back(vel_[j]);
+        lv.push_back(vel_[j] + vnoise);
       }
       const std::size_t k = lp.size();
       lt.assign(k, target_[i]);
@@ -643,7 +681,10 @@ void Simulation::advanceUncertain() {
         if (act) {
           core::KeyedDraws d(act_seed, step, i);
           const double g0 = d.gaussian(), g1 = d.gaussian();
-          vel_[i] = actuate(vel_[i], cmd_[i], dt_, a.response_time, a.velocity_noise, g0, g1, speed_limit_[i]);
+          const Actuated out = actuate(lagged_[i], cmd_[i], dt_, a.response_time, a.velocity_noise, g0, g1,
+                                       speed_limit_[i]);
+          lagged_[i] = out.lagged;
+          vel_[i] = out.executed;
         } else {
           vel_[i] = cmd_[i];
         }
@@ -800,6 +841,11 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
 
   result.uncertain = s.uncertainty.on();
   Vec2 last_centroid = healthyCentroid(sim.positions(), sim.health());
+  // Obstacles present at the last step (to see the ones that appear: they push agents out of them).
+  std::vector<std::uint8_t> was_present;
+  if (moving_world)
+    for (std::size_t o = 0; o < moving_world->size(); ++o) was_present.push_back(moving_world->present(o) ? 1 : 0);
+  std::vector<std::size_t> appeared;
   const auto sim0 = std::chrono::steady_clock::now();
   observe(0, steps == 0);
   for (std::size_t k = 1; k <= steps; ++k) {
@@ -809,7 +855,16 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       break;
     }
     // Step k moves the agents from t = (k - 1) dt; they (and the collision count) see the world then.
-    if (moving_world) moving_world->setTime(static_cast<double>(k - 1) * s.dt);
+    if (moving_world) {
+      moving_world->setTime(static_cast<double>(k - 1) * s.dt);
+      appeared.clear();
+      for (std::size_t o = 0; o < was_present.size(); ++o) {
+        const bool now = moving_world->present(o);
+        if (now && !was_present[o]) appeared.push_back(o);
+        was_present[o] = now ? 1 : 0;
+      }
+      if (!appeared.empty()) sum.appeared_over_agents += sim.pushOutOf(*moving_world, appeared);
+    }
     sim.advance();
     observe(k, k == steps);
     if (result.dynamic) {
@@ -825,6 +880,7 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       snap.reference = sim.negotiatedReference();
       snap.reference_arc = sim.referenceArc();
       snap.path = &sim.path();
+      snap.formed = sim.referenceArrived() && last.entering >= s.success.entering;
       if (std::optional<std::vector<Vec2>> next = replanner->update(snap)) sim.switchPath(*next);
     }
   }
@@ -868,6 +924,8 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
     }
     sum.success = planned && e && c;
   }
+  // No collision either, unless the scenario relaxes it (success.allow_collisions).
+  if (!s.success.allow_collisions && sum.collisions > sum.initial_overlaps) sum.success = false;
   if (result.uncertain) {
     result.healthy_agents = sim.healthyCount();
     result.informed_lost_at_s = sim.informedLostAt();

@@ -118,6 +118,11 @@ class Simulation {
   // Replanning (sim/replanner.h): from now on the reference moves along `path` from its first point,
   // which should be near the negotiated reference, at reference_speed; carrots follow the new path.
   void switchPath(const std::vector<Vec2>& path);
+  // An obstacle appeared over agents (a door closing on them; issue 29): every healthy agent whose body
+  // overlaps one of `appeared` is put just outside it, along the way out from its nearest boundary
+  // point and past any agent already there. Returns the agent-obstacle contacts that removed (the
+  // obstacle's doing, counted apart from the swarm's collisions). `world` is at the current time.
+  std::size_t pushOutOf(const collision::ObstacleWorld& world, const std::vector<std::size_t>& appeared);
   // The true reference's arc length on the current path, and the negotiated formation reference (the
   // mean of the healthy agents' reference estimates).
   double referenceArc() const;
@@ -182,6 +187,8 @@ class Simulation {
   std::vector<Vec2> drift_vel_;
   std::vector<std::uint32_t> silent_;  // per agent: steps since its last received packet
   std::vector<double> speed_limit_;
+  std::vector<double> view_head_;  // per agent: where its field of view points (rad)
+  std::vector<Vec2> lagged_;  // per agent: the actuator's noise-free lagged velocity (sim/uncertainty.h)
   std::vector<std::uint8_t> informed_now_, ignore_obstacles_;
   std::optional<double> informed_lost_at_;
   std::unique_ptr<formation::MessageChannel> channel_;
@@ -211,7 +218,11 @@ struct RunSummary {
   std::optional<double> t_enter95_s, t_cover95_s;  // first time the rate reaches 0.95
   double final_coverage = 0.0, final_entering = 0.0, final_uniformity = 0.0, final_polarisation = 0.0;
   std::size_t collisions = 0, agent_collisions = 0, obstacle_collisions = 0, max_simultaneous_contacts = 0;
-  std::size_t moving_obstacle_collisions = 0;  // the part of obstacle_collisions with moving obstacles
+  // The part of obstacle_collisions with obstacles that change (move, appear, disappear).
+  std::size_t moving_obstacle_collisions = 0;
+  // Agent-obstacle contacts made by an obstacle appearing over agents (a door closing on them): the
+  // agents are pushed out (Simulation::pushOutOf) and these are not in `collisions`.
+  std::size_t appeared_over_agents = 0;
   // Dynamic runs (RunResult::dynamic): plans after the first, the wall time of all plans, and the
   // distance the healthy agents' centroid flew.
   std::size_t replans = 0;

@@ -21,12 +21,13 @@ const char* toString(FaultKind k) {
   return "healthy";
 }
 
-Vec2 actuate(Vec2 previous, Vec2 command, double dt, double response_time, double velocity_noise, double noise_x,
-             double noise_y, double speed_limit) {
+Actuated actuate(Vec2 previous, Vec2 command, double dt, double response_time, double velocity_noise, double noise_x,
+                 double noise_y, double speed_limit) {
   const double alpha = response_time > 0.0 ? std::min(1.0, dt / response_time) : 1.0;
-  Vec2 v = alpha >= 1.0 ? command : previous + (command - previous) * alpha;
-  v += Vec2{noise_x, noise_y} * velocity_noise;
-  return formation::saturate(v, speed_limit);
+  Actuated a;
+  a.lagged = formation::saturate(alpha >= 1.0 ? command : previous + (command - previous) * alpha, speed_limit);
+  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);
+  return a;
 }
 
 std::vector<double> speedLimits(std::size_t n, double v_max, double spread, std::uint64_t master_seed) {
@@ -45,6 +46,11 @@ bool inFieldOfView(Vec2 offset, double heading, double fov_deg) {
   const double a = std::atan2(offset.y, offset.x) - heading;
   const double wrapped = std::abs(std::remainder(a, 2.0 * std::numbers::pi));
   return wrapped <= 0.5 * fov_deg * std::numbers::pi / 180.0;
+}
+
+double viewHeading(double previous, Vec2 velocity, double dt, double scan_rate_deg_s) {
+  if (velocity.squaredNorm() >= kScanBelowSpeed * kScanBelowSpeed) return std::atan2(velocity.y, velocity.x);
+  return std::remainder(previous + scan_rate_deg_s * std::numbers::pi / 180.0 * dt, 2.0 * std::numbers::pi);
 }
 
 std::vector<FaultEvent> plannedFaults(const FaultSpec& spec, std::size_t n, std::uint64_t master_seed) {

@@ -20,9 +20,12 @@ struct SensingSpec {
   double neighbour_noise = 0.0;  // m, std dev per axis of each measured neighbour offset
   double obstacle_noise = 0.0;   // m, std dev per axis of the measured obstacle points (one offset per agent-step)
   double detection = 1.0;        // probability that a neighbour within r_sense is detected in a step
-  double fov_deg = 360.0;        // field of view, centred on the agent's direction of motion
+  double velocity_noise = 0.0;   // m/s, std dev per axis of each measured neighbour velocity
+  double fov_deg = 360.0;        // field of view, centred on the agent's view heading (viewHeading)
+  double scan_rate_deg_s = 90.0;  // deg/s the view turns while the agent is (nearly) still
   bool on() const {
-    return position_noise > 0.0 || neighbour_noise > 0.0 || obstacle_noise > 0.0 || detection < 1.0 || fov_deg < 360.0;
+    return position_noise > 0.0 || neighbour_noise > 0.0 || obstacle_noise > 0.0 || velocity_noise > 0.0 ||
+           detection < 1.0 || fov_deg < 360.0;
   }
 };
 
@@ -74,11 +77,17 @@ struct UncertaintySpec {
 
 // ---- The models as plain functions (unit-tested one by one) ----------------------------------------
 
-// Actuation of one agent in one step: the first-order response to the command (alpha = min(1, dt /
-// tau), tau = 0: alpha = 1), plus Gaussian noise (noise_x, noise_y are standard normal draws), then
-// the agent's own speed limit.
-Vec2 actuate(Vec2 previous, Vec2 command, double dt, double response_time, double velocity_noise, double noise_x,
-             double noise_y, double speed_limit);
+// Actuation of one agent in one step. The actuator's own state `lagged` follows the command through
+// the first-order response (alpha = min(1, dt / tau), tau = 0: alpha = 1) and is capped at the agent's
+// speed limit; the executed velocity is that state plus Gaussian noise (noise_x, noise_y are standard
+// normal draws), capped again. Only `lagged` carries over to the next step: the noise is a per-step
+// disturbance, not an input the lag integrates.
+struct Actuated {
+  Vec2 lagged;    // the next step's `previous`
+  Vec2 executed;  // the velocity the agent moves with this step
+};
+Actuated actuate(Vec2 previous, Vec2 command, double dt, double response_time, double velocity_noise, double noise_x,
+                 double noise_y, double speed_limit);
 
 // The stale-estimate rule (communication.stale_steps): an uninformed agent silent for at least
 // stale_steps steps (stale_steps > 0) decays its reference-velocity estimate: w - gain w.
@@ -93,6 +102,14 @@ std::vector<double> speedLimits(std::size_t n, double v_max, double spread, std:
 // Whether a neighbour at `offset` (relative position) lies in the field of view of an agent heading
 // `heading` (rad): |angle(offset) - heading| <= fov / 2. fov >= 360 degrees: always.
 bool inFieldOfView(Vec2 offset, double heading, double fov_deg);
+
+// Below this speed (m/s) an agent is still: its view sweeps instead of following its motion.
+inline constexpr double kScanBelowSpeed = 0.1;
+
+// An agent's view heading after one step: along its velocity when it moves at kScanBelowSpeed or
+// more, else the previous view heading turned by scan_rate_deg_s * dt (a still agent searches around
+// itself instead of staring one way; the result is wrapped to (-pi, pi]).
+double viewHeading(double previous, Vec2 velocity, double dt, double scan_rate_deg_s);
 
 // The failures fixed before the run: the explicit events, then ceil(n * fraction) agents (a shuffle of
 // the fault stream; agents already listed in an event are skipped) at fraction_at_s. Sorted by time,

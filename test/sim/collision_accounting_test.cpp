@@ -193,5 +193,26 @@ TEST(CollisionAccounting, AnObstacleThatMovesIntoAStillAgentIsCounted) {
   EXPECT_NEAR(m.minObstacleClearance(), -0.1, 1e-12);
 }
 
+// Issue 29: a door (appear / disappear only, it never moves) changes, so a contact with it is a
+// dynamic obstacle's, not a static one's.
+TEST(CollisionAccounting, ADoorIsADynamicObstacleInTheSplit) {
+  collision::ObstacleWorld world;
+  collision::Obstacle door = test::circleObstacle(0, 0, 0.5);
+  door.motion.appear = 1.0;
+  world.add(door);
+  world.add(test::circleObstacle(10, 10, 0.5));  // static
+  SafetyMonitor m(&world, 0.2);
+  const std::vector<Vec2> p{{0.6, 0}, {10, 10.6}};  // 0.1 m from each surface: both in contact (< 0.2)
+  const formation::Neighbours none = test::bruteForceNeighbours(p, 1.0);
+  world.setTime(0.5);  // the door is not there yet: only the static contact
+  m.update(p, none, 1.0);
+  EXPECT_EQ(m.obstacleCollisions(), 1u);
+  EXPECT_EQ(m.movingObstacleCollisions(), 0u);
+  world.setTime(1.0);  // the door appears on agent 0
+  m.update(p, none, 1.0);
+  EXPECT_EQ(m.obstacleCollisions(), 2u);
+  EXPECT_EQ(m.movingObstacleCollisions(), 1u);
+}
+
 }  // namespace
 }  // namespace swarmform::sim

@@ -182,6 +182,21 @@ TEST(Replanner, StallAndPeriodTriggers) {
   EXPECT_EQ(r2.replanner->plans()[1].trigger, "period");
   EXPECT_DOUBLE_EQ(r2.replanner->plans()[1].t_s, 1.5);
   EXPECT_DOUBLE_EQ(r2.replanner->plans()[2].t_s, 3.0);
+  // Issue 29: once the swarm has formed the period stops (the same checks, formed from 0.5 s on).
+  Rig r4({}, per);
+  const PathReference p4(r4.replanner->planInitial().result.path);
+  for (double t = 0.5; t <= 3.0 + 1e-9; t += 0.5) {
+    r4.pos.assign(3, Vec2{2 + t, 10});
+    SwarmSnapshot snap;
+    snap.t = t;
+    snap.positions = r4.pos;
+    snap.reference = {2 + t, 10};
+    snap.reference_arc = t;
+    snap.path = &p4;
+    snap.formed = true;
+    r4.replanner->update(snap);
+  }
+  EXPECT_EQ(r4.replanner->plans().size(), 1u);
 }
 
 TEST(Replanner, AStartInsideTheClearanceMovesOutAndKeepsTheSwarmsPoint) {
@@ -203,6 +218,103 @@ TEST(Replanner, AStartInsideTheClearanceMovesOutAndKeepsTheSwarmsPoint) {
   EXPECT_NEAR(moved / 0.25, std::round(moved / 0.25), 1e-9);
   EXPECT_TRUE(rig.map.discFree((*next)[1], 1.0));
   EXPECT_TRUE(rig.map.segmentFree({8.5, 8}, (*next)[1], 0.2));
+}
+
+TEST(Replanner, ABlockedWindowRefusedByTheIntervalFiresOnceTheIntervalAllows) {
+  // Issue 29, bug 1. Door A (x 9..10, y 8..12) appears at 1.0 s on the straight path: a blocked replan
+  // at 1.0 s goes around it. Door B (x 11.5..12.5, y 3..20) appears at 1.5 s across that new path,
+  // 0.5 s into min_interval_s = 1 s: refused then, it must fire at 2.0 s (it used to be marked as
+  // "already blocked" and never fire; stall has no 4 s of samples yet).
+  Obstacle a = box({9, 8}, {10, 12}), b = box({11.5, 3}, {12.5, 20});
+  a.motion.appear = 1.0;
+  b.motion.appear = 1.5;
+  Rig rig({a, b}, on());
+  const PathReference first(rig.replanner->planInitial().result.path);
+  const auto around = rig.at(1.0, {4, 10}, {5, 10}, 3.0, first);
+  ASSERT_TRUE(around.has_value());
+  EXPECT_EQ(rig.replanner->plans()[1].trigger, "blocked");
+  const PathReference second(*around);
+  EXPECT_FALSE(rig.at(1.5, {5, 10}, {5.5, 10}, 0.5, second).has_value());  // refused: 0.5 s < 1 s
+  EXPECT_EQ(rig.replanner->plans().size(), 2u);
+  const auto third = rig.at(2.0, {5, 10}, {5.5, 10}, 0.5, second);
+  ASSERT_EQ(rig.replanner->plans().size(), 3u);
+  EXPECT_EQ(rig.replanner->plans()[2].trigger, "blocked");
+  EXPECT_DOUBLE_EQ(rig.replanner->plans()[2].t_s, 2.0);
+  ASSERT_TRUE(third.has_value());
+  // Through the gap under door B (y < 3 - 1).
+  double lowest = 20;
+  for (const Vec2& q : *third) lowest = std::min(lowest, q.y);
+  EXPECT_LE(lowest, 2.0 + 1e-9);
+}
+
+TEST(Replanner, AStartInsideAnObstacleStillGetsAPlanFromOutsideIt) {
+  // Issue 29, bug 3: a door (x 9..11, y 8..12) over the swarm, its reference, its path point and its
+  // centroid all at (10, 10) inside it. Every start used to need a free straight line from inside the
+  // door, so the plan was invalid_start; now the rings (to 4 x the clearance) give a start outside it.
+  ReplanSpec spec = on();
+  spec.period_s = 0.1;
+  spec.stall_s = 0;
+  Rig rig({box({9, 8}, {11, 12})}, spec);
+  rig.replanner->planInitial();
+  const PathReference path(std::vector<Vec2>{{2, 10}, {18, 10}});
+  const auto next = rig.at(0.5, {10, 10}, {10, 10}, 8.0, path);
+  ASSERT_EQ(rig.replanner->plans().size(), 2u);
+  const PlanRecord& re = rig.replanner->plans()[1];
+  EXPECT_NE(re.result.status, planners::PlanStatus::kInvalidStart);
+  ASSERT_TRUE(next.has_value());
+  // The path starts outside the door (clearance 1 m: at least 1 m from it), not at the swarm's point.
+  EXPECT_TRUE(rig.map.discFree(next->front(), 1.0));
+  EXPECT_LE(distance(next->front(), {10, 10}), 4.0 + 1e-9);
+  EXPECT_EQ(re.start, next->front());
+  EXPECT_EQ(next->back(), (Vec2{18, 10}));
+}
+
+TEST(Replanner, TheStartIsWhereTheSwarmIsNotWhereItsEstimatesDrifted) {
+  // Issue 29, bug 4: the swarm at (4, 10), its negotiated reference 8 m ahead at (12, 10) (a delayed
+  // channel). The swarm's extent is 0 here, so the reference is accepted only within twice the
+  // clearance (2 m); the plan starts at the swarm's own point on the path, (4, 10).
+  ReplanSpec spec = on();
+  spec.period_s = 0.1;
+  spec.stall_s = 0;
+  Rig rig({}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  const auto next = rig.at(0.5, {4, 10}, {12, 10}, 10.0, path);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->front(), (Vec2{4, 10}));
+  EXPECT_EQ(rig.replanner->plans()[1].start, (Vec2{4, 10}));
+  // 1.5 m ahead (within 2 m) the reference is used, as before.
+  Rig near({}, spec);
+  const PathReference p2(near.replanner->planInitial().result.path);
+  const auto n2 = near.at(0.5, {4, 10}, {5.5, 10}, 3.5, p2);
+  ASSERT_TRUE(n2.has_value());
+  EXPECT_EQ(n2->front(), (Vec2{5.5, 10}));
+}
+
+TEST(Replanner, AStallPlanStartsAtTheSwarmNotAtTheReferenceAtTheGoal) {
+  // The swarm stuck around (12, 10) (agents at y = 4, 10, 16: its extent is 6 m) while the reference
+  // sits at the goal (18, 10), 6 m on, so within the extent: a stall plan from there would be a
+  // 0-length path at the goal. It starts at the swarm's point on the path, (12, 10): 6 m long.
+  ReplanSpec spec = on();
+  spec.stall_s = 2.0;
+  spec.check_period_s = 0.5;
+  Rig rig({}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  std::optional<std::vector<Vec2>> got;
+  for (double t = 0.5; t <= 3.0 + 1e-9 && rig.replanner->plans().size() < 2; t += 0.5) {
+    rig.pos = {{12, 4}, {12, 10}, {12, 16}};
+    SwarmSnapshot snap;
+    snap.t = t;
+    snap.positions = rig.pos;
+    snap.reference = {18, 10};
+    snap.reference_arc = 16.0;
+    snap.path = &path;
+    got = rig.replanner->update(snap);
+  }
+  ASSERT_EQ(rig.replanner->plans().size(), 2u);
+  EXPECT_EQ(rig.replanner->plans()[1].trigger, "stall");
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->front(), (Vec2{12, 10}));
+  EXPECT_NEAR(rig.replanner->plans()[1].result.length, 6.0, 1e-9);
 }
 
 TEST(ReplanRun, SwitchingPathsRestartsTheReferenceOnTheNewPath) {
@@ -262,6 +374,26 @@ TEST(ReplanRun, UnknownWallIsFoundAndTheSwarmReplansDeterministically) {
   const RunResult known = runText(wallScenario(dir, true, true), dir);
   EXPECT_EQ(known.plans.size(), 1u);
   EXPECT_TRUE(known.discoveries.empty());
+}
+
+TEST(ReplanRun, ADoorAppearingOverTheSwarmPushesAgentsOutAndCountsThoseContactsApart) {
+  // Issue 29, bug 3 in a run: a door 1 x 8 m appears at 0.05 s across the middle of the swarm (a disc
+  // of radius 3 at (8, 8)). The agents under it are put outside it at once; those contacts are the
+  // door's (appeared_over_agents), not collisions; the blocked replan gets a start (no invalid_start).
+  const auto dir = test::tempDir("replan_door_over");
+  std::string text = test::minimalScenario(dir);
+  text.insert(text.find("start:"), "  - {type: box, name: door, center: [8, 8], size: [1, 8], motion: {appear: 0.05}}\n");
+  text += "replan: {enabled: true}\n";
+  const Scenario s = loadScenarioFromString(text, "mini.yaml", dir.string(), {"duration=1.0", "record_every=1"});
+  const RunResult r = runScenario(s);
+  EXPECT_GT(r.summary.appeared_over_agents, 0u);
+  // The door's box is x 7.5..8.5, y 4..12: right after it appeared (t = 0.06 s) no body overlaps it.
+  collision::ObstacleWorld door;
+  door.add(box({7.5, 4}, {8.5, 12}));
+  ASSERT_GT(r.record_t.size(), 6u);
+  EXPECT_NEAR(r.record_t[6], 0.06, 1e-12);
+  for (std::size_t i = 0; i < r.n; ++i) EXPECT_TRUE(door.discFree(r.record_pos[6 * r.n + i], s.agents.body_radius)) << i;
+  for (const PlanRecord& p : r.plans) EXPECT_NE(p.result.status, planners::PlanStatus::kInvalidStart) << p.t_s;
 }
 
 TEST(ReplanRun, StaticRunsAreNotDynamic) {

@@ -34,5 +34,26 @@ TEST_F(RunSuccess, TheWindowEndsAtWithin) {
   EXPECT_TRUE(run({"success.entering=0.0", "success.coverage=0.0", "success.within_s=0.1"}).success);
 }
 
+TEST_F(RunSuccess, ACollisionFailsTheRunUnlessTheScenarioAllowsIt) {
+  // Issue 29: a box 1 x 12 m sweeping through the swarm at 30 m/s (the agents fly at most 5 m/s), so
+  // bodies are hit; thresholds 0 so that only the collision rule can fail the run.
+  const std::string sweep = "  - {type: box, center: [1, 8], size: [1, 12], motion: {velocity: [30, 0]}}\n";
+  std::string text = test::minimalScenario(dir);
+  text.insert(text.find("start:"), sweep);
+  auto go = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> all = {"duration=0.6", "success.entering=0.0", "success.coverage=0.0"};
+    all.insert(all.end(), extra.begin(), extra.end());
+    RunOptions o;
+    o.record_trajectories = false;
+    return runScenario(loadScenarioFromString(text, "mini.yaml", dir.string(), all), o).summary;
+  };
+  const RunSummary hit = go({});
+  ASSERT_GT(hit.collisions, hit.initial_overlaps);
+  EXPECT_FALSE(hit.success);
+  EXPECT_TRUE(go({"success.allow_collisions=true"}).success);
+  // Without the sweeping box the same thresholds succeed (no collision in 0.2 s).
+  EXPECT_TRUE(run({"success.entering=0.0", "success.coverage=0.0"}).success);
+}
+
 }  // namespace
 }  // namespace swarmform::sim

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <mutex>
+#include <numbers>
 
 #include "collision/world.h"
 #include "core/error.h"
@@ -53,7 +54,7 @@ TEST(Actuation, NoiseHasTheConfiguredMeanAndDeviation) {
   double sx = 0, sy = 0, sxx = 0;
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
-    const Vec2 v = actuate({}, {1, -2}, 0.01, 0.0, 0.1, d.gaussian(), d.gaussian(), 100.0);
+    const Vec2 v = actuate({}, {1, -2}, 0.01, 0.0, 0.1, d.gaussian(), d.gaussian(), 100.0).executed;
     sx += v.x, sy += v.y, sxx += v.x * v.x;
   }
   const double mx = sx / n;
@@ -64,14 +65,32 @@ TEST(Actuation, NoiseHasTheConfiguredMeanAndDeviation) {
 
 TEST(Actuation, FirstOrderResponseAndSpeedLimit) {
   // tau = 0.05, dt = 0.01: alpha = 0.2; from 0 toward (5, 0): 1, then 1 + 0.2 * 4 = 1.8.
-  Vec2 v = actuate({}, {5, 0}, 0.01, 0.05, 0.0, 0, 0, 10.0);
+  Vec2 v = actuate({}, {5, 0}, 0.01, 0.05, 0.0, 0, 0, 10.0).executed;
   EXPECT_DOUBLE_EQ(v.x, 1.0);
-  v = actuate(v, {5, 0}, 0.01, 0.05, 0.0, 0, 0, 10.0);
+  v = actuate(v, {5, 0}, 0.01, 0.05, 0.0, 0, 0, 10.0).executed;
   EXPECT_DOUBLE_EQ(v.x, 1.8);
   // tau = 0: the command itself; the limit 3 saturates |(3, 4)| = 5 to (1.8, 2.4).
-  v = actuate({}, {3, 4}, 0.01, 0.0, 0.0, 0, 0, 3.0);
+  v = actuate({}, {3, 4}, 0.01, 0.0, 0.0, 0, 0, 3.0).executed;
   EXPECT_NEAR(v.x, 1.8, 1e-12);
   EXPECT_NEAR(v.y, 2.4, 1e-12);
+}
+
+TEST(Actuation, TheLagDoesNotIntegrateTheNoise) {
+  // Issue 29: tau = 0.2 s, dt = 0.01 s (alpha = 0.05), command 0 and the same noise draw (1, 0) at
+  // sigma 1 every step. The actuator's state stays 0, so every step executes exactly (1, 0). Fed back
+  // into the lag, the noise would add up instead: 1, 1.95, 2.85, ... -> 1 / alpha = 20.
+  Vec2 lagged;
+  for (int k = 0; k < 100; ++k) {
+    const Actuated a = actuate(lagged, {0, 0}, 0.01, 0.2, 1.0, 1.0, 0.0, 100.0);
+    lagged = a.lagged;
+    EXPECT_DOUBLE_EQ(a.executed.x, 1.0) << "step " << k;
+    EXPECT_DOUBLE_EQ(a.executed.y, 0.0);
+  }
+  EXPECT_EQ(lagged, (Vec2{0, 0}));
+  // With a command the state follows it alone: (5, 0) after one step is 0.05 * 5 = 0.25, executed 1.25.
+  const Actuated b = actuate({}, {5, 0}, 0.01, 0.2, 1.0, 1.0, 0.0, 100.0);
+  EXPECT_DOUBLE_EQ(b.lagged.x, 0.25);
+  EXPECT_DOUBLE_EQ(b.executed.x, 1.25);
 }
 
 TEST(Actuation, SpeedLimitsAroundVmax) {
@@ -115,11 +134,14 @@ class Recorder final : public formation::Controller {
       out[i] = Vec2{};
       seen.push_back(view.position[i]);
       neighbours.push_back(view.sensed->of(i).size());
-      if (view.sensed->of(i).size() > 0) first_offset.push_back(view.position[view.sensed->of(i)[0]] - view.position[i]);
+      if (view.sensed->of(i).size() > 0) {
+        first_offset.push_back(view.position[view.sensed->of(i)[0]] - view.position[i]);
+        first_velocity.push_back(view.velocity[view.sensed->of(i)[0]]);
+      }
     }
   }
   mutable std::mutex mu;
-  mutable std::vector<Vec2> seen, first_offset;
+  mutable std::vector<Vec2> seen, first_offset, first_velocity;
   mutable std::vector<std::size_t> neighbours;
 };
 
@@ -162,6 +184,66 @@ TEST_F(UncertaintyTest, ControllerSeesNoisyOwnPositionAndNeighbourOffsets) {
 }
 
 // ---- faults ----
+
+TEST(Sensing, TheViewFollowsTheMotionAndSweepsWhileStill) {
+  EXPECT_DOUBLE_EQ(viewHeading(2.0, {0, 1}, 0.01, 90.0), std::atan2(1.0, 0.0));  // moving: along v
+  EXPECT_DOUBLE_EQ(viewHeading(2.0, {0.1, 0}, 0.01, 90.0), 0.0);                 // exactly kScanBelowSpeed
+  // Still (0.05 m/s < 0.1): 90 deg/s for 0.01 s turns it by 0.9 deg = pi / 200 rad.
+  EXPECT_NEAR(viewHeading(0.5, {0.05, 0}, 0.01, 90.0), 0.5 + std::numbers::pi / 200.0, 1e-15);
+  // Across +pi it wraps to the negative side.
+  EXPECT_NEAR(viewHeading(std::numbers::pi - 0.001, {}, 0.01, 90.0), -std::numbers::pi + std::numbers::pi / 200.0 - 0.001, 1e-12);
+  EXPECT_DOUBLE_EQ(viewHeading(1.25, {}, 0.01, 0.0), 1.25);  // rate 0: it holds
+}
+
+TEST_F(UncertaintyTest, AStillAgentsViewSweepsOntoANeighbourBehindIt) {
+  // Issue 29: agent 1 stands 1 m behind agent 0 (at angle pi from the shape heading 0), both still.
+  // With fov 90 deg the view used to point along the heading forever and never see it; sweeping at
+  // 90 deg/s for 40 s (10 turns) it sees it while the heading is within 45 deg of pi: 1/4 of the time.
+  Scenario s = load({"sensing.fov_deg=90"});
+  const collision::ObstacleWorld world;
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  auto layers = std::make_shared<const formation::ShapeLayers>(test::blockRaster(20, 20, 2, 2, 18, 18), 30, 2, 1.5);
+  auto rec = std::make_shared<Recorder>();
+  SwarmOptions o = swarmOptions(s);
+  o.informed = {1, 1};
+  o.heading = 0.0;
+  Simulation sim(agents, {{6, 5}, {5, 5}}, world, {{5, 5}, {6, 6}}, layers, rec, o);
+  const int steps = 4000;
+  for (int k = 0; k < steps; ++k) sim.advance();
+  std::size_t seen = 0;
+  for (int k = 0; k < steps; ++k) seen += rec->neighbours[2 * k];
+  EXPECT_NEAR(static_cast<double>(seen) / steps, 0.25, 0.01);
+}
+
+TEST_F(UncertaintyTest, NeighbourVelocitiesCarryTheVelocityNoise) {
+  // Issue 29: the agents stand still (true velocity 0); the measured neighbour velocity has mean 0 and
+  // sd 0.2 per axis (8000 samples: se of the sd ~0.0016).
+  Scenario s = load({"sensing.velocity_noise=0.2"});
+  const collision::ObstacleWorld world;
+  formation::AgentParams agents = s.agents;
+  agents.dt = s.dt;
+  auto layers = std::make_shared<const formation::ShapeLayers>(test::blockRaster(20, 20, 2, 2, 18, 18), 30, 2, 1.5);
+  auto rec = std::make_shared<Recorder>();
+  SwarmOptions o = swarmOptions(s);
+  o.informed = {1, 1};
+  Simulation sim(agents, {{5, 5}, {6, 5}}, world, {{5, 5}, {6, 6}}, layers, rec, o);
+  for (int k = 0; k < 4000; ++k) sim.advance();
+  ASSERT_EQ(rec->first_velocity.size(), 8000u);
+  double sx = 0, sxx = 0, sy = 0;
+  for (const Vec2& v : rec->first_velocity) sx += v.x, sxx += v.x * v.x, sy += v.y;
+  const double n = 8000.0, mx = sx / n;
+  EXPECT_NEAR(mx, 0.0, 0.01);
+  EXPECT_NEAR(sy / n, 0.0, 0.01);
+  EXPECT_NEAR(std::sqrt(sxx / n - mx * mx), 0.2, 0.008);
+  // Off, the velocities are exact.
+  auto rec0 = std::make_shared<Recorder>();
+  SwarmOptions o0 = swarmOptions(load({"sensing.neighbour_noise=0.1"}));
+  o0.informed = {1, 1};
+  Simulation exact(agents, {{5, 5}, {6, 5}}, world, {{5, 5}, {6, 6}}, layers, rec0, o0);
+  for (int k = 0; k < 10; ++k) exact.advance();
+  for (const Vec2& v : rec0->first_velocity) EXPECT_EQ(v, (Vec2{0, 0}));
+}
 
 TEST(Faults, PlannedFaultsFromEventsAndFraction) {
   FaultSpec f;
