@@ -51,6 +51,10 @@ struct SwarmView {
   // position[i] + obstacle_shift[i], every point moved back by the shift (a sensing error of the
   // obstacle points relative to the agent; docs/uncertainty.md).
   std::span<const Vec2> obstacle_shift;
+  // Optional, per agent (empty: none): a unit direction toward the goal around the obstacles the
+  // swarm's map knows (zero where there is none; issue 29). The guided controller follows it where
+  // its pull toward darker cells runs into an obstacle.
+  std::span<const Vec2> guide;
 };
 
 // Gains by name (e.g. "c1", "lambda"); each controller declares its own (core::ParamSpec, kind

@@ -143,6 +143,12 @@ class GuidedController final : public Controller {
         // otherwise hold the agent where the gradient and the repulsion cancel).
         if (t >= 0 && dir.dot(rep_obst) < 0.0) dir = (pt - p).normalized();
       }
+      // A pull that still runs into an obstacle in range (an agent left behind it by a replan: the one
+      // shared path does not lead it around) follows the map's navigation field instead.
+      if (xi > 0.0 && !view.guide.empty() && dir.dot(rep_obst) < 0.0) {
+        const Vec2 g = view.guide[i];
+        if (g.x != 0.0 || g.y != 0.0) dir = g;
+      }
       u += speed * slideAlong(dir, rep_obst);
 
       // Exploration: c_all (rho_all - p) + c_free (rho_free - p), the phi-weighted means of the black

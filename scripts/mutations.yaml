@@ -703,6 +703,18 @@ faults:
     file: sim/simulation.cpp
     find: "if (!appeared.empty()) sum.appeared_over_agents += sim.pushOutOf(*moving_world, appeared);"
     replace: "(void)appeared;"
+  - id: nav-field-corner-cutting
+    file: sim/navigation_field.cpp
+    find: "if (k >= 4 && (!free[static_cast<std::size_t>(r * w_ + nc)] || !free[static_cast<std::size_t>(nr * w_ + c)]))"
+    replace: "if (false)"
+  - id: nav-field-ignores-obstacles
+    file: sim/navigation_field.cpp
+    find: "if (!map.obstacles()[q.obstacle].motion.moves()) free[k] = 0;"
+    replace: "(void)q;"
+  - id: nav-field-no-fallback-cell
+    file: sim/navigation_field.cpp
+    find: "    if (best < 0) return {};\n    cell = best;"
+    replace: "    return {};"
   - id: replan-raster-kept
     file: planners/grid_astar_planner.cpp
     find: "void GridAStarPlanner::mapChanged() { rasters_.clear(); }"

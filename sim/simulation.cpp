@@ -18,6 +18,7 @@
 #include "formation/channel.h"
 #include "formation/negotiation.h"
 #include "planners/registry.h"
+#include "sim/navigation_field.h"
 #include "sim/plan_request.h"
 #include "sim/run_setup.h"
 #include "core/rng.h"
@@ -327,8 +328,19 @@ void Simulation::switchPath(const std::vector<Vec2>& path) {
   path_t0_ = time();
 }
 
+void Simulation::setNavigationField(const NavigationField* field) {
+  field_ = field;
+  if (!field_) guide_.clear();
+}
+
+void Simulation::refreshGuide() {
+  if (!field_) return;
+  guide_.resize(pos_.size());
+  for (std::size_t i = 0; i < pos_.size(); ++i) guide_[i] = field_->direction(pos_[i]);
+}
+
 std::size_t Simulation::pushOutOf(const collision::ObstacleWorld& world, const std::vector<std::size_t>& appeared) {
-  const double r = agents_.body_radius, margin = 0.05, gap = 2.0 * r + margin;
+  const double r = agents_.body_radius, margin = 0.1, gap = 2.0 * r + margin;
   std::size_t contacts = 0;
   bool moved = false;
   for (std::size_t i = 0; i < pos_.size(); ++i) {
@@ -349,6 +361,9 @@ std::size_t Simulation::pushOutOf(const collision::ObstacleWorld& world, const s
         q += out * gap;
       }
       pos_[i] = q;
+      // At rest where it was put: its old velocity would carry it back into the obstacle.
+      vel_[i] = Vec2{};
+      if (!lagged_.empty()) lagged_[i] = Vec2{};
       moved = true;
     }
   }
@@ -484,6 +499,8 @@ void Simulation::computeAll() {
   view.reference_velocity = ref_vel_;
   view.sensed = &nb_;
   view.world = world_->empty() ? nullptr : world_;
+  refreshGuide();
+  view.guide = guide_;
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
     controller_->computeCommands(view, b, e, cmd_);
   };
@@ -540,8 +557,9 @@ void Simulation::computeMeasured() {
   const SensingSpec& sn = options_.uncertainty.sensing;
   const std::uint64_t seed = core::streamSeed(options_.seed, core::Stream::kSensing);
   const std::size_t step = step_;
+  refreshGuide();
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
-    std::vector<Vec2> lp, lv, lt, lpt, lr, ls(1);
+    std::vector<Vec2> lp, lv, lt, lpt, lr, ls(1), lg;
     std::vector<formation::Pose> lpose;
     formation::Neighbours lnb;
     Vec2 out1[1];
@@ -597,6 +615,10 @@ void Simulation::computeMeasured() {
       view.sensed = &lnb;
       view.world = world_->empty() ? nullptr : world_;
       view.obstacle_shift = ls;
+      if (field_) {
+        lg.assign(k, guide_[i]);
+        view.guide = lg;
+      }
       controller_->computeCommands(view, 0, 1, std::span<Vec2>(out1, 1));
       cmd_[i] = out1[0];
     }
@@ -839,6 +861,24 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
     }
   };
 
+  // Per-agent guidance around what the swarm's map knows (issue 29): one navigation field to the goal,
+  // rebuilt whenever the map changes (a discovery, an obstacle appearing or leaving).
+  std::optional<NavigationField> field;
+  std::vector<std::uint8_t> field_presence;
+  std::size_t field_discoveries = 0;
+  auto mapPresence = [&] {
+    std::vector<std::uint8_t> p;
+    for (std::size_t o = 0; o < map_world->size(); ++o)
+      p.push_back(map_world->present(o) && !map_world->hidden(o) ? 1 : 0);
+    return p;
+  };
+  if (replanning && planned && !s.obstacles.empty()) {
+    const double res = std::clamp(std::max(s.bounds.width(), s.bounds.height()) / 250.0, 0.2, 1.0);
+    field.emplace(s.bounds, res);
+    field_presence = mapPresence();
+    field->build(*map_world, s.goal, 0.5 * s.agents.r_avoid);
+    sim.setNavigationField(&*field);
+  }
   result.uncertain = s.uncertainty.on();
   Vec2 last_centroid = healthyCentroid(sim.positions(), sim.health());
   // Obstacles present at the last step (to see the ones that appear: they push agents out of them).
@@ -882,6 +922,14 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       snap.path = &sim.path();
       snap.formed = sim.referenceArrived() && last.entering >= s.success.entering;
       if (std::optional<std::vector<Vec2>> next = replanner->update(snap)) sim.switchPath(*next);
+      if (field) {
+        std::vector<std::uint8_t> now = mapPresence();
+        if (now != field_presence || replanner->discoveries().size() != field_discoveries) {
+          field_presence = std::move(now);
+          field_discoveries = replanner->discoveries().size();
+          field->build(*map_world, s.goal, 0.5 * s.agents.r_avoid);
+        }
+      }
     }
   }
   const auto sim1 = std::chrono::steady_clock::now();

@@ -40,6 +40,7 @@ class MessageChannel;
 namespace swarmform::sim {
 
 struct RunSetup;  // sim/run_setup.h
+class NavigationField;  // sim/navigation_field.h
 
 // Initial positions (seeded by the placement stream, docs/scenario.md "Random streams"). Every agent keeps
 // placement.min_distance from the others, max(body_radius, min_distance / 2) from obstacles and stays
@@ -118,10 +119,15 @@ class Simulation {
   // Replanning (sim/replanner.h): from now on the reference moves along `path` from its first point,
   // which should be near the negotiated reference, at reference_speed; carrots follow the new path.
   void switchPath(const std::vector<Vec2>& path);
+  // Per-agent guidance around the swarm's map (sim/navigation_field.h; issue 29): from the next step
+  // on, each agent's SwarmView::guide is field->direction(its position). Null: none (the default).
+  // The field must outlive the simulation or be reset.
+  void setNavigationField(const NavigationField* field);
   // An obstacle appeared over agents (a door closing on them; issue 29): every healthy agent whose body
   // overlaps one of `appeared` is put just outside it, along the way out from its nearest boundary
   // point and past any agent already there. Returns the agent-obstacle contacts that removed (the
-  // obstacle's doing, counted apart from the swarm's collisions). `world` is at the current time.
+  // obstacle's doing, counted apart from the swarm's collisions). A pushed agent is put at rest (its old
+  // velocity would carry it back in). `world` is at the current time.
   std::size_t pushOutOf(const collision::ObstacleWorld& world, const std::vector<std::size_t>& appeared);
   // The true reference's arc length on the current path, and the negotiated formation reference (the
   // mean of the healthy agents' reference estimates).
@@ -187,6 +193,9 @@ class Simulation {
   std::vector<Vec2> drift_vel_;
   std::vector<std::uint32_t> silent_;  // per agent: steps since its last received packet
   std::vector<double> speed_limit_;
+  const NavigationField* field_ = nullptr;
+  std::vector<Vec2> guide_;  // per agent: field_->direction (empty without a field)
+  void refreshGuide();
   std::vector<double> view_head_;  // per agent: where its field of view points (rad)
   std::vector<Vec2> lagged_;  // per agent: the actuator's noise-free lagged velocity (sim/uncertainty.h)
   std::vector<std::uint8_t> informed_now_, ignore_obstacles_;
