@@ -872,7 +872,7 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       p.push_back(map_world->present(o) && !map_world->hidden(o) ? 1 : 0);
     return p;
   };
-  if (replanning && planned && !s.obstacles.empty()) {
+  if (s.replan.enabled && planned && !s.obstacles.empty()) {
     const double res = std::clamp(std::max(s.bounds.width(), s.bounds.height()) / 250.0, 0.2, 1.0);
     field.emplace(s.bounds, res);
     field_presence = mapPresence();
