@@ -834,8 +834,8 @@ faults:
   - id: unc-noise-after-saturation
     hole: noise-after-saturation
     file: sim/uncertainty.cpp
-    find: "  v += Vec2{noise_x, noise_y} * velocity_noise;\n  return formation::saturate(v, speed_limit);"
-    replace: "  v = formation::saturate(v, speed_limit);\n  return v + Vec2{noise_x, noise_y} * velocity_noise;"
+    find: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);"
+    replace: "  a.executed = a.lagged + Vec2{noise_x, noise_y} * velocity_noise;"
   - id: planners-astar-ties-to-smaller-g
     hole: dstar-ties
     file: planners/grid_astar.cpp
@@ -898,8 +898,8 @@ faults:
     replace: "    c += positions[i];"
   - id: replan-reference-start-unchecked
     file: sim/replanner.cpp
-    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
-    replace: "starts.push_back(state.reference);"
+    find: "return distance(q, centroid) <= extent + 1e-9 && (!centroid_free || map_.segmentFree(centroid, q, body_radius_));"
+    replace: "return distance(q, centroid) <= extent + 1e-9;"
   - id: replan-stall-samples-kept
     file: sim/replanner.cpp
     find: "  if (why == \"stall\") progress_.clear();  // the next stall needs stall_s of its own\n"
