@@ -1054,8 +1054,8 @@ faults:
     replace: "        if (false)"
   - id: sim-placement-file-far-rows-accepted
     file: sim/simulation.cpp
-    find: "pts = readPlacementFile(pl.path, n, body, &s.bounds);"
-    replace: "pts = readPlacementFile(pl.path, n, body);"
+    find: "pts = readPlacementFile(pl.path, n, body, &s.bounds, &lines);"
+    replace: "pts = readPlacementFile(pl.path, n, body, nullptr, &lines);"
   - id: bench-seed-limit-off-by-one
     file: benchmark/sweep_config.cpp
     find: "if (hi > kMaxSeed)"
@@ -1076,3 +1076,45 @@ faults:
     file: benchmark/slurm_script.cpp
     find: "    if (c == '%') out += '%';"
     replace: ""
+
+  # ---- issues 31/32: output folders, messages, decisions -------------------------------------------
+  - id: report-force-removes-nothing
+    file: report/output_folder.cpp
+    find: "  if (!resume_) {\n    for (const std::string& rel : listed_) {"
+    replace: "  if (false) {\n    for (const std::string& rel : listed_) {"
+  - id: report-unlisted-known-file-overwritten
+    file: report/output_folder.cpp
+    find: "if (knownName(kind, f) && listed.count(f) == 0)"
+    replace: "if (knownName(kind, f) && listed.count(f) == 0 && false)"
+  - id: report-replay-out-run-page-replaced
+    file: report/output_folder.cpp
+    find: "  if (run_page)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+    replace: "  if (false)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+  - id: report-replay-data-negative-count
+    file: report/replay.cpp
+    find: "    if (!it->is_number_unsigned()) bad(key, \"a whole number >= 0\");"
+    replace: "    if (!it->is_number()) bad(key, \"a whole number >= 0\");"
+  - id: core-duplicate-keys-accepted
+    file: core/yaml_read.cpp
+    find: "        if (seen == key)\n"
+    replace: "        if (seen == key && false)\n"
+  - id: sim-set-blamed-on-file-line
+    file: sim/scenario.cpp
+    find: "    if (const AppliedOverride* o = overrideOf(node, path)) throw InputError(o->label(), 0, problem, expected);"
+    replace: ""
+  - id: sim-placement-file-inside-obstacle-accepted
+    file: sim/simulation.cpp
+    find: "      if (np.distance < body) {"
+    replace: "      if (np.distance < 0.0) {"
+  - id: sim-no-healthy-agent-succeeds
+    file: sim/simulation.cpp
+    find: "  if (result.uncertain && sim.healthyCount() == 0) sum.success = false;"
+    replace: ""
+  - id: apps-score-time-past-the-run
+    file: apps/cmd_score.cpp
+    find: "      if (pick < first - slack || pick > last + slack)"
+    replace: "      if (pick < first - slack)"
+  - id: benchmark-seed-zero-refused
+    file: benchmark/sweep_config.cpp
+    find: "    for (std::uint64_t s = lo; s <= hi; ++s) {"
+    replace: "    if (lo == 0) throw InputError(file, line, \"seed 0 is not allowed\", expected);\n    for (std::uint64_t s = lo; s <= hi; ++s) {"

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "sim/world_limits.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
+#include "core/text_input.h"
 
 namespace swarmform::sim {
 
@@ -30,15 +32,10 @@ bool skipped(const std::string& t) { return t.empty() || t[0] == '#'; }
 }  // namespace
 
 std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius,
-                                          const core::Bounds* map) {
+                                          const core::Bounds* map, std::vector<int>* lines_out) {
   using core::InputError;
   core::checkInputFile(path, "the placement file", core::kMaxDataFileBytes);
-  errno = 0;
-  std::ifstream in(path);
-  if (!in) {
-    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    throw InputError(path, 0, "cannot open the placement file" + reason, "a CSV file with a header row x,y");
-  }
+  std::istringstream in(core::readTextInput(path, "placement file", "a CSV file with a header row x,y"));
   std::string line;
   int line_no = 0;
   std::vector<std::string> f;
@@ -117,6 +114,7 @@ std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n
                        "centres at least 2 body_radius = " + core::messageNumber(contact) + " m apart");
     }
   }
+  if (lines_out) *lines_out = lines;
   return pts;
 }
 
