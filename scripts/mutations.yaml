@@ -465,17 +465,17 @@ faults:
     find: "  return planned && s.success ? 0 : 1;\n}"
     replace: "  return planned ? 0 : 1;\n}"
   - id: report-out-guard-overwrites-earlier-run
-    file: report/outputs.cpp
-    find: "  if (!force)\n    throw"
+    file: report/output_folder.cpp
+    find: "  if (!force && !resume)\n    throw"
     replace: "  if (false)\n    throw"
   - id: report-out-guard-accepts-foreign-folder
-    file: report/outputs.cpp
-    find: "  if (!earlier_run)\n    throw"
-    replace: "  if (false)\n    throw"
+    file: report/output_folder.cpp
+    find: "    if (!legacyFolder(root, kind))\n      throw"
+    replace: "    if (false)\n      throw"
   - id: report-out-guard-any-summary-is-a-run
-    file: report/outputs.cpp
-    find: "j.is_object() && j.contains(\"version\") && j.contains(\"seed\") && j.contains(\"scenario\")"
-    replace: "j.is_object()"
+    file: report/output_folder.cpp
+    find: "  if (!j.is_object() || !j.contains(\"version\")) return false;"
+    replace: "  if (!j.is_object()) return false;"
   - id: bench-ompl-solved-through-walls
     file: benchmark/ompl_log.cpp
     find: "return planned && !(r.fig[kClearance] < 0.0);"
