@@ -198,6 +198,14 @@ int runBench(BenchArgs a, benchmark::SweepTransport* net, const std::function<vo
   // (or --resume), nobody else's ever. Workers leave it to rank 0, which alone writes.
   std::optional<report::OutputFolder> folder;
   if (!worker) folder = report::OutputFolder::check(options.out_dir, report::FolderKind::kBench, a.force, a.resume);
+  if (!worker && a.resume) {
+    // Everything a resume reads is validated before anything is written (bench.json included), so a
+    // refused resume leaves the folder byte-identical (issue 32).
+    const fs::path meta = fs::path(options.out_dir) / "bench.json";
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(meta, ec))) benchmark::readBenchMeta(meta.string());
+    benchmark::readResumableRows(options.out_dir);
+  }
   validated();
   if (a.emit_slurm != 0) {
     folder->prepare();

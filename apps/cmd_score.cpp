@@ -18,6 +18,7 @@
 #include "apps/commands.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/text_input.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
@@ -60,6 +61,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
 // Positions from a CSV with a header naming x and y (other columns ignored). With a `t` column,
 // only the rows at `time` (default: the last time in the file) are used, so trajectories.csv works.
 std::vector<Vec2> readPositions(const std::string& path, std::optional<double> time) {
+  core::checkInputFile(path, "the positions file", core::kMaxDataFileBytes);
   // The readers' common rules: a folder named as one, a BOM ignored, CR-only line endings refused.
   std::istringstream in(core::readTextInput(path, "positions file", "a CSV file with a header row containing x,y"));
   std::string line;

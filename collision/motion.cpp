@@ -8,6 +8,7 @@
 
 #include "collision/entry_reader.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
 #include "core/text_input.h"
@@ -101,7 +102,7 @@ Pose poseAt(const Motion& m, double t) {
         const TrajectorySample& b = *it;
         const TrajectorySample& a = *(it - 1);
         const double f = (t - a.t) / (b.t - a.t);
-        q = {t, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta + f * (b.theta - a.theta)};
+        q = {t, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta + f * (b.theta - a.theta), a.line};
         p.velocity = {(b.x - a.x) / (b.t - a.t), (b.y - a.y) / (b.t - a.t)};
       }
       p.offset = Vec2{q.x, q.y} - m.anchor;
@@ -158,6 +159,7 @@ Motion parseMotion(const EntryReader& e) {
                            ")",
                        err.expected());
     }
+    m.trajectory_file = path;
     ++kinds;
   }
   if (kinds > 1)
@@ -205,7 +207,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::istream& in, const std::st
                        "trajectory time " + fields[0] + " is not after the previous row's " +
                            std::to_string(out.back().t),
                        "t strictly increasing");
-    out.push_back({v[0], v[1], v[2], v[3]});
+    out.push_back({v[0], v[1], v[2], v[3], line});
     if (out.size() > 10'000'000) throw InputError(file, line, "trajectory has more than 10000000 rows");
   }
   if (out.empty()) throw InputError(file, line, "trajectory has no rows", "rows t,x,y,theta");
@@ -213,6 +215,7 @@ std::vector<TrajectorySample> parseTrajectoryCsv(std::istream& in, const std::st
 }
 
 std::vector<TrajectorySample> loadTrajectoryCsv(const std::string& path) {
+  core::checkInputFile(path, "the trajectory file", core::kMaxDataFileBytes);
   std::istringstream in(core::readTextInput(path, "trajectory file", "a CSV file of rows t,x,y,theta"));
   return parseTrajectoryCsv(in, path);
 }
