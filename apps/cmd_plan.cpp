@@ -321,11 +321,10 @@ Command addPlanCommand(CLI::App& app) {
           if (given) throw InputError(option, 0, std::string("does not apply to ") + form, "see swarmform plan --help");
         };
         if (!a.scenario.empty())
-          for (const char* o : {"--start", "--goal", "--budget", "--clearance", "--out"})
+          for (const char* o : {"--start", "--goal", "--budget", "--clearance"})
             refuse(o, sub->count(o) > 0, "a scenario (its start, goal, planner and clearance are the file's)");
         if (!a.scen.empty())
           for (const char* o : {"--start", "--goal"}) refuse(o, sub->count(o) > 0, "--scen (its problems are the file's)");
-        if (a.scen.empty() && a.scenario.empty()) refuse("--out", sub->count("--out") > 0, "--map (only --scen writes a CSV)");
         if (!a.scenario.empty()) return planScenario(a);
         if (!a.scen.empty()) return planScen(a);
         return planMap(a);
