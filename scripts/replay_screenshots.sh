@@ -12,12 +12,12 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 for t in 0 8 20; do
   chromium --headless --no-sandbox --disable-gpu --no-first-run --hide-scrollbars --user-data-dir="$work/profile" \
-    --window-size=940,860 --virtual-time-budget=3000 --screenshot="$out/replay_t$t.png" \
+    --window-size=1280,860 --virtual-time-budget=3000 --screenshot="$out/replay_t$t.png" \
     "file://$(realpath "$work/paper/replay.html")#t=$t" 2>/dev/null
   echo "$out/replay_t$t.png"
 done
 "$build/apps/swarmform" run data/scenarios/door.yaml --out "$work/door" --no-figures --quiet
 chromium --headless --no-sandbox --disable-gpu --no-first-run --hide-scrollbars --user-data-dir="$work/profile" \
-  --window-size=940,860 --virtual-time-budget=3000 --screenshot="$out/replay_door_t5.png" \
+  --window-size=1280,860 --virtual-time-budget=3000 --screenshot="$out/replay_door_t5.png" \
   "file://$(realpath "$work/door/replay.html")#t=5" 2>/dev/null
 echo "$out/replay_door_t5.png"

@@ -13,7 +13,7 @@ SCREENSHOT_TOLERANCE = 0.002
 # The flags of scripts/replay_screenshots.sh: a fixed window, no GPU, a virtual time budget so the page
 # has drawn before the capture.
 CHROMIUM = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--hide-scrollbars",
-            "--window-size=940,860", "--virtual-time-budget=3000"]
+            "--window-size=1280,860", "--virtual-time-budget=3000"]
 
 
 def run_folder(ctx, scenario, figures):
