@@ -131,12 +131,21 @@ def extract(path, display):
                 if pending:
                     errors.append(f"{display}:{pending[0]}: the block ends inside a continued line")
                     pending = None
+                directed = {}  # command -> the line of the directive that names it
                 for line_no, target, text in directives:
-                    targets = block_cmds if target == "all" else block_cmds[int(target) - 1:int(target)]
+                    targets = block_cmds if target == "all" else block_cmds[max(0, int(target) - 1):int(target)]
                     if not targets:
                         errors.append(f"{display}:{line_no}: 'check {target}' but the block has "
                                       f"{len(block_cmds)} commands")
+                    if target != "all" and targets and targets[0].kind == "assign":
+                        errors.append(f"{display}:{line_no}: 'check {target}' names the assignment "
+                                      f"'{targets[0].text}', which always runs (expected the number of a command)")
+                        continue
                     for cmd in targets:
+                        if id(cmd) in directed:
+                            errors.append(f"{display}:{line_no}: a second directive for the command of line "
+                                          f"{cmd.line} (the first is on line {directed[id(cmd)]}; one per command)")
+                        directed[id(cmd)] = line_no
                         cmd.comment = text
                         annotate(cmd)
                         if not (cmd.skip_reason or cmd.expect or cmd.json) and not cmd.error:
@@ -204,6 +213,8 @@ def extract(path, display):
             commands.append(cmd)
     if fence is not None:
         errors.append(f"{display}:{fence[2]}: code block never closed")
+    if directives:
+        errors.append(f"{display}:{directives[0][0]}: a check directive must come right before its sh block")
     return commands, errors
 
 
