@@ -43,6 +43,7 @@ SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)
 GENERATORS = os.path.join(SOURCE, "scripts", "doc_results")
 OPEN_RE = re.compile(r"<!-- results: ([A-Za-z0-9_.\-]+) -->")
 CLOSE_FMT = "<!-- /results: {} -->"
+CLOSE_RE = re.compile(r"<!-- /results: ([A-Za-z0-9_.\-]+) -->")
 
 
 class UsageError(Exception):
@@ -256,33 +257,87 @@ def fenced_ranges(text):
     return ranges
 
 
+def code_ranges(text):
+    """Fenced code blocks and inline code spans (one line): markers shown inside them are examples."""
+    ranges = fenced_ranges(text)
+    for m in re.finditer(r"(?<!`)(`+)(?!`)[^\n]*?(?<!`)\1(?!`)", text):
+        if not any(a <= m.start() < b for a, b in ranges):
+            ranges.append((m.start(), m.end()))
+    return ranges
+
+
 def find_blocks(path, text):
-    """Every results block of one document; raises UsageError on an unclosed or nested one."""
+    """Every results block of one document; raises UsageError on an unclosed, nested or stray marker."""
     out = []
     pos = 0
-    fences = fenced_ranges(text)
+    code = code_ranges(text)
+    rel = os.path.relpath(path, SOURCE)
+
+    def in_code(offset):
+        return any(a <= offset < b for a, b in code)
+
+    def line_of(offset):
+        return text.count("\n", 0, offset) + 1
     while True:
         m = OPEN_RE.search(text, pos)
         if not m:
             break
-        if any(a <= m.start() < b for a, b in fences):
+        if in_code(m.start()):
             pos = m.end()
             continue
         bid = m.group(1)
-        line = text.count("\n", 0, m.start()) + 1
+        line = line_of(m.start())
         close = CLOSE_FMT.format(bid)
         c = text.find(close, m.end())
+        while c >= 0 and in_code(c):  # a closing marker shown in an example closes nothing
+            c = text.find(close, c + len(close))
         if c < 0:
-            raise UsageError(f"{os.path.relpath(path, SOURCE)}:{line}: results block '{bid}' is not closed "
-                             f"(expected '{close}')")
-        nested = OPEN_RE.search(text, m.end(), c)
+            raise UsageError(f"{rel}:{line}: results block '{bid}' is not closed (expected '{close}')")
+        nested = next((n for n in OPEN_RE.finditer(text, m.end(), c) if not in_code(n.start())), None)
         if nested:
-            raise UsageError(f"{os.path.relpath(path, SOURCE)}:{line}: results block '{bid}' holds another "
+            raise UsageError(f"{rel}:{line}: results block '{bid}' holds another "
                              f"block '{nested.group(1)}' (expected them one after the other)")
         inline = "\n" not in text[m.end():c]
         out.append(Block(path, line, bid, m.end(), c, inline))
         pos = c + len(close)
+    # A closing marker outside every block: its opening marker was lost, and the numbers after it would
+    # pass as typed text without a check.
+    for m in CLOSE_RE.finditer(text):
+        if not in_code(m.start()) and not any(b.start <= m.start() < b.end + len(CLOSE_FMT.format(b.id))
+                                              for b in out):
+            raise UsageError(f"{rel}:{line_of(m.start())}: '{m.group(0)}' closes no results block (expected "
+                             f"'<!-- results: {m.group(1)} -->' before it)")
     return out
+
+
+def read_doc(path):
+    """A document's text as it is (line endings included); a file that cannot be read is a usage error."""
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            return f.read()
+    except (OSError, UnicodeDecodeError) as e:
+        raise UsageError(f"{os.path.relpath(path, SOURCE)}: cannot read it ({e})")
+
+
+def write_doc(path, text):
+    """Replaces a document whole: a temporary file beside it, then a rename, so an interrupted write
+    leaves the old document, never half of a new one. A symlink's target is replaced, with its mode."""
+    real = os.path.realpath(path)
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(real) + ".", dir=os.path.dirname(real))
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        shutil.copymode(real, tmp)
+        os.replace(tmp, real)
+        tmp = None
+    except OSError as e:
+        raise UsageError(f"{os.path.relpath(path, SOURCE)}: cannot write it ({e}); the document is unchanged")
+    finally:
+        if tmp is not None:
+            os.unlink(tmp)
 
 
 def render(block, generated):
@@ -335,9 +390,12 @@ def main():
             raise UsageError(f"--only {a.only}: no generator for {', '.join(sorted(unknown_only))}")
         found = []
         texts = {}
+        crlf = set()
         for path in files:
-            with open(path, encoding="utf-8") as f:
-                texts[path] = f.read()
+            texts[path] = read_doc(path)
+            if "\r\n" in texts[path]:  # kept as the document has them when it is written back
+                crlf.add(path)
+                texts[path] = texts[path].replace("\r\n", "\n")
             for b in find_blocks(path, texts[path]):
                 if b.id not in blocks:
                     raise UsageError(f"{b.where()}: results block '{b.id}' has no generator in "
@@ -370,7 +428,12 @@ def main():
         ctx = Context(a.build, max(1, a.jobs), a.sets)
         try:
             ids = sorted({b.id for b in selected})
-            made = dict(zip(ids, ctx.parallel(lambda bid: blocks[bid](ctx), ids)))
+            def generate(bid):
+                try:
+                    return blocks[bid](ctx)
+                except (OSError, subprocess.CalledProcessError) as e:
+                    raise UsageError(f"results block '{bid}': its generator failed: {e}")
+            made = dict(zip(ids, ctx.parallel(generate, ids)))
             stale = 0
             for path in files:
                 mine = sorted((b for b in selected if b.path == path), key=lambda b: b.start)
@@ -395,8 +458,7 @@ def main():
                 if a.write:
                     new_text = "".join(pieces)
                     if new_text != text:
-                        with open(path, "w", encoding="utf-8") as f:
-                            f.write(new_text)
+                        write_doc(path, new_text.replace("\n", "\r\n") if path in crlf else new_text)
                         print(f"wrote {os.path.relpath(path, SOURCE)}")
             checked_images = 0
             if a.images:

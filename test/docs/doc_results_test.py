@@ -54,6 +54,54 @@ def main():
         with open(bad, "w") as f:
             f.write("text\n\n<!-- results: paper.seed1 -->\nx\n")
         expect("an unclosed block", run(build, "--check", bad), 2, "bad.md:3: results block 'paper.seed1' is not closed")
+        # A lost opening marker: the closing one must not pass silently (the numbers after it are unchecked).
+        with open(bad, "w") as f:
+            f.write("text\nt_enter95 1.00 s<!-- /results: paper.seed1 -->\n")
+        expect("a stray closing marker", run(build, "--check", bad), 2, "bad.md:2: '<!-- /results: paper.seed1 -->' "
+               "closes no results block")
+        # An unclosed block whose closing marker appears only in an example further down: --write must not
+        # replace the text between them (it would eat the paragraph and the fence's opening line).
+        fenced = ("A <!-- results: paper.seed1 -->\nkeep me\n\n```text\nexample <!-- /results: paper.seed1 -->\n"
+                  "```\nend\n")
+        with open(bad, "w") as f:
+            f.write(fenced)
+        expect("a close marker only in a fence", run(build, "--write", bad), 2,
+               "bad.md:1: results block 'paper.seed1' is not closed")
+        with open(bad) as f:
+            if f.read() != fenced:
+                failures.append("--write changed a document it refused")
+        with open(bad, "w") as f:
+            f.write(fenced.split("\n\n", 1)[1] + "The syntax: `<!-- results: paper.seed1 -->`.\n")
+        expect("markers in a fence and an inline code span are examples", run(build, "--check", bad), 0,
+               "0 of 0 blocks current")
+        # A file that cannot be read: one line naming it, exit 2 (1 would say "stale").
+        latin = os.path.join(tmp, "latin.md")
+        with open(latin, "wb") as f:
+            f.write(b"caf\xe9\n")
+        for what, path in (("a missing document", os.path.join(tmp, "nope.md")), ("a folder", tmp),
+                           ("a document that is not UTF-8", latin)):
+            rc, out = run(build, "--check", path)
+            if rc != 2 or "cannot read it" not in out or "Traceback" in out:
+                failures.append(f"{what}: expected exit 2 and 'cannot read it', got exit {rc}:\n{out}")
+        # CRLF line endings survive --write (only the block's text changes), and the mode is kept.
+        crlf = os.path.join(tmp, "crlf.md")
+        with open(crlf, "wb") as f:
+            f.write(b"line one\r\nA <!-- results: paper.seed1 -->x<!-- /results: paper.seed1 -->.\r\nend\r\n")
+        os.chmod(crlf, 0o640)
+        expect("writing a CRLF document", run(build, "--write", crlf), 0, "wrote")
+        with open(crlf, "rb") as f:
+            raw = f.read()
+        if not raw.startswith(b"line one\r\nA <!-- results: paper.seed1 -->t_enter95 ") or \
+                not raw.endswith(b"<!-- /results: paper.seed1 -->.\r\nend\r\n") or raw.count(b"\n") != 3 or \
+                raw.count(b"\r\n") != 3:
+            failures.append(f"--write changed a CRLF document beyond its block: {raw!r}")
+        if os.stat(crlf).st_mode & 0o777 != 0o640:
+            failures.append(f"--write changed the document's mode to {oct(os.stat(crlf).st_mode & 0o777)}")
+        expect("the written CRLF document", run(build, "--check", crlf), 0, "1 of 1 blocks current")
+        leftovers = [n for n in os.listdir(tmp) if n.startswith(".")]
+        if leftovers:
+            failures.append(f"--write left temporary files: {leftovers}")
+
         timing = os.path.join(tmp, "timing.md")
         with open(timing, "w") as f:
             f.write("<!-- results: perf.table -->\n| N | ns |\n<!-- /results: perf.table -->\n")
@@ -79,7 +127,7 @@ def main():
     if failures:
         print("\n\n".join(failures))
         return 1
-    print("doc_results harness: 11 cases passed")
+    print("doc_results harness: 19 cases passed")
     return 0
 
 
