@@ -9,7 +9,11 @@ import os
 import shutil
 import subprocess
 
-SCREENSHOT_TOLERANCE = 0.002
+# 0.02 % of the 940 x 860 window is about 160 pixels: a few antialiased glyph edges. More would let a
+# visibly wrong screenshot pass: the t = 19.5 s page differs from the t = 20 s one in 0.18 % of its
+# pixels (the time labels; the agents are a few pixels each), and the same browser redraws the same page
+# with no pixel changed.
+SCREENSHOT_TOLERANCE = 0.0002
 # The flags of scripts/replay_screenshots.sh: a fixed window, no GPU, a virtual time budget so the page
 # has drawn before the capture.
 CHROMIUM = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--hide-scrollbars",

@@ -4,6 +4,7 @@ unclosed block and an unlabelled timing must each fail with the document's line 
 must pass. Usage: doc_results_test.py --build BUILD"""
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -122,12 +123,26 @@ def main():
             got = doc_results.image_difference(a, b)
             if abs(got - share) > 1e-9:
                 failures.append(f"image_difference, {what}: {got}, expected {share}")
+        # A screenshot of the wrong moment (t = 19.5 s where the docs show t = 20 s) must not pass as current.
+        if shutil.which("chromium"):
+            sys.path.insert(0, os.path.join(SOURCE, "scripts", "doc_results"))
+            import images
+            ctx = doc_results.Context(build, 2, [])
+            try:
+                shot = os.path.join(tmp, "t19_5.png")
+                tolerance = images.paper_replay(19.5)(ctx, shot)
+                share = doc_results.image_difference(shot, os.path.join(SOURCE, "docs", "img", "replay_t20.png"))
+                if share <= tolerance:
+                    failures.append(f"the t = 19.5 s screenshot passes as the t = 20 s one ({100 * share:.3f}% of "
+                                    f"the pixels differ, {100 * tolerance:.3f}% allowed)")
+            finally:
+                ctx.close()
         expect("a redrawn figure", run(build, "--check", "--images", "--only", "docs/img/door_trajectories.png",
                                        "--set", "reference.speed=4"), 1, "docs/img/door_trajectories.png: differs")
     if failures:
         print("\n\n".join(failures))
         return 1
-    print("doc_results harness: 19 cases passed")
+    print("doc_results harness: 20 cases passed")
     return 0
 
 
