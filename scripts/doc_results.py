@@ -18,8 +18,8 @@ screenshot the docs show; ``--check`` compares pixels (through ffmpeg) with a to
   doc_results.py --build BUILD --write [--timings] [--only ID,...]   regenerate the blocks in place
   doc_results.py --build BUILD --check [--only ID,...]               exit 1 naming file:line per stale block
   doc_results.py --list                                              the blocks, where they are, what runs
-  --set KEY=VALUE (repeatable) is added to every `swarmform run`: it acts as a changed default, which is
-  how the checker's own test shows that a default change fails the check.
+  --set KEY=VALUE (repeatable, with --check only) is added to every `swarmform run`: it acts as a changed
+  default, which is how the checker's own test shows that a default change fails the check.
 
 Exit 0 when every block matches (or was written), 1 when one is stale, 2 on bad usage or a failed run.
 """
@@ -348,11 +348,20 @@ def render(block, generated):
 
 def png_pixels(path):
     """(width, height, RGB bytes) of a PNG, decoded by ffmpeg (no Python image library needed)."""
-    probe = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
-                            "stream=width,height", "-of", "csv=p=0", path], capture_output=True, text=True)
-    w, h = (int(x) for x in probe.stdout.strip().split(","))
-    raw = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"],
-                         capture_output=True).stdout
+    try:
+        probe = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
+                                "stream=width,height", "-of", "csv=p=0", path], capture_output=True, text=True)
+        raw = subprocess.run(["ffmpeg", "-v", "error", "-i", path, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"],
+                             capture_output=True).stdout
+    except OSError as e:
+        raise UsageError(f"comparing images needs ffprobe and ffmpeg ({e})")
+    try:
+        w, h = (int(x) for x in probe.stdout.strip().split(","))
+        if w <= 0 or h <= 0 or len(raw) != 3 * w * h:
+            raise ValueError
+    except ValueError:
+        raise UsageError(f"{os.path.relpath(path, SOURCE)}: not an image ffprobe can read "
+                         f"({probe.stderr.strip()[:200] or 'no size'})")
     return w, h, raw
 
 
@@ -414,6 +423,9 @@ def main():
             return 0
         if not (a.write or a.check):
             raise UsageError("give --write, --check or --list")
+        if a.write and a.sets:
+            raise UsageError(f"--set {a.sets[0]}: only with --check (it stands for a changed default; written "
+                             f"into the docs, its numbers would be ones no plain run produces)")
         if not os.path.exists(os.path.join(a.build, "apps", "swarmform")):
             raise UsageError(f"--build {a.build}: no apps/swarmform there (build first: scripts/build.sh)")
         selected = [b for b in found if not only or b.id in only]

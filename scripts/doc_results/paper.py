@@ -122,13 +122,14 @@ def contrast(ctx):
     ug = statistics.median(r.summary["final"]["uniformity"] for r in guided)
     up = statistics.median(r.summary["final"]["uniformity"] for r in literal)
     sep = min(r.summary["min_separation_m"] for r in literal)
+    gap = literal[0].summary["controller_gains"]["safety_gap"]  # the run's own value, not a typed one
     travel = ctx.runs(PAPER, SEEDS, ["--controller", "shape_assembly", "--set", "shape.placement=travel"])
     ent0 = [r.metrics[0]["entering"] for r in travel]
     ue = [r.summary["final"]["uniformity"] for r in travel]
     te = [r.summary["t_enter95_s"] for r in travel]
     return (f"The literal `paper` law's final uniformity is {up / ug:.0f} times the guided law's (medians "
             f"{up:.3f} and {ug:.3f}), and it keeps bodies apart only through the safety filter (minimum "
-            f"separation {sep:.3f} m; contact is at 0.40 m and the filter keeps a 0.02 m gap). `shape_assembly` "
+            f"separation {sep:.3f} m; contact is at 0.40 m and the filter keeps a {gap:g} m gap). `shape_assembly` "
             f"has no path term: with its layer at the goal it heads straight for it and stalls at the obstacle "
             f"band. With its layer travelling on the negotiated reference (`shape.placement: travel`, its "
             f"`auto`), it is a different task: the layer is centred on the swarm at t = 0, so entering is "

@@ -120,11 +120,12 @@ def assembly_stale(ctx):
     after_runs = model_runs(ctx, "shape_assembly", ["communication.stale_steps=50"])
     after = lost(after_runs)
     spread_after = max(r.summary["uncertainty"]["max_estimate_spread_m"] for r in after_runs)
+    silence = 50 * after_runs[0].summary["dt_s"]  # stale_steps 50 at the run's own step
     text = f"on {len(before)} of {n} seeds the final entering stays below 0.95"
     if before:
         text += (f" (estimate spread {span([s['uncertainty']['max_estimate_spread_m'] for s in before], 0)} m, "
                  f"final entering {span([s['final']['entering'] for s in before])})")
-    text += (f"; `communication.stale_steps: 50` (an uninformed agent that heard nothing for 0.5 s lets its "
+    text += (f"; `communication.stale_steps: 50` (an uninformed agent that heard nothing for {silence:g} s lets its "
              f"velocity estimate decay instead of extrapolating) brings that to {len(after)} of {n} seeds")
     if after:
         text += " (final entering " + ", ".join(f"{s['final']['entering']:.2f} on seed {s['seed']}" for s in after) + ")"

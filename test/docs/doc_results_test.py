@@ -43,10 +43,17 @@ def main():
         # A deliberate change of a default (the reference's speed) must fail the check of the same page.
         expect("a changed default", run(build, "--check", "--set", "reference.speed=4", doc), 1,
                "doc.md:3: results block 'paper.seed1' differs")
+        # A generator quotes the run's own settings, not typed copies: the literal law's safety gap.
+        rc, out = run(build, "--check", "--only", "paper.contrast", "--set", "controller.paper.safety_gap=0.05",
+                      os.path.join(SOURCE, "README.md"))
+        if rc != 1 or "keeps a 0.05 m gap" not in out:
+            failures.append(f"paper.contrast does not follow controller.paper.safety_gap:\n{out}")
+        expect("--write with --set", run(build, "--write", "--set", "reference.speed=4", doc), 2,
+               "--set reference.speed=4: only with --check")
         with open(doc) as f:
             after = f.read()
         if after != text:
-            failures.append("--check changed the document")
+            failures.append("--check or a refused --write changed the document")
 
         bad = os.path.join(tmp, "bad.md")
         with open(bad, "w") as f:
@@ -123,6 +130,15 @@ def main():
             got = doc_results.image_difference(a, b)
             if abs(got - share) > 1e-9:
                 failures.append(f"image_difference, {what}: {got}, expected {share}")
+        corrupt = os.path.join(tmp, "corrupt.png")
+        with open(corrupt, "wb") as f:
+            f.write(b"not a png")
+        try:
+            doc_results.image_difference(white, corrupt)
+            failures.append("image_difference of a file that is no image returned a share")
+        except doc_results.UsageError as e:
+            if "corrupt.png: not an image" not in str(e):
+                failures.append(f"image_difference of a corrupt file: {e}")
         # A screenshot of the wrong moment (t = 19.5 s where the docs show t = 20 s) must not pass as current.
         if shutil.which("chromium"):
             sys.path.insert(0, os.path.join(SOURCE, "scripts", "doc_results"))
@@ -142,7 +158,7 @@ def main():
     if failures:
         print("\n\n".join(failures))
         return 1
-    print("doc_results harness: 20 cases passed")
+    print("doc_results harness: 23 cases passed")
     return 0
 
 
