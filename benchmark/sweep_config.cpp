@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_budget.h"
 #include "core/parse_number.h"
 #include "core/yaml_read.h"
 #include "core/yaml_errors.h"
@@ -166,6 +168,10 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::str
       if (hi < lo) throw InputError(file, line, "seed range '" + item + "' is reversed", expected);
     }
     if (lo == 0) throw InputError(file, line, "seed 0 is not allowed", expected);
+    // runs.csv, bench.json and the tables hold seeds as numbers that must read back exactly.
+    if (hi > kMaxSeed)
+      throw InputError(file, line, "seed " + std::to_string(hi) + " is above 2^53 = " + std::to_string(kMaxSeed),
+                       "seeds from 1 to 2^53, which every output stores exactly");
     if (hi - lo >= 100000 || seeds.size() + (hi - lo) >= 100000)
       throw InputError(file, line, "more than 100000 seeds", expected);
     for (std::uint64_t s = lo; s <= hi; ++s) {
@@ -206,6 +212,7 @@ BenchConfig readBenchConfig(const std::string& path) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::checkInputFile(path, "the bench config", core::kMaxYamlFileBytes);
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
@@ -213,6 +220,7 @@ BenchConfig readBenchConfig(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::checkYamlExpansion(root, path);
   if (!root.IsMap())
     throw InputError(path, 1, "the bench config is not a mapping", "keys name, seeds, planners, scenarios");
   r.checkKeys(root, {"name", "seeds", "wall_limit_s", "planners", "scenarios", "description", "sweep"},
@@ -317,10 +325,14 @@ BenchConfig readBenchConfig(const std::string& path) {
     if (!sweep.IsSequence() || sweep.size() == 0)
       r.fail(sweep, "'sweep' is not a non-empty list", "- {key: sensing.position_noise, values: [0, 0.1]}");
     std::vector<BenchScenario> expanded;
-    std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+    struct Axis {
+      std::string key, unit;
+      std::vector<std::string> values;
+    };
+    std::vector<Axis> axes;
     for (const auto& axis : sweep) {
       r.requireMap(axis, "a sweep axis");
-      r.checkKeys(axis, {"key", "values"}, "a sweep axis");
+      r.checkKeys(axis, {"key", "values", "unit"}, "a sweep axis");
       if (!axis["key"] || !axis["values"]) r.fail(axis, "a sweep axis needs 'key' and 'values'", "{key: K, values: [...]}");
       const std::string key = r.scalar(axis["key"], "key");
       if (key.empty() || key.find('=') != std::string::npos) r.fail(axis["key"], "sweep key '" + key + "' is not a key path");
@@ -329,13 +341,15 @@ BenchConfig readBenchConfig(const std::string& path) {
         r.fail(values, "sweep values of '" + key + "' are not a list of 1 to 1000 values", "[0, 0.05, 0.1]");
       std::vector<std::string> vs;
       for (const auto& v : values) vs.push_back(r.scalar(v, "values"));
-      axes.push_back({key, vs});
+      // The unit labels the plots' x axis ("sensing.neighbour_noise (m)"); optional, "" = none.
+      const std::string unit = axis["unit"] ? r.scalar(axis["unit"], "unit") : std::string();
+      axes.push_back({key, unit, vs});
     }
     for (const BenchScenario& s : config.scenarios) {
-      for (const auto& [key, vs] : axes) {
+      for (const auto& [key, unit, vs] : axes) {
         for (const std::string& v : vs) {
           BenchScenario e = s;
-          e.base = s.name, e.axis_key = key, e.axis_value = v;
+          e.base = s.name, e.axis_key = key, e.axis_value = v, e.axis_unit = unit;
           e.name = s.name + "[" + key + "=" + v + "]";
           e.overrides.push_back(key + "=" + v);
           for (const auto& other : expanded)

@@ -35,6 +35,7 @@ struct BenchScenario {
   // A sweep axis (`sweep:` in the config, docs/bench.md): this entry is `base` with axis_key set to
   // axis_value (the last override). Empty without a sweep.
   std::string base, axis_key, axis_value;
+  std::string axis_unit;  // the axis's `unit:` (for plot labels), "" when not given
 };
 
 struct BenchPlanner {
@@ -71,6 +72,8 @@ BenchConfig loadBenchConfig(const std::string& path);
 // "1,2,5", "1-5", "1-3,10,20-22": ascending or not, but unique positive integers. Throws InputError
 // naming `file` and `line` (line <= 0: none) on an empty list, a non-integer, a reversed range, a
 // duplicate, or more than 100000 seeds.
+// The largest seed: 2^53, the last integer a double (JSON, runs.csv read back) holds exactly.
+inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 53;
 std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& file = "--seeds", int line = 0);
 
 // "K/N" with 1 <= K <= N. Throws InputError("--shard: ...").
