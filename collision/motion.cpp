@@ -114,7 +114,7 @@ Pose poseAt(const Motion& m, double t) {
 }
 
 // Faster than any vehicle a swarm shares a map with; positions stay finite for any run length.
-constexpr double kMaxObstacleSpeed = 1e5;  // m/s
+constexpr double kMaxObstacleSpeed = 1e6;  // m/s: the speed cap of every speed key (sim/world_limits.h)
 
 Motion parseMotion(const EntryReader& e) {
   if (!e.isMapping()) e.fail("", "motion is not a mapping", "motion: {velocity: [vx, vy]} or {waypoints: ..., speed: s} or {trajectory: file.csv}, with optional appear/disappear");

@@ -81,7 +81,7 @@ TEST_F(InputDecisions, PlacedAgentsMustBeInsideTheMapAndOutsideObstacles) {
   expectOneLine(runFile("outside.yaml", withPlacement("x,y\n6,6\n8,6\n31,6\n6,8\n")),
                 (dir / "pos.csv").string() + ":4: agent 2 at (31, 6) is outside the map");
   expectOneLine(runFile("far.yaml", withPlacement("x,y\n6,6\n1e308,6\n8,6\n6,8\n")),
-                (dir / "pos.csv").string() + ":3: agent 1 at (1e+308, 6) is outside the map");
+                (dir / "pos.csv").string() + ":3: agent 1 at (1e+308, 6) is far outside the map");
   // A body touching the edge from inside is still outside: body_radius counts (default 0.2 m).
   expectOneLine(runFile("edge.yaml", withPlacement("x,y\n6,6\n8,6\n0.1,6\n6,8\n")),
                 (dir / "pos.csv").string() + ":4: agent 2 at (0.1, 6) is outside the map");

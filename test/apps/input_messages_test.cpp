@@ -113,7 +113,7 @@ TEST_F(InputMessages, LongValuesAreCutInMessages) {
 TEST_F(InputMessages, FilesAreReportedAsWhatTheyAre) {
   fs::create_directories(dir / "folder.yaml");
   expectError("run " + shellQuote((dir / "folder.yaml").string()) + out(),
-              (dir / "folder.yaml").string() + ": is a folder, not a scenario file");
+              (dir / "folder.yaml").string() + ": the scenario file is a directory");
   writeText(dir / "cr.yaml", "name: x\rseed: 1\r");
   expectError("run " + shellQuote((dir / "cr.yaml").string()) + out(),
               (dir / "cr.yaml").string() + ": the scenario file has CR-only line endings");
@@ -126,7 +126,7 @@ TEST_F(InputMessages, FilesAreReportedAsWhatTheyAre) {
   const std::string moving = "  - {type: box, center: [25, 25], size: [1, 1], motion: {trajectory: ";
   writeText(dir / "t1.yaml", replace(base, "obstacles:\n", "obstacles:\n" + moving + "traj_dir}}\n"));
   expectError("run " + shellQuote((dir / "t1.yaml").string()) + out(),
-              (dir / "traj_dir").string() + ": is a folder, not a trajectory file (referenced from " +
+              (dir / "traj_dir").string() + ": the trajectory file is a directory (referenced from " +
                   (dir / "t1.yaml").string() + ":5)");
   writeText(dir / "cr.csv", "t,x,y,theta\r0,25,25,0\r1,25,26,0\r");
   writeText(dir / "t2.yaml", replace(base, "obstacles:\n", "obstacles:\n" + moving + "cr.csv}}\n"));
@@ -141,7 +141,7 @@ TEST_F(InputMessages, FilesAreReportedAsWhatTheyAre) {
   writeText(dir / "p.yaml", replace(base, "  placement: {type: disc, radius: 3}\n",
                                     "  placement: {type: file, path: place_dir}\n"));
   expectError("run " + shellQuote((dir / "p.yaml").string()) + out(),
-              (dir / "place_dir").string() + ": is a folder, not a placement file");
+              (dir / "place_dir").string() + ": the placement file is a directory");
 }
 
 TEST_F(InputMessages, AVelocityThatLeavesEveryDoubleIsRefusedAtLoad) {
@@ -150,7 +150,7 @@ TEST_F(InputMessages, AVelocityThatLeavesEveryDoubleIsRefusedAtLoad) {
             replace(base, "obstacles:\n",
                     "obstacles:\n  - {type: circle, center: [25, 25], radius: 1, motion: {velocity: [1.7e308, 0]}}\n"));
   expectError("run " + shellQuote((dir / "fast.yaml").string()) + out(),
-              (dir / "fast.yaml").string() + ":5: obstacles[0].motion (circle): motion 'velocity' is faster than 100000 m/s");
+              (dir / "fast.yaml").string() + ":5: obstacles[0].motion (circle): motion 'velocity' is faster than 1e+06 m/s");
 }
 
 TEST_F(InputMessages, SeedZeroIsASeedEverywhere) {

@@ -64,10 +64,10 @@ TEST_F(HostileScenario, FarWaypointVelocityAndSpeedAreRefusedByKey) {
             std::string::npos);
   // 1.7e308 m/s (the issue: "spatial index: agent 1 has a non-finite position" mid-run).
   EXPECT_NE(error(base("obstacles:\n  - {type: circle, center: [20, 30], radius: 1, motion: {velocity: [1.7e308, 0]}}\n"))
-                .find("obstacles[0].motion.velocity (1.7e+308, 0): speed 1.7e+308 m/s is above the limit 1e+06 m/s"),
+                .find("obstacles[0].motion (circle): motion 'velocity' is faster than 1e+06 m/s"),
             std::string::npos);
   EXPECT_NE(error(base("obstacles:\n  - {type: circle, center: [20, 30], radius: 1, motion: {waypoints: [[5, 5]], speed: 2e6}}\n"))
-                .find("obstacles[0].motion.speed 2e+06 m/s is above the limit"),
+                .find("obstacles[0].motion (circle): motion 'speed' 2e6 is faster than 1e+06 m/s"),
             std::string::npos);
   // A trajectory that jumps 10 km in 1 ms is 1e7 m/s.
   test::writeText(dir / "jump.csv", "0,20,3,0\n0.001,10020,3,0\n");

@@ -129,7 +129,9 @@ TEST_F(UncertaintyTest, NoCommandExceedsTheSpeedLimitUnderActuationNoise) {
       }
     }
     EXPECT_LE(worst, 1.0 + 1e-12);
-    EXPECT_GT(near_limit, samples / 4) << "the test needs agents at their limit";
+    // Noise-free lag state (the lag no longer integrates the noise): about a sixth of the samples sit
+    // at the limit, enough to exercise the final saturation.
+    EXPECT_GT(near_limit, samples / 10) << "the test needs agents at their limit";
   }
 }
 
