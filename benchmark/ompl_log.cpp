@@ -141,6 +141,7 @@ std::string safeFileName(const std::string& name) {
         (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
     if (!ok) c = '_';
   }
+  if (s.find_first_not_of('.') == std::string::npos) s.assign(s.size(), '_');
   return s;
 }
 

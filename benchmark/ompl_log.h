@@ -36,7 +36,8 @@ bool omplSolved(const RunRow& r);
 // A seed list as one token: consecutive runs joined ("1-5"), others by commas ("1,3,7-9"); "0" if empty.
 std::string seedListText(const std::vector<std::uint64_t>& seeds);
 
-// A file-name-safe version of a name ([A-Za-z0-9_.-], others -> '_').
+// A file-name-safe version of a name ([A-Za-z0-9_.-], others -> '_'); a name of dots only ("." or
+// "..", which name no folder of its own) becomes as many '_'.
 std::string safeFileName(const std::string& name);
 
 }  // namespace swarmform::benchmark

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "benchmark/ompl_log.h"
 #include "core/error.h"
 #include "core/parse_number.h"
 #include "core/yaml_read.h"
@@ -345,6 +347,24 @@ BenchConfig readBenchConfig(const std::string& path) {
       }
     }
     config.scenarios = std::move(expanded);
+  }
+  // Names become file names (plots, bench --keep-runs folders): two that map to the same one would
+  // overwrite each other's files.
+  std::map<std::string, std::string> planner_files, scenario_files;
+  for (const BenchPlanner& p : config.planners) {
+    const auto [at, fresh] = planner_files.emplace(safeFileName(p.id), p.id);
+    if (!fresh)
+      throw InputError(path, p.line,
+                       "planner ids '" + at->second + "' and '" + p.id + "' give the same file name '" + at->first + "'",
+                       "ids that differ in their letters, digits, '_', '-' or '.'");
+  }
+  for (const BenchScenario& sc : config.scenarios) {
+    const auto [at, fresh] = scenario_files.emplace(safeFileName(sc.name), sc.name);
+    if (!fresh)
+      throw InputError(path, sc.line,
+                       "scenario names '" + at->second + "' and '" + sc.name + "' give the same file name '" +
+                           at->first + "'",
+                       "names that differ in their letters, digits, '_', '-' or '.' (add name:)");
   }
   return config;
 }

@@ -906,3 +906,12 @@ faults:
     file: formation/guided_controller.cpp
     find: 'c_obst_ = g.at("c_obst") > 0 ? g.at("c_obst") : g.at("c_rep");'
     replace: 'c_obst_ = g.at("c_rep");'
+  # ---- round two, attack session: faults written by a second reader ---------------------------------
+  - id: bench-safe-name-keeps-dots
+    file: benchmark/ompl_log.cpp
+    find: "  if (s.find_first_not_of('.') == std::string::npos) s.assign(s.size(), '_');\n"
+    replace: ""
+  - id: bench-planner-file-names-unchecked
+    file: benchmark/sweep_config.cpp
+    find: "    const auto [at, fresh] = planner_files.emplace(safeFileName(p.id), p.id);"
+    replace: "    const auto [at, fresh] = planner_files.emplace(p.id, p.id);"

@@ -81,6 +81,12 @@ TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
   // before any run.
   writeFile(dir / "broken.yaml", "name: broken\nmap: {bounds: [0, 0, 10, 10]}\nwarp: 9\n");
   writeFile(dir / "broken_scenario.yaml", "seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios: [broken.yaml]\n");
+  // Names are file names (plots, kept runs): two that give the same one would overwrite each other.
+  writeFile(dir / "same_planner_file.yaml",
+            "seeds: [1]\nplanners:\n  a b: {type: straight}\n  a_b: {type: straight}\nscenarios: [tiny.yaml]\n");
+  writeFile(dir / "same_scenario_file.yaml",
+            "seeds: [1]\nplanners:\n  a: {type: straight}\nscenarios:\n  - {file: tiny.yaml, name: 'x/y'}\n"
+            "  - {file: tiny.yaml, name: 'x y'}\n");
   const std::string tiny = kFixtures + "/tiny_bench.yaml";
   struct Case {
     std::string args, needle;
@@ -93,6 +99,10 @@ TEST(BenchCli, ConfigErrorsStopBeforeAnyRunWithExitCode2) {
       {q((dir / "bad_seeds.yaml").string()), "bad_seeds.yaml:1: seed '-2' is not a positive integer"},
       {q((dir / "no_such_config.yaml").string()), "no_such_config.yaml: cannot read the bench config"},
       {q((dir / "broken_scenario.yaml").string()), "broken.yaml:"},
+      {q((dir / "same_planner_file.yaml").string()),
+       "same_planner_file.yaml:4: planner ids 'a b' and 'a_b' give the same file name 'a_b'"},
+      {q((dir / "same_scenario_file.yaml").string()),
+       "same_scenario_file.yaml:6: scenario names 'x/y' and 'x y' give the same file name 'x_y'"},
       {q(tiny) + " --seeds 5-1", "--seeds: seed range '5-1' is reversed"},
       {q(tiny) + " --shard 3/2", "--shard: '3/2' is out of range"},
       {q(tiny) + " --out " + q((dir / "a_file" / "sub").string()), "cannot create the output folder"},
@@ -143,6 +153,28 @@ TEST(BenchCli, KeepRunsWritesEachRunsReplayAndLinksIt) {
   ASSERT_EQ(run("bench " + q(kFixtures + "/tiny_bench.yaml") + " --quiet --no-plots --out " + q(plain.string()), dir).code, 0);
   EXPECT_FALSE(fs::exists(plain / "runs"));
   EXPECT_EQ(readFile(plain / "summary.html").find("<h2>Runs</h2>"), std::string::npos);
+}
+
+// A scenario named ".." and a planner id ".." are names, not paths: the kept runs stay under
+// DIR/runs (runs/__/__/seed_1), nothing is written beside DIR.
+TEST(BenchCli, KeptRunsStayInTheirFolderWhateverTheNames) {
+  const fs::path dir = tempDir("keep_dots");
+  fs::copy_file(kFixtures + "/tiny.yaml", dir / "tiny.yaml");
+  writeFile(dir / "dots.yaml",
+            "seeds: [1]\nplanners:\n  \"..\": {type: straight}\nscenarios:\n"
+            "  - {file: tiny.yaml, name: \"..\", time_limit_s: 2}\n");
+  fs::create_directories(dir / "home");
+  const fs::path out = dir / "home" / "bench";
+  const Result r =
+      run("bench " + q((dir / "dots.yaml").string()) + " --quiet --no-plots --keep-runs --out " + q(out.string()), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "runs/__/__/seed_1/summary.json"));
+  std::vector<std::string> beside;
+  for (const auto& e : fs::directory_iterator(dir / "home")) beside.push_back(e.path().filename().string());
+  EXPECT_EQ(beside, std::vector<std::string>{"bench"});
+  EXPECT_FALSE(fs::exists(out / "seed_1"));
+  EXPECT_NE(readFile(out / "summary.html").find("href=\"runs/__/__/seed_1/replay.html\""), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(BenchCli, SweepShardsMergeAndResume) {
