@@ -907,6 +907,26 @@ faults:
     find: 'c_obst_ = g.at("c_obst") > 0 ? g.at("c_obst") : g.at("c_rep");'
     replace: 'c_obst_ = g.at("c_rep");'
   # ---- round two, attack session: faults written by a second reader ---------------------------------
+  - id: ompl-nan-budget-runs-a-second
+    file: planners/ompl/ompl_planners.cpp
+    find: "remaining = std::isnan(remaining) ? 0.0 : std::clamp(remaining, 0.0, 1e7);"
+    replace: "remaining = std::isnan(remaining) ? 1.0 : std::clamp(remaining, 0.0, 1e7);"
+  - id: replan-adopted-keeps-blocked-flag
+    file: sim/replanner.cpp
+    find: "  was_blocked_ = false;\n"
+    replace: ""
+  - id: replan-start-candidate-through-wall
+    file: sim/replanner.cpp
+    find: "if (map_.discFree(q, c) && map_.segmentFree(start, q, body_radius_)) out.push_back(q);"
+    replace: "if (map_.discFree(q, c)) out.push_back(q);"
+  - id: astar-within-no-rounding-slack
+    file: planners/grid_astar.cpp
+    find: "const double limit = bound + 1e-9 * (1.0 + std::abs(bound));"
+    replace: "const double limit = bound;"
+  - id: dstar-read-off-under-repair-limit
+    file: planners/dstar_lite.cpp
+    find: "  rest.max_expansions = 0;\n"
+    replace: ""
   - id: bench-safe-name-keeps-dots
     file: benchmark/ompl_log.cpp
     find: "  if (s.find_first_not_of('.') == std::string::npos) s.assign(s.size(), '_');\n"

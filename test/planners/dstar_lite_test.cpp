@@ -304,6 +304,22 @@ TEST(DStarLite, LimitsStopAndTheSearchContinuesLater) {
   expectSameAsAStar(d, {0, 0}, "after limits");
 }
 
+TEST(DStarLite, TheExpansionCapIsTheRepairsOnly) {
+  // limits.max_expansions caps the vertices the repair expands, not the read-off's cells: a second
+  // search on an unchanged 40 x 40 open map has nothing to repair, so a cap of 1 still gives the
+  // path (its read-off visits far more than one cell).
+  const OccupancyGrid g = makeGrid(40, 40);
+  DStarLite d({8, false});
+  d.reset(g, {39, 25});
+  ASSERT_EQ(d.search({0, 0}).status, GridSearchStatus::kFound);
+  GridSearchLimits cap;
+  cap.max_expansions = 1;
+  const GridSearchResult r = d.search({0, 0}, cap);
+  EXPECT_EQ(r.status, GridSearchStatus::kFound);
+  EXPECT_GT(d.lastReadOffExpansions(), 1u);
+  expectSameAsAStar(d, {0, 0}, "after the capped search");
+}
+
 TEST(DStarLite, TheReadOffKeepsToTheTimeBudgetToo) {
   // 300 x 150 open grid, start (0, 0), goal (299, 149): the shortest paths fill the band between
   // the straight and the diagonal routes, 150 x 149 cells, which the read-off visits. A second
@@ -453,6 +469,33 @@ TEST(DStarLitePlanner, GivesGridAStarsPathsOnSeveralMaps) {
     }
   }
   EXPECT_GT(differing_cells, 0u) << "no map had equal-cost paths to choose from";
+}
+
+TEST(DStarLitePlanner, AnotherClearanceIsRepairedAndGivesGridAStarsPath) {
+  // The raster at another clearance has the same size, so the kept search is repaired (the cells
+  // the new inflation blocks or frees are a change like any other), back and forth; each plan is
+  // grid_astar's, point for point.
+  collision::ObstacleWorld world;
+  world.add(test::boxObstacle(4, 0, 5, 12));
+  world.add(test::boxObstacle(9, 8, 10, 20));
+  world.add(test::circleObstacle(14, 6, 1.5));
+  const PlanningSpace space{&world, nullptr, {0, 0, 20, 20}};
+  auto dstar = PlannerRegistry::instance().create("dstar_lite", {{"resolution", "0.25"}}, space);
+  auto astar = PlannerRegistry::instance().create("grid_astar", {{"resolution", "0.25"}}, space);
+  PlanRequest req;
+  req.start = {1.5, 1.5};
+  req.goal = {18.5, 18.5};
+  int k = 0;
+  for (const double clearance : {0.3, 0.9, 0.3, 1.4, 0.6}) {
+    SCOPED_TRACE("clearance " + std::to_string(clearance));
+    req.clearance = clearance;
+    const PlanResult a = astar->plan(req), d = dstar->plan(req);
+    ASSERT_EQ(a.status, PlanStatus::kExact) << a.message;
+    ASSERT_EQ(d.status, PlanStatus::kExact) << d.message;
+    EXPECT_EQ(d.path, a.path);
+    EXPECT_EQ(d.length, a.length);
+    EXPECT_EQ(dynamic_cast<DStarLitePlanner&>(*dstar).lastReused(), k++ > 0);
+  }
 }
 
 TEST(DStarLitePlanner, SeesAWorldThatChangedBetweenPlans) {

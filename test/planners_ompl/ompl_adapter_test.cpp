@@ -205,6 +205,26 @@ TEST(OmplAdapters, UnreachableGoalTimesOutOnTheClock) {
   EXPECT_GE(r.time_s, 0.05);
 }
 
+TEST(OmplAdapters, ANanOrNegativeBudgetEndsAtOnce) {
+  // Unreachable goal, no iteration cap: only the clock ends the plan. A NaN or negative budget ends
+  // it at once (a timeout, a handful of samples), not after some default time: counted in the
+  // roadmap's or tree's size, which a busy machine does not stretch (a 0.05 s budget already grows
+  // hundreds of vertices here).
+  const ObstacleWorld w = enclosedGoalWorld();
+  PlanningSpace space{&w, nullptr, kBounds};
+  PlanRequest req = paperRequest();
+  req.clearance = 0.3;
+  for (const char* id : {"ompl_rrtstar", "ompl_prm"}) {
+    for (const double budget : {std::nan(""), -1.0}) {
+      req.time_budget_s = budget;
+      auto planner = omplRegistry().create(id, {{"max_iterations", "0"}}, space);
+      const PlanResult r = planner->plan(req);
+      EXPECT_EQ(r.status, PlanStatus::kTimeout) << id << " budget " << budget << ": " << r.message;
+      EXPECT_LT(r.expansions, 20u) << id << " budget " << budget;
+    }
+  }
+}
+
 TEST(OmplAdapters, ApproximateOnlyWhenAllowed) {
   const ObstacleWorld w = enclosedGoalWorld();
   PlanningSpace space{&w, nullptr, kBounds};

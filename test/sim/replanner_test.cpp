@@ -345,6 +345,55 @@ TEST(Replanner, AFailedAttemptStartsTheMinIntervalClockToo) {
   EXPECT_NEAR(attempts[2], 4.05, 1e-9);
 }
 
+TEST(Replanner, AnAdoptedPlanWhoseNewPathIsBlockedAtTheNextCheckFiresAgain) {
+  // A door over y in [0, 15] closes at 2 s: the blocked replan at 2.5 is adopted (over the door's
+  // top). A second door over y in [15, 20] closes at 3 s, right across the new path. Checks at 1.0, 2.5 and
+  // 3.6 s (check_period_s 1): the check at 3.6 (past min_interval_s), sees the new
+  // path blocked, and that fires although the old path was blocked at the check before: the adopted
+  // plan is a new path, whose window was never seen clear.
+  Obstacle low = box({9, 0}, {10, 15});
+  low.motion.appear = 2.0;
+  Obstacle high = box({9, 15}, {10, 20});
+  high.motion.appear = 3.0;
+  ReplanSpec spec = on();
+  spec.check_period_s = 1.0;
+  spec.stall_s = 0;
+  Rig rig({low, high}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  EXPECT_FALSE(rig.at(1.0, {4, 10}, {5, 10}, 3.0, path).has_value());
+  const auto around = rig.at(2.5, {4, 10}, {5, 10}, 3.0, path);
+  ASSERT_TRUE(around.has_value());
+  ASSERT_EQ(rig.replanner->plans().size(), 2u);
+  EXPECT_EQ(rig.replanner->plans()[1].trigger, "blocked");
+  const PathReference over(*around);
+  EXPECT_FALSE(rig.at(3.6, {4, 10}, {5, 10}, 0.0, over).has_value());  // no way left: not adopted
+  ASSERT_EQ(rig.replanner->plans().size(), 3u);
+  EXPECT_EQ(rig.replanner->plans()[2].trigger, "blocked");
+  EXPECT_NEAR(rig.replanner->plans()[2].t_s, 3.6, 1e-9);
+}
+
+TEST(Replanner, AStartCandidateIsNeverAcrossAThinWall) {
+  // The swarm at (5, 10) stands in a 1.1 m slot between two thin walls (x in [4.0, 4.2] and
+  // [5.3, 5.5], y in [5, 15]), within the clearance (1 m) of both. The first ring point that keeps
+  // the clearance is (6.5, 10), 1.5 m to the right, but across the right wall: it is no start
+  // candidate (no straight line to it). Periodic replan at 1 s from the reference (5, 10): the plan
+  // that is adopted never passes through a wall, the prepended start included.
+  ReplanSpec spec = on();
+  spec.stall_s = 0;
+  spec.period_s = 1.0;
+  Rig rig({box({4.0, 5}, {4.2, 15}), box({5.3, 5}, {5.5, 15})}, spec);
+  const PathReference path(rig.replanner->planInitial().result.path);
+  const auto next = rig.at(1.0, {5, 10}, {5, 10}, path.project({5, 10}), path);
+  ASSERT_EQ(rig.replanner->plans().size(), 2u);
+  EXPECT_EQ(rig.replanner->plans()[1].trigger, "period");
+  if (next) {
+    for (std::size_t i = 1; i < next->size(); ++i)
+      EXPECT_TRUE(rig.map.segmentFree((*next)[i - 1], (*next)[i], 0.2))
+          << "segment " << i << ": (" << (*next)[i - 1].x << ", " << (*next)[i - 1].y << ") -> (" << (*next)[i].x
+          << ", " << (*next)[i].y << ")";
+  }
+}
+
 TEST(ReplanRun, SwitchingPathsRestartsTheReferenceOnTheNewPath) {
   const auto dir = test::tempDir("replan_switch");
   const Scenario s = loadScenarioFromString(test::minimalScenario(dir), "mini.yaml", dir.string(), {});
