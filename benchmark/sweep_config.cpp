@@ -12,6 +12,8 @@
 
 #include "benchmark/ompl_log.h"
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_budget.h"
 #include "core/parse_number.h"
 #include "core/yaml_read.h"
 #include "core/yaml_errors.h"
@@ -124,7 +126,7 @@ std::vector<std::uint64_t> readSeeds(const Reader& r, const YAML::Node& node) {
   for (const auto& item : node) {
     const std::string s = r.scalar(item, "seeds");
     std::uint64_t v = 0;
-    if (!parseUnsigned(s, v) || v == 0) r.fail(item, "seed '" + s + "' is not a positive integer");
+    if (!parseUnsigned(s, v)) r.fail(item, "seed '" + s + "' is not an integer >= 0");
     joined += (joined.empty() ? "" : ",") + s;
   }
   return parseSeedList(joined, r.file(), core::yamlLine(node));
@@ -150,8 +152,9 @@ std::string BenchPlanner::paramsText() const {
 std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& file, int line) {
   std::vector<std::uint64_t> seeds;
   std::set<std::uint64_t> seen;
-  const std::string expected = "a list of positive integers and ranges, e.g. 1,2,5 or 1-5";
-  if (trim(text).empty()) throw InputError(file, line, "empty seed list", expected);
+  // Seed 0 is a seed like any other (`run --seed 0` and a scenario's `seed: 0` take it too).
+  const std::string expected = "a list of integers >= 0 and ranges, e.g. 0,2,5 or 1-5";
+  if (trim(text).empty()) throw InputError(file, line, "the seed list is empty", expected);
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
@@ -167,7 +170,10 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::str
         throw InputError(file, line, "seed range '" + item + "' is not FROM-TO", expected);
       if (hi < lo) throw InputError(file, line, "seed range '" + item + "' is reversed", expected);
     }
-    if (lo == 0) throw InputError(file, line, "seed 0 is not allowed", expected);
+    // runs.csv, bench.json and the tables hold seeds as numbers that must read back exactly.
+    if (hi > kMaxSeed)
+      throw InputError(file, line, "seed " + std::to_string(hi) + " is above 2^53 = " + std::to_string(kMaxSeed),
+                       "seeds from 0 to 2^53, which every output stores exactly");
     if (hi - lo >= 100000 || seeds.size() + (hi - lo) >= 100000)
       throw InputError(file, line, "more than 100000 seeds", expected);
     for (std::uint64_t s = lo; s <= hi; ++s) {
@@ -208,6 +214,7 @@ BenchConfig readBenchConfig(const std::string& path) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::checkInputFile(path, "the bench config", core::kMaxYamlFileBytes);
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
@@ -215,6 +222,8 @@ BenchConfig readBenchConfig(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "cannot read the bench config", "a YAML file");
   }
+  core::checkYamlExpansion(root, path);
+  core::refuseDuplicateKeys(root, path);
   if (!root.IsMap())
     throw InputError(path, 1, "the bench config is not a mapping", "keys name, seeds, planners, scenarios");
   r.checkKeys(root, {"name", "seeds", "wall_limit_s", "planners", "scenarios", "description", "sweep"},
@@ -319,10 +328,14 @@ BenchConfig readBenchConfig(const std::string& path) {
     if (!sweep.IsSequence() || sweep.size() == 0)
       r.fail(sweep, "'sweep' is not a non-empty list", "- {key: sensing.position_noise, values: [0, 0.1]}");
     std::vector<BenchScenario> expanded;
-    std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+    struct Axis {
+      std::string key, unit;
+      std::vector<std::string> values;
+    };
+    std::vector<Axis> axes;
     for (const auto& axis : sweep) {
       r.requireMap(axis, "a sweep axis");
-      r.checkKeys(axis, {"key", "values"}, "a sweep axis");
+      r.checkKeys(axis, {"key", "values", "unit"}, "a sweep axis");
       if (!axis["key"] || !axis["values"]) r.fail(axis, "a sweep axis needs 'key' and 'values'", "{key: K, values: [...]}");
       const std::string key = r.scalar(axis["key"], "key");
       if (key.empty() || key.find('=') != std::string::npos) r.fail(axis["key"], "sweep key '" + key + "' is not a key path");
@@ -331,13 +344,15 @@ BenchConfig readBenchConfig(const std::string& path) {
         r.fail(values, "sweep values of '" + key + "' are not a list of 1 to 1000 values", "[0, 0.05, 0.1]");
       std::vector<std::string> vs;
       for (const auto& v : values) vs.push_back(r.scalar(v, "values"));
-      axes.push_back({key, vs});
+      // The unit labels the plots' x axis ("sensing.neighbour_noise (m)"); optional, "" = none.
+      const std::string unit = axis["unit"] ? r.scalar(axis["unit"], "unit") : std::string();
+      axes.push_back({key, unit, vs});
     }
     for (const BenchScenario& s : config.scenarios) {
-      for (const auto& [key, vs] : axes) {
+      for (const auto& [key, unit, vs] : axes) {
         for (const std::string& v : vs) {
           BenchScenario e = s;
-          e.base = s.name, e.axis_key = key, e.axis_value = v;
+          e.base = s.name, e.axis_key = key, e.axis_value = v, e.axis_unit = unit;
           e.name = s.name + "[" + key + "=" + v + "]";
           e.overrides.push_back(key + "=" + v);
           for (const auto& other : expanded)

@@ -8,6 +8,7 @@
 
 #include "collision/builder_util.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "collision/geometry_registry.h"
 #include "core/error.h"
 
@@ -98,7 +99,7 @@ void registerOccupancyImageGeometry(GeometryRegistry& registry) {
   std::vector<core::ParamSpec> keys = mapServerKeys("the image file (PGM/PNG)");
   keys.push_back(build::key("unknown_occupied", ParamKind::kBool, "false", "", "unknown pixels count as occupied"));
   keys.push_back(
-      build::key("mode", ParamKind::kText, "", "", "map_server's mode; accepted and ignored (trinary reading)"));
+      build::key("mode", ParamKind::kText, "trinary", "", "map_server's mode; accepted and ignored (trinary reading)"));
   registry.add({"occupancy_image", "an occupancy-grid image (PGM/PNG) in the ROS map_server convention", keys,
                 [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   buildFromParams(entry, readParams(entry, "image"), "occupancy_image", out);
@@ -138,6 +139,7 @@ void registerMovingAiMapGeometry(GeometryRegistry& registry) {
          const double res = entry.number("resolution", 1.0);
          if (!(res > 0.0)) entry.fail("resolution", "resolution must be > 0", "metres per cell > 0");
          const Vec2 origin = entry.has("origin") ? entry.point("origin") : Vec2{};
+         core::checkInputFile(path, "the MovingAI map", core::kMaxDataFileBytes);
          std::ifstream in(path);
          if (!in)
            throw InputError(

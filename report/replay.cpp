@@ -4,12 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "core/error.h"
 #include "formation/shape_layers.h"
 #include "report/dynamic_obstacles.h"
+#include "report/plot.h"
 #include "sim/metric_table.h"
 
 namespace swarmform::report {
@@ -163,6 +165,14 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
                   " | plan " + std::string(planners::toString(r.plan.status));
   j["seed"] = r.seed;
   j["n"] = r.n;
+  // The figures' palette and agent colours (report/plot.h), so the page draws what fig_metrics does.
+  json palette = json::array();
+  for (std::size_t i = 0; i < 8; ++i) palette.push_back(paletteHex(i));
+  j["palette"] = palette;
+  j["colors"] = {{"agent", colorHex(roles::kAgent)},
+                 {"entered", colorHex(roles::kEntered)},
+                 {"informed", colorHex(roles::kInformed)},
+                 {"failed", colorHex(roles::kFailed)}};
   j["bounds"] = json::array({r4(s.bounds.min_x), r4(s.bounds.min_y), r4(s.bounds.max_x), r4(s.bounds.max_y)});
   j["body_radius"] = r4(s.agents.body_radius);
   j["start"] = point(s.start);
@@ -189,8 +199,9 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
   j["polygons"] = polys;
   j["point_size"] = r4(0.012 * std::max(s.bounds.width(), s.bounds.height()));
 
-  // The shape's black cells at the final formation pose, and per frame which agents have entered
-  // (their cell has delta <= 1/K at that pose, as the entering metric counts them).
+  // The shape's black cells at the final formation pose, and per frame which agents have entered:
+  // their cell has delta <= 1/K at that frame's formation pose (the one the metrics used), so the
+  // agents drawn entered are metrics.csv's entering x N at every frame.
   const formation::ShapeLayers layers(s.shape.raster, s.shape.K, s.n, s.agents.r_avoid);
   const double h = layers.cellSide() / 2.0;
   const Vec2 ax = core::rotate({h, 0.0}, r.final_pose.heading);
@@ -224,7 +235,7 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
   for (std::size_t f = 0; f < kept.size(); ++f) {
     const std::size_t k = kept[f];
     times.push_back(r4(r.record_t[k]));
-    const formation::LayerFrame frame(r.final_pose);
+    const formation::LayerFrame frame(k < r.record_pose.size() ? r.record_pose[k] : r.final_pose);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p = r.record_pos[k * n + i];
       putInt16(pos, quantise(p.x, quant.cx, quant.step));
@@ -235,6 +246,18 @@ std::string replayData(const sim::Scenario& s, const sim::RunResult& r, const Re
     }
   }
   j["t"] = times;
+  // Each kept frame's formation pose (centre x, y, heading): the shape cells are drawn there, so the
+  // cells and the entered colours agree at every frame.
+  if (!r.record_pose.empty()) {
+    json poses = json::array();
+    for (std::size_t k : kept) {
+      const formation::Pose& p = k < r.record_pose.size() ? r.record_pose[k] : r.final_pose;
+      poses.push_back(r4(p.center.x));
+      poses.push_back(r4(p.center.y));
+      poses.push_back(r4(p.heading));
+    }
+    j["frame_pose"] = poses;
+  }
   j["pos"] = base64(pos.data(), pos.size());
   j["entered"] = base64(entered.data(), entered.size());
   std::vector<std::uint8_t> informed(bytes_per_frame, 0);
@@ -310,6 +333,49 @@ void writeReplay(const std::string& dir, const sim::Scenario& s, const sim::RunR
   if (!out) throw std::runtime_error("cannot write '" + path.string() + "' (disk full?)");
 }
 
+namespace {
+
+// The viewer trusts these (counts size its buffers, bounds its view): a page edited into wrong types
+// or negative counts is refused here, not played as a broken page.
+void checkReplayData(const json& j, const std::string& file) {
+  const auto bad = [&](const std::string& key, const std::string& expected) {
+    throw core::InputError(file, 0, "run data \"" + key + "\" has a wrong type or value", expected);
+  };
+  const auto count = [&](const char* key, bool required) {
+    const auto it = j.find(key);
+    if (it == j.end()) {
+      if (required) bad(key, "a whole number >= 0");
+      return std::uint64_t{0};
+    }
+    if (!it->is_number_unsigned()) bad(key, "a whole number >= 0");
+    return it->get<std::uint64_t>();
+  };
+  const std::uint64_t n = count("n", true);
+  if (n > 100'000'000) bad("n", "an agent count up to 1e8");
+  count("recorded_frames", false);
+  count("decimation", false);
+  const json& t = j["t"];
+  if (!t.is_array()) bad("t", "a list of times");
+  double last = -std::numeric_limits<double>::infinity();
+  for (const json& v : t) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < last) bad("t", "a list of increasing times");
+    last = v.get<double>();
+  }
+  const json& bounds = j["bounds"];
+  if (!bounds.is_array() || bounds.size() != 4) bad("bounds", "[min_x, min_y, max_x, max_y]");
+  for (const json& v : bounds)
+    if (!v.is_number() || !std::isfinite(v.get<double>())) bad("bounds", "[min_x, min_y, max_x, max_y]");
+  if (!(bounds[0].get<double>() < bounds[2].get<double>() && bounds[1].get<double>() < bounds[3].get<double>()))
+    bad("bounds", "[min_x, min_y, max_x, max_y] with min < max");
+  // 2 int16 per agent and frame, base64: 4 characters per 3 bytes.
+  if (!j["pos"].is_string()) bad("pos", "a base64 string");
+  const std::uint64_t bytes = 4 * n * static_cast<std::uint64_t>(t.size());
+  if (j["pos"].get_ref<const std::string&>().size() != (bytes + 2) / 3 * 4)
+    bad("pos", "the positions of n agents in every frame of t");
+}
+
+}  // namespace
+
 std::string extractReplayData(const std::string& text, const std::string& file) {
   const std::size_t open = text.find(kDataOpen);
   if (open == std::string::npos)
@@ -328,6 +394,7 @@ std::string extractReplayData(const std::string& text, const std::string& file) 
                            "a replay.html written by this version");
   for (const char* key : {"n", "t", "pos", "bounds"})
     if (!j.contains(key)) throw core::InputError(file, 0, std::string("run data lacks \"") + key + "\"");
+  checkReplayData(j, file);
   return data;
 }
 

@@ -9,9 +9,10 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev libpng-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  ompl-demos python3
+  ompl-demos python3 python3-scipy
   libopenmpi-dev openmpi-bin
   chromium chromium-driver ffmpeg fonts-dejavu-core
+  slurm-wlm munge
 )
 [ "${SWARMFORM_WITH_CLANG:-0}" = 1 ] && packages+=(clang libclang-rt-dev)
 missing=()

@@ -277,6 +277,69 @@ faults:
     find: "std::snprintf(buf, sizeof buf, \"%.9g\", v);"
     replace: "std::snprintf(buf, sizeof buf, \"%.6g\", v);"
 
+  # ---- benchmark: intervals, tests and valid-only ranking (issues 27, 31) ------------------------------
+  - id: stats-wilson-no-z2-centre
+    file: benchmark/statistics.cpp
+    find: "const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);"
+    replace: "const double centre = p;"
+  - id: stats-fisher-one-sided
+    file: benchmark/statistics.cpp
+    find: "if (lp <= observed + 1e-7) p += std::exp(lp);"
+    replace: "if (lp <= observed + 1e-7 && x >= static_cast<double>(a)) p += std::exp(lp);"
+  - id: stats-mwu-no-continuity
+    file: benchmark/statistics.cpp
+    find: "const double z = (u - mm * nn / 2.0 - 0.5) / sd;"
+    replace: "const double z = (u - mm * nn / 2.0) / sd;"
+  - id: stats-mwu-no-tie-correction
+    file: benchmark/statistics.cpp
+    find: "((nt + 1.0) - tie_term / (nt * (nt - 1.0))));"
+    replace: "(nt + 1.0));"
+  - id: stats-mwu-exact-one-sided
+    file: benchmark/statistics.cpp
+    find: "out.p = std::min(1.0, 2.0 * exactUpperTail(m, n, u));"
+    replace: "out.p = std::min(1.0, exactUpperTail(m, n, u));"
+  - id: stats-holm-bonferroni
+    file: benchmark/statistics.cpp
+    find: "running = std::max(running, std::min(1.0, (m - static_cast<double>(j)) * p[order[j]]));"
+    replace: "running = std::min(1.0, m * p[order[j]]);"
+  - id: stats-bootstrap-unseeded
+    file: benchmark/statistics.cpp
+    find: "core::KeyedDraws draws(core::splitmix64(seed), values.size());"
+    replace: "core::KeyedDraws draws(core::splitmix64(seed ^ reinterpret_cast<std::uintptr_t>(&values)), values.size());"
+  - id: rank-collided-path-can-be-best
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };"
+    replace: "auto ranksOnPath = [](const SummaryRow& r) { return r.collided >= 0; };"
+  - id: rank-invalid-row-can-be-best
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "auto ranks = [](const SummaryRow& r) { return r.valid > 0; };"
+    replace: "auto ranks = [](const SummaryRow& r) { return r.runs > 0; };"
+  - id: rank-collision-ignored
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "bool validRun(const RunRow& r) { return r.success && !pathCollides(r); }"
+    replace: "bool validRun(const RunRow& r) { return r.success; }"
+  - id: rank-invalid-unmarked-in-table
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "out << \"| \" << r.planner << (r.invalid() ? kInvalid : \"\") << \" | \""
+    replace: "out << \"| \" << r.planner << \" | \""
+  - id: plot-invalid-label-unmarked
+    hole: valid-ranking
+    file: report/plot.cpp
+    find: "if (marks.isInvalid(i)) out[i] += \" \\xe2\\x9c\\x97\";"
+    replace: "if (false) out[i] += \" \\xe2\\x9c\\x97\";"
+  - id: replay-entered-at-final-pose
+    file: report/replay.cpp
+    find: "const formation::LayerFrame frame(k < r.record_pose.size() ? r.record_pose[k] : r.final_pose);"
+    replace: "const formation::LayerFrame frame(r.final_pose);"
+  - id: axis-plot-per-controller
+    file: benchmark/sweep_axis.cpp
+    find: "const std::string stem = safeFileName(\"axis_\" + a.key + \"_\" + m.stem);"
+    replace: "const std::string stem = safeFileName(\"axis_\" + a.key + \"_\" + m.stem + std::to_string(chart.series.size()));"
+
   # ---- report: replay.html data writer (issue 17) ----------------------------------------------------
   - id: replay-quant-step
     file: report/replay.cpp
@@ -382,8 +445,8 @@ faults:
     replace: "free_threads = 1;"
   - id: bench-resume-keeps-a-half-line
     file: benchmark/sweep_runner.cpp
-    find: "out << s.substr(0, s.rfind('\\n') + 1);"
-    replace: "out << s;"
+    find: "return s.substr(0, s.rfind('\\n') + 1);"
+    replace: "return s;"
   - id: bench-resume-skips-nothing
     file: benchmark/sweep_runner.cpp
     find: "if (it != previous.end()) {"
@@ -402,17 +465,17 @@ faults:
     find: "  return planned && s.success ? 0 : 1;\n}"
     replace: "  return planned ? 0 : 1;\n}"
   - id: report-out-guard-overwrites-earlier-run
-    file: report/outputs.cpp
-    find: "  if (!force)\n    throw"
+    file: report/output_folder.cpp
+    find: "  if (!force && !resume)\n    throw"
     replace: "  if (false)\n    throw"
   - id: report-out-guard-accepts-foreign-folder
-    file: report/outputs.cpp
-    find: "  if (!earlier_run)\n    throw"
-    replace: "  if (false)\n    throw"
+    file: report/output_folder.cpp
+    find: "    if (!legacyFolder(root, kind))\n      throw"
+    replace: "    if (false)\n      throw"
   - id: report-out-guard-any-summary-is-a-run
-    file: report/outputs.cpp
-    find: "j.is_object() && j.contains(\"version\") && j.contains(\"seed\") && j.contains(\"scenario\")"
-    replace: "j.is_object()"
+    file: report/output_folder.cpp
+    find: "  if (!j.is_object() || !j.contains(\"version\")) return false;"
+    replace: "  if (!j.is_object()) return false;"
   - id: bench-ompl-solved-through-walls
     file: benchmark/ompl_log.cpp
     find: "return planned && !(r.fig[kClearance] < 0.0);"
@@ -523,8 +586,8 @@ faults:
     replace: "  return slots_[(k + 1 - static_cast<std::size_t>(delay_)) % slots];"
   - id: unc-actuation-no-lag
     file: sim/uncertainty.cpp
-    find: "  Vec2 v = alpha >= 1.0 ? command : previous + (command - previous) * alpha;"
-    replace: "  Vec2 v = command;"
+    find: "a.lagged = formation::saturate(alpha >= 1.0 ? command : previous + (command - previous) * alpha, speed_limit);"
+    replace: "a.lagged = formation::saturate(command, speed_limit);"
   - id: unc-stopped-agent-moves
     file: sim/simulation.cpp
     find: "      default: vel_[i] = Vec2{}; break;"
@@ -653,11 +716,11 @@ faults:
     replace: "state.reference_arc - swarm_arc > -1.0)"
   - id: replan-period-from-start
     file: sim/replanner.cpp
-    find: "if (spec_.period_s > 0.0 && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
-    replace: "if (spec_.period_s > 0.0 && state.t >= spec_.period_s - 1e-9) return \"period\";"
+    find: "if (spec_.period_s > 0.0 && !state.formed && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
+    replace: "if (spec_.period_s > 0.0 && !state.formed && state.t >= spec_.period_s - 1e-9) return \"period\";"
   - id: replan-start-from-centroid
     file: sim/replanner.cpp
-    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
+    find: "if (why != \"stall\" && nearSwarm(state.reference)) starts.push_back(state.reference);"
     replace: "starts.push_back(centroid);"
   - id: replan-start-not-prepended
     file: sim/replanner.cpp
@@ -667,6 +730,63 @@ faults:
     file: sim/replanner.cpp
     find: "const double tj = state.t + spec_.horizon_s * j / 4.0;"
     replace: "const double tj = state.t;"
+  # issue 29: the four bugs and the "also" items
+  - id: replan-refused-blocked-lost
+    file: sim/replanner.cpp
+    find: "if (why == \"blocked\") was_blocked_ = false;"
+    replace: "(void)why;"
+  - id: replan-start-inside-needs-line
+    file: sim/replanner.cpp
+    find: "inside = !map_.discFree(start, body_radius_) && map_.nearest(start).distance < 0.0;"
+    replace: "inside = false;"
+  - id: replan-start-far-reference-kept
+    file: sim/replanner.cpp
+    find: "return distance(q, centroid) <= extent + 1e-9 &&"
+    replace: "return distance(q, centroid) <= 1e300 &&"
+  - id: replan-stall-from-reference
+    file: sim/replanner.cpp
+    find: "if (why != \"stall\" && nearSwarm(state.reference))"
+    replace: "if (nearSwarm(state.reference))"
+  - id: replan-period-after-formed
+    file: sim/replanner.cpp
+    find: "spec_.period_s > 0.0 && !state.formed && "
+    replace: "spec_.period_s > 0.0 && "
+  - id: unc-lag-integrates-noise
+    file: sim/uncertainty.cpp
+    find: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);\n"
+    replace: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);\n  a.lagged = a.executed;\n"
+  - id: unc-view-stares-while-still
+    file: sim/uncertainty.cpp
+    find: "return std::remainder(previous + scan_rate_deg_s * std::numbers::pi / 180.0 * dt, 2.0 * std::numbers::pi);"
+    replace: "return previous;"
+  - id: unc-velocity-noise-dropped
+    file: sim/simulation.cpp
+    find: "lv.push_back(vel_[j] + vnoise);"
+    replace: "lv.push_back(vel_[j]);"
+  - id: sim-door-static-in-split
+    file: sim/metrics.cpp
+    find: "moves_[i] = world_->obstacles()[i].motion.active() ? 1 : 0;"
+    replace: "moves_[i] = world_->obstacles()[i].motion.moves() ? 1 : 0;"
+  - id: sim-success-ignores-collisions
+    file: sim/simulation.cpp
+    find: "if (!s.success.allow_collisions && sum.collisions > sum.initial_overlaps) sum.success = false;"
+    replace: "(void)0;"
+  - id: sim-door-over-agents-not-pushed
+    file: sim/simulation.cpp
+    find: "if (!appeared.empty()) sum.appeared_over_agents += sim.pushOutOf(*moving_world, appeared);"
+    replace: "(void)appeared;"
+  - id: nav-field-corner-cutting
+    file: sim/navigation_field.cpp
+    find: "if (k >= 4 && (!free[static_cast<std::size_t>(r * w_ + nc)] || !free[static_cast<std::size_t>(nr * w_ + c)]))"
+    replace: "if (false)"
+  - id: nav-field-ignores-obstacles
+    file: sim/navigation_field.cpp
+    find: "if (!map.obstacles()[q.obstacle].motion.moves()) free[k] = 0;"
+    replace: "(void)q;"
+  - id: nav-field-no-fallback-cell
+    file: sim/navigation_field.cpp
+    find: "    if (best < 0) return {};\n    cell = best;"
+    replace: "    return {};"
   - id: replan-raster-kept
     file: planners/grid_astar_planner.cpp
     find: "void GridAStarPlanner::mapChanged() { rasters_.clear(); }"
@@ -714,8 +834,8 @@ faults:
   - id: unc-noise-after-saturation
     hole: noise-after-saturation
     file: sim/uncertainty.cpp
-    find: "  v += Vec2{noise_x, noise_y} * velocity_noise;\n  return formation::saturate(v, speed_limit);"
-    replace: "  v = formation::saturate(v, speed_limit);\n  return v + Vec2{noise_x, noise_y} * velocity_noise;"
+    find: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);"
+    replace: "  a.executed = a.lagged + Vec2{noise_x, noise_y} * velocity_noise;"
   - id: planners-astar-ties-to-smaller-g
     hole: dstar-ties
     file: planners/grid_astar.cpp
@@ -778,8 +898,8 @@ faults:
     replace: "    c += positions[i];"
   - id: replan-reference-start-unchecked
     file: sim/replanner.cpp
-    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
-    replace: "starts.push_back(state.reference);"
+    find: "return distance(q, centroid) <= extent + 1e-9 && (!centroid_free || map_.segmentFree(centroid, q, body_radius_));"
+    replace: "return distance(q, centroid) <= extent + 1e-9;"
   - id: replan-stall-samples-kept
     file: sim/replanner.cpp
     find: "  if (why == \"stall\") progress_.clear();  // the next stall needs stall_s of its own\n"
@@ -917,7 +1037,7 @@ faults:
     replace: ""
   - id: replan-start-candidate-through-wall
     file: sim/replanner.cpp
-    find: "if (map_.discFree(q, c) && map_.segmentFree(start, q, body_radius_)) out.push_back(q);"
+    find: "if (map_.discFree(q, c) && (inside || map_.segmentFree(start, q, body_radius_))) out.push_back(q);"
     replace: "if (map_.discFree(q, c)) out.push_back(q);"
   - id: astar-within-no-rounding-slack
     file: planners/grid_astar.cpp
@@ -935,3 +1055,95 @@ faults:
     file: benchmark/sweep_config.cpp
     find: "    const auto [at, fresh] = planner_files.emplace(safeFileName(p.id), p.id);"
     replace: "    const auto [at, fresh] = planner_files.emplace(p.id, p.id);"
+
+  # ---- hostile input, round two (issue 32) ----------------------------------------------------------
+  - id: core-yaml-budget-off-by-one
+    file: core/yaml_budget.cpp
+    find: "if (++count > max_nodes)"
+    replace: "if (++count > max_nodes + 1)"
+  - id: core-input-size-limit-exclusive
+    file: core/input_file.cpp
+    find: "if (size > max_bytes)"
+    replace: "if (size > max_bytes + 1)"
+  - id: core-input-directory-not-named
+    file: core/input_file.cpp
+    find: "if (fs::is_directory(st)) throw"
+    replace: "if (false) throw"
+  - id: sim-reach-margin-no-minimum
+    file: sim/world_limits.cpp
+    find: "return std::max({map.width(), map.height(), kMinReachMargin});"
+    replace: "return std::max(map.width(), map.height());"
+  - id: sim-reach-circle-radius-ignored
+    file: sim/world_limits.cpp
+    find: "if (far(c.center + Vec2{c.radius, c.radius}) || far(c.center - Vec2{c.radius, c.radius}))"
+    replace: "if (false)"
+  - id: sim-reach-trajectory-speed-unchecked
+    file: sim/world_limits.cpp
+    find: "        if (!(v <= kMaxSpeed))"
+    replace: "        if (false)"
+  - id: sim-placement-file-far-rows-accepted
+    file: sim/simulation.cpp
+    find: "pts = readPlacementFile(pl.path, n, body, &s.bounds, &lines);"
+    replace: "pts = readPlacementFile(pl.path, n, body, nullptr, &lines);"
+  - id: bench-seed-limit-off-by-one
+    file: benchmark/sweep_config.cpp
+    find: "if (hi > kMaxSeed)"
+    replace: "if (hi > kMaxSeed + 1)"
+  - id: apps-resume-meta-written-before-validation
+    file: apps/cmd_bench.cpp
+    find: "if (!worker && a.resume) {"
+    replace: "if (false) {"
+  - id: bench-slurm-output-unquoted
+    file: benchmark/slurm_script.cpp
+    find: 'auto log = [&](const std::string& name) { return sbatchQuote(logs + "/" + name); };'
+    replace: 'auto log = [&](const std::string& name) { return logs + "/" + name; };'
+  - id: bench-slurm-newline-allowed
+    file: benchmark/slurm_script.cpp
+    find: "if (c < 0x20 || c == 0x7f) {"
+    replace: "if (c < 0x0a || c == 0x7f) {"
+  - id: bench-slurm-percent-kept
+    file: benchmark/slurm_script.cpp
+    find: "    if (c == '%') out += '%';"
+    replace: ""
+
+  # ---- issues 31/32: output folders, messages, decisions -------------------------------------------
+  - id: report-force-removes-nothing
+    file: report/output_folder.cpp
+    find: "  if (!resume_) {\n    for (const std::string& rel : listed_) {"
+    replace: "  if (false) {\n    for (const std::string& rel : listed_) {"
+  - id: report-unlisted-known-file-overwritten
+    file: report/output_folder.cpp
+    find: "if (knownName(kind, f) && listed.count(f) == 0)"
+    replace: "if (knownName(kind, f) && listed.count(f) == 0 && false)"
+  - id: report-replay-out-run-page-replaced
+    file: report/output_folder.cpp
+    find: "  if (run_page)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+    replace: "  if (false)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+  - id: report-replay-data-negative-count
+    file: report/replay.cpp
+    find: "    if (!it->is_number_unsigned()) bad(key, \"a whole number >= 0\");"
+    replace: "    if (!it->is_number()) bad(key, \"a whole number >= 0\");"
+  - id: core-duplicate-keys-accepted
+    file: core/yaml_read.cpp
+    find: "        if (seen == key)\n"
+    replace: "        if (seen == key && false)\n"
+  - id: sim-set-blamed-on-file-line
+    file: sim/scenario.cpp
+    find: "    if (const AppliedOverride* o = overrideOf(node, path)) throw InputError(o->label(), 0, problem, expected);"
+    replace: ""
+  - id: sim-placement-file-inside-obstacle-accepted
+    file: sim/simulation.cpp
+    find: "      if (np.distance < body) {"
+    replace: "      if (np.distance < 0.0) {"
+  - id: sim-no-healthy-agent-succeeds
+    file: sim/simulation.cpp
+    find: "  if (result.uncertain && sim.healthyCount() == 0) sum.success = false;"
+    replace: ""
+  - id: apps-score-time-past-the-run
+    file: apps/cmd_score.cpp
+    find: "      if (pick < first - slack || pick > last + slack)"
+    replace: "      if (pick < first - slack)"
+  - id: benchmark-seed-zero-refused
+    file: benchmark/sweep_config.cpp
+    find: "    for (std::uint64_t s = lo; s <= hi; ++s) {"
+    replace: "    if (lo == 0) throw InputError(file, line, \"seed 0 is not allowed\", expected);\n    for (std::uint64_t s = lo; s <= hi; ++s) {"
