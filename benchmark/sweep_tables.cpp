@@ -158,10 +158,13 @@ void comparePlanners(std::vector<SummaryRow>& out, std::size_t first,
     std::vector<double> p;
     for (const Pair& x : pairs) p.push_back(x.p);
     const std::vector<double> adjusted = holmAdjust(p);
+    // An invalid row (no valid run) is never "better" than another (issue 31.3): its counts and
+    // figures come from runs through obstacles or runs that missed the rule. The test stays recorded.
+    auto seen = [&](std::size_t row, int direction) { return out[row].invalid() ? std::min(direction, 0) : direction; };
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const Pair& x = pairs[k];
-      out[x.a].tests.push_back({column, out[x.b].planner, x.p, adjusted[k], x.direction});
-      out[x.b].tests.push_back({column, out[x.a].planner, x.p, adjusted[k], -x.direction});
+      out[x.a].tests.push_back({column, out[x.b].planner, x.p, adjusted[k], seen(x.a, x.direction)});
+      out[x.b].tests.push_back({column, out[x.a].planner, x.p, adjusted[k], seen(x.b, -x.direction)});
     }
   };
   std::vector<Pair> success;

@@ -154,6 +154,50 @@ TEST(BenchSummary, RatesMediansAndBestMarks) {
   EXPECT_EQ(beta_line.fig[kPathLength].n, 0u);
 }
 
+// An invalid planner (every success on a path through an obstacle) is never "better than" anyone, in
+// any output, however its counts compare: 10/10 successes through a wall against A*'s valid 1/10 is
+// Fisher p = 1.1e-4, but the rate is made of invalid runs. A* stays better than the wall-crosser where
+// it is (t_enter95 and path length do not apply: the wall-crosser has no collision-free path).
+TEST(BenchSummary, AnInvalidPlannerIsNeverBetterThanAnother) {
+  BenchConfig c = smallConfig();
+  c.scenarios.resize(1);
+  c.seeds = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  std::vector<RunRow> rows;
+  for (const RunSpec& spec : enumerateRuns(c)) {
+    RunRow r = blankRow(c, spec);
+    const bool astar = spec.planner == 0;
+    r.plan_status = "exact";
+    r.success = !astar || spec.seed == 1;
+    r.fig[kPathLength] = astar ? 50.0 : 40.0 + static_cast<double>(spec.seed);
+    r.fig[kClearance] = astar ? 1.0 : -1.0;
+    r.fig[kTEnter95] = r.success ? (astar ? 12.0 : 5.0 + 0.1 * static_cast<double>(spec.seed)) : kNaN;
+    rows.push_back(r);
+  }
+  const auto s = summarise(c, rows);
+  ASSERT_EQ(s.size(), 2u);
+  const SummaryRow& line = s[1];
+  ASSERT_TRUE(line.invalid());
+  bool tested_success = false;
+  for (const PairTest& t : line.tests) {
+    EXPECT_FALSE(t.significantlyBetter()) << t.column << " vs " << t.other << " p_holm " << t.p_holm;
+    if (t.column == "success_rate") {
+      tested_success = true;
+      EXPECT_LT(t.p_holm, 0.05);  // the test itself stands (and is reported); only the claim goes
+    }
+  }
+  EXPECT_TRUE(tested_success);
+  const fs::path dir = tempDir("invalid_better");
+  writeReports(c, rows, dir.string(), rows.size(), {false});
+  const std::string md = readFile(dir / "summary.md");
+  EXPECT_NE(md.find("| line \xe2\x9c\x97 | straight |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("success: astar"), std::string::npos) << md;
+  const std::string csv = readFile(dir / "summary.csv");
+  EXPECT_EQ(csv.find("success_rate: astar"), std::string::npos) << csv;
+  const std::string json = readFile(dir / "summary.json");
+  EXPECT_EQ(json.find("\"better\": true"), std::string::npos) << json;
+  fs::remove_all(dir);
+}
+
 TEST(BenchSummary, FilesMarkTheBest) {
   const fs::path dir = tempDir("files");
   const BenchConfig c = smallConfig();
