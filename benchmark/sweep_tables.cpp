@@ -131,8 +131,6 @@ const std::vector<RunFigure>& comparedFigures() {
 
 namespace {
 
-bool isPathFigure(RunFigure f) { return f == kPathLength || f == kClearance || f == kWaypoints || f == kSmoothness; }
-
 // A fixed bootstrap seed per table cell (FNV-1a of its names), so a cell's interval does not depend
 // on which other rows the table has.
 std::uint64_t cellSeed(const std::string& scenario, const std::string& planner, const std::string& column) {
@@ -160,7 +158,8 @@ void comparePlanners(std::vector<SummaryRow>& out, std::size_t first,
     const std::vector<double> adjusted = holmAdjust(p);
     // An invalid row (no valid run) is never "better" than another (issue 31.3): its counts and
     // figures come from runs through obstacles or runs that missed the rule. The test stays recorded.
-    auto seen = [&](std::size_t row, int direction) { return out[row].invalid() ? std::min(direction, 0) : direction; };
+    // Nor is a row with a path through an obstacle on any seed: its rate counts those runs.
+    auto seen = [&](std::size_t row, int direction) { return out[row].ranks() ? direction : std::min(direction, 0); };
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const Pair& x = pairs[k];
       out[x.a].tests.push_back({column, out[x.b].planner, x.p, adjusted[k], seen(x.a, x.direction)});
@@ -222,7 +221,7 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
         for (RunFigure f : runsCsvFigures()) {
           if (!std::isfinite(r.fig[f])) continue;
           values[f].push_back(r.fig[f]);
-          if (!isPathFigure(f) || !pathCollides(r)) tested[f].push_back(r.fig[f]);
+          if (!pathCollides(r)) tested[f].push_back(r.fig[f]);
         }
       }
       if (row.runs > 0) {
@@ -256,19 +255,17 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
           set(out[i]);
       }
     };
-    auto ranks = [](const SummaryRow& r) { return r.valid > 0; };
-    auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };
+    // A row's rate and medians count every run, so a row with a path through an obstacle on any seed
+    // ranks in no column (the best path length is the shortest collision-free one, and a t_enter95
+    // or a rate made of runs through walls is not a result).
+    auto ranks = [](const SummaryRow& r) { return r.ranks(); };
     mark([](const SummaryRow& r) { return r.success_rate; }, true,
-         [](const SummaryRow& r) { return r.valid > 0 && r.success_rate > 0.0; },
+         [](const SummaryRow& r) { return r.ranks() && r.success_rate > 0.0; },
          [](SummaryRow& r) { r.best_success = true; });
     for (RunFigure f : runsCsvFigures()) {
       auto set = [f](SummaryRow& r) { r.best[f] = true; };
       auto get = [f](const SummaryRow& r) { return r.fig[f].median; };
-      const bool higher = info[f].better == sim::Better::kHigher;
-      if (isPathFigure(f))
-        mark(get, higher, ranksOnPath, set);
-      else
-        mark(get, higher, ranks, set);
+      mark(get, info[f].better == sim::Better::kHigher, ranks, set);
     }
     comparePlanners(out, first, compared);
   }
@@ -344,9 +341,9 @@ const char* const kMethods =
     "Methods: success = successes/runs with the Wilson 95% score interval in brackets; figures = median over "
     "the runs where the figure exists, [percentile-bootstrap 95% interval of the median: 2000 resamples, "
     "seeded per cell]. *Better than*: two-sided Fisher's exact test (success) and Mann-Whitney U test "
-    "(t_enter95; path length over the collision-free paths), Holm-corrected over the scenario's planner "
-    "pairs per column, adjusted p < 0.05. **Bold**: best of the scenario among the valid rows; a path "
-    "figure is bold only for a planner none of whose paths crosses an obstacle. "
+    "(t_enter95 and path length, over the runs with collision-free paths), Holm-corrected over the scenario's "
+    "planner pairs per column, adjusted p < 0.05. **Bold** and *better than*: only for a planner with a valid "
+    "run none of whose paths crosses an obstacle. "
     "\xe2\x9c\x97 invalid: no run met the success rule with a collision-free path (never bold).";
 
 void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary,

@@ -37,7 +37,7 @@ struct PairTest {
   bool significantlyBetter() const { return direction > 0 && p_holm < 0.05; }
 };
 
-// The columns compared pairwise: the success rate, then these figures (path length over the
+// The columns compared pairwise: the success rate, then these figures (over the runs with
 // collision-free paths only, so a path through a wall cannot win).
 const std::vector<RunFigure>& comparedFigures();
 
@@ -55,15 +55,16 @@ struct SummaryRow {
   std::vector<PairTest> tests;            // against every other planner of the scenario
   // No valid run: marked in every table and plot, never "best".
   bool invalid() const { return runs > 0 && valid == 0; }
+  // May be bold or "better than": a valid run and no path through an obstacle on any seed.
+  bool ranks() const { return valid > 0 && collided == 0; }
 
   SummaryRow() { median_ci.fill(Interval{kNaN, kNaN}); }
 };
 
 // One row per scenario x planner in config order. Rows of unknown scenarios/planners are ignored.
 // "Best" is marked only where at least two planners of the scenario have a value; ties are all marked.
-// Only rows with a valid run compete, and for the path figures only rows none of whose paths
-// crosses an obstacle (the best path length is the shortest collision-free one); a best success
-// rate is above 0.
+// Only rows that ranks() compete (a valid run, and no path through an obstacle on any seed: the best
+// path length is the shortest collision-free one); a best success rate is above 0.
 std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<RunRow>& rows);
 
 void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& summary);

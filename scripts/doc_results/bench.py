@@ -50,6 +50,11 @@ def valid_run(r):
     return r["success"] == "1" and not (clearance is not None and clearance < 0)
 
 
+def crosses(r):
+    clearance = fnum(r["path_clearance_m"])
+    return clearance is not None and clearance < 0
+
+
 def success_grid(rows, path_rule=True):
     """planner x scenario success rates, the best valid one of each column in bold; a planner with no
     valid run there (its path crosses an obstacle, or it never succeeds) is marked and never bold.
@@ -57,13 +62,15 @@ def success_grid(rows, path_rule=True):
     obstacle that was unknown when it was planned and that the replan avoids)."""
     scenarios = order(rows, "scenario")
     planners = order(rows, "planner")
-    rate, valid = {}, {}
+    rate, valid, ranks = {}, {}, {}
     for s in scenarios:
         for p in planners:
             mine = [r for r in rows if r["scenario"] == s and r["planner"] == p]
             rate[s, p] = 100.0 * sum(1 for r in mine if r["success"] == "1") / len(mine) if mine else None
             valid[s, p] = any(valid_run(r) if path_rule else r["success"] == "1" for r in mine)
-    best = {s: max((rate[s, p] for p in planners if rate[s, p] is not None and valid[s, p]), default=None)
+            # A planner whose path crosses an obstacle on any seed does not rank (its rate counts those runs).
+            ranks[s, p] = valid[s, p] and not (path_rule and any(crosses(r) for r in mine))
+    best = {s: max((rate[s, p] for p in planners if rate[s, p] is not None and ranks[s, p]), default=None)
             for s in scenarios}
     out = []
     for p in planners:
@@ -71,7 +78,7 @@ def success_grid(rows, path_rule=True):
         for s in scenarios:
             v = rate[s, p]
             text = "-" if v is None else f"{v:.0f}%"
-            if v is not None and valid[s, p] and v == best[s] and v > 0:
+            if v is not None and ranks[s, p] and v == best[s] and v > 0:
                 text = f"**{text}**"
             elif v is not None and not valid[s, p]:
                 text += " \u2717"

@@ -198,6 +198,40 @@ TEST(BenchSummary, AnInvalidPlannerIsNeverBetterThanAnother) {
   fs::remove_all(dir);
 }
 
+// A planner whose path crosses an obstacle on 9 seeds of 10 but not on the first has one valid run, so
+// it is not marked invalid; but its success rate and its medians are made of those 9 runs through a
+// wall: it ranks nowhere (not bold on success, t_enter95 or the path figures, not better than A*),
+// and A*, valid on every seed, is the best.
+TEST(BenchSummary, APlannerWhosePathCrossesAnObstacleOnSomeSeedsDoesNotRank) {
+  BenchConfig c = smallConfig();
+  c.scenarios.resize(1);
+  c.seeds = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  std::vector<RunRow> rows;
+  for (const RunSpec& spec : enumerateRuns(c)) {
+    RunRow r = blankRow(c, spec);
+    const bool astar = spec.planner == 0, through_wall = !astar && spec.seed > 1;
+    r.plan_status = "exact";
+    r.success = true;
+    r.fig[kPathLength] = astar ? 50.0 : through_wall ? 40.0 : 60.0;
+    r.fig[kClearance] = through_wall ? -1.0 : 1.0;
+    r.fig[kTEnter95] = astar ? 10.0 + 0.01 * static_cast<double>(spec.seed) : through_wall ? 5.0 : 12.0;
+    r.fig[kCollisions] = 0;
+    rows.push_back(r);
+  }
+  const auto s = summarise(c, rows);
+  ASSERT_EQ(s.size(), 2u);
+  const SummaryRow &astar = s[0], &line = s[1];
+  ASSERT_FALSE(line.invalid());
+  EXPECT_EQ(line.collided, 9u);
+  EXPECT_FALSE(line.best_success);
+  for (bool b : line.best) EXPECT_FALSE(b);
+  EXPECT_TRUE(astar.best_success);
+  EXPECT_TRUE(astar.best[kTEnter95]);
+  EXPECT_TRUE(astar.best[kPathLength]);
+  EXPECT_TRUE(astar.best[kCollisions]);
+  for (const PairTest& t : line.tests) EXPECT_FALSE(t.significantlyBetter()) << t.column << " vs " << t.other;
+}
+
 TEST(BenchSummary, FilesMarkTheBest) {
   const fs::path dir = tempDir("files");
   const BenchConfig c = smallConfig();
