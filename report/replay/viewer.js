@@ -317,6 +317,7 @@
     // when informed
     var rad = Math.max(2, r.body_radius * T.s), eo = loc.k * r.stride;
     r.enteredDrawn = 0;
+    r.healthyDrawn = 0;  // not failed at this time: metrics.csv's entering is over these (docs/uncertainty.md)
     r.drawn = new Float32Array(2 * r.n).fill(NaN);
     var groups = [[COLORS.agent, 0], [COLORS.entered, 1], [COLORS.failed, 2]];
     var agentClass = function (j) {
@@ -330,6 +331,7 @@
         var q = agentAt(r, loc, j), X = px(T, q[0]), Y = py(T, q[1]);
         r.drawn[2 * j] = X; r.drawn[2 * j + 1] = Y;
         if (grp[1] === 1) r.enteredDrawn++;
+        if (grp[1] !== 2) r.healthyDrawn++;
         if (r.n > DOT_AGENTS) g.rect(X - rad, Y - rad, 2 * rad, 2 * rad);
         else { g.moveTo(X + rad, Y); g.arc(X, Y, rad, 0, 2 * Math.PI); }
       }
@@ -356,7 +358,9 @@
     g.stroke();
     drawAxes(g, c, T);
     g.fillStyle = '#222'; g.font = '14px sans-serif';
-    g.fillText('t = ' + state.t.toFixed(2) + ' s   entered ' + r.enteredDrawn + ' / ' + r.n, MARGIN.l + 8, MARGIN.t + 18);
+    r.countText = 't = ' + state.t.toFixed(2) + ' s   entered ' + r.enteredDrawn + ' / ' +
+        (r.healthyDrawn < r.n ? r.healthyDrawn + ' healthy' : r.n);
+    g.fillText(r.countText, MARGIN.l + 8, MARGIN.t + 18);
   }
 
   // ---- metrics plot with a cursor ----
@@ -554,6 +558,8 @@
     out.view = r.view;
     // the agents drawn "entered" at `at` and the frame they come from (its recorded time)
     out.entered_drawn = r.enteredDrawn;
+    out.healthy_drawn = r.healthyDrawn;
+    out.count_text = r.countText;
     out.frame_t = r.t[locate(r, state.t).k];
     out.canvas = [W, H];
     out.agents = [];

@@ -151,6 +151,30 @@ def check_entered_per_frame(args, browser, work):
           (result["entered_drawn"], rows[0]["entering"], n, expected))
 
 
+def check_entered_with_failed_agents(args, browser, work):
+    """With agents failed (faults.at 5 s, 30%), metrics.csv's entering is over the healthy agents: the
+    agents drawn entered are entering x the healthy count, and the page's count says "of the healthy",
+    not of all N (it read "entered 21 / 30" beside an entering of 1.00)."""
+    out = os.path.join(work, "faults")
+    subprocess.run([args.swarmform, "run", os.path.join(args.source, "data", "scenarios", "paper.yaml"), "--out", out,
+                    "--no-figures", "--quiet", "--controller", "paper", "--set", "faults.at=5",
+                    "--set", "faults.fraction=0.3", "--set", "duration=12"], check=False)
+    with open(os.path.join(out, "metrics.csv")) as f:
+        rows = [r for r in csv.DictReader(f) if abs(float(r["t"]) - 11.0) < 1e-9]
+    result, stderr, _ = open_page(browser, os.path.join(out, "replay.html"), "t=0&selftest&at=11")
+    check(result["errors"] == [] and console_errors(stderr) == [], "the faults page loads without errors")
+    n = result["n"]
+    healthy = result.get("healthy_drawn")
+    check(len(rows) == 1 and healthy is not None and 0 < healthy < n,
+          "at t = 11 some agents have failed (healthy %s of %d)" % (healthy, n))
+    expected = float(rows[0]["entering"]) * healthy
+    check(result["entered_drawn"] == round(expected),
+          "agents drawn entered at t = 11: %d, metrics.csv entering x healthy = %s x %d = %.2f" %
+          (result["entered_drawn"], rows[0]["entering"], healthy, expected))
+    check(result.get("count_text", "").endswith("entered %d / %d healthy" % (result["entered_drawn"], healthy)),
+          "the page's count is of the healthy agents (%r)" % result.get("count_text"))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--swarmform", required=True)
@@ -220,6 +244,7 @@ def main():
         check(abs(result2["t_range"][1] - 20.0) < 1e-9, "its time range is the longer run's (%s)" % result2["t_range"])
 
         check_entered_per_frame(args, browser, work)
+        check_entered_with_failed_agents(args, browser, work)
         check_dynamic(args, browser, work)
 
         if args.big_page:
