@@ -89,8 +89,13 @@ Interval bootstrapMedianInterval(std::vector<double> values, std::uint64_t seed,
       const auto k = static_cast<std::size_t>(draws.uniform01() * static_cast<double>(n));
       sample[i] = values[std::min(k, n - 1)];
     }
-    std::sort(sample.begin(), sample.end());
-    medians.push_back(type7Quantile(sample, 0.5));
+    // The type-7 median needs only the order statistics at floor((n-1)/2) and the one above: a
+    // selection, not a sort (the same value; O(n) per resample keeps 10^4-seed sweeps quick).
+    const std::size_t lo = (n - 1) / 2;
+    std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(lo), sample.end());
+    const double below = sample[lo];
+    const double above = n % 2 == 1 ? below : *std::min_element(sample.begin() + static_cast<std::ptrdiff_t>(lo) + 1, sample.end());
+    medians.push_back(below + 0.5 * (above - below));
   }
   std::sort(medians.begin(), medians.end());
   return {type7Quantile(medians, 0.025), type7Quantile(medians, 0.975)};

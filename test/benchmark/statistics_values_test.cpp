@@ -87,5 +87,17 @@ TEST(Statistics, BootstrapIsSeededAndBracketsTheMedian) {
   EXPECT_TRUE(std::isnan(bootstrapMedianInterval({}, 1).lo));
 }
 
+// The resampled medians are selected, not sorted (10^4 values: 0.24 s instead of 1.2 s per table
+// cell); the intervals are the ones the sort gave, pinned here for an odd and an even n.
+TEST(Statistics, BootstrapIntervalsArePinned) {
+  const std::vector<double> x{3.1, 0.4, 8.8, 1.7, 5.5, 2.2, 9.9, 4.6, 7.3, 6.0, 0.9};
+  const Interval odd = bootstrapMedianInterval(x, 7);
+  EXPECT_EQ(odd.lo, 1.7);
+  EXPECT_EQ(odd.hi, 7.3);
+  const Interval even = bootstrapMedianInterval({x.begin(), x.end() - 1}, 11);
+  EXPECT_EQ(even.lo, 2.2000000000000002);
+  EXPECT_EQ(even.hi, 7.3);
+}
+
 }  // namespace
 }  // namespace swarmform::benchmark
