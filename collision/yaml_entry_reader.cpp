@@ -10,6 +10,8 @@
 
 #include "collision/geometry_registry.h"
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/yaml_budget.h"
 #include "core/yaml_errors.h"
 #include "core/yaml_read.h"
 
@@ -24,8 +26,12 @@ int lineOf(const YAML::Node& node) { return core::yamlLine(node); }
 
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
+  if (node.IsScalar()) {
+    const std::string& v = node.Scalar();
+    return "'" + (v.size() <= 80 ? v : v.substr(0, 80) + "... (" + std::to_string(v.size()) + " bytes)") + "'";
+  }
+  // Where a point is expected, the length is what is wrong with a list: "a list of 1 value".
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size()) + (node.size() == 1 ? " value" : " values");
   return "a mapping";
 }
 
@@ -108,6 +114,7 @@ class YamlEntryReader final : public EntryReader {
 
   std::unique_ptr<EntryReader> openFile(const std::string& path, const std::string& what) const override {
     YAML::Node doc;
+    core::checkInputFile(path, "the " + what, core::kMaxYamlFileBytes);
     try {
       doc = YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
@@ -117,6 +124,8 @@ class YamlEntryReader final : public EntryReader {
     } catch (const YAML::Exception& e) {
       throw core::yamlSyntaxError(path, e);
     }
+    core::checkYamlExpansion(doc, path);
+    core::refuseDuplicateKeys(doc, path);
     return std::make_unique<YamlEntryReader>(
         doc, GeometrySource{path, std::filesystem::path(path).parent_path().string(), source().name}, type());
   }

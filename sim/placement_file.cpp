@@ -5,13 +5,17 @@
 #include <cstring>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
+#include "sim/world_limits.h"
 #include "core/param_spec.h"
 #include "core/parse_number.h"
+#include "core/text_input.h"
 
 namespace swarmform::sim {
 
@@ -27,14 +31,11 @@ bool skipped(const std::string& t) { return t.empty() || t[0] == '#'; }
 
 }  // namespace
 
-std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius) {
+std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n, double body_radius,
+                                          const core::Bounds* map, std::vector<int>* lines_out) {
   using core::InputError;
-  errno = 0;
-  std::ifstream in(path);
-  if (!in) {
-    const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
-    throw InputError(path, 0, "cannot open the placement file" + reason, "a CSV file with a header row x,y");
-  }
+  core::checkInputFile(path, "the placement file", core::kMaxDataFileBytes);
+  std::istringstream in(core::readTextInput(path, "placement file", "a CSV file with a header row x,y"));
   std::string line;
   int line_no = 0;
   std::vector<std::string> f;
@@ -76,6 +77,10 @@ std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n
       throw InputError(path, line_no, "x = '" + sx + "' is not a finite number", "a finite real number (m)");
     if (!core::parseFiniteNumber(sy, p.y))
       throw InputError(path, line_no, "y = '" + sy + "' is not a finite number", "a finite real number (m)");
+    if (map) {
+      const std::string far = pointReachProblem(p, "agent " + std::to_string(pts.size()) + " at", *map);
+      if (!far.empty()) throw InputError(path, line_no, far, reachExpected(*map));
+    }
     pts.push_back(p);
     lines.push_back(line_no);
   }
@@ -109,6 +114,7 @@ std::vector<core::Vec2> readPlacementFile(const std::string& path, std::size_t n
                        "centres at least 2 body_radius = " + core::messageNumber(contact) + " m apart");
     }
   }
+  if (lines_out) *lines_out = lines;
   return pts;
 }
 

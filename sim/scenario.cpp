@@ -11,11 +11,16 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/param_spec.h"
+#include "core/yaml_budget.h"
+#include "core/text_input.h"
+#include "core/yaml_read.h"
 #include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
 #include "collision/world.h"
 #include "collision/yaml_entry_reader.h"
+#include "sim/world_limits.h"
 
 namespace swarmform::sim {
 
@@ -26,21 +31,69 @@ std::size_t Scenario::steps() const { return static_cast<std::size_t>(std::llrou
 namespace {
 
 
+// Longest piece of a typed value quoted back in a message (a 10 MB value must not make a 10 MB line).
+constexpr std::size_t kQuotedValueChars = 80;
+
+std::string quotedValue(const std::string& v) {
+  return v.size() <= kQuotedValueChars ? v : v.substr(0, kQuotedValueChars) + "... (" + std::to_string(v.size()) + " bytes)";
+}
+
+// "obstacles[0].radius" -> "obstacles.0.radius", the spelling of a --set key.
+std::string dottedPath(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == '[') {
+      out += '.';
+    } else if (c != ']') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// One --set as applied: what the user typed and every node it put into the tree.
+struct AppliedOverride {
+  std::string key, value;
+  std::vector<YAML::Node> nodes;  // the parsed value and everything under it
+  std::string label() const { return "--set " + key + "=" + quotedValue(value); }
+};
+
+void collectNodes(const YAML::Node& n, std::vector<YAML::Node>& out) {
+  out.push_back(n);
+  if (out.size() > 100000) return;  // a huge value: its top nodes are enough to recognise it
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) collectNodes(n[i], out);
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      collectNodes(it->first, out);
+      collectNodes(it->second, out);
+    }
+  }
+}
+
 // Reads the YAML tree with the dotted key path of every node, for "file:line: key ..." messages.
 class Reader {
  public:
-  Reader(std::string file, std::vector<std::pair<std::string, std::string>> overrides)
+  Reader(std::string file, std::vector<AppliedOverride> overrides)
       : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& problem,
                          const std::string& expected = "") const {
-    for (const auto& [key, value] : overrides_) {
-      if (path == key || path.rfind(key + ".", 0) == 0) {
-        throw InputError("--set " + key + "=" + value, 0, problem, expected);
-      }
-    }
+    if (const AppliedOverride* o = overrideOf(node, path)) throw InputError(o->label(), 0, problem, expected);
     throw InputError(file_, line(node), problem, expected);
   }
+  // The --set that wrote `node` (or the key `path`, "obstacles[0].radius" or "obstacles.0.radius"),
+  // so its errors name what the user typed rather than a line of the file.
+  const AppliedOverride* overrideOf(const YAML::Node& node, const std::string& path) const {
+    for (const AppliedOverride& o : overrides_)
+      for (const YAML::Node& n : o.nodes)
+        if (node.IsDefined() && n.is(node)) return &o;
+    const std::string dotted = dottedPath(path);
+    for (const AppliedOverride& o : overrides_)
+      if (dotted == o.key || dotted.rfind(o.key + ".", 0) == 0) return &o;
+    return nullptr;
+  }
+  const std::vector<AppliedOverride>& overrides() const { return overrides_; }
   int line(const YAML::Node& node) const {
     if (!node.IsDefined()) return 0;
     const YAML::Mark m = node.Mark();
@@ -48,7 +101,8 @@ class Reader {
   }
 
   void requireMap(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsMap()) fail(node, path, path + " is not a mapping", "key: value pairs");
+    if (!node.IsMap())
+      fail(node, path, path.empty() ? "the top level is not a mapping" : path + " is not a mapping", "key: value pairs");
   }
   // Unknown keys are errors (a typo must not silently fall back to a default).
   void checkKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) const {
@@ -72,9 +126,10 @@ class Reader {
     try {
       v = n.as<double>();
     } catch (const YAML::Exception&) {
-      fail(n, path, path + " = '" + n.Scalar() + "' is not a number", "a real number");
+      fail(n, path, path + " = '" + quotedValue(n.Scalar()) + "' is not a number", "a real number");
     }
-    if (!std::isfinite(v)) fail(n, path, path + " = '" + n.Scalar() + "' is not finite", "a finite real number");
+    if (!std::isfinite(v))
+      fail(n, path, path + " = '" + quotedValue(n.Scalar()) + "' is not finite", "a finite real number");
     return v;
   }
   long long integer(const YAML::Node& n, const std::string& path) const {
@@ -83,7 +138,13 @@ class Reader {
     try {
       v = n.as<long long>();
     } catch (const YAML::Exception&) {
-      fail(n, path, path + " = '" + n.Scalar() + "' is not an integer", "a whole number");
+      // 1e9 is a whole number written as a real: take it, so a limit can say what is wrong with it.
+      double d = 0.0;
+      const bool real_number = core::readYamlNumber(n, d) == core::YamlNumber::kOk;
+      if (real_number && d == std::floor(d) && std::abs(d) < 9.2e18) return static_cast<long long>(d);
+      if (real_number && d == std::floor(d))
+        fail(n, path, path + " = " + quotedValue(n.Scalar()) + " is too large", "a whole number below 9.2e18");
+      fail(n, path, path + " = '" + quotedValue(n.Scalar()) + "' is not an integer", "a whole number");
     }
     return v;
   }
@@ -115,11 +176,25 @@ class Reader {
     if (v < 0.0) fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " is negative", ">= 0");
     return v;
   }
+  // Lengths and speeds far beyond any sane world are refused by key (sim/world_limits.h): they
+  // would overflow to inf in the sums of a step or of a noise draw.
+  void capLength(const YAML::Node& map, const std::string& path, const char* key, double v, const core::Bounds& b) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull() || v <= reachSpan(b)) return;
+    fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " m is larger than the map with its margin",
+         "at most " + core::messageNumber(reachSpan(b)) + " m; " + reachExpected(b));
+  }
+  void capSpeed(const YAML::Node& map, const std::string& path, const char* key, double v) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull() || v <= kMaxSpeed) return;
+    fail(n, child(path, key), child(path, key) + " = " + core::messageNumber(v) + " m/s is above the speed limit",
+         "at most " + core::messageNumber(kMaxSpeed) + " m/s");
+  }
   const std::string& file() const { return file_; }
 
  private:
   std::string file_;
-  std::vector<std::pair<std::string, std::string>> overrides_;
+  std::vector<AppliedOverride> overrides_;
 };
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -146,32 +221,45 @@ bool isIndex(const std::string& s) {
 }
 
 // --set key.path=value: the value is parsed as YAML and put into the tree (maps are created).
-std::pair<std::string, std::string> applyOverride(YAML::Node& root, const std::string& kv) {
+AppliedOverride applyOverride(YAML::Node& root, const std::string& kv) {
   const std::size_t eq = kv.find('=');
+  const std::string who = "--set " + quotedValue(kv);
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set " + kv, 0, "override '" + kv + "' has no key", "key.path=value, e.g. swarm.n=50");
+    throw InputError(who, 0, eq == 0 ? "the key before '=' is empty" : "no '=' between the key and the value",
+                     "key.path=value, e.g. swarm.n=50");
   }
-  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  AppliedOverride applied;
+  applied.key = kv.substr(0, eq);
+  applied.value = kv.substr(eq + 1);
+  const std::string& key = applied.key;
+  const std::string label = applied.label();
   YAML::Node parsed;
   try {
-    parsed = YAML::Load(value);
+    parsed = YAML::Load(applied.value);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + kv, 0, "value '" + value + "' is not valid YAML: " + e.msg, "a YAML scalar or list");
+    throw InputError(label, 0, "the value is not valid YAML: " + e.msg, "a YAML scalar, list or mapping");
   }
   const std::vector<std::string> parts = split(key, '.');
   for (const std::string& p : parts) {
-    if (p.empty()) throw InputError("--set " + kv, 0, "key '" + key + "' has an empty part", "key.path=value");
+    if (p.empty()) throw InputError(label, 0, "the key '" + quotedValue(key) + "' has an empty part", "key.path=value");
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // "obstacles.20" where the list has 10 entries.
+  const auto noSuchIndex = [&](std::size_t upto, const std::string& index, std::size_t size) {
+    std::string list;
+    for (std::size_t k = 0; k < upto; ++k) list += (k ? "." : "") + parts[k];
+    return InputError(label, 0,
+                      "there is no " + list + "." + quotedValue(index) + ": " + (list.empty() ? "the list" : list) +
+                          " has " + std::to_string(size) + (size == 1 ? " entry" : " entries"),
+                      size == 0 ? "a key path into an existing entry"
+                                : "an index from 0 to " + std::to_string(size - 1));
+  };
   YAML::Node node;
   node.reset(root);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node next;
     if (node.IsSequence()) {
-      if (!isIndex(parts[i]) || std::stoul(parts[i]) >= node.size()) {
-        throw InputError("--set " + kv, 0, "'" + parts[i] + "' is not an index of the list " + parts[i],
-                         "an index below " + std::to_string(node.size()));
-      }
+      if (!isIndex(parts[i]) || std::stoul(parts[i]) >= node.size()) throw noSuchIndex(i, parts[i], node.size());
       next.reset(node[std::stoul(parts[i])]);
     } else {
       if (!node[parts[i]].IsDefined() || node[parts[i]].IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -181,17 +269,15 @@ std::pair<std::string, std::string> applyOverride(YAML::Node& root, const std::s
   }
   const std::string& last = parts.back();
   if (node.IsSequence()) {
-    if (!isIndex(last) || std::stoul(last) >= node.size()) {
-      throw InputError("--set " + kv, 0, "'" + last + "' is not an index of the list",
-                       "an index below " + std::to_string(node.size()));
-    }
+    if (!isIndex(last) || std::stoul(last) >= node.size()) throw noSuchIndex(parts.size() - 1, last, node.size());
     node[std::stoul(last)] = parsed;
   } else if (node.IsMap()) {
     node[last] = parsed;
   } else {
-    throw InputError("--set " + kv, 0, "'" + key + "' goes through a value that is not a mapping", "a key path");
+    throw InputError(label, 0, "the key goes through a value that is not a mapping", "a key path into mappings and lists");
   }
-  return {key, value};
+  collectNodes(parsed, applied.nodes);
+  return applied;
 }
 
 std::string resolvePath(const std::string& base_dir, const std::string& p) {
@@ -224,6 +310,10 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
   s.agents.r_avoid = r.positive(sw, "swarm", "r_avoid", s.agents.r_avoid);
   s.agents.r_sense = r.positive(sw, "swarm", "r_sense", s.agents.r_sense);
   s.agents.v_max = r.positive(sw, "swarm", "v_max", s.agents.v_max);
+  r.capLength(sw, "swarm", "body_radius", s.agents.body_radius, s.bounds);
+  r.capLength(sw, "swarm", "r_avoid", s.agents.r_avoid, s.bounds);
+  r.capLength(sw, "swarm", "r_sense", s.agents.r_sense, s.bounds);
+  r.capSpeed(sw, "swarm", "v_max", s.agents.v_max);
   if (!(s.agents.r_avoid > 2.0 * s.agents.body_radius)) {
     r.fail(sw["r_avoid"].IsDefined() ? sw["r_avoid"] : sw, "swarm.r_avoid",
            "swarm.r_avoid = " + core::messageNumber(s.agents.r_avoid) + " does not exceed the body diameter " +
@@ -275,6 +365,15 @@ void parseSwarm(const Reader& r, const YAML::Node& root, Scenario& s) {
       }
     }
     pl.min_distance = r.positive(p, "swarm.placement", "min_distance", pl.min_distance);
+    // Far-away placements are refused before any agent is placed (sim/world_limits.h).
+    if (p["center"].IsDefined()) {
+      const std::string far = pointReachProblem(pl.center, "swarm.placement.center", s.bounds);
+      if (!far.empty()) r.fail(p["center"], "swarm.placement.center", far, reachExpected(s.bounds));
+    }
+    r.capLength(p, "swarm.placement", "radius", pl.radius, s.bounds);
+    r.capLength(p, "swarm.placement", "spacing", pl.spacing, s.bounds);
+    r.capLength(p, "swarm.placement", "min_distance", pl.min_distance, s.bounds);
+    r.capLength(p, "swarm.placement", "size", std::max(pl.size.x, pl.size.y), s.bounds);
   }
   // A placement that lets bodies overlap at t = 0 (min_distance or grid spacing <= 2 body_radius) is
   // accepted: the run reports the overlaps (a warning and summary.initial_overlaps) and the avoidance
@@ -326,6 +425,13 @@ void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
     } else {
       for (std::size_t i = 0; i < poly.size(); ++i) rings.push_back(poly[i]);
     }
+    std::size_t vertices = 0;
+    for (const YAML::Node& ring : rings) vertices += ring.IsSequence() ? ring.size() : 0;
+    if (vertices > kMaxShapeVertices)
+      r.fail(poly, "shape.polygon",
+             "shape.polygon has " + std::to_string(vertices) + " vertices, over the budget of " +
+                 std::to_string(kMaxShapeVertices),
+             "at most " + std::to_string(kMaxShapeVertices) + " vertices over all rings");
     for (std::size_t k = 0; k < rings.size(); ++k) {
       const std::string path = "shape.polygon" + (one_ring ? std::string() : "[" + std::to_string(k) + "]");
       if (!rings[k].IsSequence() || rings[k].size() < 3)
@@ -359,6 +465,39 @@ void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
   }
 }
 
+// What a geometry builder reported about obstacle entry `index`, reworded to name what the user
+// wrote: the entry's `name:` beside its key path, and the --set that wrote the entry (or the key the
+// error is on) instead of a line of the file.
+InputError obstacleEntryError(const Reader& r, const YAML::Node& entry, std::size_t index, const std::string& label,
+                              const InputError& e) {
+  std::string problem = e.problem();
+  const YAML::Node name = entry["name"];
+  if (name.IsDefined() && name.IsScalar() && !name.Scalar().empty() && problem.rfind(label, 0) == 0)
+    problem = label + " '" + quotedValue(name.Scalar()) + "'" + problem.substr(label.size());
+  const bool in_this_file = e.file() == r.file();
+  const AppliedOverride* by = in_this_file ? r.overrideOf(entry, label) : nullptr;
+  if (by == nullptr && in_this_file) {
+    // A --set of one key of the entry: its value's nodes carry the lines of the --set text.
+    const std::string entry_key = "obstacles." + std::to_string(index) + ".";
+    for (const AppliedOverride& o : r.overrides()) {
+      if (o.key.rfind(entry_key, 0) != 0 || o.nodes.empty()) continue;
+      const std::string last = o.key.substr(o.key.rfind('.') + 1);
+      if (r.line(o.nodes.front()) == e.line() || problem.find("'" + last + "'") != std::string::npos) by = &o;
+    }
+  }
+  if (by != nullptr) return InputError(by->label(), 0, problem, e.expected());
+  if (!in_this_file) {
+    // A file the entry names (a trajectory, an image): "referenced from" the --set that wrote the entry.
+    if (const AppliedOverride* o = r.overrideOf(entry, label)) {
+      const std::string from = "(referenced from " + r.file() + ":";
+      const std::size_t at = problem.find(from);
+      const std::size_t close = at == std::string::npos ? at : problem.find(')', at);
+      if (close != std::string::npos) problem.replace(at, close + 1 - at, "(referenced from " + o->label() + ")");
+    }
+  }
+  return InputError(e.file(), e.line(), problem, e.expected());
+}
+
 // controller: {name, gains: {...} (for the selected controller), <controller name>: {...} (a gain set
 // per controller, used when that controller is selected, so --controller can switch between tuned sets)}.
 void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
@@ -388,6 +527,13 @@ void parseController(const Reader& r, const YAML::Node& root, Scenario& s) {
     for (auto it = g.begin(); it != g.end(); ++it) {
       const std::string key = it->first.Scalar();
       const double v = r.real(it->second, path + "." + key);
+      // The range here, on the gain's own key, so the message names its line (or its --set).
+      for (const core::ParamSpec& spec : t.params)
+        if (spec.name == key && !core::inRange(spec, v))
+          r.fail(it->second, path + "." + key,
+                 path + "." + key + " = " + core::messageNumber(v) + " is out of range " + core::rangeText(spec) +
+                     " for controller '" + t.name + "'",
+                 "gains in the ranges of docs/controllers.md");
       if (into) (*into)[key] = v;
     }
   };
@@ -451,10 +597,22 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
   const YAML::Node sn = root["sensing"];
   if (sn.IsDefined() && !sn.IsNull()) {
     r.requireMap(sn, "sensing");
-    r.checkKeys(sn, "sensing", {"position_noise", "neighbour_noise", "obstacle_noise", "detection_probability", "fov_deg"});
+    r.checkKeys(sn, "sensing", {"position_noise", "neighbour_noise", "obstacle_noise", "velocity_noise",
+                                      "detection_probability", "fov_deg", "scan_rate_deg_s"});
     u.sensing.position_noise = r.nonNegative(sn, "sensing", "position_noise", 0.0);
     u.sensing.neighbour_noise = r.nonNegative(sn, "sensing", "neighbour_noise", 0.0);
     u.sensing.obstacle_noise = r.nonNegative(sn, "sensing", "obstacle_noise", 0.0);
+    u.sensing.velocity_noise = r.nonNegative(sn, "sensing", "velocity_noise", 0.0);
+    u.sensing.scan_rate_deg_s = r.nonNegative(sn, "sensing", "scan_rate_deg_s", u.sensing.scan_rate_deg_s);
+    r.capLength(sn, "sensing", "position_noise", u.sensing.position_noise, s.bounds);
+    r.capLength(sn, "sensing", "neighbour_noise", u.sensing.neighbour_noise, s.bounds);
+    r.capLength(sn, "sensing", "obstacle_noise", u.sensing.obstacle_noise, s.bounds);
+    r.capSpeed(sn, "sensing", "velocity_noise", u.sensing.velocity_noise);
+    // A scan rate is an angle per second: capped like the trajectory's heading (1e6 rad), in degrees.
+    if (u.sensing.scan_rate_deg_s > 1e6)
+      r.fail(sn["scan_rate_deg_s"], "sensing.scan_rate_deg_s",
+             "sensing.scan_rate_deg_s = " + core::messageNumber(u.sensing.scan_rate_deg_s) + " is out of range",
+             "0 <= scan_rate_deg_s <= 1e6");
     u.sensing.detection = probability(sn, "sensing", "detection_probability", 1.0);
     u.sensing.fov_deg = r.positive(sn, "sensing", "fov_deg", 360.0);
     if (u.sensing.fov_deg > 360.0)
@@ -479,6 +637,7 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
     r.requireMap(ac, "actuation");
     r.checkKeys(ac, "actuation", {"velocity_noise", "speed_spread", "response_time"});
     u.actuation.velocity_noise = r.nonNegative(ac, "actuation", "velocity_noise", 0.0);
+    r.capSpeed(ac, "actuation", "velocity_noise", u.actuation.velocity_noise);
     u.actuation.speed_spread = r.nonNegative(ac, "actuation", "speed_spread", 0.0);
     if (!(u.actuation.speed_spread < 1.0))
       r.fail(ac["speed_spread"], "actuation.speed_spread",
@@ -494,6 +653,7 @@ void parseUncertainty(const Reader& r, const YAML::Node& root, Scenario& s) {
     u.faults.rate = r.nonNegative(fa, "faults", "rate", 0.0);
     if (fa["kind"].IsDefined()) u.faults.kind = kindOf(fa["kind"], "faults.kind");
     u.faults.drift_speed = r.nonNegative(fa, "faults", "drift_speed", u.faults.drift_speed);
+    r.capSpeed(fa, "faults", "drift_speed", u.faults.drift_speed);
     const YAML::Node ev = fa["events"];
     if (ev.IsDefined() && !ev.IsNull()) {
       if (!ev.IsSequence()) r.fail(ev, "faults.events", "faults.events is not a list", "[{agent: 3, at: 8, kind: stop}, ...]");
@@ -548,6 +708,7 @@ void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
       ps.id = r.text(p["id"], "planner.id");
     }
     ps.clearance = r.nonNegative(p, "planner", "clearance", -1.0);
+    r.capLength(p, "planner", "clearance", ps.clearance, s.bounds);
     ps.time_budget_s = r.positive(p, "planner", "time_budget_s", ps.time_budget_s);
     const YAML::Node inst = p["instances"];
     if (inst.IsDefined() && !inst.IsNull()) {
@@ -621,6 +782,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   if (!(s.bounds.max_x > s.bounds.min_x && s.bounds.max_y > s.bounds.min_y)) {
     r.fail(b, "map.bounds", "map.bounds is empty", "min_x < max_x and min_y < max_y");
   }
+  if (const std::string far = mapBoundsProblem(s.bounds); !far.empty())
+    r.fail(b, "map.bounds", far, "a map within +-" + core::messageNumber(kMaxMapCoordinate) + " m (docs/reliability.md)");
   // start, goal
   for (const char* key : {"start", "goal"}) {
     const YAML::Node n = root[key];
@@ -677,6 +840,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     r.requireMap(ref, "reference");
     r.checkKeys(ref, "reference", {"speed", "lookahead_steps", "informed_gain", "consensus_fraction", "heading_estimates"});
     s.reference.speed = r.positive(ref, "reference", "speed", s.reference.speed);
+    r.capSpeed(ref, "reference", "speed", s.reference.speed);
     if (ref["lookahead_steps"].IsDefined()) {
       const long long m = r.integer(ref["lookahead_steps"], "reference.lookahead_steps");
       if (m < 0 || m > 100'000'000)
@@ -708,10 +872,19 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   const YAML::Node suc = root["success"];
   if (suc.IsDefined() && !suc.IsNull()) {
     r.requireMap(suc, "success");
-    r.checkKeys(suc, "success", {"entering", "coverage", "within_s"});
+    r.checkKeys(suc, "success", {"entering", "coverage", "within_s", "allow_collisions"});
     s.success.entering = r.real(suc, "success", "entering", s.success.entering);
     s.success.coverage = r.real(suc, "success", "coverage", s.success.coverage);
     s.success.within_s = r.real(suc, "success", "within_s", s.success.within_s);
+    if (suc["allow_collisions"].IsDefined()) {
+      const YAML::Node e = suc["allow_collisions"];
+      bool v = false;
+      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
+        r.fail(e, "success.allow_collisions",
+               "success.allow_collisions = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
+               "true or false");
+      s.success.allow_collisions = v;
+    }
   }
   // replan (docs/dynamic.md)
   const YAML::Node rp = root["replan"];
@@ -739,6 +912,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     q.horizon_s = r.nonNegative(rp, "replan", "horizon_s", q.horizon_s);
     q.min_interval_s = r.nonNegative(rp, "replan", "min_interval_s", q.min_interval_s);
     if (rp["sense_range"].IsDefined()) q.sense_range = r.positive(rp, "replan", "sense_range", 1.0);
+    r.capLength(rp, "replan", "lookahead_m", q.lookahead_m, s.bounds);
+    r.capLength(rp, "replan", "sense_range", q.sense_range, s.bounds);
   }
 
   // obstacles (each entry through the geometry registry)
@@ -746,16 +921,29 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   std::vector<std::size_t> named;  // obstacles labelled by their entry's name:
   if (obs.IsDefined() && !obs.IsNull()) {
     if (!obs.IsSequence()) r.fail(obs, "obstacles", "obstacles is not a list", "a list of {type: ..., ...} entries");
+    if (obs.size() > kMaxObstacleEntries)
+      r.fail(obs, "obstacles",
+             "obstacles has " + std::to_string(obs.size()) + " entries, over the budget of " +
+                 std::to_string(kMaxObstacleEntries),
+             "at most " + std::to_string(kMaxObstacleEntries) + " entries");
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const std::string label = "obstacles[" + std::to_string(i) + "]";
       if (!obs[i].IsMap()) r.fail(obs[i], label, label + " is not a mapping", "{type: point, position: [x, y]}");
       const std::size_t first = s.obstacles.size();
       try {
         collision::buildObstacles(obs[i], collision::GeometrySource{r.file(), s.base_dir, label}, s.obstacles);
-      } catch (const InputError&) {
-        throw;
+      } catch (const InputError& e) {
+        throw obstacleEntryError(r, obs[i], i, label, e);
       } catch (const std::exception& e) {
         r.fail(obs[i], label, label + ": " + e.what());
+      }
+      // Far-away geometry or motion is refused here, before the world (FCL) sees it.
+      for (std::size_t k = first; k < s.obstacles.size(); ++k) {
+        const ReachProblem far = obstacleReachProblem(s.obstacles[k], s.obstacles[k].name, s.bounds);
+        if (far.what.empty()) continue;
+        if (!far.file.empty()) throw InputError(far.file, far.line, far.what + " (referenced from " + r.file() + ":" +
+                                                    std::to_string(r.line(obs[i])) + ")", reachExpected(s.bounds));
+        r.fail(obs[i], label, far.what, reachExpected(s.bounds));
       }
       // The entry's `name:` labels its obstacles (figures, errors) in place of the key path: "door",
       // "door#1" for the pieces of one entry.
@@ -825,8 +1013,10 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
 
 Scenario loadFromNode(YAML::Node root, const std::string& file, const std::string& base_dir,
                       const std::vector<std::string>& overrides, ScenarioParts* parts) {
-  std::vector<std::pair<std::string, std::string>> applied;
+  std::vector<AppliedOverride> applied;
+  core::checkYamlExpansion(root, file);  // before --set: an override walks the tree too
   for (const std::string& kv : overrides) applied.push_back(applyOverride(root, kv));
+  if (!overrides.empty()) core::checkYamlExpansion(root, file);
   Reader reader(file, applied);
   Scenario s;
   s.file = file;
@@ -875,18 +1065,17 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e),
                      "a YAML mapping");
   }
+  // A second `replan:` (or planner instance) would otherwise be dropped without a word.
+  core::refuseDuplicateKeys(root, file);
   // yaml-cpp's exceptions past the reader's checks (e.g. a --set path through a scalar) are input errors too.
   return core::guardYaml(file, [&] { return loadFromNode(root, file, base_dir, overrides, parts); });
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides, ScenarioParts* parts) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the scenario file", "a readable YAML file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read the scenario file", "a readable YAML file");
+  core::checkInputFile(path, "the scenario file", core::kMaxYamlFileBytes);
+  const std::string text = core::readTextInput(path, "scenario file", "a readable YAML file");
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return loadScenarioFromString(text.str(), path, base, overrides, parts);
+  return loadScenarioFromString(text, path, base, overrides, parts);
 }
 
 }  // namespace swarmform::sim

@@ -84,6 +84,10 @@ struct SuccessSpec {
   double entering = 0.95;  // thresholds both rates must reach ...
   double coverage = 0.95;
   double within_s = -1.0;  // ... by this time (s); < 0: by the end of the run
+  // false (the default): a run with a collision (a contact made during the run; the placement's
+  // initial overlaps and the contacts of an obstacle appearing over agents are not the swarm's) has
+  // not succeeded, whatever its rates. true: the rates alone decide.
+  bool allow_collisions = false;
 };
 
 struct Scenario {
@@ -130,6 +134,10 @@ inline double planClearance(const Scenario& s) {
 // Refused before allocating anything (docs/reliability.md, "limits").
 inline constexpr std::size_t kMaxAgents = 10'000'000;
 inline constexpr std::size_t kMaxSteps = 100'000'000;
+// What one scenario may list (issue 32; with the YAML node budget of core/yaml_budget.h): entries of
+// `obstacles`, and vertices of `shape.polygon` over all its rings.
+inline constexpr std::size_t kMaxObstacleEntries = 100'000;
+inline constexpr std::size_t kMaxShapeVertices = 100'000;
 
 // What validating a scenario builds on the way (the obstacle world for the start/goal checks, the shape
 // layers and the controller to check the shape and the gains), handed out so a run does not build it

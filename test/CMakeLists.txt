@@ -80,6 +80,17 @@ if(TARGET swarmform AND SWARMFORM_WITH_OMPL)
     add_test(NAME docs.results COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
              --build ${PROJECT_BINARY_DIR})
     set_tests_properties(docs.results PROPERTIES TIMEOUT 1800)
+    # The screenshots and figures the docs show are what the code draws now (Chromium for the replay
+    # screenshots, within a small pixel share; the Cairo figures exactly). The robustness figures rerun
+    # that sweep (a few minutes).
+    find_program(SWARMFORM_CHROMIUM chromium)
+    find_program(SWARMFORM_FFMPEG ffmpeg)
+    if(SWARMFORM_CHROMIUM AND SWARMFORM_FFMPEG)
+      add_test(NAME docs.images COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doc_results.py --check
+               --images --build ${PROJECT_BINARY_DIR} --only
+               docs/img/replay_t0.png,docs/img/replay_t8.png,docs/img/replay_t20.png,docs/img/replay_door_t5.png,docs/img/door_trajectories.png,docs/figures/robustness_neighbour_noise_success.png,docs/figures/robustness_faults_success.png)
+      set_tests_properties(docs.images PROPERTIES TIMEOUT 1800)
+    endif()
   endif()
   add_test(NAME docs.results_harness COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_results_test.py
            --build ${PROJECT_BINARY_DIR})
@@ -105,4 +116,12 @@ if(TARGET swarmform AND TARGET test_report)
   add_test(NAME report.video COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/video_test.py
            $<TARGET_FILE:swarmform> ${PROJECT_SOURCE_DIR})
   set_tests_properties(report.video PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
+# The emitted Slurm scripts under a real Slurm on localhost (issue 32): the test starts munged,
+# slurmctld and slurmd in a scratch folder and stops them; it skips (77) only without the binaries.
+if(TARGET swarmform)
+  add_test(NAME apps.slurm_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_cluster_test.sh
+           $<TARGET_FILE:swarmform> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(apps.slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -95,6 +95,26 @@ BLOCKS = {
 }
 
 
+def t_enter95(ctx):
+    """Seed 1's t_enter95 as `swarmform run` prints it."""
+    return f"{num(ctx.run(PAPER, 1).summary['t_enter95_s'])} s"
+
+
+# docs/scenario.md's --set example (the same overrides as its command).
+OVERRIDES = ["--set", "swarm.n=50", "--set", "controller.gains.c1=3", "--set", "start=[5,5]",
+             "--set", "obstacles.0.position=[20,30]", "--set", "planner.id=ompl_rrtstar"]
+
+
+def overrides(ctx):
+    s = ctx.run(PAPER, 1, OVERRIDES).summary
+    return (f"entering {s['final']['entering']:.3f} and coverage {s['final']['coverage']:.3f} at "
+            f"{s['duration_s']:g} s")
+
+
+BLOCKS["paper.t_enter95"] = t_enter95
+BLOCKS["scenario.overrides"] = overrides
+
+
 def contrast(ctx):
     """The sentences under the controller table: how far apart the laws are, and the travelling layer."""
     guided = ctx.runs(PAPER, SEEDS, CONTROLLER_ROWS[0][2])
@@ -117,3 +137,11 @@ def contrast(ctx):
 
 
 BLOCKS["paper.contrast"] = contrast
+
+
+def first_enter(ctx):
+    """When the first agents enter on seeds 1-10 (the same runs as paper.experiment)."""
+    return span([r.first_time("entering", 1e-9) for r in ctx.runs(PAPER, SEEDS)], 1)
+
+
+BLOCKS["paper.first_enter"] = first_enter
