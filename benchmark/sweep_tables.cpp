@@ -579,13 +579,19 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
     std::array<std::vector<std::vector<double>>, kFigureCount> values;
     bool any = false;
     for (const auto& p : config.planners) {
-      labels.push_back(p.id);
+      const SummaryRow* sr = summaryOf(s.name, p.id);
+      // A planner with a valid run whose path crosses an obstacle on other seeds is not invalid (no
+      // ✗), but those runs are in its boxes and bar: said on its label, as the table says it.
+      if (sr && !sr->invalid() && sr->collided > 0)
+        labels.push_back(p.id + " (" + std::to_string(sr->collided) + "/" + std::to_string(sr->runs) +
+                         " paths collide)");
+      else
+        labels.push_back(p.id);
       std::array<std::vector<double>, kFigureCount> v;
       for (const auto& r : rows) {
         if (r.scenario != s.name || r.planner != p.id) continue;
         for (RunFigure f : boxed) v[f].push_back(r.fig[f]);
       }
-      const SummaryRow* sr = summaryOf(s.name, p.id);
       const std::size_t n = sr ? sr->runs : 0;
       any = any || n > 0;
       rates.push_back(n ? sr->success_rate : 0.0);

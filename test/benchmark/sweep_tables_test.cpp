@@ -230,6 +230,13 @@ TEST(BenchSummary, APlannerWhosePathCrossesAnObstacleOnSomeSeedsDoesNotRank) {
   EXPECT_TRUE(astar.best[kPathLength]);
   EXPECT_TRUE(astar.best[kCollisions]);
   for (const PairTest& t : line.tests) EXPECT_FALSE(t.significantlyBetter()) << t.column << " vs " << t.other;
+  // The plots say so on the planner's label (it has no ✗: one run is valid).
+  const fs::path dir = tempDir("partial_collide");
+  writeReports(c, rows, dir.string(), rows.size(), {true, {"svg"}});
+  for (const char* svg : {"alpha_success_by_planner.svg", "alpha_t_enter95_by_planner.svg",
+                          "alpha_path_length_by_planner.svg"})
+    EXPECT_NE(readFile(dir / "plots" / svg).find("line (9/10 paths collide)"), std::string::npos) << svg;
+  fs::remove_all(dir);
 }
 
 TEST(BenchSummary, FilesMarkTheBest) {
