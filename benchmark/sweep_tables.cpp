@@ -132,8 +132,6 @@ const std::vector<RunFigure>& comparedFigures() {
 
 namespace {
 
-bool isPathFigure(RunFigure f) { return f == kPathLength || f == kClearance || f == kWaypoints || f == kSmoothness; }
-
 // A fixed bootstrap seed per table cell (FNV-1a of its names), so a cell's interval does not depend
 // on which other rows the table has.
 std::uint64_t cellSeed(const std::string& scenario, const std::string& planner, const std::string& column) {
@@ -159,10 +157,14 @@ void comparePlanners(std::vector<SummaryRow>& out, std::size_t first,
     std::vector<double> p;
     for (const Pair& x : pairs) p.push_back(x.p);
     const std::vector<double> adjusted = holmAdjust(p);
+    // An invalid row (no valid run) is never "better" than another (issue 31.3): its counts and
+    // figures come from runs through obstacles or runs that missed the rule. The test stays recorded.
+    // Nor is a row with a path through an obstacle on any seed: its rate counts those runs.
+    auto seen = [&](std::size_t row, int direction) { return out[row].ranks() ? direction : std::min(direction, 0); };
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const Pair& x = pairs[k];
-      out[x.a].tests.push_back({column, out[x.b].planner, x.p, adjusted[k], x.direction});
-      out[x.b].tests.push_back({column, out[x.a].planner, x.p, adjusted[k], -x.direction});
+      out[x.a].tests.push_back({column, out[x.b].planner, x.p, adjusted[k], seen(x.a, x.direction)});
+      out[x.b].tests.push_back({column, out[x.a].planner, x.p, adjusted[k], seen(x.b, -x.direction)});
     }
   };
   std::vector<Pair> success;
@@ -220,7 +222,7 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
         for (RunFigure f : runsCsvFigures()) {
           if (!std::isfinite(r.fig[f])) continue;
           values[f].push_back(r.fig[f]);
-          if (!isPathFigure(f) || !pathCollides(r)) tested[f].push_back(r.fig[f]);
+          if (!pathCollides(r)) tested[f].push_back(r.fig[f]);
         }
       }
       if (row.runs > 0) {
@@ -254,19 +256,17 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
           set(out[i]);
       }
     };
-    auto ranks = [](const SummaryRow& r) { return r.valid > 0; };
-    auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };
+    // A row's rate and medians count every run, so a row with a path through an obstacle on any seed
+    // ranks in no column (the best path length is the shortest collision-free one, and a t_enter95
+    // or a rate made of runs through walls is not a result).
+    auto ranks = [](const SummaryRow& r) { return r.ranks(); };
     mark([](const SummaryRow& r) { return r.success_rate; }, true,
-         [](const SummaryRow& r) { return r.valid > 0 && r.success_rate > 0.0; },
+         [](const SummaryRow& r) { return r.ranks() && r.success_rate > 0.0; },
          [](SummaryRow& r) { r.best_success = true; });
     for (RunFigure f : runsCsvFigures()) {
       auto set = [f](SummaryRow& r) { r.best[f] = true; };
       auto get = [f](const SummaryRow& r) { return r.fig[f].median; };
-      const bool higher = info[f].better == sim::Better::kHigher;
-      if (isPathFigure(f))
-        mark(get, higher, ranksOnPath, set);
-      else
-        mark(get, higher, ranks, set);
+      mark(get, info[f].better == sim::Better::kHigher, ranks, set);
     }
     comparePlanners(out, first, compared);
   }
@@ -342,9 +342,9 @@ const char* const kMethods =
     "Methods: success = successes/runs with the Wilson 95% score interval in brackets; figures = median over "
     "the runs where the figure exists, [percentile-bootstrap 95% interval of the median: 2000 resamples, "
     "seeded per cell]. *Better than*: two-sided Fisher's exact test (success) and Mann-Whitney U test "
-    "(t_enter95; path length over the collision-free paths), Holm-corrected over the scenario's planner "
-    "pairs per column, adjusted p < 0.05. **Bold**: best of the scenario among the valid rows; a path "
-    "figure is bold only for a planner none of whose paths crosses an obstacle. "
+    "(t_enter95 and path length, over the runs with collision-free paths), Holm-corrected over the scenario's "
+    "planner pairs per column, adjusted p < 0.05. **Bold** and *better than*: only for a planner with a valid "
+    "run none of whose paths crosses an obstacle. "
     "\xe2\x9c\x97 invalid: no run met the success rule with a collision-free path (never bold).";
 
 void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, const std::vector<SummaryRow>& summary,
@@ -579,13 +579,19 @@ void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, co
     std::array<std::vector<std::vector<double>>, kFigureCount> values;
     bool any = false;
     for (const auto& p : config.planners) {
-      labels.push_back(p.id);
+      const SummaryRow* sr = summaryOf(s.name, p.id);
+      // A planner with a valid run whose path crosses an obstacle on other seeds is not invalid (no
+      // ✗), but those runs are in its boxes and bar: said on its label, as the table says it.
+      if (sr && !sr->invalid() && sr->collided > 0)
+        labels.push_back(p.id + " (" + std::to_string(sr->collided) + "/" + std::to_string(sr->runs) +
+                         " paths collide)");
+      else
+        labels.push_back(p.id);
       std::array<std::vector<double>, kFigureCount> v;
       for (const auto& r : rows) {
         if (r.scenario != s.name || r.planner != p.id) continue;
         for (RunFigure f : boxed) v[f].push_back(r.fig[f]);
       }
-      const SummaryRow* sr = summaryOf(s.name, p.id);
       const std::size_t n = sr ? sr->runs : 0;
       any = any || n > 0;
       rates.push_back(n ? sr->success_rate : 0.0);

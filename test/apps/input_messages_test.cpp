@@ -153,7 +153,7 @@ TEST_F(InputMessages, AVelocityThatLeavesEveryDoubleIsRefusedAtLoad) {
             replace(base, "obstacles:\n",
                     "obstacles:\n  - {type: circle, center: [25, 25], radius: 1, motion: {velocity: [1.7e308, 0]}}\n"));
   expectError("run " + shellQuote((dir / "fast.yaml").string()) + out(),
-              (dir / "fast.yaml").string() + ":5: obstacles[0].motion (circle): motion 'velocity' is faster than 100000 m/s");
+              (dir / "fast.yaml").string() + ":5: obstacles[0].motion (circle): motion 'velocity' is faster than 1e+06 m/s");
 }
 
 TEST_F(InputMessages, SeedZeroIsASeedEverywhere) {

@@ -154,6 +154,91 @@ TEST(BenchSummary, RatesMediansAndBestMarks) {
   EXPECT_EQ(beta_line.fig[kPathLength].n, 0u);
 }
 
+// An invalid planner (every success on a path through an obstacle) is never "better than" anyone, in
+// any output, however its counts compare: 10/10 successes through a wall against A*'s valid 1/10 is
+// Fisher p = 1.1e-4, but the rate is made of invalid runs. A* stays better than the wall-crosser where
+// it is (t_enter95 and path length do not apply: the wall-crosser has no collision-free path).
+TEST(BenchSummary, AnInvalidPlannerIsNeverBetterThanAnother) {
+  BenchConfig c = smallConfig();
+  c.scenarios.resize(1);
+  c.seeds = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  std::vector<RunRow> rows;
+  for (const RunSpec& spec : enumerateRuns(c)) {
+    RunRow r = blankRow(c, spec);
+    const bool astar = spec.planner == 0;
+    r.plan_status = "exact";
+    r.success = !astar || spec.seed == 1;
+    r.fig[kPathLength] = astar ? 50.0 : 40.0 + static_cast<double>(spec.seed);
+    r.fig[kClearance] = astar ? 1.0 : -1.0;
+    r.fig[kTEnter95] = r.success ? (astar ? 12.0 : 5.0 + 0.1 * static_cast<double>(spec.seed)) : kNaN;
+    rows.push_back(r);
+  }
+  const auto s = summarise(c, rows);
+  ASSERT_EQ(s.size(), 2u);
+  const SummaryRow& line = s[1];
+  ASSERT_TRUE(line.invalid());
+  bool tested_success = false;
+  for (const PairTest& t : line.tests) {
+    EXPECT_FALSE(t.significantlyBetter()) << t.column << " vs " << t.other << " p_holm " << t.p_holm;
+    if (t.column == "success_rate") {
+      tested_success = true;
+      EXPECT_LT(t.p_holm, 0.05);  // the test itself stands (and is reported); only the claim goes
+    }
+  }
+  EXPECT_TRUE(tested_success);
+  const fs::path dir = tempDir("invalid_better");
+  writeReports(c, rows, dir.string(), rows.size(), {false});
+  const std::string md = readFile(dir / "summary.md");
+  EXPECT_NE(md.find("| line \xe2\x9c\x97 | straight |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("success: astar"), std::string::npos) << md;
+  const std::string csv = readFile(dir / "summary.csv");
+  EXPECT_EQ(csv.find("success_rate: astar"), std::string::npos) << csv;
+  const std::string json = readFile(dir / "summary.json");
+  EXPECT_EQ(json.find("\"better\": true"), std::string::npos) << json;
+  fs::remove_all(dir);
+}
+
+// A planner whose path crosses an obstacle on 9 seeds of 10 but not on the first has one valid run, so
+// it is not marked invalid; but its success rate and its medians are made of those 9 runs through a
+// wall: it ranks nowhere (not bold on success, t_enter95 or the path figures, not better than A*),
+// and A*, valid on every seed, is the best.
+TEST(BenchSummary, APlannerWhosePathCrossesAnObstacleOnSomeSeedsDoesNotRank) {
+  BenchConfig c = smallConfig();
+  c.scenarios.resize(1);
+  c.seeds = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  std::vector<RunRow> rows;
+  for (const RunSpec& spec : enumerateRuns(c)) {
+    RunRow r = blankRow(c, spec);
+    const bool astar = spec.planner == 0, through_wall = !astar && spec.seed > 1;
+    r.plan_status = "exact";
+    r.success = true;
+    r.fig[kPathLength] = astar ? 50.0 : through_wall ? 40.0 : 60.0;
+    r.fig[kClearance] = through_wall ? -1.0 : 1.0;
+    r.fig[kTEnter95] = astar ? 10.0 + 0.01 * static_cast<double>(spec.seed) : through_wall ? 5.0 : 12.0;
+    r.fig[kCollisions] = 0;
+    rows.push_back(r);
+  }
+  const auto s = summarise(c, rows);
+  ASSERT_EQ(s.size(), 2u);
+  const SummaryRow &astar = s[0], &line = s[1];
+  ASSERT_FALSE(line.invalid());
+  EXPECT_EQ(line.collided, 9u);
+  EXPECT_FALSE(line.best_success);
+  for (bool b : line.best) EXPECT_FALSE(b);
+  EXPECT_TRUE(astar.best_success);
+  EXPECT_TRUE(astar.best[kTEnter95]);
+  EXPECT_TRUE(astar.best[kPathLength]);
+  EXPECT_TRUE(astar.best[kCollisions]);
+  for (const PairTest& t : line.tests) EXPECT_FALSE(t.significantlyBetter()) << t.column << " vs " << t.other;
+  // The plots say so on the planner's label (it has no ✗: one run is valid).
+  const fs::path dir = tempDir("partial_collide");
+  writeReports(c, rows, dir.string(), rows.size(), {true, {"svg"}});
+  for (const char* svg : {"alpha_success_by_planner.svg", "alpha_t_enter95_by_planner.svg",
+                          "alpha_path_length_by_planner.svg"})
+    EXPECT_NE(readFile(dir / "plots" / svg).find("line (9/10 paths collide)"), std::string::npos) << svg;
+  fs::remove_all(dir);
+}
+
 TEST(BenchSummary, FilesMarkTheBest) {
   const fs::path dir = tempDir("files");
   const BenchConfig c = smallConfig();
