@@ -12,6 +12,7 @@
 
 #include "apps/commands.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_tables.h"
 #include "benchmark/sweep_runner.h"
@@ -127,6 +128,7 @@ int emitSlurm(const BenchArgs& a, const benchmark::BenchConfig& config, const st
   if (!a.seeds.empty()) req.extra_args = {"--seeds", a.seeds};
   const benchmark::SlurmScripts scripts = benchmark::slurmScripts(req);
   const fs::path dir = fs::path(req.out_dir) / "slurm";
+  core::checkOutputEntries(dir.string(), {"array.sbatch", "merge.sbatch", "submit.sh", "mpi.sbatch"});
   benchmark::ensureWritableDir((dir / "logs").string());
   writeText(dir / "array.sbatch", scripts.array, true);
   writeText(dir / "merge.sbatch", scripts.merge, true);
@@ -157,6 +159,7 @@ int runBench(const BenchArgs& a, benchmark::SweepTransport* net) {
   benchmark::validateScenarios(config);
   options.out_dir = a.out.empty() ? "bench_" + benchmark::safeFileName(config.name) : a.out;
   if (a.emit_slurm != 0) return emitSlurm(a, config, path, options.out_dir);
+  if (!worker) benchmark::checkBenchOutputFolder(options.out_dir);
   if (!worker && a.resume) {
     // Everything a resume reads is validated before anything is written (bench.json included), so a
     // refused resume leaves the folder byte-identical (issue 32).

@@ -253,8 +253,13 @@ std::vector<RunRow> readResumableRows(const std::string& out_dir) {
   const std::string progress_csv = (fs::path(out_dir) / "progress.csv").string();
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(runs_csv, ec))) return {};
-  std::vector<RunRow> rows =
-      parseRunsCsv(withoutPartialLastLine(core::readInputFile(runs_csv, "runs.csv", core::kMaxDataFileBytes)), runs_csv);
+  const std::string text = core::readInputFile(runs_csv, "runs.csv", core::kMaxDataFileBytes);
+  const std::string kept = withoutPartialLastLine(text);
+  // Not "empty file": the file has bytes, only no complete line (issue 32 blamed a 19-byte garbage file as empty).
+  if (kept.empty() && !text.empty())
+    throw InputError(runs_csv, 1, "no complete line in " + std::to_string(text.size()) + " bytes (no line break)",
+                     "the runs.csv header, ended by a line break");
+  std::vector<RunRow> rows = parseRunsCsv(kept, runs_csv);
   if (fs::exists(fs::symlink_status(progress_csv, ec)))
     parseProgressCsv(withoutPartialLastLine(core::readInputFile(progress_csv, "progress.csv", core::kMaxDataFileBytes)),
                      progress_csv, rows);

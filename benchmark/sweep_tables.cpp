@@ -339,6 +339,21 @@ BenchConfig readBenchMeta(const std::string& path) {
   return c;
 }
 
+void checkBenchOutputFolder(const std::string& out_dir) {
+  const fs::path dir(out_dir);
+  core::checkOutputEntries(out_dir, {"bench.json", "runs.csv", "progress.csv", "summary.csv", "summary.md", "summary.json",
+                                     "summary.html", "results.log", "axis.md", "axis.csv"});
+  for (const char* sub : {"plots", "ompl"}) {
+    std::error_code ec;
+    const fs::path p = dir / sub;
+    if (fs::exists(fs::symlink_status(p, ec)) && !fs::is_directory(p, ec))
+      throw InputError(p.string(), 0, "is not a folder; swarmform writes its " + std::string(sub) + " there",
+                       "a folder or nothing at this path (remove it or choose another --out)");
+  }
+  core::checkOutputEntries((dir / "plots").string(), {}, {".png", ".svg", ".pdf"});
+  core::checkOutputEntries((dir / "ompl").string(), {}, {".log"});
+}
+
 void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, const std::string& out_dir,
                   std::size_t expected_runs, const ReportOptions& options) {
   const fs::path dir(out_dir);
@@ -426,6 +441,7 @@ std::vector<RunRow> mergeBenchDirs(const std::vector<std::string>& dirs, const s
   for (auto& [run, r] : by_run) rows.push_back(std::move(r));
   const std::size_t expected = config.scenarios.size() * config.planners.size() * config.seeds.size();
   missing = expected > rows.size() ? expected - rows.size() : 0;
+  checkBenchOutputFolder(out_dir);
   ensureWritableDir(out_dir);
   writeRunsCsv((fs::path(out_dir) / "runs.csv").string(), rows);
   writeProgressCsv((fs::path(out_dir) / "progress.csv").string(), rows);

@@ -55,6 +55,12 @@ struct ReportOptions {
 void writeReports(const BenchConfig& config, const std::vector<RunRow>& rows, const std::string& out_dir,
                   std::size_t expected_runs, const ReportOptions& options = {});
 
+// Before a sweep, a resume or a merge writes into out_dir (issue 32): refuses (core::InputError) a
+// FIFO, socket or device among its entries and those of plots/ and ompl/ (a write would block, or
+// summary.md be read back without end), a folder where one of the outputs goes, and a plots/ or ompl/
+// that is not a folder, so a refusal changes nothing instead of failing after half the files.
+void checkBenchOutputFolder(const std::string& out_dir);
+
 // `bench merge`: reads runs.csv (+ progress.csv) and bench.json of every dir, checks that the configs
 // agree, keeps one row per run index (the first dir that has it), and writes runs.csv, progress.csv and
 // every report into out_dir. Returns the merged rows; `missing` gets the number of runs of the sweep no

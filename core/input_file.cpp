@@ -1,5 +1,6 @@
 #include "core/input_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -55,6 +56,29 @@ std::string readInputFile(const std::string& path, const std::string& what, std:
   if (text.size() > size)
     throw InputError(path, 0, what + " grew while it was read", "a file that does not change during the run");
   return text;
+}
+
+void checkOutputEntries(const std::string& dir, const std::vector<std::string>& file_names,
+                        const std::vector<std::string>& file_exts) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  const char* expected = "a regular file or nothing at this path (remove it or choose another --out)";
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& p = it->path();
+    std::error_code sec;
+    const fs::file_status st = fs::status(p, sec);  // follows symlinks; a dangling one is replaced
+    if (sec || !fs::exists(st) || fs::is_regular_file(st)) continue;
+    if (fs::is_directory(st)) {
+      const std::string name = p.filename().string(), ext = p.extension().string();
+      if (std::find(file_names.begin(), file_names.end(), name) != file_names.end() ||
+          (!ext.empty() && std::find(file_exts.begin(), file_exts.end(), ext) != file_exts.end()))
+        throw InputError(p.string(), 0, "is a folder where swarmform writes a file; refusing to write the outputs", expected);
+      continue;
+    }
+    throw InputError(p.string(), 0,
+                     "is not a regular file (a FIFO, socket or device) in the output folder; refusing to write the outputs",
+                     expected);
+  }
 }
 
 }  // namespace swarmform::core

@@ -4,6 +4,7 @@
 // and no larger than a stated limit, checked before a byte is read. docs/reliability.md lists the limits.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace swarmform::core {
 
@@ -21,6 +22,14 @@ void checkInputFile(const std::string& path, const std::string& what, std::uintm
 // checkInputFile, then the whole file's bytes; InputError "cannot open WHAT (reason)" when it
 // cannot be opened.
 std::string readInputFile(const std::string& path, const std::string& what, std::uintmax_t max_bytes);
+
+// The output side (issue 32): before a command writes into `dir`, every entry there that it could
+// open is checked. An entry that is a FIFO, socket or device (or a symlink to one) would block the
+// write or be read back without end; a folder where a file goes would fail half way through. Throws
+// InputError naming the entry when `dir` holds such an entry: any FIFO, socket or device, and a
+// folder whose name is in `file_names` or ends in one of `file_exts` (".png"). A missing `dir` passes.
+void checkOutputEntries(const std::string& dir, const std::vector<std::string>& file_names,
+                        const std::vector<std::string>& file_exts = {});
 
 // "16 MiB", "256 MiB" (whole MiB), else "N bytes": the limit as messages state it.
 std::string byteLimitText(std::uintmax_t bytes);

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "core/csv.h"
+#include "core/input_file.h"
 #include "formation/shape_layers.h"
 #include "report/dynamic_obstacles.h"
 #include "report/figures.h"
@@ -100,6 +101,9 @@ void checkOutputFolder(const std::string& dir, bool force) {
   if (!fs::is_directory(root, ec))
     throw std::runtime_error("output folder '" + dir + "' is a file, not a folder (choose another --out)");
   if (fs::directory_iterator(root, ec) == fs::directory_iterator()) return;  // empty
+  // A FIFO, socket or device among the entries would block the run's writes (or summary.json's read
+  // below); a folder where an output file goes would fail after half of them (issue 32).
+  core::checkOutputEntries(dir, {}, {".json", ".csv", ".html", ".png", ".svg", ".pdf", ".mp4"});
   bool earlier_run = false;
   std::ifstream in(root / "summary.json", std::ios::binary);
   if (in) {

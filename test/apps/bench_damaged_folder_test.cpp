@@ -3,6 +3,7 @@
 // runs.csv to 0 bytes, dropped a complete last row, and rewrote bench.json before refusing). Seeds
 // above 2^53 are refused before the sweep writes anything.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -82,7 +83,7 @@ class DamagedFolder : public ::testing::Test {
 TEST_F(DamagedFolder, ResumeRefusalsLeaveTheFolderByteIdentical) {
   // 1. A 19-byte garbage runs.csv without a line end (it was truncated to 0 bytes, then blamed).
   expectRefusedUnchanged("garbage", [](const fs::path& d) { write(d / "runs.csv", "garbage-not-a-csv!!"); },
-                         "runs.csv:1: empty file");
+                         "runs.csv:1: no complete line in 19 bytes");
   // 2. A complete row, a bad row, then a complete last row without its line end (it was dropped).
   expectRefusedUnchanged("bad_later_row",
                          [&](const fs::path& d) {
@@ -111,7 +112,34 @@ TEST_F(DamagedFolder, ResumeRefusalsLeaveTheFolderByteIdentical) {
                            fs::remove(d / "runs.csv");
                            fs::create_directory(d / "runs.csv");
                          },
-                         "runs.csv is a directory");
+                         "runs.csv: is a folder where swarmform writes a file");
+  // 7. Outputs that are not regular files: a FIFO blocked the resume forever (the write of
+  // summary.csv, results.log, a plot), summary.md linked to /dev/zero was read back without end, and
+  // a folder in a file's place failed after bench.json and the tables had been rewritten.
+  for (const std::string out : {"summary.csv", "summary.md", "results.log", "plots/tiny_plan_time.png", "ompl/tiny.log"}) {
+    const std::string tag = out.substr(out.find('/') + 1);
+    expectRefusedUnchanged("fifo_" + tag,
+                           [&](const fs::path& d) {
+                             fs::create_directories((d / out).parent_path());
+                             fs::remove(d / out);
+                             ASSERT_EQ(mkfifo((d / out).c_str(), 0644), 0);
+                           },
+                           out + ": is not a regular file (a FIFO, socket or device)");
+    expectRefusedUnchanged("zero_" + tag,
+                           [&](const fs::path& d) {
+                             fs::create_directories((d / out).parent_path());
+                             fs::remove(d / out);
+                             fs::create_symlink("/dev/zero", d / out);
+                           },
+                           out + ": is not a regular file (a FIFO, socket or device)");
+    expectRefusedUnchanged("dir_" + tag,
+                           [&](const fs::path& d) {
+                             fs::remove(d / out);
+                             fs::create_directories(d / out / "x");
+                           },
+                           out + ": is a folder where swarmform writes a file");
+  }
+  expectRefusedUnchanged("plots_file", [](const fs::path& d) { write(d / "plots", "x"); }, "plots: is not a folder");
 }
 
 // The same folders resume fine when only an interrupted append is wrong: the half line is dropped
@@ -146,6 +174,14 @@ TEST_F(DamagedFolder, MergeRefusalsLeaveTheOutputByteIdentical) {
                    dir);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(snapshot(merged) == before);
+  // An --out with a FIFO where summary.csv goes: refused before a write (it blocked forever).
+  fs::remove(merged / "summary.csv");
+  ASSERT_EQ(mkfifo((merged / "summary.csv").c_str(), 0644), 0);
+  const auto with_fifo = snapshot(merged);
+  r = runSwarmform("bench merge " + shellQuote(earlier.string()) + " --no-plots --out " + shellQuote(merged.string()), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("summary.csv: is not a regular file (a FIFO, socket or device)"), std::string::npos) << r.err;
+  EXPECT_TRUE(snapshot(merged) == with_fifo);
 }
 
 // The issue's `seeds: "9999999999999999999"` ran the sweep, wrote its files, then refused its own

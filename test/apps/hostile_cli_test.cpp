@@ -63,3 +63,26 @@ TEST(HostileCli, AliasBombIsOneLineNamingTheBudget) {
 }
 
 }  // namespace
+
+// `run --force` over an earlier run whose metrics.csv is a FIFO blocked forever, and one whose
+// summary.json is a folder printed the library's "basic_filebuf::underflow error reading the file";
+// both are refused before a write, naming the entry.
+TEST(HostileCli, RunForceRefusesNonRegularOutputs) {
+  const fs::path dir = tempDir("outputs");
+  const std::string scenario = std::string(SWARMFORM_TEST_DATA) + "/bench/tiny.yaml";
+  const fs::path out = dir / "o";
+  const CliResult first = runSwarmform("run " + shellQuote(scenario) + " --set duration=0.2 --out " + shellQuote(out.string()), dir);
+  ASSERT_LE(first.code, 1) << first.err;
+  fs::remove(out / "metrics.csv");
+  ASSERT_EQ(mkfifo((out / "metrics.csv").c_str(), 0600), 0);
+  expectOneLineRefusal(runSwarmform("run " + shellQuote(scenario) + " --set duration=0.2 --force --out " + shellQuote(out.string()), dir),
+                       "metrics.csv: is not a regular file (a FIFO, socket or device)");
+  EXPECT_TRUE(fs::is_fifo(out / "metrics.csv"));
+  fs::remove(out / "metrics.csv");
+  fs::remove(out / "summary.json");
+  fs::create_directories(out / "summary.json");
+  expectOneLineRefusal(runSwarmform("run " + shellQuote(scenario) + " --set duration=0.2 --force --out " + shellQuote(out.string()), dir),
+                       "summary.json: is a folder where swarmform writes a file");
+  EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+  fs::remove_all(dir);
+}
