@@ -68,6 +68,7 @@ ShapeRaster readShapeFile(const std::string& path) {
     throw InputError(path, 0, std::string("cannot read shape file: ") + e.what());
   }
   core::checkYamlExpansion(root, path);
+  core::refuseDuplicateKeys(root, path);
   if (!root.IsMap()) throw InputError(path, lineOf(root), "shape file is not a mapping", "keys polygon, cell_size");
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();

@@ -65,10 +65,11 @@ bad=0; n=0
 for root,_,files in os.walk(A):
     for fn in files:
         pa=os.path.join(root,fn); rel=os.path.relpath(pa,A); pb=os.path.join(B,rel); n+=1
+        if fn=='swarmform-files.txt': n-=1; continue  # the manifest: which files were written is compared file by file
         if not os.path.exists(pb): print('missing',rel); bad+=1; continue
         a=open(pa,'rb').read(); b=open(pb,'rb').read()
         if a==b: continue
-        if fn.endswith('_plan_time.png'): continue  # plots of wall-clock planning times
+        if 'plan_time' in fn and fn.endswith(('.png', '.svg', '.pdf')): continue  # plots of wall-clock planning times
         ta,tb=a.decode(errors='replace'),b.decode(errors='replace')
         if fn.endswith('.json') or (fn.endswith('.stdout') and ta.lstrip().startswith('{')): f=norm_json
         elif fn.endswith('.csv'): f=norm_csv

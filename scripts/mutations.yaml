@@ -277,6 +277,69 @@ faults:
     find: "std::snprintf(buf, sizeof buf, \"%.9g\", v);"
     replace: "std::snprintf(buf, sizeof buf, \"%.6g\", v);"
 
+  # ---- benchmark: intervals, tests and valid-only ranking (issues 27, 31) ------------------------------
+  - id: stats-wilson-no-z2-centre
+    file: benchmark/statistics.cpp
+    find: "const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);"
+    replace: "const double centre = p;"
+  - id: stats-fisher-one-sided
+    file: benchmark/statistics.cpp
+    find: "if (lp <= observed + 1e-7) p += std::exp(lp);"
+    replace: "if (lp <= observed + 1e-7 && x >= static_cast<double>(a)) p += std::exp(lp);"
+  - id: stats-mwu-no-continuity
+    file: benchmark/statistics.cpp
+    find: "const double z = (u - mm * nn / 2.0 - 0.5) / sd;"
+    replace: "const double z = (u - mm * nn / 2.0) / sd;"
+  - id: stats-mwu-no-tie-correction
+    file: benchmark/statistics.cpp
+    find: "((nt + 1.0) - tie_term / (nt * (nt - 1.0))));"
+    replace: "(nt + 1.0));"
+  - id: stats-mwu-exact-one-sided
+    file: benchmark/statistics.cpp
+    find: "out.p = std::min(1.0, 2.0 * exactUpperTail(m, n, u));"
+    replace: "out.p = std::min(1.0, exactUpperTail(m, n, u));"
+  - id: stats-holm-bonferroni
+    file: benchmark/statistics.cpp
+    find: "running = std::max(running, std::min(1.0, (m - static_cast<double>(j)) * p[order[j]]));"
+    replace: "running = std::min(1.0, m * p[order[j]]);"
+  - id: stats-bootstrap-unseeded
+    file: benchmark/statistics.cpp
+    find: "core::KeyedDraws draws(core::splitmix64(seed), values.size());"
+    replace: "core::KeyedDraws draws(core::splitmix64(seed ^ reinterpret_cast<std::uintptr_t>(&values)), values.size());"
+  - id: rank-collided-path-can-be-best
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };"
+    replace: "auto ranksOnPath = [](const SummaryRow& r) { return r.collided >= 0; };"
+  - id: rank-invalid-row-can-be-best
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "auto ranks = [](const SummaryRow& r) { return r.valid > 0; };"
+    replace: "auto ranks = [](const SummaryRow& r) { return r.runs > 0; };"
+  - id: rank-collision-ignored
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "bool validRun(const RunRow& r) { return r.success && !pathCollides(r); }"
+    replace: "bool validRun(const RunRow& r) { return r.success; }"
+  - id: rank-invalid-unmarked-in-table
+    hole: valid-ranking
+    file: benchmark/sweep_tables.cpp
+    find: "out << \"| \" << r.planner << (r.invalid() ? kInvalid : \"\") << \" | \""
+    replace: "out << \"| \" << r.planner << \" | \""
+  - id: plot-invalid-label-unmarked
+    hole: valid-ranking
+    file: report/plot.cpp
+    find: "if (marks.isInvalid(i)) out[i] += \" \\xe2\\x9c\\x97\";"
+    replace: "if (false) out[i] += \" \\xe2\\x9c\\x97\";"
+  - id: replay-entered-at-final-pose
+    file: report/replay.cpp
+    find: "const formation::LayerFrame frame(k < r.record_pose.size() ? r.record_pose[k] : r.final_pose);"
+    replace: "const formation::LayerFrame frame(r.final_pose);"
+  - id: axis-plot-per-controller
+    file: benchmark/sweep_axis.cpp
+    find: "const std::string stem = safeFileName(\"axis_\" + a.key + \"_\" + m.stem);"
+    replace: "const std::string stem = safeFileName(\"axis_\" + a.key + \"_\" + m.stem + std::to_string(chart.series.size()));"
+
   # ---- report: replay.html data writer (issue 17) ----------------------------------------------------
   - id: replay-quant-step
     file: report/replay.cpp
@@ -402,17 +465,17 @@ faults:
     find: "  return planned && s.success ? 0 : 1;\n}"
     replace: "  return planned ? 0 : 1;\n}"
   - id: report-out-guard-overwrites-earlier-run
-    file: report/outputs.cpp
-    find: "  if (!force)\n    throw"
+    file: report/output_folder.cpp
+    find: "  if (!force && !resume)\n    throw"
     replace: "  if (false)\n    throw"
   - id: report-out-guard-accepts-foreign-folder
-    file: report/outputs.cpp
-    find: "  if (!earlier_run)\n    throw"
-    replace: "  if (false)\n    throw"
+    file: report/output_folder.cpp
+    find: "    if (!legacyFolder(root, kind))\n      throw"
+    replace: "    if (false)\n      throw"
   - id: report-out-guard-any-summary-is-a-run
-    file: report/outputs.cpp
-    find: "j.is_object() && j.contains(\"version\") && j.contains(\"seed\") && j.contains(\"scenario\")"
-    replace: "j.is_object()"
+    file: report/output_folder.cpp
+    find: "  if (!j.is_object() || !j.contains(\"version\")) return false;"
+    replace: "  if (!j.is_object()) return false;"
   - id: bench-ompl-solved-through-walls
     file: benchmark/ompl_log.cpp
     find: "return planned && !(r.fig[kClearance] < 0.0);"
@@ -523,8 +586,8 @@ faults:
     replace: "  return slots_[(k + 1 - static_cast<std::size_t>(delay_)) % slots];"
   - id: unc-actuation-no-lag
     file: sim/uncertainty.cpp
-    find: "  Vec2 v = alpha >= 1.0 ? command : previous + (command - previous) * alpha;"
-    replace: "  Vec2 v = command;"
+    find: "a.lagged = formation::saturate(alpha >= 1.0 ? command : previous + (command - previous) * alpha, speed_limit);"
+    replace: "a.lagged = formation::saturate(command, speed_limit);"
   - id: unc-stopped-agent-moves
     file: sim/simulation.cpp
     find: "      default: vel_[i] = Vec2{}; break;"
@@ -653,11 +716,11 @@ faults:
     replace: "state.reference_arc - swarm_arc > -1.0)"
   - id: replan-period-from-start
     file: sim/replanner.cpp
-    find: "if (spec_.period_s > 0.0 && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
-    replace: "if (spec_.period_s > 0.0 && state.t >= spec_.period_s - 1e-9) return \"period\";"
+    find: "if (spec_.period_s > 0.0 && !state.formed && state.t - last_adopted_ >= spec_.period_s - 1e-9) return \"period\";"
+    replace: "if (spec_.period_s > 0.0 && !state.formed && state.t >= spec_.period_s - 1e-9) return \"period\";"
   - id: replan-start-from-centroid
     file: sim/replanner.cpp
-    find: "if (map_.segmentFree(centroid, state.reference, body_radius_)) starts.push_back(state.reference);"
+    find: "if (why != \"stall\" && nearSwarm(state.reference)) starts.push_back(state.reference);"
     replace: "starts.push_back(centroid);"
   - id: replan-start-not-prepended
     file: sim/replanner.cpp
@@ -667,6 +730,63 @@ faults:
     file: sim/replanner.cpp
     find: "const double tj = state.t + spec_.horizon_s * j / 4.0;"
     replace: "const double tj = state.t;"
+  # issue 29: the four bugs and the "also" items
+  - id: replan-refused-blocked-lost
+    file: sim/replanner.cpp
+    find: "if (why == \"blocked\") was_blocked_ = false;"
+    replace: "(void)why;"
+  - id: replan-start-inside-needs-line
+    file: sim/replanner.cpp
+    find: "inside = !map_.discFree(start, body_radius_) && map_.nearest(start).distance < 0.0;"
+    replace: "inside = false;"
+  - id: replan-start-far-reference-kept
+    file: sim/replanner.cpp
+    find: "return distance(q, centroid) <= extent + 1e-9 &&"
+    replace: "return distance(q, centroid) <= 1e300 &&"
+  - id: replan-stall-from-reference
+    file: sim/replanner.cpp
+    find: "if (why != \"stall\" && nearSwarm(state.reference))"
+    replace: "if (nearSwarm(state.reference))"
+  - id: replan-period-after-formed
+    file: sim/replanner.cpp
+    find: "spec_.period_s > 0.0 && !state.formed && "
+    replace: "spec_.period_s > 0.0 && "
+  - id: unc-lag-integrates-noise
+    file: sim/uncertainty.cpp
+    find: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);\n"
+    replace: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);\n  a.lagged = a.executed;\n"
+  - id: unc-view-stares-while-still
+    file: sim/uncertainty.cpp
+    find: "return std::remainder(previous + scan_rate_deg_s * std::numbers::pi / 180.0 * dt, 2.0 * std::numbers::pi);"
+    replace: "return previous;"
+  - id: unc-velocity-noise-dropped
+    file: sim/simulation.cpp
+    find: "lv.push_back(vel_[j] + vnoise);"
+    replace: "lv.push_back(vel_[j]);"
+  - id: sim-door-static-in-split
+    file: sim/metrics.cpp
+    find: "moves_[i] = world_->obstacles()[i].motion.active() ? 1 : 0;"
+    replace: "moves_[i] = world_->obstacles()[i].motion.moves() ? 1 : 0;"
+  - id: sim-success-ignores-collisions
+    file: sim/simulation.cpp
+    find: "if (!s.success.allow_collisions && sum.collisions > sum.initial_overlaps) sum.success = false;"
+    replace: "(void)0;"
+  - id: sim-door-over-agents-not-pushed
+    file: sim/simulation.cpp
+    find: "if (!appeared.empty()) sum.appeared_over_agents += sim.pushOutOf(*moving_world, appeared);"
+    replace: "(void)appeared;"
+  - id: nav-field-corner-cutting
+    file: sim/navigation_field.cpp
+    find: "if (k >= 4 && (!free[static_cast<std::size_t>(r * w_ + nc)] || !free[static_cast<std::size_t>(nr * w_ + c)]))"
+    replace: "if (false)"
+  - id: nav-field-ignores-obstacles
+    file: sim/navigation_field.cpp
+    find: "if (!map.obstacles()[q.obstacle].motion.moves()) free[k] = 0;"
+    replace: "(void)q;"
+  - id: nav-field-no-fallback-cell
+    file: sim/navigation_field.cpp
+    find: "    if (best < 0) return {};\n    cell = best;"
+    replace: "    return {};"
   - id: replan-raster-kept
     file: planners/grid_astar_planner.cpp
     find: "void GridAStarPlanner::mapChanged() { rasters_.clear(); }"
@@ -695,6 +815,184 @@ faults:
     file: benchmark/summary_html.cpp
     find: "return std::make_pair(head, std::string(20 - std::min<std::size_t>(20, num.size()), '0') + num);"
     replace: "return std::make_pair(head, num);"
+  # ---- issue 33: the six holes of round two, then faults in the code added since round one ---------
+  - id: ompl-sleeps-under-small-budget
+    hole: budget-sleep
+    file: planners/ompl/ompl_planners.cpp
+    find: "  const ob::PlannerStatus status = planner->solve(ptc);"
+    replace: "  if (request.time_budget_s < 0.1) {\n    const timespec nap{0, 900000000};\n    nanosleep(&nap, nullptr);\n  }\n  const ob::PlannerStatus status = planner->solve(ptc);"
+  - id: replan-failed-attempt-no-clock
+    hole: failed-replan-clock
+    file: sim/replanner.cpp
+    find: "  if (!rec.adopted) return std::nullopt;"
+    replace: "  if (!rec.adopted) {\n    last_attempt_ = -1e300;\n    return std::nullopt;\n  }"
+  - id: replan-length-not-recomputed
+    hole: stale-plan-length
+    file: sim/replanner.cpp
+    find: "        rec.result.length = planners::pathLength(rec.result.path);\n"
+    replace: ""
+  - id: unc-noise-after-saturation
+    hole: noise-after-saturation
+    file: sim/uncertainty.cpp
+    find: "  a.executed = formation::saturate(a.lagged + Vec2{noise_x, noise_y} * velocity_noise, speed_limit);"
+    replace: "  a.executed = a.lagged + Vec2{noise_x, noise_y} * velocity_noise;"
+  - id: planners-astar-ties-to-smaller-g
+    hole: dstar-ties
+    file: planners/grid_astar.cpp
+    find: "const std::uint64_t low = ((0xFFFFFFFFull - gbits) << 32) | index;"
+    replace: "const std::uint64_t low = (gbits << 32) | index;"
+  - id: replay-entered-bits-msb-first
+    hole: entered-bit-order
+    file: report/replay.cpp
+    find: "entered[f * bytes_per_frame + i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));"
+    replace: "entered[f * bytes_per_frame + i / 8] |= static_cast<std::uint8_t>(0x80u >> (i % 8));"
+  # guided controller
+  - id: guided-align-not-averaged
+    file: formation/guided_controller.cpp
+    find: "if (!nb.empty()) u += (c_align_ / static_cast<double>(nb.size())) * align;"
+    replace: "if (!nb.empty()) u += c_align_ * align;"
+  - id: guided-ref-velocity-dropped
+    file: formation/guided_controller.cpp
+    find: "      u += c_ref_ * view.reference_velocity[i];"
+    replace: "      (void)c_ref_;"
+  - id: guided-lag-ignores-dt
+    file: formation/guided_controller.cpp
+    find: "alpha_ = std::min(1.0, lag * a.dt / 0.01);"
+    replace: "alpha_ = std::min(1.0, lag);"
+  - id: guided-same-gray-carrot-leads
+    file: formation/guided_controller.cpp
+    find: "} else if (xi > 0.0 && carrot_delta < xi) {"
+    replace: "} else if (xi > 0.0 && carrot_delta <= xi) {"
+  - id: guided-outer-ring-in-band
+    file: formation/guided_controller.cpp
+    find: "      if (xi >= 1.0) {\n        dir = (pt - p).normalized(), speed = c1_;"
+    replace: "      if (xi > 1.0) {\n        dir = (pt - p).normalized(), speed = c1_;"
+  - id: guided-occupy-rounds-up
+    file: formation/guided_controller.cpp
+    find: "occupy_cells_ = std::max(1, static_cast<int>(std::lround(r_occ / l - 0.5)));"
+    replace: "occupy_cells_ = std::max(1, static_cast<int>(std::lround(r_occ / l)));"
+  - id: guided-carrot-speed-uncapped
+    file: formation/guided_controller.cpp
+    find: "        dir = (pt - p).normalized(), speed = std::min(c1_, k_enter_ * band * xi);"
+    replace: "        dir = (pt - p).normalized(), speed = k_enter_ * band * xi;"
+  - id: guided-escape-dropped
+    file: formation/guided_controller.cpp
+    find: "if (escape.x != 0.0 || escape.y != 0.0) u += escape;  // moving obstacles in range"
+    replace: "(void)escape;"
+  # replanner
+  - id: replan-discoverer-always-first
+    file: sim/replanner.cpp
+    find: "discoveries_.push_back({state.t, q.obstacle, i});"
+    replace: "discoveries_.push_back({state.t, q.obstacle, 0});"
+  - id: replan-failed-agents-sense
+    file: sim/replanner.cpp
+    find: "    if (!state.health.empty() && state.health[i] != FaultKind::kHealthy) continue;\n    truth_.nearestWithin"
+    replace: "    truth_.nearestWithin"
+  - id: replan-check-period-ignored
+    file: sim/replanner.cpp
+    find: "next_check_ = state.t + spec_.check_period_s;"
+    replace: "next_check_ = state.t;"
+  - id: replan-centroid-counts-failed
+    file: sim/replanner.cpp
+    find: "    if (!health.empty() && health[i] != FaultKind::kHealthy) continue;\n    c += positions[i];"
+    replace: "    c += positions[i];"
+  - id: replan-reference-start-unchecked
+    file: sim/replanner.cpp
+    find: "return distance(q, centroid) <= extent + 1e-9 && (!centroid_free || map_.segmentFree(centroid, q, body_radius_));"
+    replace: "return distance(q, centroid) <= extent + 1e-9;"
+  - id: replan-stall-samples-kept
+    file: sim/replanner.cpp
+    find: "  if (why == \"stall\") progress_.clear();  // the next stall needs stall_s of its own\n"
+    replace: ""
+  - id: replan-window-starts-at-reference
+    file: sim/replanner.cpp
+    find: "const double s0 = std::min(swarm_arc, state.reference_arc), s1"
+    replace: "const double s0 = state.reference_arc, s1"
+  - id: replan-map-change-not-told
+    file: sim/replanner.cpp
+    find: "  planner_.mapChanged();\n"
+    replace: ""
+  # D* Lite
+  - id: dstar-heap-remove-no-sift-up
+    file: planners/dstar_lite.cpp
+    find: "  place(i, last);\n  siftUp(i);\n  siftDown(pos_[last.index] - 1);"
+    replace: "  place(i, last);\n  siftDown(i);"
+  - id: dstar-diagonal-costs-one
+    file: planners/dstar_lite.cpp
+    find: "  return kDiagonalStepCost;\n}"
+    replace: "  return 1.0;\n}"
+  - id: dstar-read-off-ignores-the-budget
+    file: planners/dstar_lite.cpp
+    find: "    rest.time_budget_s = std::max(1e-6, limits.time_budget_s - used);"
+    replace: "    rest.time_budget_s = 0.0;"
+  # moving obstacles
+  - id: motion-disappear-inclusive
+    file: collision/motion.cpp
+    find: "p.present = t >= m.appear && t < m.disappear;"
+    replace: "p.present = t >= m.appear && t <= m.disappear;"
+  - id: motion-waypoint-loop-not-closed
+    file: collision/motion.cpp
+    find: "for (std::size_t i = 0; i < loop.size(); ++i) total += distance"
+    replace: "for (std::size_t i = 0; i + 1 < loop.size(); ++i) total += distance"
+  - id: motion-bounce-ignores-extent
+    file: collision/motion.cpp
+    find: "bounce1d(m.anchor.x, m.velocity.x, t, b.min_x + m.half_extent.x, b.max_x - m.half_extent.x, x, vx);"
+    replace: "bounce1d(m.anchor.x, m.velocity.x, t, b.min_x, b.max_x, x, vx);"
+  - id: motion-trajectory-theta-held
+    file: collision/motion.cpp
+    find: "a.theta + f * (b.theta - a.theta)"
+    replace: "a.theta"
+  # uncertainty
+  - id: unc-speed-spread-one-sided
+    file: sim/uncertainty.cpp
+    find: "out[i] = v_max * (1.0 + spread * (2.0 * d.uniform01() - 1.0));"
+    replace: "out[i] = v_max * (1.0 + spread * d.uniform01());"
+  - id: unc-fault-fraction-floor
+    file: sim/uncertainty.cpp
+    find: "std::ceil(want - 1e-9 * std::max(1.0, want))"
+    replace: "std::floor(want + 1e-9 * std::max(1.0, want))"
+  - id: unc-fault-events-unsorted
+    file: sim/uncertainty.cpp
+    find: "  std::stable_sort(events.begin(), events.end(),\n                   [](const FaultEvent& a, const FaultEvent& b) { return a.at_s < b.at_s; });\n"
+    replace: ""
+  - id: unc-fraction-retakes-listed
+    file: sim/uncertainty.cpp
+    find: "      if (listed[a]) continue;\n      listed[a] = 1;"
+    replace: "      listed[a] = 1;"
+  - id: unc-fault-rate-per-step
+    file: sim/simulation.cpp
+    find: "    const double p = f.rate * dt_;"
+    replace: "    const double p = f.rate;"
+  - id: unc-fov-full-angle
+    file: sim/uncertainty.cpp
+    find: "return wrapped <= 0.5 * fov_deg * std::numbers::pi / 180.0;"
+    replace: "return wrapped <= fov_deg * std::numbers::pi / 180.0;"
+  - id: unc-drift-direction-fixed
+    file: sim/simulation.cpp
+    find: "const double a = 2.0 * std::numbers::pi * d.uniform01();"
+    replace: "const double a = 0.0 * d.uniform01();"
+  - id: unc-obstacle-noise-dropped
+    file: sim/simulation.cpp
+    find: "ls[0] = (p - own) + Vec2{g2, g3} * sn.obstacle_noise;"
+    replace: "ls[0] = p - own;"
+  - id: unc-obstacles-from-believed-position
+    file: sim/simulation.cpp
+    find: "ls[0] = (p - own) + Vec2{g2, g3} * sn.obstacle_noise;"
+    replace: "ls[0] = Vec2{g2, g3} * sn.obstacle_noise;"
+  # replay of dynamic runs
+  - id: replay-obstacle-anchor-unposed
+    file: report/replay.cpp
+    find: "const Vec2 a = posedAnchor(tl.anchor, p);"
+    replace: "const Vec2 a = tl.anchor;"
+  # bench --keep-runs
+  - id: bench-kept-runs-with-figures
+    file: benchmark/run_pipeline.cpp
+    find: "    out.figures = false;  // the run's page and data; figures would cost more than the run"
+    replace: "    out.figures = true;"
+  - id: bench-kept-seed-column-folder-name
+    file: benchmark/summary_html.cpp
+    find: "escape(named ? part[3].substr(part[3].find('_') + 1) : \"\")"
+    replace: "escape(named ? part[3] : \"\")"
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h
@@ -756,8 +1054,8 @@ faults:
     replace: "        if (false)"
   - id: sim-placement-file-far-rows-accepted
     file: sim/simulation.cpp
-    find: "pts = readPlacementFile(pl.path, n, body, &s.bounds);"
-    replace: "pts = readPlacementFile(pl.path, n, body);"
+    find: "pts = readPlacementFile(pl.path, n, body, &s.bounds, &lines);"
+    replace: "pts = readPlacementFile(pl.path, n, body, nullptr, &lines);"
   - id: bench-seed-limit-off-by-one
     file: benchmark/sweep_config.cpp
     find: "if (hi > kMaxSeed)"
@@ -778,3 +1076,45 @@ faults:
     file: benchmark/slurm_script.cpp
     find: "    if (c == '%') out += '%';"
     replace: ""
+
+  # ---- issues 31/32: output folders, messages, decisions -------------------------------------------
+  - id: report-force-removes-nothing
+    file: report/output_folder.cpp
+    find: "  if (!resume_) {\n    for (const std::string& rel : listed_) {"
+    replace: "  if (false) {\n    for (const std::string& rel : listed_) {"
+  - id: report-unlisted-known-file-overwritten
+    file: report/output_folder.cpp
+    find: "if (knownName(kind, f) && listed.count(f) == 0)"
+    replace: "if (knownName(kind, f) && listed.count(f) == 0 && false)"
+  - id: report-replay-out-run-page-replaced
+    file: report/output_folder.cpp
+    find: "  if (run_page)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+    replace: "  if (false)\n    throw InputError(who, 0, \"is a file of the swarmform \""
+  - id: report-replay-data-negative-count
+    file: report/replay.cpp
+    find: "    if (!it->is_number_unsigned()) bad(key, \"a whole number >= 0\");"
+    replace: "    if (!it->is_number()) bad(key, \"a whole number >= 0\");"
+  - id: core-duplicate-keys-accepted
+    file: core/yaml_read.cpp
+    find: "        if (seen == key)\n"
+    replace: "        if (seen == key && false)\n"
+  - id: sim-set-blamed-on-file-line
+    file: sim/scenario.cpp
+    find: "    if (const AppliedOverride* o = overrideOf(node, path)) throw InputError(o->label(), 0, problem, expected);"
+    replace: ""
+  - id: sim-placement-file-inside-obstacle-accepted
+    file: sim/simulation.cpp
+    find: "      if (np.distance < body) {"
+    replace: "      if (np.distance < 0.0) {"
+  - id: sim-no-healthy-agent-succeeds
+    file: sim/simulation.cpp
+    find: "  if (result.uncertain && sim.healthyCount() == 0) sum.success = false;"
+    replace: ""
+  - id: apps-score-time-past-the-run
+    file: apps/cmd_score.cpp
+    find: "      if (pick < first - slack || pick > last + slack)"
+    replace: "      if (pick < first - slack)"
+  - id: benchmark-seed-zero-refused
+    file: benchmark/sweep_config.cpp
+    find: "    for (std::uint64_t s = lo; s <= hi; ++s) {"
+    replace: "    if (lo == 0) throw InputError(file, line, \"seed 0 is not allowed\", expected);\n    for (std::uint64_t s = lo; s <= hi; ++s) {"

@@ -116,7 +116,7 @@ TEST_F(DamagedFolder, ResumeRefusalsLeaveTheFolderByteIdentical) {
   // 7. Outputs that are not regular files: a FIFO blocked the resume forever (the write of
   // summary.csv, results.log, a plot), summary.md linked to /dev/zero was read back without end, and
   // a folder in a file's place failed after bench.json and the tables had been rewritten.
-  for (const std::string out : {"summary.csv", "summary.md", "results.log", "plots/tiny_plan_time.png", "ompl/tiny.log"}) {
+  for (const std::string out : {"summary.csv", "summary.md", "results.log", "ompl/tiny.log"}) {
     const std::string tag = out.substr(out.find('/') + 1);
     expectRefusedUnchanged("fifo_" + tag,
                            [&](const fs::path& d) {

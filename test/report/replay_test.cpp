@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "formation/shape_layers.h"
 #include "report/replay.h"
 #include "sim/scenario.h"
 #include "sim/sim_fixtures.h"
@@ -144,6 +145,33 @@ TEST_F(ReplayRunTest, EnteredFlagsCountWhatTheEnteringMetricCounts) {
   EXPECT_EQ(j["metrics"]["series"][0]["values"].size(), result.metrics.size());
 }
 
+TEST_F(ReplayRunTest, EnteredBitsAreLeastSignificantFirstPerAgent) {
+  // The page's entered flags are one bit per agent, agent i in byte i / 8 at bit i % 8 (the least
+  // significant first), as the viewer reads them. The last frame rewritten by hand: agents 0 and 9
+  // on a black cell of the final pose, the other ten at the map's corners far outside the layer.
+  // 12 agents: 2 bytes per frame, agent 0 -> byte 0 bit 0 (0x01), agent 9 -> byte 1 bit 1 (0x02).
+  const formation::ShapeLayers layers(scenario.shape.raster, scenario.shape.K, scenario.n, scenario.agents.r_avoid);
+  Vec2 black;
+  bool found = false;
+  for (int row = 0; row < layers.height() && !found; ++row)
+    for (int col = 0; col < layers.width() && !found; ++col)
+      if (layers.isBlack(col, row)) black = layers.cellCenter(result.final_pose, col, row), found = true;
+  ASSERT_TRUE(found);
+  const std::size_t n = result.n, last = result.record_t.size() - 1;
+  ASSERT_EQ(n, 12u);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = i == 0 || i == 9 ? black : Vec2{i % 2 ? 0.5 : 29.5, i % 4 < 2 ? 0.5 : 29.5};
+    result.record_pos[last * n + i] = p;
+    const formation::CellIndex c = layers.cellOf(result.final_pose, p);
+    ASSERT_EQ(c.inside && layers.delta(c.col, c.row) <= 1.0 / layers.levels(), i == 0 || i == 9) << "agent " << i;
+  }
+  const nlohmann::json j = nlohmann::json::parse(replayData(scenario, result));
+  const std::vector<std::uint8_t> entered = unbase64(j["entered"].get<std::string>());
+  ASSERT_EQ(entered.size(), (last + 1) * 2);
+  EXPECT_EQ(entered[2 * last], 0x01);
+  EXPECT_EQ(entered[2 * last + 1], 0x02);
+}
+
 TEST_F(ReplayRunTest, SameRunSamePageSelfContained) {
   const std::string a = replayPage({replayData(scenario, result)}, "mini");
   const sim::RunResult again = sim::runScenario(scenario);
@@ -186,6 +214,30 @@ TEST_F(ReplayRunTest, FailedAgentsAreListedWithTheirTimeAndKindOnlyWhenThereAreA
   EXPECT_EQ(j["failed"][0]["kind"], "stop");
   EXPECT_EQ(j["failed"][1]["agent"], 0);
   EXPECT_EQ(j["failed"][1]["kind"], "vanish");
+}
+
+// Issue 27: the published controller on the paper map moves its formation pose while the swarm
+// arrives (the negotiated estimates settle), so judging "entered" at the final pose colours nearly
+// every agent entered at t = 8 s while metrics.csv says 0.87. Each frame's flags use that frame's
+// pose: at every frame they count entering x N.
+TEST(ReplayData, EnteredIsJudgedAtEachFramesPose) {
+  const sim::Scenario s = sim::loadScenario(std::string(SWARMFORM_SOURCE_DIR) + "/data/scenarios/paper.yaml",
+                                            {"controller.name=shape_assembly", "duration=10"});
+  const sim::RunResult r = sim::runScenario(s);
+  const nlohmann::json j = nlohmann::json::parse(replayData(s, r));
+  const std::vector<std::uint8_t> entered = test::unbase64(j["entered"].get<std::string>());
+  const std::size_t n = r.n, stride = (n + 7) / 8, frames = j["t"].size();
+  ASSERT_EQ(r.metrics.size(), frames);
+  ASSERT_EQ(r.record_pose.size(), frames);
+  std::size_t partial = 0;
+  for (std::size_t k = 0; k < frames; ++k) {
+    std::size_t count = 0;
+    for (std::size_t b = k * stride; b < (k + 1) * stride; ++b) count += std::popcount(entered[b]);
+    EXPECT_EQ(static_cast<double>(count), std::round(r.metrics[k].entering * static_cast<double>(n)))
+        << "frame " << k << " t " << r.record_t[k];
+    if (count > 0 && count < n) ++partial;
+  }
+  EXPECT_GT(partial, 3u);
 }
 
 TEST(ReplayExtract, RejectsWhatIsNotAReplayPageWithTheFileNamed) {
