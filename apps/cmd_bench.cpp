@@ -15,6 +15,7 @@
 #include "apps/commands.h"
 #include "apps/parse_error.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_tables.h"
 #include "benchmark/sweep_runner.h"
@@ -153,6 +154,7 @@ int emitSlurm(const BenchArgs& a, const benchmark::BenchConfig& config, const st
   if (!a.seeds.empty()) req.extra_args = {"--seeds", a.seeds};
   const benchmark::SlurmScripts scripts = benchmark::slurmScripts(req);
   const fs::path dir = fs::path(req.out_dir) / "slurm";
+  core::checkOutputEntries(dir.string(), {"array.sbatch", "merge.sbatch", "submit.sh", "mpi.sbatch"});
   benchmark::ensureWritableDir((dir / "logs").string());
   writeText(dir / "array.sbatch", scripts.array, true);
   writeText(dir / "merge.sbatch", scripts.merge, true);
@@ -198,6 +200,7 @@ int runBench(BenchArgs a, benchmark::SweepTransport* net, const std::function<vo
   // (or --resume), nobody else's ever. Workers leave it to rank 0, which alone writes.
   std::optional<report::OutputFolder> folder;
   if (!worker) folder = report::OutputFolder::check(options.out_dir, report::FolderKind::kBench, a.force, a.resume);
+  if (!worker && a.emit_slurm == 0) benchmark::checkBenchOutputFolder(options.out_dir);
   if (!worker && a.resume) {
     // Everything a resume reads is validated before anything is written (bench.json included), so a
     // refused resume leaves the folder byte-identical (issue 32).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace swarmform::report {
 
@@ -130,6 +131,13 @@ OutputFolder OutputFolder::check(const std::string& dir, FolderKind kind, bool f
   if (!fs::is_directory(root, ec)) throw InputError(who, 0, "is a file, not a folder (choose another " + option + ")");
   const std::set<std::string> present = filesUnder(root);
   if (present.empty()) return folder;
+  // A FIFO, socket or device among the entries (or a symlink to one) would block the reads below and
+  // the writes (summary.md linked to /dev/zero was read back without end); a folder where an output
+  // file goes would fail after half of them (issue 32). Refused before anything is read or written.
+  if (kind == FolderKind::kRun)
+    core::checkOutputEntries(dir, {kManifestName}, {".json", ".csv", ".html", ".png", ".svg", ".pdf"});
+  else
+    core::checkOutputEntries(dir, {kManifestName});
   std::string manifest_kind;
   std::set<std::string> listed;
   folder.has_manifest_ = readManifest(root, manifest_kind, listed);

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "core/csv.h"
+#include "core/input_file.h"
 #include "formation/shape_layers.h"
 #include "report/dynamic_obstacles.h"
 #include "report/figures.h"
