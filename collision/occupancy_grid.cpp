@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -20,6 +21,30 @@ GridCell OccupancyGrid::cellOf(Vec2 p) const {
   // Clamp before the cast so a far point cannot overflow int.
   constexpr double lim = static_cast<double>(std::numeric_limits<int>::max() / 2);
   return {static_cast<int>(std::clamp(fx, -lim, lim)), static_cast<int>(std::clamp(fy, -lim, lim))};
+}
+
+std::string voxelGridSizeProblem(long long width, long long height, long long depth) {
+  const std::string size = std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(depth);
+  if (width <= 0 || height <= 0 || depth <= 0) return "voxel grid of " + size + " voxels is empty";
+  // In long double: the product of three long longs can overflow an integer, never this.
+  const long double voxels = static_cast<long double>(width) * height * depth;
+  const long double bytes = voxels * kGridPlanningBytesPerCell;
+  if (bytes <= static_cast<long double>(kMaxGridPlanningBytes) && voxels < 4294967295.0L) return {};
+  char text[160];
+  std::snprintf(text, sizeof text, "voxel grid of %s = %.0Lf voxels needs %.2Lf GB to plan (limit %.2f GB)",
+                size.c_str(), voxels, bytes / 1e9L, static_cast<double>(kMaxGridPlanningBytes) / 1e9);
+  return text;
+}
+
+VoxelGrid makeVoxelGrid(int width, int height, int depth) {
+  const std::string problem = voxelGridSizeProblem(width, height, depth);
+  if (!problem.empty()) throw std::length_error(problem);
+  VoxelGrid grid;
+  grid.width = width;
+  grid.height = height;
+  grid.depth = depth;
+  grid.blocked.assign(grid.cellCount(), 0);
+  return grid;
 }
 
 OccupancyGrid rasterize(const ObstacleWorld& world, const Bounds& bounds, double resolution, double inflation) {
