@@ -2,8 +2,12 @@
 //   plan SCENARIO                          the scenario's planning problem (its planner, clearance, seed)
 //   plan --map FILE.map --start X,Y --goal X,Y   one problem on a MovingAI map (cell coordinates)
 //   plan --scen FILE.scen [--map FILE.map]       every problem of a MovingAI scenario, as CSV
+//   plan --scen FILE.3dscen [--map FILE.3dmap]   the same for the MovingAI 3D voxel benchmark
+//   (--first K: only the first K problems of a --scen file)
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,7 +24,9 @@
 #include "apps/commands.h"
 #include "core/error.h"
 #include "collision/world.h"
+#include "planners/grid_astar.h"
 #include "planners/movingai.h"
+#include "planners/movingai3d.h"
 #include "planners/registry.h"
 #include "sim/plan_request.h"
 #include "sim/replanner.h"
@@ -51,7 +57,12 @@ struct PlanArgs {
   double clearance = 0.0;
   std::uint64_t seed = 1;
   bool seed_given = false;
+  std::size_t first = 0;  // --first K: 0 = every problem
 };
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
 
 // "X,Y" with integer cell coordinates.
 collision::GridCell parseCell(const std::string& text, const std::string& option) {
@@ -228,7 +239,8 @@ int planScen(const PlanArgs& a) {
   out << "index,start_x,start_y,goal_x,goal_y,optimal,length,status,time_s\n";
   std::size_t matched = 0, unexpected = 0;
   double total_time = 0.0;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
+  const std::size_t count = a.first == 0 ? problems.size() : std::min(a.first, problems.size());
+  for (std::size_t i = 0; i < count; ++i) {
     const auto& p = problems[i];
     planners::PlanRequest req;
     req.start = g.cellCenter(planners::fromMovingAi(g, p.start_x, p.start_y));
@@ -255,9 +267,79 @@ int planScen(const PlanArgs& a) {
   // The CSV holds only the header and one row per problem (csv.DictReader and pandas read every line
   // as a row); the summary is for the person watching, on stderr.
   std::ostringstream summary;
-  summary << "matched " << matched << "/" << problems.size()
+  summary << "matched " << matched << "/" << count
           << " optimal lengths (tolerance 1e-4 + 1e-5*optimal); unexpected failures " << unexpected << "; planner "
           << type << "; map " << map_path << "; total plan time " << fmt(total_time, 3) << " s";
+  std::cerr << summary.str() << "\n";
+  return unexpected == 0 ? 0 : 1;
+}
+
+planners::PlanStatus planStatusOf(planners::GridSearchStatus s) {
+  switch (s) {
+    case planners::GridSearchStatus::kFound:
+      return PlanStatus::kExact;
+    case planners::GridSearchStatus::kNoPath:
+      return PlanStatus::kNoPath;
+    case planners::GridSearchStatus::kTimeout:
+      return PlanStatus::kTimeout;
+    case planners::GridSearchStatus::kCancelled:
+      return PlanStatus::kCancelled;
+    case planners::GridSearchStatus::kStartBlocked:
+      return PlanStatus::kInvalidStart;
+    case planners::GridSearchStatus::kGoalBlocked:
+      return PlanStatus::kInvalidGoal;
+  }
+  return PlanStatus::kNoPath;
+}
+
+// The MovingAI 3D voxel benchmark: every problem (or the first K) with 3D grid A* (26 neighbours,
+// no corner cutting, the benchmark's own rule), as the 2D CSV with start_z and goal_z added.
+int planScen3d(const PlanArgs& a, const CLI::App& sub) {
+  const std::string type = a.planner.empty() ? "grid_astar" : a.planner;
+  if (type != "grid_astar")
+    throw InputError("--planner " + a.planner, 0, "does not plan on a voxel map", "grid_astar");
+  if (!a.sets.empty()) throw InputError("--set", 0, "does not apply to a .3dscen file", "no planner parameters");
+  if (sub.count("--clearance") > 0 && a.clearance > 0.0)
+    throw InputError("--clearance", 0, "does not apply to a .3dscen file (the benchmark plans at voxel size)",
+                     "--clearance 0");
+  const planners::MovingAi3dScenario scen = planners::loadMovingAi3dScenario(a.scen);
+  if (scen.problems.empty()) throw InputError(a.scen, 0, "the scenario holds no problem");
+  const std::string map_path = a.map.empty() ? resolveScenMap(a.scen, scen.map) : a.map;
+  const collision::VoxelGrid g = planners::loadMovingAi3dMap(map_path);
+  planners::checkMovingAi3dProblems(scen, g, a.scen);
+
+  std::ofstream file;
+  if (!a.out.empty()) {
+    file.open(a.out);
+    if (!file) throw InputError(a.out, 0, "cannot write the output file");
+  }
+  std::ostream& out = a.out.empty() ? std::cout : file;
+  out << "index,start_x,start_y,start_z,goal_x,goal_y,goal_z,optimal,length,status,time_s\n";
+  planners::VoxelAStar astar;
+  planners::GridSearchLimits limits;
+  limits.time_budget_s = a.budget;
+  std::size_t matched = 0, unexpected = 0, expansions = 0;
+  double total_time = 0.0;
+  const std::size_t count = a.first == 0 ? scen.problems.size() : std::min(a.first, scen.problems.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const planners::MovingAi3dProblem& p = scen.problems[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    const planners::VoxelSearchResult r = astar.search(g, p.start, p.goal, limits);
+    const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    total_time += time_s;
+    expansions += r.expansions;
+    const bool found = r.status == planners::GridSearchStatus::kFound;
+    const double length = found ? r.cost : 0.0;
+    if (!found) ++unexpected;  // every benchmark problem has a path
+    if (found && std::fabs(length - p.optimal) <= 1e-4) ++matched;
+    out << i << "," << p.start.x << "," << p.start.y << "," << p.start.z << "," << p.goal.x << "," << p.goal.y << ","
+        << p.goal.z << "," << fmt(p.optimal) << "," << fmt(length) << ","
+        << planners::toString(planStatusOf(r.status)) << "," << fmt(time_s, 6) << "\n";
+  }
+  std::ostringstream summary;
+  summary << "matched " << matched << "/" << count << " optimal lengths (tolerance 1e-4); unexpected failures "
+          << unexpected << "; planner " << type << " (3D, 26 neighbours); map " << map_path << "; total plan time "
+          << fmt(total_time, 3) << " s; " << expansions << " expansions";
   std::cerr << summary.str() << "\n";
   return unexpected == 0 ? 0 : 1;
 }
@@ -282,7 +364,9 @@ Command addPlanCommand(CLI::App& app) {
                   "index,start_x,start_y,goal_x,goal_y,optimal,length,status,time_s (one row per problem; the "
                   "'matched M/N optimal lengths' summary goes to stderr). "
                   "The map is --map or the one the file names (looked up beside it). smooth=false is forced "
-                  "unless --set smooth=... is given, because the optimum is the raw octile length")
+                  "unless --set smooth=... is given, because the optimum is the raw octile length. A .3dscen file "
+                  "(MovingAI 3D voxel benchmark, map FILE.3dmap) is solved with 3D grid A* and its CSV adds "
+                  "start_z and goal_z")
       ->type_name("FILE.scen");
   sub->add_option("--planner", args->planner,
                   "Planner: with a scenario an instance or type id, with --map/--scen a type id (default "
@@ -293,6 +377,9 @@ Command addPlanCommand(CLI::App& app) {
                   "parameter key=value (repeatable)")
       ->type_name("KEY=VALUE");
   sub->add_option("--out", args->out, "With --scen: write the CSV here instead of stdout")->type_name("CSV");
+  sub->add_option("--first", args->first, "With --scen: solve only the first K problems")
+      ->type_name("K")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--json", args->json,
                 "Print the result as one JSON object (status, length, time_s, expansions, "
                 "path; --map paths in MovingAI cell coordinates)");
@@ -325,8 +412,9 @@ Command addPlanCommand(CLI::App& app) {
             refuse(o, sub->count(o) > 0, "a scenario (its start, goal, planner and clearance are the file's)");
         if (!a.scen.empty())
           for (const char* o : {"--start", "--goal"}) refuse(o, sub->count(o) > 0, "--scen (its problems are the file's)");
+        refuse("--first", sub->count("--first") > 0 && a.scen.empty(), "this form (only --scen reads it)");
         if (!a.scenario.empty()) return planScenario(a);
-        if (!a.scen.empty()) return planScen(a);
+        if (!a.scen.empty()) return endsWith(a.scen, ".3dscen") ? planScen3d(a, *sub) : planScen(a);
         return planMap(a);
       }};
 }
