@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SWARMFORM_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
 endif()
 
-set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv
+set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_movingai3d fuzz_geojson fuzz_ros_map fuzz_positions_csv
     fuzz_shape_file fuzz_bench_results fuzz_replay_page fuzz_trajectory_csv fuzz_placement_file fuzz_slurm_script
     fuzz_set_override)
 foreach(t ${fuzz_targets})

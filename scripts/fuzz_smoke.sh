@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined) into
 # ${FUZZ_BUILD_DIR:-build-fuzz} and runs each from its seed corpus fuzz/corpus/<target>/ plus its
 # regression inputs fuzz/regressions/<target>/, with its dictionary fuzz/dict/<target>.dict.
-# FUZZ_SECONDS (default 25, the CI setting: 14 targets in about the 6 min that 12 x 30 s took) is the time per target; the on-demand long run is
+# FUZZ_SECONDS (default 25, the CI setting: 15 targets in about the 6 min that 12 x 30 s took) is the time per target; the on-demand long run is
 # FUZZ_SECONDS=600 scripts/fuzz_smoke.sh. FUZZ_TARGETS="fuzz_a fuzz_b" runs a subset; FUZZ_TIMEOUT (default
 # 2 s) is the per-input limit (raise it on a loaded machine, where 2 s gives false timeouts). A crash,
 # sanitizer report, leak, an exception other than core::InputError or an input over FUZZ_TIMEOUT fails the
@@ -18,7 +18,7 @@ CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInf
   -DCMAKE_CXX_COMPILER=clang++ -DSWARMFORM_FUZZ=ON -DSWARMFORM_SANITIZE=ON -DSWARMFORM_BUILD_TESTS=OFF \
   -DSWARMFORM_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" >/dev/null
 cmake --build "$build_dir" --target fuzz_all -j"$(nproc)"
-all_targets="fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv
+all_targets="fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_movingai3d fuzz_geojson fuzz_ros_map fuzz_positions_csv
   fuzz_shape_file fuzz_bench_results fuzz_replay_page fuzz_trajectory_csv fuzz_placement_file fuzz_slurm_script
   fuzz_set_override"
 read -r -a targets <<<"$(echo ${FUZZ_TARGETS:-$all_targets})"
