@@ -99,6 +99,38 @@ void BM_GridAStarPlanner_Random20(benchmark::State& state) {
 }
 BENCHMARK(BM_GridAStarPlanner_Random20)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
+// 3D grid A* (26 neighbours, no corner cutting) on an n^3 voxel grid with `density` percent of the
+// voxels blocked at random (fixed seed), the 2x2x2 corners kept free; corner to corner. Beside
+// BM_AStar_Random20 it gives the 3D expansions/s against the 2D figure (a 3D expansion reads 26
+// neighbours, a 2D one 8).
+void BM_VoxelAStar_Random(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  VoxelGrid g = swarmform::collision::makeVoxelGrid(n, n, n);
+  std::mt19937_64 rng(7);
+  std::bernoulli_distribution b(static_cast<double>(state.range(1)) / 100.0);
+  for (auto& c : g.blocked) c = b(rng) ? 1 : 0;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) {
+        g.blocked[g.index(x, y, z)] = 0;
+        g.blocked[g.index(n - 1 - x, n - 1 - y, n - 1 - z)] = 0;
+      }
+  VoxelAStar astar;
+  std::size_t expansions = 0;
+  double cost = 0.0;
+  for (auto _ : state) {
+    const VoxelSearchResult r = astar.search(g, {0, 0, 0}, {n - 1, n - 1, n - 1});
+    if (r.status != GridSearchStatus::kFound) state.SkipWithError("no path");
+    expansions += r.expansions;
+    cost = r.cost;
+    benchmark::DoNotOptimize(r.cells.data());
+  }
+  state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+  state.counters["expansions"] = static_cast<double>(expansions) / static_cast<double>(state.iterations());
+  state.counters["cost_cells"] = cost;
+}
+BENCHMARK(BM_VoxelAStar_Random)->Args({128, 20})->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
