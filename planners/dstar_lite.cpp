@@ -17,18 +17,21 @@ bool keyLess(double a1, double a2, double b1, double b2) { return a1 < b1 || (a1
 
 }  // namespace
 
-DStarLite::DStarLite(GridCostRule rule) : rule_(rule), corridor_(rule) {}
+template <int D>
+BasicDStarLite<D>::BasicDStarLite(GridCostRule rule) : rule_(rule), corridor_(rule) {}
 
-bool DStarLite::less(const Entry& a, const Entry& b) {
+template <int D>
+bool BasicDStarLite<D>::less(const Entry& a, const Entry& b) {
   if (a.key.k1 != b.key.k1) return a.key.k1 < b.key.k1;
   if (a.key.k2 != b.key.k2) return a.key.k2 < b.key.k2;
   return a.index < b.index;  // deterministic order among equal keys
 }
 
-void DStarLite::release() {
+template <int D>
+void BasicDStarLite<D>::release() {
   initialized_ = false;
   has_start_ = false;
-  grid_ = OccupancyGrid{};
+  grid_ = Grid{};
   std::vector<double>().swap(g_);
   std::vector<double>().swap(rhs_);
   std::vector<std::uint32_t>().swap(pos_);
@@ -36,24 +39,43 @@ void DStarLite::release() {
   corridor_.release();
 }
 
-void DStarLite::reset(const OccupancyGrid& grid, GridCell goal) {
-  if (rule_.connectivity != 4 && rule_.connectivity != 8)
-    throw std::invalid_argument("D* Lite: connectivity " + std::to_string(rule_.connectivity) + " (expected 4 or 8)");
-  if (grid.width <= 0 || grid.height <= 0)
-    throw std::invalid_argument("D* Lite: empty grid " + std::to_string(grid.width) + "x" +
-                                std::to_string(grid.height));
-  const std::size_t n = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+template <int D>
+void BasicDStarLite<D>::reset(const Grid& grid, Cell goal) {
+  std::size_t n = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+  if constexpr (D == 2) {
+    if (rule_.connectivity != 4 && rule_.connectivity != 8)
+      throw std::invalid_argument("D* Lite: connectivity " + std::to_string(rule_.connectivity) +
+                                  " (expected 4 or 8)");
+    if (grid.width <= 0 || grid.height <= 0)
+      throw std::invalid_argument("D* Lite: empty grid " + std::to_string(grid.width) + "x" +
+                                  std::to_string(grid.height));
+  } else {
+    if (rule_.connectivity != 6 && rule_.connectivity != 26)
+      throw std::invalid_argument("D* Lite: connectivity " + std::to_string(rule_.connectivity) +
+                                  " (expected 6 or 26)");
+    if (grid.width <= 0 || grid.height <= 0 || grid.depth <= 0)
+      throw std::invalid_argument("D* Lite: empty grid " + std::to_string(grid.width) + "x" +
+                                  std::to_string(grid.height) + "x" + std::to_string(grid.depth));
+    n *= static_cast<std::size_t>(grid.depth);
+  }
   if (n >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("D* Lite: grid of " + std::to_string(n) + " cells is too large");
   if (grid.blocked.size() != n)
     throw std::invalid_argument("D* Lite: grid has " + std::to_string(grid.blocked.size()) + " cells (expected " +
                                 std::to_string(n) + ")");
-  if (!grid.inBounds(goal.x, goal.y))
-    throw std::invalid_argument("D* Lite: goal cell (" + std::to_string(goal.x) + ", " + std::to_string(goal.y) +
-                                ") outside the grid");
+  bool goal_inside = false;
+  if constexpr (D == 2)
+    goal_inside = grid.inBounds(goal.x, goal.y);
+  else
+    goal_inside = grid.inBounds(goal.x, goal.y, goal.z);
+  if (!goal_inside) {
+    std::string at;
+    for (int c : coordsOf(goal)) at += (at.empty() ? "" : ", ") + std::to_string(c);
+    throw std::invalid_argument("D* Lite: goal cell (" + at + ") outside the grid");
+  }
   grid_ = grid;
   goal_ = goal;
-  goal_index_ = static_cast<std::uint32_t>(goal.y * grid.width + goal.x);
+  goal_index_ = indexOf(coordsOf(goal));
   g_.assign(n, kInf);
   rhs_.assign(n, kInf);
   pos_.assign(n, 0);
@@ -64,48 +86,122 @@ void DStarLite::reset(const OccupancyGrid& grid, GridCell goal) {
   initialized_ = true;
 }
 
-double DStarLite::heuristic(std::uint32_t s) const {
+template <int D>
+typename BasicDStarLite<D>::Coords BasicDStarLite<D>::coords(std::uint32_t i) const {
   const auto w = static_cast<std::uint32_t>(grid_.width);
-  const double dx = static_cast<double>(s % w) - static_cast<double>(start_index_ % w);
-  const double dy = static_cast<double>(s / w) - static_cast<double>(start_index_ / w);
-  return std::sqrt(dx * dx + dy * dy);
+  if constexpr (D == 2) {
+    return {static_cast<int>(i % w), static_cast<int>(i / w)};
+  } else {
+    const std::uint32_t plane = w * static_cast<std::uint32_t>(grid_.height);
+    const std::uint32_t rest = i % plane;
+    return {static_cast<int>(rest % w), static_cast<int>(rest / w), static_cast<int>(i / plane)};
+  }
 }
 
-DStarLite::Key DStarLite::calculateKey(std::uint32_t s) const {
+template <int D>
+typename BasicDStarLite<D>::Coords BasicDStarLite<D>::coordsOf(Cell c) {
+  if constexpr (D == 2)
+    return {c.x, c.y};
+  else
+    return {c.x, c.y, c.z};
+}
+
+template <int D>
+typename BasicDStarLite<D>::Cell BasicDStarLite<D>::cellOf(const Coords& c) {
+  if constexpr (D == 2)
+    return Cell{c[0], c[1]};
+  else
+    return Cell{c[0], c[1], c[2]};
+}
+
+template <int D>
+bool BasicDStarLite<D>::inGrid(const Coords& c) const {
+  if constexpr (D == 2)
+    return grid_.inBounds(c[0], c[1]);
+  else
+    return grid_.inBounds(c[0], c[1], c[2]);
+}
+
+template <int D>
+std::uint32_t BasicDStarLite<D>::indexOf(const Coords& c) const {
+  std::uint32_t i = static_cast<std::uint32_t>(c[1]) * static_cast<std::uint32_t>(grid_.width) +
+                    static_cast<std::uint32_t>(c[0]);
+  if constexpr (D == 3)
+    i += static_cast<std::uint32_t>(c[2]) * static_cast<std::uint32_t>(grid_.width) *
+         static_cast<std::uint32_t>(grid_.height);
+  return i;
+}
+
+// 2D: Euclidean, as grid A*; 3D: the exact octile distance, as voxel A*. Both consistent.
+template <int D>
+double BasicDStarLite<D>::distance(std::uint32_t a, std::uint32_t b) const {
+  const Coords ca = coords(a), cb = coords(b);
+  if constexpr (D == 2) {
+    const double dx = static_cast<double>(ca[0]) - static_cast<double>(cb[0]);
+    const double dy = static_cast<double>(ca[1]) - static_cast<double>(cb[1]);
+    return std::sqrt(dx * dx + dy * dy);
+  } else {
+    return octileDistance3(ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]);
+  }
+}
+
+template <int D>
+double BasicDStarLite<D>::heuristic(std::uint32_t s) const {
+  return distance(s, start_index_);
+}
+
+template <int D>
+typename BasicDStarLite<D>::Key BasicDStarLite<D>::calculateKey(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
   return Key{m + heuristic(s) + km_, m};
 }
 
-// The move u -> v between 8-neighbours under the rule (the graph is undirected: the corner rule
-// looks at the same two orthogonal cells from either end).
-double DStarLite::edgeCost(std::uint32_t u, std::uint32_t v) const {
+// The move u -> v between neighbours under the rule (the graph is undirected: the corner rule
+// looks at the same box from either end): every cell of the box the move spans must be free.
+template <int D>
+double BasicDStarLite<D>::edgeCost(std::uint32_t u, std::uint32_t v) const {
   const std::uint8_t* b = grid_.blocked.data();
   if (b[u] != 0 || b[v] != 0) return kInf;
-  const auto w = static_cast<std::uint32_t>(grid_.width);
-  const int ux = static_cast<int>(u % w), uy = static_cast<int>(u / w);
-  const int vx = static_cast<int>(v % w), vy = static_cast<int>(v / w);
-  if (ux == vx || uy == vy) return 1.0;
-  if (rule_.connectivity == 4) return kInf;
-  if (!rule_.corner_cutting && (grid_.isBlocked(vx, uy) || grid_.isBlocked(ux, vy))) return kInf;
-  return kDiagonalStepCost;
-}
-
-template <typename F>
-void DStarLite::forEachNeighbour(std::uint32_t u, F&& f) const {
-  const auto w = static_cast<std::uint32_t>(grid_.width);
-  const int x = static_cast<int>(u % w), y = static_cast<int>(u / w);
-  const bool eight = rule_.connectivity == 8;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      if (dx == 0 && dy == 0) continue;
-      if (!eight && dx != 0 && dy != 0) continue;
-      const int nx = x + dx, ny = y + dy;
-      if (!grid_.inBounds(nx, ny)) continue;
-      f(static_cast<std::uint32_t>(ny) * w + static_cast<std::uint32_t>(nx));
+  const Coords cu = coords(u), cv = coords(v);
+  int axes = 0;
+  for (int i = 0; i < D; ++i) axes += cu[i] != cv[i] ? 1 : 0;
+  if (axes == 1) return 1.0;
+  if (rule_.connectivity == 4 || rule_.connectivity == 6) return kInf;
+  if (!rule_.corner_cutting) {
+    // The box's other corners: each coordinate taken from u or from v.
+    for (int mask = 1; mask + 1 < (1 << D); ++mask) {
+      Coords c = cu;
+      for (int i = 0; i < D; ++i)
+        if ((mask >> i) & 1) c[i] = cv[i];
+      if (b[indexOf(c)] != 0) return kInf;
     }
+  }
+  return axes == 2 ? kDiagonalStepCost : kSpaceDiagonalStepCost;
 }
 
-double DStarLite::bestSuccessor(std::uint32_t u) const {
+template <int D>
+template <typename F>
+void BasicDStarLite<D>::forEachNeighbour(std::uint32_t u, F&& f, bool all_around) const {
+  const Coords c = coords(u);
+  const bool straight_only = !all_around && (rule_.connectivity == 4 || rule_.connectivity == 6);
+  const int z_reach = D == 3 ? 1 : 0;
+  for (int dz = -z_reach; dz <= z_reach; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int moved = (dx != 0) + (dy != 0) + (dz != 0);
+        if (moved == 0) continue;
+        if (straight_only && moved > 1) continue;
+        Coords n = c;
+        n[0] += dx;
+        n[1] += dy;
+        if constexpr (D == 3) n[2] += dz;
+        if (!inGrid(n)) continue;
+        f(indexOf(n));
+      }
+}
+
+template <int D>
+double BasicDStarLite<D>::bestSuccessor(std::uint32_t u) const {
   double best = kInf;
   forEachNeighbour(u, [&](std::uint32_t v) {
     const double c = edgeCost(u, v);
@@ -114,7 +210,8 @@ double DStarLite::bestSuccessor(std::uint32_t u) const {
   return best;
 }
 
-void DStarLite::updateVertex(std::uint32_t u) {
+template <int D>
+void BasicDStarLite<D>::updateVertex(std::uint32_t u) {
   if (u != goal_index_) rhs_[u] = bestSuccessor(u);
   if (g_[u] != rhs_[u]) {
     if (pos_[u] != 0) {
@@ -127,44 +224,42 @@ void DStarLite::updateVertex(std::uint32_t u) {
   }
 }
 
-bool DStarLite::setBlocked(GridCell cell, bool blocked) {
+template <int D>
+bool BasicDStarLite<D>::setBlocked(Cell cell, bool blocked) {
   if (!initialized_) throw std::logic_error("D* Lite: setBlocked() before reset()");
-  if (!grid_.inBounds(cell.x, cell.y)) return false;
-  const auto c = static_cast<std::uint32_t>(cell.y * grid_.width + cell.x);
+  if (!inGrid(coordsOf(cell))) return false;
+  const std::uint32_t c = indexOf(coordsOf(cell));
   const std::uint8_t v = blocked ? 1 : 0;
   if (grid_.blocked[c] == v) return false;
   grid_.blocked[c] = v;
   if (!has_start_) return true;  // nothing searched yet
-  // Every move whose cost changed has both ends in the cell's 3x3 block (a diagonal between two of
-  // its orthogonal neighbours passes its corner), so those vertices get their rhs recomputed.
+  // Every move whose cost changed has both ends in the cell's 3^D block (a diagonal whose box holds
+  // the cell starts and ends next to it), so those vertices get their rhs recomputed.
   updateVertex(c);
-  const auto w = static_cast<std::uint32_t>(grid_.width);
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      if (dx == 0 && dy == 0) continue;
-      const int nx = cell.x + dx, ny = cell.y + dy;
-      if (grid_.inBounds(nx, ny)) updateVertex(static_cast<std::uint32_t>(ny) * w + static_cast<std::uint32_t>(nx));
-    }
+  forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, true);
   return true;
 }
 
-std::size_t DStarLite::updateTo(const OccupancyGrid& grid) {
+template <int D>
+std::size_t BasicDStarLite<D>::updateTo(const Grid& grid) {
   if (!initialized_) throw std::logic_error("D* Lite: updateTo() before reset()");
-  if (grid.width != grid_.width || grid.height != grid_.height || grid.blocked.size() != grid_.blocked.size())
+  bool same_depth = true;
+  if constexpr (D == 3) same_depth = grid.depth == grid_.depth;
+  if (grid.width != grid_.width || grid.height != grid_.height || !same_depth ||
+      grid.blocked.size() != grid_.blocked.size())
     throw std::invalid_argument("D* Lite: updated grid is " + std::to_string(grid.width) + "x" +
                                 std::to_string(grid.height) + " (expected " + std::to_string(grid_.width) + "x" +
                                 std::to_string(grid_.height) + ")");
   std::size_t changed = 0;
   for (std::size_t i = 0; i < grid.blocked.size(); ++i) {
     if ((grid.blocked[i] != 0) == (grid_.blocked[i] != 0)) continue;
-    const GridCell c{static_cast<int>(i % static_cast<std::size_t>(grid.width)),
-                     static_cast<int>(i / static_cast<std::size_t>(grid.width))};
-    if (setBlocked(c, grid.blocked[i] != 0)) ++changed;
+    if (setBlocked(cellOf(coords(static_cast<std::uint32_t>(i))), grid.blocked[i] != 0)) ++changed;
   }
   return changed;
 }
 
-void DStarLite::computeShortestPath(const GridSearchLimits& limits, GridSearchResult& result) {
+template <int D>
+void BasicDStarLite<D>::computeShortestPath(const GridSearchLimits& limits, Result& result) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint32_t s = start_index_;
   std::size_t expansions = 0;
@@ -179,7 +274,7 @@ void DStarLite::computeShortestPath(const GridSearchLimits& limits, GridSearchRe
     if (!at_or_below && g_[s] == rhs_[s]) break;
 
     ++expansions;
-    if ((expansions & (GridAStar::kCheckInterval - 1)) == 0) {
+    if ((expansions & (BasicGridAStar<D>::kCheckInterval - 1)) == 0) {
       if (limits.cancel != nullptr && limits.cancel->load(std::memory_order_relaxed)) {
         result.status = GridSearchStatus::kCancelled;
         result.expansions = expansions;
@@ -234,32 +329,29 @@ void DStarLite::computeShortestPath(const GridSearchLimits& limits, GridSearchRe
   result.expansions = expansions;
 }
 
-GridSearchResult DStarLite::search(GridCell start, const GridSearchLimits& limits) {
+template <int D>
+typename BasicDStarLite<D>::Result BasicDStarLite<D>::search(Cell start, const GridSearchLimits& limits) {
   if (!initialized_) throw std::logic_error("D* Lite: search() before reset()");
   const auto t0 = std::chrono::steady_clock::now();
-  GridSearchResult result;
+  Result result;
   last_read_off_expansions_ = 0;
-  if (grid_.isBlocked(start.x, start.y)) {
+  auto isBlocked = [this](const Coords& c) { return !inGrid(c) || grid_.blocked[indexOf(c)] != 0; };
+  if (isBlocked(coordsOf(start))) {
     result.status = GridSearchStatus::kStartBlocked;
     return result;
   }
-  if (grid_.isBlocked(goal_.x, goal_.y)) {
+  if (isBlocked(coordsOf(goal_))) {
     result.status = GridSearchStatus::kGoalBlocked;
     return result;
   }
-  const auto w = static_cast<std::uint32_t>(grid_.width);
-  const auto s = static_cast<std::uint32_t>(start.y) * w + static_cast<std::uint32_t>(start.x);
+  const std::uint32_t s = indexOf(coordsOf(start));
   if (!has_start_) {
     start_index_ = s;
     has_start_ = true;
     heapInsert(goal_index_, calculateKey(goal_index_));
   } else if (s != start_index_) {
     // The start moved: old keys stay valid lower bounds once km grows by the distance moved.
-    const double old_h_to_new = [&] {
-      const double dx = static_cast<double>(s % w) - static_cast<double>(start_index_ % w);
-      const double dy = static_cast<double>(s / w) - static_cast<double>(start_index_ / w);
-      return std::sqrt(dx * dx + dy * dy);
-    }();
+    const double old_h_to_new = distance(s, start_index_);
     km_ += old_h_to_new;
     start_index_ = s;
   }
@@ -283,7 +375,7 @@ GridSearchResult DStarLite::search(GridCell start, const GridSearchLimits& limit
     const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rest.time_budget_s = std::max(1e-6, limits.time_budget_s - used);
   }
-  GridSearchResult path = corridor_.searchWithin(grid_, start, goal_, g_, g_[s], rest);
+  Result path = corridor_.searchWithin(grid_, start, goal_, g_, g_[s], rest);
   last_read_off_expansions_ = path.expansions;
   if (path.status == GridSearchStatus::kCancelled || path.status == GridSearchStatus::kTimeout) {
     result.status = path.status;
@@ -308,12 +400,14 @@ GridSearchResult DStarLite::search(GridCell start, const GridSearchLimits& limit
 
 // --- indexed binary heap -------------------------------------------------------------------------
 
-void DStarLite::place(std::size_t i, const Entry& e) {
+template <int D>
+void BasicDStarLite<D>::place(std::size_t i, const Entry& e) {
   heap_[i] = e;
   pos_[e.index] = static_cast<std::uint32_t>(i + 1);
 }
 
-void DStarLite::siftUp(std::size_t i) {
+template <int D>
+void BasicDStarLite<D>::siftUp(std::size_t i) {
   const Entry e = heap_[i];
   while (i > 0) {
     const std::size_t parent = (i - 1) / 2;
@@ -324,7 +418,8 @@ void DStarLite::siftUp(std::size_t i) {
   place(i, e);
 }
 
-void DStarLite::siftDown(std::size_t i) {
+template <int D>
+void BasicDStarLite<D>::siftDown(std::size_t i) {
   const Entry e = heap_[i];
   const std::size_t n = heap_.size();
   for (;;) {
@@ -338,13 +433,15 @@ void DStarLite::siftDown(std::size_t i) {
   place(i, e);
 }
 
-void DStarLite::heapInsert(std::uint32_t s, Key k) {
+template <int D>
+void BasicDStarLite<D>::heapInsert(std::uint32_t s, Key k) {
   heap_.push_back(Entry{k, s});
   pos_[s] = static_cast<std::uint32_t>(heap_.size());
   siftUp(heap_.size() - 1);
 }
 
-void DStarLite::heapRemove(std::uint32_t s) {
+template <int D>
+void BasicDStarLite<D>::heapRemove(std::uint32_t s) {
   const std::size_t i = pos_[s] - 1;
   pos_[s] = 0;
   const Entry last = heap_.back();
@@ -355,11 +452,15 @@ void DStarLite::heapRemove(std::uint32_t s) {
   siftDown(pos_[last.index] - 1);
 }
 
-void DStarLite::heapUpdate(std::uint32_t s, Key k) {
+template <int D>
+void BasicDStarLite<D>::heapUpdate(std::uint32_t s, Key k) {
   const std::size_t i = pos_[s] - 1;
   heap_[i].key = k;
   siftUp(i);
   siftDown(pos_[s] - 1);
 }
+
+template class BasicDStarLite<2>;
+template class BasicDStarLite<3>;
 
 }  // namespace swarmform::planners
