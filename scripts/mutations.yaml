@@ -91,6 +91,42 @@ faults:
     file: planners/movingai.cpp
     find: "if (h <= 0) throw InputError"
     replace: "if (h < 0) throw InputError"
+  - id: voxel-astar-box-rule-ignored
+    file: planners/grid_astar.cpp
+    find: "const std::uint32_t need = cut ? mv.need_target : mv.need_box;"
+    replace: "const std::uint32_t need = mv.need_target;"
+  - id: voxel-octile-sort-incomplete
+    file: planners/grid_astar.cpp
+    find: "  if (b < c) std::swap(b, c);\n"
+    replace: ""
+  - id: voxel-space-diagonal-costs-sqrt2
+    file: planners/grid_astar.cpp
+    find: "axes == 2 ? kDiagonalStepCost : kSpaceDiagonalStepCost"
+    replace: "axes == 2 ? kDiagonalStepCost : kDiagonalStepCost"
+  - id: voxel-grid-memory-limit-ignored
+    file: collision/occupancy_grid.cpp
+    find: "if (bytes <= static_cast<long double>(kMaxGridPlanningBytes) && voxels < 4294967295.0L) return {};"
+    replace: "if (voxels < 4294967295.0L) return {};"
+  - id: movingai3d-voxel-bound-inclusive
+    file: planners/movingai3d.cpp
+    find: "if (v[i] < 0 || v[i] >= size[i])"
+    replace: "if (v[i] < 0 || v[i] > size[i])"
+  - id: movingai3d-blocked-start-accepted
+    file: planners/movingai3d.cpp
+    find: "if (grid.isBlocked(c.x, c.y, c.z)) throw"
+    replace: "if (false && grid.isBlocked(c.x, c.y, c.z)) throw"
+  - id: plan-first-ignored-2d
+    file: apps/cmd_plan.cpp
+    find: "= a.first == 0 ? problems.size() : std::min(a.first, problems.size());"
+    replace: "= problems.size();"
+  - id: dstar-box-rule-skipped
+    file: planners/dstar_lite.cpp
+    find: "for (int mask = 1; mask + 1 < (1 << D); ++mask) {"
+    replace: "for (int mask = 1; mask + 1 < (1 << D) && D == 2; ++mask) {"
+  - id: dstar-changed-block-only-straight
+    file: planners/dstar_lite.cpp
+    find: "forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, true);"
+    replace: "forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, D == 2);"
   - id: planners-status-name-swapped
     file: planners/planner.cpp
     find: "    case PlanStatus::kTimeout:\n      return \"timeout\";"
