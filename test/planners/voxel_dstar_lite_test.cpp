@@ -62,6 +62,20 @@ TEST(VoxelDStarLite, RefusesCornerCutting) {
   expectSameAsAStar(d, {0, 0, 0}, "corner");
 }
 
+// A blocked voxel can make a move illegal without being either end of it: (0,0,1) -> (1,1,2) (the
+// goal, sqrt 3) spans (1,1,1). Blocking (1,1,1) must update (0,0,1), an edge neighbour of it, though
+// the goal's cost did not change: the way becomes (0,0,1) -> (0,0,2) -> (1,1,2), 1 + sqrt 2.
+TEST(VoxelDStarLite, ABlockedVoxelInsideAMoveUpdatesItsEnds) {
+  VoxelDStarLite d;
+  d.reset(collision::makeVoxelGrid(3, 3, 3), {1, 1, 2});
+  EXPECT_NEAR(d.search({0, 0, 1}).cost, std::sqrt(3.0), 1e-12);
+  EXPECT_TRUE(d.setBlocked({1, 1, 1}, true));
+  const VoxelSearchResult r = d.search({0, 0, 1});
+  ASSERT_EQ(r.status, GridSearchStatus::kFound);
+  EXPECT_NEAR(r.cost, 1.0 + std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(d.fallbacks(), 0u);  // the repaired costs held: no A* from scratch was needed
+}
+
 TEST(VoxelDStarLite, IncrementalEqualsAStarAfterRandomChanges) {
   std::mt19937 rng(21);
   VoxelGrid g = collision::makeVoxelGrid(10, 9, 7);
