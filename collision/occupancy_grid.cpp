@@ -47,6 +47,33 @@ VoxelGrid makeVoxelGrid(int width, int height, int depth) {
   return grid;
 }
 
+VoxelGrid inflate(const VoxelGrid& grid, double clearance) {
+  VoxelGrid out = grid;
+  if (!(clearance > 0.0) || !(grid.resolution > 0.0)) return out;
+  const double r = clearance / grid.resolution;
+  if (!std::isfinite(r)) throw std::invalid_argument("inflate: clearance / resolution is not finite");
+  const int reach = static_cast<int>(std::min(std::ceil(r) + 1.0, 1e6));
+  struct Offset {
+    int dx, dy, dz;
+  };
+  std::vector<Offset> offsets;
+  for (int dz = -reach; dz <= reach; ++dz)
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const double gx = std::max(0, std::abs(dx) - 1), gy = std::max(0, std::abs(dy) - 1),
+                     gz = std::max(0, std::abs(dz) - 1);
+        if (gx * gx + gy * gy + gz * gz < r * r && (dx != 0 || dy != 0 || dz != 0)) offsets.push_back({dx, dy, dz});
+      }
+  for (int z = 0; z < grid.depth; ++z)
+    for (int y = 0; y < grid.height; ++y)
+      for (int x = 0; x < grid.width; ++x) {
+        if (grid.blocked[grid.index(x, y, z)] == 0) continue;
+        for (const Offset& o : offsets)
+          if (grid.inBounds(x + o.dx, y + o.dy, z + o.dz)) out.blocked[grid.index(x + o.dx, y + o.dy, z + o.dz)] = 1;
+      }
+  return out;
+}
+
 OccupancyGrid rasterize(const ObstacleWorld& world, const Bounds& bounds, double resolution, double inflation) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw std::invalid_argument("rasterize: resolution must be a finite number > 0");

@@ -111,6 +111,12 @@ std::string voxelGridSizeProblem(long long width, long long height, long long de
 // text, before allocating, when it is too large or not positive.
 VoxelGrid makeVoxelGrid(int width, int height, int depth);
 
+// Clearance inflation of a voxel grid, in metres: a voxel is blocked in the result when its cube
+// comes closer than `clearance` to a blocked voxel's cube (per axis the gap is max(0, |d| - 1)
+// voxels), the rule the 2D planner applies to a given grid. So every move between centres of two
+// free voxels keeps `clearance` from the blocked ones. clearance <= 0: a copy.
+VoxelGrid inflate(const VoxelGrid& grid, double clearance);
+
 // Rasterises the world over `bounds` at `resolution`: a cell is blocked when some obstacle comes
 // within `inflation` of any point of the cell's square (exact: the square is tested, not its centre).
 // So any segment between centres of two adjacent free cells keeps `inflation` clearance.

@@ -41,4 +41,25 @@ std::vector<GridCell> smoothCells(const OccupancyGrid& grid, const std::vector<G
 // Length of a cell path in cell units (sum of centre-to-centre distances).
 double cellPathLength(const std::vector<GridCell>& cells);
 
+// Line of sight between two voxel centres, an exact integer voxel traversal (Amanatides-Woo's order
+// of boundary crossings, compared as integers): false when the segment passes through a blocked
+// voxel. Where it crosses two or three boundaries at once (along a voxel edge or through a corner)
+// it is a supercover: with corner_cutting false every voxel touching that edge or corner must be
+// free, the voxel A* box rule applied to segments; with corner_cutting true only the voxels the
+// segment enters.
+bool voxelLineOfSight(const collision::VoxelGrid& grid, collision::VoxelCell a, collision::VoxelCell b,
+                      bool corner_cutting);
+
+// Greedy LOS shortcutting of a voxel path with voxelLineOfSight (collinear runs collapsed first).
+// Never longer than the input, never through a blocked voxel.
+std::vector<collision::VoxelCell> smoothVoxels(const collision::VoxelGrid& grid,
+                                               const std::vector<collision::VoxelCell>& cells, bool corner_cutting);
+
+// gridLineOfSight through the dimension-generic traversal voxelLineOfSight uses (the tests check
+// that both agree on every segment).
+bool gridLineOfSightGeneric(const OccupancyGrid& grid, GridCell a, GridCell b, bool corner_cutting);
+
+// Length of a voxel path in voxel units.
+double voxelPathLength(const std::vector<collision::VoxelCell>& cells);
+
 }  // namespace swarmform::planners

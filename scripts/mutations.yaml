@@ -123,10 +123,18 @@ faults:
     file: planners/dstar_lite.cpp
     find: "for (int mask = 1; mask + 1 < (1 << D); ++mask) {"
     replace: "for (int mask = 1; mask + 1 < (1 << D) && D == 2; ++mask) {"
-  - id: dstar-changed-block-only-straight
+  - id: dstar-changed-block-skipped-in-3d
     file: planners/dstar_lite.cpp
-    find: "forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, true);"
-    replace: "forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, D == 2);"
+    find: "  forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, true);"
+    replace: "  if (D == 2) forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, true);"
+  - id: voxel-los-no-supercover
+    file: planners/los_smoothing.cpp
+    find: "if (!corner_cutting && (moving & (moving - 1)) != 0) {"
+    replace: "if (false && !corner_cutting && (moving & (moving - 1)) != 0) {"
+  - id: voxel-inflation-gap-not-subtracted
+    file: collision/occupancy_grid.cpp
+    find: "const double gx = std::max(0, std::abs(dx) - 1), gy = std::max(0, std::abs(dy) - 1),"
+    replace: "const double gx = std::abs(dx), gy = std::max(0, std::abs(dy) - 1),"
   - id: planners-status-name-swapped
     file: planners/planner.cpp
     find: "    case PlanStatus::kTimeout:\n      return \"timeout\";"
