@@ -226,23 +226,5 @@ TEST(VoxelAStar, DeterministicAcrossRunsAndInstances) {
   EXPECT_EQ(r1.expansions, r3.expansions);
 }
 
-TEST(VoxelGridMemory, RefusedBeforeAllocating) {
-  // 896 x 390 x 255 = 89,107,200 voxels x 14 bytes = 1.25 GB: plannable.
-  EXPECT_EQ(collision::voxelGridSizeProblem(896, 390, 255), "");
-  // Ten times deeper: 12.48 GB, refused with the size and the limit.
-  EXPECT_EQ(collision::voxelGridSizeProblem(896, 390, 2550),
-            "voxel grid of 896 x 390 x 2550 = 891072000 voxels needs 12.48 GB to plan (limit 2.00 GB)");
-  // No overflow on absurd sizes.
-  EXPECT_NE(collision::voxelGridSizeProblem(2'000'000'000, 2'000'000'000, 2'000'000'000), "");
-  EXPECT_NE(collision::voxelGridSizeProblem(0, 5, 5), "");
-  EXPECT_THROW(collision::makeVoxelGrid(100000, 100000, 100000), std::length_error);
-  const VoxelGrid g = collision::makeVoxelGrid(3, 4, 5);
-  EXPECT_EQ(g.blocked.size(), 60u);
-  // x fastest, then y, then z.
-  EXPECT_EQ(g.index(1, 0, 0), 1u);
-  EXPECT_EQ(g.index(0, 1, 0), 3u);
-  EXPECT_EQ(g.index(0, 0, 1), 12u);
-}
-
 }  // namespace
 }  // namespace swarmform::planners

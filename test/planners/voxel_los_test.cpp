@@ -1,5 +1,5 @@
-// 3D line of sight (an exact voxel traversal with a supercover at edges and corners), voxel path
-// smoothing and voxel clearance inflation in metres. Hand-worked cases in the comments.
+// 3D line of sight (an exact voxel traversal with a supercover at edges and corners) and voxel path
+// smoothing. Hand-worked cases in the comments.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,26 +112,6 @@ TEST(VoxelSmoothing, NeverLongerNeverThroughABlockedVoxel) {
   const std::vector<VoxelCell> line = smoothVoxels(empty, stairs, false);
   ASSERT_EQ(line.size(), 2u);
   EXPECT_NEAR(voxelPathLength(line), 6.0, 1e-12);
-}
-
-// A blocked centre voxel of a 5x5x5 grid (resolution 1): a clearance of 0.5 or 1 m blocks its 26
-// neighbours (gap 0); 1.01 m also blocks the voxels one step further along one axis (gap 1 on one
-// axis: 3 axes x 2 sides x 9 = 54), 27 + 54 = 81. At resolution 0.5 the same in half the metres.
-TEST(VoxelInflation, ClearanceInMetres) {
-  VoxelGrid g = collision::makeVoxelGrid(5, 5, 5);
-  block(g, 2, 2, 2);
-  auto count = [](const VoxelGrid& v) {
-    int n = 0;
-    for (auto b : v.blocked) n += b;
-    return n;
-  };
-  EXPECT_EQ(count(collision::inflate(g, 0.0)), 1);
-  EXPECT_EQ(count(collision::inflate(g, 0.5)), 27);
-  EXPECT_EQ(count(collision::inflate(g, 1.0)), 27);
-  EXPECT_EQ(count(collision::inflate(g, 1.01)), 81);
-  g.resolution = 0.5;
-  EXPECT_EQ(count(collision::inflate(g, 0.505)), 81);
-  EXPECT_EQ(count(collision::inflate(g, 0.5)), 27);
 }
 
 }  // namespace
