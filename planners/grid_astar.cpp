@@ -301,8 +301,9 @@ typename BasicGridAStar<D>::Result BasicGridAStar<D>::run(const Grid& grid, Cell
     }
 
     const double g = gs[index];
-    // Queues neighbour ni reached by a step of `step`; h() is evaluated only when it is queued.
-    auto relaxWith = [&](std::uint32_t ni, double step, auto&& h) {
+    // Queues neighbour ni (at nx, ny, nz) reached by a step of `step`; the heuristic is evaluated
+    // only when it is queued. Coordinates by value, not a closure, so they stay in registers.
+    auto relaxWith = [&](std::uint32_t ni, double step, int nx, int ny, int nz) {
       const std::uint8_t st = stamp[ni];
       if (st == closed) return;
       const double ng = g + step;
@@ -311,7 +312,7 @@ typename BasicGridAStar<D>::Result BasicGridAStar<D>::run(const Grid& grid, Cell
         gs[ni] = ng;
         parent[ni] = index;
         stamp[ni] = open;
-        heapPush(heap_, makeKey(ng + h(), ng, ni));
+        heapPush(heap_, makeKey(ng + heuristic(nx, ny, nz), ng, ni));
       }
     };
 
@@ -328,7 +329,7 @@ typename BasicGridAStar<D>::Result BasicGridAStar<D>::run(const Grid& grid, Cell
         x -= w;
       }
       auto relax = [&](int nx, int ny, std::uint32_t ni, double step) {
-        relaxWith(ni, step, [&] { return heuristic(nx, ny); });
+        relaxWith(ni, step, nx, ny, 0);
       };
 
       const std::uint32_t uw = static_cast<std::uint32_t>(w);
@@ -376,7 +377,7 @@ typename BasicGridAStar<D>::Result BasicGridAStar<D>::run(const Grid& grid, Cell
         const int nx = c.x + mv.dx, ny = c.y + mv.dy, nz = c.z + mv.dz;
         const std::uint32_t ni =
             static_cast<std::uint32_t>(static_cast<long long>(index) + mv.dx * sx + mv.dy * sy + mv.dz * sz);
-        relaxWith(ni, mv.cost, [&] { return heuristic(nx, ny, nz); });
+        relaxWith(ni, mv.cost, nx, ny, nz);
       }
     }
   }
