@@ -76,6 +76,7 @@ int runCommand(const RunArgs& a) {
   out_options.figures = !a.no_figures;
   out_options.replay = !a.no_replay;
   out_options.figure_formats = a.formats;
+  out_options.threads = a.threads;
   folder.prepare();  // the earlier run's files go, the user's stay
   report::writeRunOutputs(dir, scenario, result, out_options);
   if (!a.video.empty()) report::writeVideo(a.video, scenario, result);
@@ -159,7 +160,7 @@ Command addRunCommand(CLI::App& app) {
                   "Override a scenario key before validation, dotted path = YAML value; repeatable. "
                   "E.g. --set swarm.n=50 --set controller.gains.c1=3 --set start=[5,5]")
       ->type_name("KEY=VALUE");
-  cmd->add_option("--threads", args->threads, "Threads for the controller step (results are identical for any count)")
+  cmd->add_option("--threads", args->threads, "Threads for the controller step and the figures (results are identical for any count)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
   cmd->add_flag("--no-figures", args->no_figures, "Skip the three figures (faster for sweeps)");

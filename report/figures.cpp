@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <functional>
+#include <future>
 #include <limits>
 
 #include "core/csv.h"
@@ -570,16 +573,41 @@ void drawMetricsFigure(const FigureData& d, const std::string& png_path) {
   c.write(png_path);
 }
 
-void drawRunFigures(const FigureData& data, const std::string& dir, const std::vector<std::string>& formats) {
+void drawRunFigures(const FigureData& data, const std::string& dir, const std::vector<std::string>& formats,
+                    int threads) {
   const std::string base = dir.empty() ? std::string(".") : dir;
   const std::string stem = base + (base.back() == '/' ? "" : "/");
   for (const std::string& format : formats) {
     if (std::find(kFigureFormats.begin(), kFigureFormats.end(), format) == kFigureFormats.end())
       throw std::invalid_argument("unknown figure format '" + format + "' (expected png, svg or pdf)");
     const std::string ext = "." + format;
-    drawPathFigure(data, stem + "fig_path" + ext);
-    drawTrajectoriesFigure(data, stem + "fig_trajectories" + ext);
-    drawMetricsFigure(data, stem + "fig_metrics" + ext);
+    const std::function<void()> draws[] = {
+        [&] { drawPathFigure(data, stem + "fig_path" + ext); },
+        [&] { drawTrajectoriesFigure(data, stem + "fig_trajectories" + ext); },
+        [&] { drawMetricsFigure(data, stem + "fig_metrics" + ext); },
+    };
+    if (threads <= 1) {
+      for (const auto& draw : draws) draw();
+      continue;
+    }
+    // The figures share nothing but the const data: each draws on its own surface and writes its own
+    // file. Every figure is waited for; the first failure (in figure order) is rethrown.
+    std::future<void> side[2] = {std::async(std::launch::async, draws[0]), std::async(std::launch::async, draws[1])};
+    std::exception_ptr failure[3];
+    try {
+      draws[2]();
+    } catch (...) {
+      failure[2] = std::current_exception();
+    }
+    for (int k = 0; k < 2; ++k) {
+      try {
+        side[k].get();
+      } catch (...) {
+        failure[k] = std::current_exception();
+      }
+    }
+    for (const std::exception_ptr& f : failure)
+      if (f) std::rethrow_exception(f);
   }
 }
 

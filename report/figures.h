@@ -84,8 +84,11 @@ std::string rateLegendLabel(const FigureData& data, std::size_t metric);
 // Each draw* function writes an SVG instead of a PNG when png_path ends in ".svg".
 // Writes dir/fig_path.EXT, dir/fig_trajectories.EXT, dir/fig_metrics.EXT (dir must exist) for each
 // format: "png", "svg" or "pdf" (vector, for papers). Throws std::invalid_argument on another format.
+// threads > 1 draws the three figures of a format side by side (the same bytes; measured on a busy
+// 2-core machine, side by side costs ~10% more CPU than one after the other, so it is what `--threads`
+// asks for, not the default).
 void drawRunFigures(const FigureData& data, const std::string& dir,
-                    const std::vector<std::string>& formats = {"png"});
+                    const std::vector<std::string>& formats = {"png"}, int threads = 1);
 // The figure formats `--format` accepts, in this order.
 inline const std::vector<std::string> kFigureFormats = {"png", "svg", "pdf"};
 

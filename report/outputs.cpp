@@ -295,7 +295,7 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
 
   if (options.replay) writeReplay(dir, s, r);
   if (!options.figures) return;
-  drawRunFigures(runFigureData(s, r), dir, options.figure_formats);
+  drawRunFigures(runFigureData(s, r), dir, options.figure_formats, options.threads);
 }
 
 }  // namespace swarmform::report

@@ -18,6 +18,7 @@ struct OutputOptions {
   bool figures = true;
   bool replay = true;  // replay.html (report/replay.h)
   std::vector<std::string> figure_formats = {"png"};  // "png", "svg", "pdf" (report/figures.h)
+  int threads = 1;  // > 1: the figures are drawn side by side (`run --threads`)
 };
 
 // Creates `dir` (and parents). Throws std::runtime_error with a one-line message naming the file on

@@ -199,6 +199,14 @@ faults:
     replace: "agent_events_ += next_pairs_.size();"
 
   # ---- report -------------------------------------------------------------------------------------
+  - id: report-figures-side-failure-lost
+    file: report/figures.cpp
+    find: "        failure[k] = std::current_exception();"
+    replace: "        (void)k;"
+  - id: report-figures-side-figure-skipped
+    file: report/figures.cpp
+    find: "std::future<void> side[2] = {std::async(std::launch::async, draws[0]), std::async(std::launch::async, draws[1])};"
+    replace: "std::future<void> side[2] = {std::async(std::launch::async, draws[0]), std::async(std::launch::async, draws[0])};"
   - id: report-png-channels-swapped
     file: report/png_encode.cpp
     find: "row[3 * x] = static_cast<unsigned char>(v >> 16);"

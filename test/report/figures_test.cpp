@@ -224,6 +224,38 @@ TEST(Figures, RunFiguresAreDeterministic) {
   }
 }
 
+// Side by side (threads > 1) the figures are the same bytes as one after the other, in every format.
+TEST(Figures, FiguresDrawnSideBySideAreTheSameBytes) {
+  const FigureData d = demo();
+  const fs::path a = fs::path(outDir()) / "serial", b = fs::path(outDir()) / "side_by_side";
+  fs::remove_all(a);
+  fs::create_directories(a);
+  drawRunFigures(d, a.string(), {"png", "svg"}, 1);
+  for (int k = 0; k < 3; ++k) {
+    fs::remove_all(b);  // every file must come from this round
+    fs::create_directories(b);
+    drawRunFigures(d, b.string(), {"png", "svg"}, 2);
+    for (const char* f : {"fig_path", "fig_trajectories", "fig_metrics"})
+      for (const char* ext : {".png", ".svg"}) {
+        const std::string name = std::string(f) + ext;
+        EXPECT_EQ(slurp((a / name).string()), slurp((b / name).string())) << name << " round " << k;
+      }
+  }
+}
+
+// Every figure is waited for and the first failure in figure order is the one reported, as serially.
+TEST(Figures, SideBySideFailureIsTheFirstFiguresOneLineError) {
+  const FigureData d = demo();
+  try {
+    drawRunFigures(d, "/nonexistent-dir-swarmform/out", {"png"}, 3);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("/nonexistent-dir-swarmform/out/fig_path.png"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
 TEST(Figures, SvgCopiesAreVectorAndDeterministic) {
   const FigureData d = demo();
   const fs::path a = fs::path(outDir()) / "svg_a", b = fs::path(outDir()) / "svg_b";
