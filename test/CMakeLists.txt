@@ -55,6 +55,11 @@ add_test(NAME layering.tree COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/
 add_test(NAME layering.rejects_wrong_includes COMMAND ${Python3_EXECUTABLE}
          ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_test.py)
 
+# perf/compare.sh on one build against itself, cheap measurements only: it runs, prints one row per
+# measurement with a ratio, and refuses a folder that is not a build with one line, exit 2.
+add_test(NAME perf.compare_script COMMAND bash -c
+         "out=$(${PROJECT_SOURCE_DIR}/perf/compare.sh ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR} --reps 1 --filter 'cli/help|astar/Wall') && echo \"$out\" && echo \"$out\" | grep -Eq '^[|] cli/help [|].*[|] [0-9.]+ [|]$' && echo \"$out\" | grep -Eq '^[|] astar/Wall/1024 [|]' && { ${PROJECT_SOURCE_DIR}/perf/compare.sh /nonexistent ${PROJECT_BINARY_DIR} 2>&1; test $? -eq 2; }")
+
 # The bench's statistics against SciPy's (Debian python3-scipy, scripts/install_deps.sh), computed at
 # test time. The Debian interpreter has SciPy; another python3 first in PATH may not.
 add_executable(stats_probe ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/stats_probe.cpp)
