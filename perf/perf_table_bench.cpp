@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "formation/controller.h"
 #include "perf/scale_case.h"
 
 namespace {
@@ -35,6 +36,7 @@ double threadCpu() {
 }
 
 struct Row {
+  std::string law;  // the controller
   std::size_t n = 0;
   double ns1 = 0, ns2 = 0;   // ns per agent-step (wall), 1 / 2 threads
   double cpu1 = 0;           // ns per agent-step, CPU time of the 1-thread run
@@ -68,6 +70,21 @@ double timeSteps(ScaleCase& c, std::size_t steps, int reps, double* metrics_shar
   return best * 1e9 / (n * static_cast<double>(steps));
 }
 
+std::vector<std::string> parseNames(const char* s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (const char* p = s;; ++p) {
+    if (*p == ',' || *p == '\0') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+      if (*p == '\0') break;
+    } else {
+      cur += *p;
+    }
+  }
+  return out;
+}
+
 std::vector<std::size_t> parseList(const char* s) {
   std::vector<std::size_t> out;
   std::string cur;
@@ -90,6 +107,8 @@ int main(int argc, char** argv) {
   int reps = 3;
   double budget = 1e6;  // agent-steps per repetition (at least 10 steps)
   int paper_reps = 10;
+  // The default law first, then the literal paper law on the same agents (its own rows).
+  std::vector<std::string> laws{swarmform::formation::defaultControllerName(), "paper"};
   for (int k = 1; k < argc; ++k) {
     const bool more = k + 1 < argc;
     if (!std::strcmp(argv[k], "--n") && more) {
@@ -98,11 +117,13 @@ int main(int argc, char** argv) {
       reps = std::max(1, std::atoi(argv[++k]));
     } else if (!std::strcmp(argv[k], "--budget") && more) {
       budget = std::max(1.0, std::atof(argv[++k]));
+    } else if (!std::strcmp(argv[k], "--controllers") && more) {
+      laws = parseNames(argv[++k]);
     } else if (!std::strcmp(argv[k], "--paper-reps") && more) {
       paper_reps = std::max(0, std::atoi(argv[++k]));
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--n 30,300,...] [--reps R] [--budget AGENT_STEPS] [--paper-reps R]\n"
+                   "usage: %s [--n 30,300,...] [--reps R] [--budget AGENT_STEPS] [--controllers guided,paper] [--paper-reps R]\n"
                    "prints the Markdown performance table (docs/performance.md)\n",
                    argv[0]);
       return 2;
@@ -110,13 +131,15 @@ int main(int argc, char** argv) {
   }
   try {
     std::vector<Row> rows;
+    for (const std::string& law : laws)
     for (const std::size_t n : ns) {
       const std::size_t steps = std::max<std::size_t>(10, static_cast<std::size_t>(budget / static_cast<double>(n)));
       Row row;
+      row.law = law;
       row.n = n;
-      auto one = swarmform::perf::makeScaleCase(n, 1, swarmform::perf::kWarmupSteps);
+      auto one = swarmform::perf::makeScaleCase(n, 1, swarmform::perf::kWarmupSteps, law);
       row.ns1 = timeSteps(*one, steps, reps, &row.metrics_share, &row.cpu1);
-      auto two = swarmform::perf::makeScaleCase(n, 2, swarmform::perf::kWarmupSteps);
+      auto two = swarmform::perf::makeScaleCase(n, 2, swarmform::perf::kWarmupSteps, law);
       row.ns2 = timeSteps(*two, steps, reps, nullptr, nullptr);
       row.identical =
           one->sim->positions() == two->sim->positions() && one->sim->velocities() == two->sim->velocities();
@@ -124,21 +147,23 @@ int main(int argc, char** argv) {
       row.entering = one->last.entering;
       row.coverage = one->last.coverage;
       rows.push_back(row);
-      std::fprintf(stderr, "N = %zu done (%zu steps x %d reps, 1 and 2 threads)\n", n, steps, reps);
+      std::fprintf(stderr, "%s, N = %zu done (%zu steps x %d reps, 1 and 2 threads)\n", law.c_str(), n, steps, reps);
     }
-    double ref = 0.0, ref_cpu = 0.0;
-    for (const Row& r : rows)
-      if (r.n == 300) ref = r.ns1, ref_cpu = r.cpu1;
     std::printf(
-        "| N | agent-steps/s, 1 thread | agent-steps/s, 2 threads | 2-thread speed-up | ns/agent-step (1 thr) "
+        "| law | N | agent-steps/s, 1 thread | agent-steps/s, 2 threads | 2-thread speed-up | ns/agent-step (1 thr) "
         "| ratio to N=300 | ns/agent-step (1 thr, CPU time) | ratio to N=300 (CPU) | metrics share "
         "| 2 thr == 1 thr | mean degree | entering |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|\n");
     for (const Row& r : rows) {
+      // The ratios are to N = 300 under the same law.
+      double ref = 0.0, ref_cpu = 0.0;
+      for (const Row& o : rows)
+        if (o.n == 300 && o.law == r.law) ref = o.ns1, ref_cpu = o.cpu1;
       char ratio[32] = "-", ratio_cpu[32] = "-";
       if (ref > 0) std::snprintf(ratio, sizeof ratio, "%.2f", r.ns1 / ref);
       if (ref_cpu > 0) std::snprintf(ratio_cpu, sizeof ratio_cpu, "%.2f", r.cpu1 / ref_cpu);
-      std::printf("| %zu | %.3g M | %.3g M | %.2fx | %.0f | %s | %.0f | %s | %.1f%% | %s | %.1f | %.2f |\n", r.n,
+      std::printf("| %s | %zu | %.3g M | %.3g M | %.2fx | %.0f | %s | %.0f | %s | %.1f%% | %s | %.1f | %.2f |\n",
+                  r.law.c_str(), r.n,
                   1e3 / r.ns1, 1e3 / r.ns2, r.ns1 / r.ns2, r.ns1, ratio, r.cpu1, ratio_cpu, 100.0 * r.metrics_share,
                   r.identical ? "yes" : "NO", r.degree, r.entering);
     }

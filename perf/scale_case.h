@@ -66,8 +66,12 @@ struct ScaleCase {
   sim::StateMetrics last;
 };
 
-inline std::unique_ptr<ScaleCase> makeScaleCase(std::size_t n, int threads, std::size_t warmup_steps) {
-  return std::make_unique<ScaleCase>(sim::loadScenario(scaleScenarioPath(n)), threads, warmup_steps);
+// `controller` empty: the scenario's own (the default law); otherwise that law on the same agents.
+inline std::unique_ptr<ScaleCase> makeScaleCase(std::size_t n, int threads, std::size_t warmup_steps,
+                                                const std::string& controller = {}) {
+  sim::Scenario s = sim::loadScenario(scaleScenarioPath(n));
+  if (!controller.empty()) s.controller = controller;
+  return std::make_unique<ScaleCase>(s, threads, warmup_steps);
 }
 
 // Warm-up used by every benchmark: 0.5 s of simulated time (the grid has started to spread into the

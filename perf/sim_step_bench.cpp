@@ -1,4 +1,5 @@
-// The simulation step with the full default ("paper") controller on the snowflake, at N = 30 (the
+// The simulation step with the full default controller (guided; BM_StepLiteral: the literal paper
+// law on the same agents) on the snowflake, at N = 30 (the
 // paper scenario) and the scale_<N> scenarios (raster scaled so black cells per agent stay as in the
 // paper scenario): neighbour index, negotiation, carrots, entering, exploration over the window,
 // avoidance against agents and obstacles, safety filter, integration, safety monitor and the shape
@@ -10,6 +11,8 @@
 
 #include <map>
 #include <memory>
+#include <string>
+#include <tuple>
 #include <utility>
 
 #include "perf/scale_case.h"
@@ -20,19 +23,20 @@ using swarmform::perf::ScaleCase;
 
 // One warmed-up simulation per (N, threads), built on first use and kept (the state keeps evolving
 // across repetitions, which is what a long run does).
-ScaleCase& caseFor(std::size_t n, int threads) {
-  static std::map<std::pair<std::size_t, int>, std::unique_ptr<ScaleCase>> cases;
-  auto& c = cases[{n, threads}];
-  if (!c) c = swarmform::perf::makeScaleCase(n, threads, swarmform::perf::kWarmupSteps);
+// `controller` empty: the scenario's own, the default law.
+ScaleCase& caseFor(std::size_t n, int threads, const std::string& controller) {
+  static std::map<std::tuple<std::size_t, int, std::string>, std::unique_ptr<ScaleCase>> cases;
+  auto& c = cases[{n, threads, controller}];
+  if (!c) c = swarmform::perf::makeScaleCase(n, threads, swarmform::perf::kWarmupSteps, controller);
   return *c;
 }
 
-void BM_Step(benchmark::State& state) {
+void stepWith(benchmark::State& state, const std::string& controller) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   ScaleCase* c = nullptr;
   try {
-    c = &caseFor(n, threads);
+    c = &caseFor(n, threads, controller);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return;
@@ -50,12 +54,16 @@ void BM_Step(benchmark::State& state) {
   state.counters["entering"] = c->last.entering;
 }
 
+void BM_Step(benchmark::State& state) { stepWith(state, {}); }
+void BM_StepLiteral(benchmark::State& state) { stepWith(state, "paper"); }
+
 void stepArgs(benchmark::internal::Benchmark* b) {
   for (long n : {30L, 300L, 3000L, 10000L, 30000L, 100000L})
     for (long t : {1L, 2L}) b->Args({n, t});
   b->ArgNames({"N", "threads"});
 }
 BENCHMARK(BM_Step)->Apply(stepArgs)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_StepLiteral)->Apply(stepArgs)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
 // The paper scenario end to end as `swarmform run` computes it (load excluded, outputs excluded):
 // world, A*, placement, 2000 steps with metrics every step, recording every 10th step.

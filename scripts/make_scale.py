@@ -199,7 +199,7 @@ def write_scenario(path, n, shape_file, size, black):
         f.write("  body_radius: 0.2\n  r_avoid: 1.5\n  r_sense: 2.5\n  v_max: 5.0\n  informed_fraction: 0.2\n")
         f.write("dt: 0.01\nduration: 2\nrecord_every: 50\n")
         f.write(f"shape:\n  file: ../shapes/{shape_file}\n  K: 30\n  heading: 0\n")
-        f.write("controller:\n  name: paper\n  paper: {c1: 50.0, c2: 4.0, c3: 25.0, lambda: 0.4, exp_soft: 0.2, "
+        f.write("controller:\n  name: guided  # the default law; --controller paper runs the literal law with these gains\n  paper: {c1: 50.0, c2: 4.0, c3: 25.0, lambda: 0.4, exp_soft: 0.2, "
                 "safety: 1.0, safety_gap: 0.02}\n")
         f.write("reference:\n  speed: 5.0\n  lookahead_steps: 100\n")
         f.write("planner:\n  id: astar\n  clearance: 1.0\n  instances:\n    astar: {type: grid_astar, resolution: 1.0}\n")

@@ -1,5 +1,5 @@
 # The bundled benchmark suite: `swarmform bench` with no CONFIG runs this (docs/bench.md).
-# 6 scenarios x every registered planner x 5 seeds, the whole pipeline per run (plan, then the swarm).
+# 7 scenarios (6 tasks under the default law, plus the paper task under the literal law) x every registered planner x 5 seeds, the whole pipeline per run (plan, then the swarm).
 # Budgets are small so the suite finishes in a few minutes on 2 cores. The OMPL planners stop by
 # their own iteration counts (improve_iterations after the first solution, e.g. 1000 for RRT*;
 # ~0.1-0.3 s here; max_iterations defaults to 0 = no cap) well before the 1 s budget, which keeps
@@ -23,6 +23,11 @@ scenarios:
     name: paper
     time_limit_s: 20
     success: {entering: 0.95, within_s: 20}
+  - file: ../scenarios/paper.yaml      # the same task under the literal paper law (eqs. 14-18), its own row
+    name: paper_literal
+    time_limit_s: 20
+    success: {entering: 0.95, within_s: 20}
+    set: {controller.name: paper}
   - file: scenarios/u_trap.yaml
     time_limit_s: 22
     success: {entering: 0.95, within_s: 22}

@@ -31,7 +31,7 @@ shape:
   K: 30
   heading: 0
 controller:
-  name: paper
+  name: guided  # the default law; --controller paper runs the literal law with these gains
   paper: {c1: 50.0, c2: 4.0, c3: 25.0, lambda: 0.4, exp_soft: 0.2, safety: 1.0, safety_gap: 0.02}
 reference:
   speed: 5.0

@@ -154,15 +154,17 @@ def paper_straight(ctx):
 BLOCKS["bench.paper_straight"] = paper_straight
 
 
-DEFAULT_SCENARIOS = [("paper", "data/scenarios/paper.yaml")] + [
-    (n, f"data/bench/scenarios/{n}.yaml") for n in ["u_trap", "corridor", "maze", "clutter", "office"]]
+# (name, file, the entry's `set` as CLI options): the suite's scenario entries (data/bench/default.yaml).
+DEFAULT_SCENARIOS = [("paper", "data/scenarios/paper.yaml", []),
+                     ("paper_literal", "data/scenarios/paper.yaml", ["--controller", "paper"])] + [
+    (n, f"data/bench/scenarios/{n}.yaml", []) for n in ["u_trap", "corridor", "maze", "clutter", "office"]]
 
 
 def default_controllers(ctx):
-    """Which controller each scenario of the bundled suite runs (its own `controller.name`)."""
-    runs = ctx.parallel(lambda sc: ctx.run(sc[1], 1, ["--planner", "astar"]), DEFAULT_SCENARIOS)
+    """Which controller each scenario of the bundled suite runs (its file's `controller.name` or its entry's `set`)."""
+    runs = ctx.parallel(lambda sc: ctx.run(sc[1], 1, ["--planner", "astar"] + sc[2]), DEFAULT_SCENARIOS)
     by = {}
-    for (name, _), run in zip(DEFAULT_SCENARIOS, runs):
+    for (name, _, _), run in zip(DEFAULT_SCENARIOS, runs):
         by.setdefault(run.summary["controller"], []).append(name)
     parts = [f"`{c}` on {', '.join(names)}" for c, names in sorted(by.items(), key=lambda kv: -len(kv[1]))]
     return "; ".join(parts)

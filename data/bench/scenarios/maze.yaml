@@ -25,7 +25,7 @@ record_every: 10
 shape:
   file: ../../shapes/snowflake.pgm
 controller:
-  name: paper
+  name: guided  # the default law (the suite compares planners under it); the paper gains below serve --controller paper
   paper: {c1: 50.0, c2: 4.0, c3: 25.0, lambda: 0.4}   # the paper scenario's tuned gains
 reference:
   speed: 3.5
