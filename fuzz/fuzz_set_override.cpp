@@ -37,7 +37,7 @@ const char* const kKeys[] = {
     "actuation", "actuation.velocity_noise", "actuation.speed_spread", "actuation.response_time",
     "faults", "faults.events", "faults.events.0.agent", "faults.fraction", "faults.at", "faults.rate", "faults.kind",
     "faults.drift_speed",
-    "replan", "replan.enabled", "replan.lookahead_m", "replan.check_period_s", "replan.stall_s", "replan.period_s",
+    "replan", "replan.enabled", "replan.navigation_field", "replan.lookahead_m", "replan.check_period_s", "replan.stall_s", "replan.period_s",
     "replan.horizon_s", "replan.min_interval_s", "replan.sense_range",
 };
 constexpr std::size_t kKeyCount = sizeof(kKeys) / sizeof(kKeys[0]);

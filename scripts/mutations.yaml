@@ -779,6 +779,14 @@ faults:
     file: sim/navigation_field.cpp
     find: "if (k >= 4 && (!free[static_cast<std::size_t>(r * w_ + nc)] || !free[static_cast<std::size_t>(nr * w_ + c)]))"
     replace: "if (false)"
+  - id: nav-field-key-ignored
+    file: sim/simulation.cpp
+    find: "if (s.replan.enabled && s.replan.navigation_field && planned"
+    replace: "if (s.replan.enabled && planned"
+  - id: nav-field-key-not-read
+    file: sim/scenario.cpp
+    find: "      q.navigation_field = v;"
+    replace: "      (void)v;"
   - id: nav-field-ignores-obstacles
     file: sim/navigation_field.cpp
     find: "if (!map.obstacles()[q.obstacle].motion.moves()) free[k] = 0;"

@@ -18,6 +18,9 @@ struct ReplanSpec {
   double horizon_s = 0.0;
   double min_interval_s = 1.0;  // at least this long between two replans
   double sense_range = -1.0;    // m: an agent this close senses an unknown obstacle; < 0: swarm.r_sense
+  // Per-agent guidance around the swarm's map (sim/navigation_field.h) while replanning; false leaves
+  // only the one shared path (to compare, or to save the field's build on each map change).
+  bool navigation_field = true;
   int line = 0;                 // scenario line of `replan` (for messages)
 };
 

@@ -897,7 +897,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     r.requireMap(rp, "replan");
     r.checkKeys(rp, "replan",
                 {"enabled", "lookahead_m", "check_period_s", "stall_s", "stall_progress_m", "stall_lag_m", "period_s",
-                 "horizon_s", "min_interval_s", "sense_range"});
+                 "horizon_s", "min_interval_s", "sense_range", "navigation_field"});
     ReplanSpec& q = s.replan;
     q.line = r.line(rp);
     if (rp["enabled"].IsDefined()) {
@@ -907,6 +907,15 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
         r.fail(e, "replan.enabled", "replan.enabled = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
                "true or false");
       q.enabled = v;
+    }
+    if (rp["navigation_field"].IsDefined()) {
+      const YAML::Node e = rp["navigation_field"];
+      bool v = true;
+      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
+        r.fail(e, "replan.navigation_field",
+               "replan.navigation_field = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
+               "true or false");
+      q.navigation_field = v;
     }
     q.lookahead_m = r.nonNegative(rp, "replan", "lookahead_m", q.lookahead_m);
     q.check_period_s = r.positive(rp, "replan", "check_period_s", q.check_period_s);

@@ -903,12 +903,13 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       p.push_back(map_world->present(o) && !map_world->hidden(o) ? 1 : 0);
     return p;
   };
-  if (s.replan.enabled && planned && !s.obstacles.empty()) {
+  if (s.replan.enabled && s.replan.navigation_field && planned && !s.obstacles.empty()) {
     const double res = std::clamp(std::max(s.bounds.width(), s.bounds.height()) / 250.0, 0.2, 1.0);
     field.emplace(s.bounds, res);
     field_presence = mapPresence();
     field->build(*map_world, s.goal, 0.5 * s.agents.r_avoid);
     sim.setNavigationField(&*field);
+    result.navigation_field = true;
   }
   result.uncertain = s.uncertainty.on();
   Vec2 last_centroid = healthyCentroid(sim.positions(), sim.health());

@@ -287,6 +287,9 @@ struct RunResult {
   // replanning is on. Then `plans` holds every plan (plans[0] is `plan`, at t = 0) and `discoveries`
   // the unknown obstacles the agents sensed.
   bool dynamic = false;
+  // True when the run guided its agents by a navigation field (replanning on, obstacles, and
+  // replan.navigation_field not switched off).
+  bool navigation_field = false;
   std::vector<PlanRecord> plans;
   std::vector<Discovery> discoveries;
 };

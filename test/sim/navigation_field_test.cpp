@@ -61,5 +61,26 @@ TEST(NavigationField, AnAgentInsideTheClearanceUsesTheNearestReachableCell) {
   EXPECT_GT(d.y, 0.0);
 }
 
+TEST(NavigationField, ADiagonalStepNeverCutsBetweenTwoBlockedCells) {
+  // 3 x 3 m, 1 m cells, goal in cell (0, 0). Small boxes block cells (1, 0) and (0, 1) (their centres
+  // within the 0.1 m clearance; every other centre is 0.8 m or more from both). The goal's only free
+  // neighbour is the diagonal (1, 1), between the two blocked cells: that step would cut past both
+  // obstacles' corners, so nothing reaches the goal. Cutting it, cell (1, 1) would be sqrt(2) away.
+  collision::ObstacleWorld w;
+  w.add(box({1.3, 0.3}, {1.7, 0.7}));
+  w.add(box({0.3, 1.3}, {0.7, 1.7}));
+  NavigationField f({0, 0, 3, 3}, 1.0);
+  f.build(w, {0.5, 0.5}, 0.1);
+  EXPECT_DOUBLE_EQ(f.distanceToGoal({0.5, 0.5}), 0.0);
+  EXPECT_TRUE(std::isinf(f.distanceToGoal({1.5, 1.5})));
+  EXPECT_TRUE(std::isinf(f.distanceToGoal({2.5, 2.5})));
+  // One box gone: cell (1, 1) is reached straight through (1, 0), then up: 2 m, not sqrt(2) past the
+  // remaining box's corner.
+  collision::ObstacleWorld one;
+  one.add(box({0.3, 1.3}, {0.7, 1.7}));
+  f.build(one, {0.5, 0.5}, 0.1);
+  EXPECT_DOUBLE_EQ(f.distanceToGoal({1.5, 1.5}), 2.0);
+}
+
 }  // namespace
 }  // namespace swarmform::sim

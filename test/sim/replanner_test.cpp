@@ -585,6 +585,26 @@ TEST(ReplanRun, ADoorAppearingOverTheSwarmPushesAgentsOutAndCountsThoseContactsA
   for (const PlanRecord& p : r.plans) EXPECT_NE(p.result.status, planners::PlanStatus::kInvalidStart) << p.t_s;
 }
 
+TEST(ReplanRun, TheNavigationFieldKeySwitchesTheFieldOff) {
+  // replan.navigation_field (default true): with replanning on and an obstacle the run guides its
+  // agents by the field; `false` leaves them the shared path only, and the run differs.
+  const auto dir = test::tempDir("replan_nav_key");
+  std::string text = test::minimalScenario(dir);
+  text.insert(text.find("start:"), "  - {type: box, name: wall, center: [12, 12], size: [1, 6], known: false}\n");
+  const std::vector<std::string> sets = {"duration=2.0", "record_every=10"};
+  const Scenario on = loadScenarioFromString(text + "replan: {enabled: true}\n", "mini.yaml", dir.string(), sets);
+  const Scenario off = loadScenarioFromString(text + "replan: {enabled: true, navigation_field: false}\n", "mini.yaml",
+                                              dir.string(), sets);
+  EXPECT_TRUE(on.replan.navigation_field);
+  EXPECT_FALSE(off.replan.navigation_field);
+  EXPECT_TRUE(runScenario(on).navigation_field);
+  EXPECT_FALSE(runScenario(off).navigation_field);
+  // Without replanning there is no field, whatever the key says.
+  const Scenario still = loadScenarioFromString(text + "replan: {enabled: false, navigation_field: true}\n",
+                                                "mini.yaml", dir.string(), sets);
+  EXPECT_FALSE(runScenario(still).navigation_field);
+}
+
 TEST(ReplanRun, StaticRunsAreNotDynamic) {
   const auto dir = test::tempDir("replan_static");
   const Scenario s = loadScenarioFromString(test::minimalScenario(dir), "mini.yaml", dir.string(), {});
@@ -617,6 +637,8 @@ TEST(ReplanRun, ScenarioKeysAndOneLineErrors) {
   for (const auto& [section, needle] : std::vector<std::pair<std::string, std::string>>{
            {"replan: {enabeld: true}\n", "unknown key 'replan.enabeld'"},
            {"replan: {enabled: maybe}\n", "replan.enabled = 'maybe' is not a boolean"},
+           {"replan: {navigation_field: 2}\n", "replan.navigation_field = '2' is not a boolean"},
+           {"replan: {navigation_field: [true]}\n", "replan.navigation_field = '?' is not a boolean"},
            {"replan: {check_period_s: 0}\n", "replan.check_period_s = 0 is not positive"},
            {"replan: {stall_s: -1}\n", "replan.stall_s = -1 is negative"},
            {"replan: 3\n", "replan is not a mapping"}}) {
