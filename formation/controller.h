@@ -3,6 +3,7 @@
 // two-phase step: every command from the same snapshot, then the simulator integrates), so it can
 // run on disjoint agent ranges in parallel with identical results.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -53,8 +54,11 @@ struct SwarmView {
   std::span<const Vec2> obstacle_shift;
   // Optional, per agent (empty: none): a unit direction toward the goal around the obstacles the
   // swarm's map knows (zero where there is none; issue 29). The guided controller follows it where
-  // its pull toward darker cells runs into an obstacle.
+  // its pull runs into an obstacle in range, and in the gray band wherever `guide_blocked` is set.
   std::span<const Vec2> guide;
+  // Optional, per agent (empty: none; else the size of `guide`): 1 where the straight way from the
+  // agent to the goal crosses an obstacle on the swarm's map.
+  std::span<const std::uint8_t> guide_blocked;
 };
 
 // Gains by name (e.g. "c1", "lambda"); each controller declares its own (core::ParamSpec, kind

@@ -143,9 +143,13 @@ class GuidedController final : public Controller {
         // otherwise hold the agent where the gradient and the repulsion cancel).
         if (t >= 0 && dir.dot(rep_obst) < 0.0) dir = (pt - p).normalized();
       }
-      // A pull that still runs into an obstacle in range (an agent left behind it by a replan: the one
-      // shared path does not lead it around) follows the map's navigation field instead.
-      if (xi > 0.0 && !view.guide.empty() && dir.dot(rep_obst) < 0.0) {
+      // An agent left behind an obstacle by a replan (the one shared path does not lead it around)
+      // follows the map's navigation field instead of its own pull: in the gray band wherever the
+      // field guides it (the straight way to the goal is blocked on the map; a whole group, not only
+      // its row in contact, so the rows behind do not press the front row in), outside it where the
+      // pull runs into an obstacle in range.
+      const bool blocked = xi < 1.0 && !view.guide_blocked.empty() && view.guide_blocked[i];
+      if (xi > 0.0 && !view.guide.empty() && (blocked || dir.dot(rep_obst) < 0.0)) {
         const Vec2 g = view.guide[i];
         if (g.x != 0.0 || g.y != 0.0) dir = g;
       }

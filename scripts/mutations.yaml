@@ -787,6 +787,22 @@ faults:
     file: sim/scenario.cpp
     find: "      q.navigation_field = v;"
     replace: "      (void)v;"
+  - id: nav-field-blocked-never-set
+    file: sim/simulation.cpp
+    find: "guide_blocked_[i] = field_->lineClear(pos_[i], goal) ? 0 : 1;"
+    replace: "guide_blocked_[i] = 0;"
+  - id: nav-field-line-skips-end
+    file: sim/navigation_field.cpp
+    find: "for (int k = 0; k <= samples; ++k) {"
+    replace: "for (int k = 0; k < samples; ++k) {"
+  - id: guided-blocked-ignored
+    file: formation/guided_controller.cpp
+    find: "(blocked || dir.dot(rep_obst) < 0.0)"
+    replace: "(dir.dot(rep_obst) < 0.0)"
+  - id: guided-blocked-outside-band
+    file: formation/guided_controller.cpp
+    find: "const bool blocked = xi < 1.0 && !view.guide_blocked.empty()"
+    replace: "const bool blocked = !view.guide_blocked.empty()"
   - id: nav-field-ignores-obstacles
     file: sim/navigation_field.cpp
     find: "if (!map.obstacles()[q.obstacle].motion.moves()) free[k] = 0;"

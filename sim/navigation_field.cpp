@@ -47,6 +47,7 @@ void NavigationField::build(const collision::ObstacleWorld& map, Vec2 goal, doub
   }
   dist_.assign(cells, kInf);
   built_ = true;
+  goal_ = goal;
   const int g = cellOf(goal);
   if (g < 0) return;
   // The goal's cell is the source even when an obstacle's clearance covers it.
@@ -119,6 +120,17 @@ Vec2 NavigationField::direction(Vec2 p, int lookahead) const {
   }
   const Vec2 to = centre(at) - p;
   return to.squaredNorm() > 1e-12 ? to.normalized() : Vec2{};
+}
+
+bool NavigationField::lineClear(Vec2 a, Vec2 b) const {
+  if (!built_) return false;
+  const double len = distance(a, b);
+  const int samples = std::max(1, static_cast<int>(std::ceil(len / (0.5 * res_))));
+  for (int k = 0; k <= samples; ++k) {
+    const int cell = cellOf(a + (b - a) * (static_cast<double>(k) / samples));
+    if (cell < 0 || !std::isfinite(dist_[static_cast<std::size_t>(cell)])) return false;
+  }
+  return true;
 }
 
 double NavigationField::distanceToGoal(Vec2 p) const {

@@ -34,8 +34,13 @@ class NavigationField {
   Vec2 direction(Vec2 p, int lookahead = 4) const;
   // Path length (m) from p's cell to the goal; +inf when unreachable or off the grid.
   double distanceToGoal(Vec2 p) const;
+  // True when the segment a-b stays on reachable cells (sampled every half cell, both ends included):
+  // the straight way is open on the map. False when it crosses a blocked or unreachable cell or
+  // leaves the grid.
+  bool lineClear(Vec2 a, Vec2 b) const;
 
   bool built() const { return built_; }
+  Vec2 goal() const { return goal_; }  // of the last build
   int width() const { return w_; }
   int height() const { return h_; }
 
@@ -48,6 +53,7 @@ class NavigationField {
   double res_;
   int w_ = 0, h_ = 0;
   bool built_ = false;
+  Vec2 goal_;
   std::vector<double> dist_;  // per cell, +inf: blocked or unreachable
 };
 

@@ -349,13 +349,22 @@ void Simulation::switchPath(const std::vector<Vec2>& path) {
 
 void Simulation::setNavigationField(const NavigationField* field) {
   field_ = field;
-  if (!field_) guide_.clear();
+  if (!field_) guide_.clear(), guide_blocked_.clear();
 }
 
 void Simulation::refreshGuide() {
   if (!field_) return;
   guide_.resize(pos_.size());
-  for (std::size_t i = 0; i < pos_.size(); ++i) guide_[i] = field_->direction(pos_[i]);
+  // Only where the straight way to the goal crosses what the map knows: there the agent's own pull
+  // (toward the goal's shape) leads into the obstacle, wherever it stands. Guiding only the agents in
+  // contact left a packed group jammed in a concave trap: the contact row was guided out, the rows
+  // behind it, out of the obstacle's range, kept pressing it in (issue 29, trap_concave).
+  const Vec2 goal = field_->goal();
+  guide_blocked_.resize(pos_.size());
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    guide_[i] = field_->direction(pos_[i]);
+    guide_blocked_[i] = field_->lineClear(pos_[i], goal) ? 0 : 1;
+  }
 }
 
 std::size_t Simulation::pushOutOf(const collision::ObstacleWorld& world, const std::vector<std::size_t>& appeared) {
@@ -520,6 +529,7 @@ void Simulation::computeAll() {
   view.world = world_->empty() ? nullptr : world_;
   refreshGuide();
   view.guide = guide_;
+  view.guide_blocked = guide_blocked_;
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
     controller_->computeCommands(view, b, e, cmd_);
   };
@@ -579,6 +589,7 @@ void Simulation::computeMeasured() {
   refreshGuide();
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
     std::vector<Vec2> lp, lv, lt, lpt, lr, ls(1), lg;
+    std::vector<std::uint8_t> lb;
     std::vector<formation::Pose> lpose;
     formation::Neighbours lnb;
     Vec2 out1[1];
@@ -636,7 +647,9 @@ void Simulation::computeMeasured() {
       view.obstacle_shift = ls;
       if (field_) {
         lg.assign(k, guide_[i]);
+        lb.assign(k, guide_blocked_[i]);
         view.guide = lg;
+        view.guide_blocked = lb;
       }
       controller_->computeCommands(view, 0, 1, std::span<Vec2>(out1, 1));
       cmd_[i] = out1[0];

@@ -123,7 +123,8 @@ class Simulation {
   // which should be near the negotiated reference, at reference_speed; carrots follow the new path.
   void switchPath(const std::vector<Vec2>& path);
   // Per-agent guidance around the swarm's map (sim/navigation_field.h; issue 29): from the next step
-  // on, each agent's SwarmView::guide is field->direction(its position). Null: none (the default).
+  // on, each agent's SwarmView::guide is field->direction(its position) and guide_blocked says whether
+  // the straight line from it to the field's goal is blocked on the field. Null: none (the default).
   // The field must outlive the simulation or be reset.
   void setNavigationField(const NavigationField* field);
   // An obstacle appeared over agents (a door closing on them; issue 29): every healthy agent whose body
@@ -198,6 +199,7 @@ class Simulation {
   std::vector<double> speed_limit_;
   const NavigationField* field_ = nullptr;
   std::vector<Vec2> guide_;  // per agent: field_->direction (empty without a field)
+  std::vector<std::uint8_t> guide_blocked_;  // per agent: the straight line to the goal is not clear
   void refreshGuide();
   std::vector<double> view_head_;  // per agent: where its field of view points (rad)
   std::vector<Vec2> lagged_;  // per agent: the actuator's noise-free lagged velocity (sim/uncertainty.h)

@@ -122,6 +122,38 @@ TEST(GuidedController, InTheBandThePathLeadsWhileItsTargetIsDarker) {
   EXPECT_NEAR(v.y, 5.0 / std::sqrt(2.0), 1e-9);
 }
 
+TEST(GuidedController, InTheBandABlockedWayToTheGoalFollowsTheFieldWithoutAnObstacleInRange) {
+  // Issue 29, trap_concave: an agent at (2, 0) (delta 2/3, band speed 2, eta at (1, 0)) with no obstacle
+  // in range. Guide (0, 1) and the way to the goal blocked on the map: it follows the guide at the band
+  // speed, (0, 2), not its own pull (-2, 0) -- the rows of a group behind the row in contact would
+  // otherwise press that row into the trap. Not blocked: its own pull, as without a field.
+  const auto c = sf::makeController("guided", only({{"c1", 5}, {"k_enter", 1}}), dotLayers(), fast());
+  auto guided = [&](std::uint8_t blocked, Vec2 at) {
+    const std::vector<Vec2> pos{at}, pt{at}, vel(1), refv(1), guide{{0, 1}};
+    const std::vector<std::uint8_t> flag{blocked};
+    const std::vector<sf::Pose> pose(1);
+    sf::Neighbours nb;
+    nb.offset = {0, 0};
+    sf::SwarmView v;
+    v.position = pos, v.velocity = vel, v.target = pos, v.path_target = pt;
+    v.layer_pose = pose, v.reference_velocity = refv, v.sensed = &nb;
+    v.guide = guide, v.guide_blocked = flag;
+    std::vector<Vec2> out(1);
+    c->computeCommands(v, 0, 1, out);
+    return out[0];
+  };
+  const Vec2 b = guided(1, {2, 0});
+  EXPECT_NEAR(b.x, 0.0, 1e-12);
+  EXPECT_NEAR(b.y, 2.0, 1e-6);  // float delta
+  const Vec2 free = guided(0, {2, 0});
+  EXPECT_NEAR(free.x, -2.0, 1e-6);
+  EXPECT_NEAR(free.y, 0.0, 1e-12);
+  // Outside the band (xi = 1, at (100, 0), path target itself: no pull) the flag alone changes nothing.
+  const Vec2 out = guided(1, {100, 0});
+  EXPECT_NEAR(out.x, 0.0, 1e-12);
+  EXPECT_NEAR(out.y, 0.0, 1e-12);
+}
+
 TEST(GuidedController, ExplorationPullsTowardTheWeightedMeanOfFreeBlackCells) {
   // Agent at local (2, 0); the only black cell is at (0, 0), 2 m away (< r_w = 2.5): rho - p = (-2, 0)
   // whatever its weight. c_all 5 -> (-10, 0); c_free 15 adds (-30, 0) while the cell is free.

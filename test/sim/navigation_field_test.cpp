@@ -61,6 +61,29 @@ TEST(NavigationField, AnAgentInsideTheClearanceUsesTheNearestReachableCell) {
   EXPECT_GT(d.y, 0.0);
 }
 
+TEST(NavigationField, ALineIsClearOnlyOverReachableCells) {
+  // The wall x 4..5, y 0..8 with 0.3 m clearance blocks the 0.5 m cells whose centres lie within 0.3 m
+  // of it: x 3.5..5.5 below y 8, and x 4..5 from y 8 to 8.5 (the corner cells' centres are 0.35 m off).
+  // (2.5, 4.5) -> (7.5, 4.5) crosses it; (2.5, 9.5) -> (7.5, 9.5) passes above it; a line off the grid
+  // is not clear; an unbuilt field has no clear line.
+  collision::ObstacleWorld w;
+  w.add(box({4, 0}, {5, 8}));
+  NavigationField f({0, 0, 10, 10}, 0.5);
+  EXPECT_FALSE(f.lineClear({2.5, 9.5}, {7.5, 9.5}));
+  f.build(w, {7.5, 4.5}, 0.3);
+  EXPECT_FALSE(f.lineClear({2.5, 4.5}, {7.5, 4.5}));
+  EXPECT_TRUE(f.lineClear({2.5, 9.5}, {7.5, 9.5}));
+  EXPECT_TRUE(f.lineClear({7.5, 4.5}, {7.5, 4.5}));  // a point on a reachable cell
+  // Only the last sample (5.3, 4.5) lies in a blocked cell (x 5..5.5); samples at 6.0, 5.77, 5.53 do not.
+  EXPECT_FALSE(f.lineClear({6.0, 4.5}, {5.3, 4.5}));
+  EXPECT_FALSE(f.lineClear({5.3, 4.5}, {6.0, 4.5}));
+  EXPECT_FALSE(f.lineClear({2.5, 9.5}, {12.5, 9.5}));
+  // Just over the blocked cells' top (y 8.5): clear at y = 8.6, not at 8.4.
+  EXPECT_TRUE(f.lineClear({2.5, 8.6}, {7.5, 8.6}));
+  EXPECT_FALSE(f.lineClear({2.5, 8.4}, {7.5, 8.4}));
+  EXPECT_EQ(f.goal(), (Vec2{7.5, 4.5}));
+}
+
 TEST(NavigationField, ADiagonalStepNeverCutsBetweenTwoBlockedCells) {
   // 3 x 3 m, 1 m cells, goal in cell (0, 0). Small boxes block cells (1, 0) and (0, 1) (their centres
   // within the 0.1 m clearance; every other centre is 0.8 m or more from both). The goal's only free
