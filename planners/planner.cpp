@@ -22,10 +22,23 @@ std::string_view toString(PlanStatus status) {
   return "unknown";
 }
 
-double pathLength(const std::vector<Vec2>& path) {
+namespace {
+template <class Point>
+double polylineLength(const std::vector<Point>& path) {
   double length = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) length += distance(path[i - 1], path[i]);
   return length;
+}
+}  // namespace
+
+double pathLength(const std::vector<Vec2>& path) { return polylineLength(path); }
+double pathLength(const std::vector<Vec3>& path) { return polylineLength(path); }
+
+PlanResult3 Planner::plan3(const PlanRequest3&) {
+  PlanResult3 result;
+  result.status = PlanStatus::kNoPath;
+  result.message = "this planner plans in 2D only";
+  return result;
 }
 
 }  // namespace swarmform::planners

@@ -174,8 +174,20 @@ std::unique_ptr<Planner> PlannerRegistry::create(const std::string& type, const 
   Params params = validate(type, values);
   const PlannerType* t = find(type);
   if (!t->factory) throw std::logic_error("planner type '" + type + "' has no factory");
-  if (space.world == nullptr && space.grid == nullptr)
+  if (space.dimensions != 2 && space.dimensions != 3)
+    throw std::logic_error("planner type '" + type + "': a planning space of " + std::to_string(space.dimensions) +
+                           " dimensions");
+  if (space.dimensions == 3) {
+    if (!t->capabilities.plans_3d) {
+      std::vector<std::string> three;
+      for (const auto& [id, other] : types_)
+        if (other.capabilities.plans_3d) three.push_back(id);
+      throw std::invalid_argument("planner type '" + type + "' plans in 2D only, the scenario is 3D (expected one of " +
+                                  (three.empty() ? std::string("none") : core::joined(three, ", ")) + ")");
+    }
+  } else if (space.world == nullptr && space.grid == nullptr) {
     throw std::invalid_argument("planner type '" + type + "': the planning space has neither a world nor a grid");
+  }
   return t->factory(space, params);
 }
 

@@ -24,6 +24,9 @@ struct Capabilities {
   bool optimizing = false;     // improves path cost with more time
   bool anytime = false;        // can return a valid path early and keep improving
   bool deterministic = false;  // result independent of the seed
+  // The dimensions it plans in (docs/3d.md): a planner without plans_3d is refused on a 3D scenario
+  // with one line. Every planner plans in 2D.
+  bool plans_3d = false;
 };
 
 // Parameter values by name, as text (from YAML or --set). Validated against the specs on creation.
