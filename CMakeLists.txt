@@ -88,8 +88,8 @@ if(SWARMFORM_UNITY_BUILD)
     list(APPEND SWARMFORM_LIBRARY_TARGETS swarmform_planners_ompl)
   endif()
   set_target_properties(${SWARMFORM_LIBRARY_TARGETS} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  # FCL's world is one heavy file on its own, and its private types may not share a unit.
-  set_source_files_properties(collision/world.cpp TARGET_DIRECTORY swarmform_collision
+  # FCL's worlds (2D and 3D) are heavy files on their own, and their private types may not share a unit.
+  set_source_files_properties(collision/world.cpp collision/solid_world.cpp TARGET_DIRECTORY swarmform_collision
                               PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 add_subdirectory(examples)

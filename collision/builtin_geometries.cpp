@@ -13,7 +13,10 @@
   X(OccupancyImage)                     \
   X(RosMap)                             \
   X(Geojson)                            \
-  X(MovingAiMap)
+  X(MovingAiMap)                        \
+  X(Solid)                              \
+  X(Mesh)                               \
+  X(Octomap)
 // clang-format on
 
 namespace swarmform::collision {

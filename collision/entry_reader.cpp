@@ -17,6 +17,14 @@ void EntryReader::fail(const std::string& key, const std::string& problem, const
   throw core::InputError(source_.file, line(key), prefixed(problem), expected);
 }
 
+core::Vec3 EntryReader::point3(const std::string& key) const {
+  fail(key, "3D points cannot be read from this input", "a 2D geometry");
+}
+
+std::vector<core::Vec3> EntryReader::points3(const std::string& key) const {
+  fail(key, "3D points cannot be read from this input", "a 2D geometry");
+}
+
 std::string EntryReader::resolve(const std::string& path) const {
   std::filesystem::path p(path);
   if (p.is_absolute() || source_.base_dir.empty()) return p.string();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "core/vec3.h"
 
 namespace swarmform::collision {
 
@@ -17,6 +18,10 @@ struct GeometrySource {
   std::string file;      // scenario file path (for "file:line: ..." errors)
   std::string base_dir;  // directory relative file references resolve against
   std::string name;      // obstacle label, e.g. "obstacles[3]"
+  // The scenario's dimensions (docs/3d.md): in a 3D one, a 2D geometry is extruded between the
+  // entry's `heights` (default [min_z, max_z], the map's), and a 3D geometry is allowed.
+  int dimensions = 2;
+  double min_z = 0.0, max_z = 0.0;
 };
 
 class EntryReader {
@@ -49,6 +54,10 @@ class EntryReader {
   virtual core::Vec2 point(const std::string& key) const = 0;                                 // [x, y]
   virtual std::vector<core::Vec2> points(const std::string& key) const = 0;                   // [[x, y], ...]
   virtual std::vector<std::vector<core::Vec2>> pointLists(const std::string& key) const = 0;  // [[[x, y], ...], ...]
+  // 3D points (3D geometries). Not pure, so a reader written before 3D still builds; the defaults
+  // refuse the key.
+  virtual core::Vec3 point3(const std::string& key) const;                // [x, y, z]
+  virtual std::vector<core::Vec3> points3(const std::string& key) const;  // [[x, y, z], ...]
   // Elements of the list at `key`, -1 when the value is not a list.
   virtual long listSize(const std::string& key) const = 0;
   // Element `index` of the list at `key` as a number; `what` names it in the error ("origin[2]").

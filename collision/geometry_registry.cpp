@@ -37,6 +37,21 @@ std::string GeometryRegistry::typeList() const {
   return s;
 }
 
+const char* dimensionsLabel(GeometryDimensions d) {
+  return d == GeometryDimensions::kSolid ? "3D" : "2D, 3D extruded";
+}
+
+namespace {
+
+std::string typesOf(const GeometryRegistry& registry, GeometryDimensions d) {
+  std::string s;
+  for (const auto& [type, info] : registry.all())
+    if (info.dimensions == d) s += (s.empty() ? "" : ", ") + type;
+  return s;
+}
+
+}  // namespace
+
 void buildObstacles(EntryReader& entry, std::vector<Obstacle>& out) {
   const GeometryRegistry& registry = GeometryRegistry::instance();
   const GeometrySource& source = entry.source();
@@ -56,10 +71,39 @@ void buildObstacles(EntryReader& entry, std::vector<Obstacle>& out) {
                      "one of " + registry.typeList());
   const std::size_t first = out.size();
   entry.setType(info->type);
+  const bool solid = info->dimensions == GeometryDimensions::kSolid;
+  const bool three_d = source.dimensions == 3;
+  if (solid && !three_d)
+    entry.fail("type", "'" + info->type + "' is a 3D geometry, the scenario is 2D (map.bounds has 4 numbers)",
+               "a 2D geometry (" + typesOf(registry, GeometryDimensions::kPlanar) +
+                   "), or map.bounds with 6 numbers for a 3D scenario");
+  if (entry.has("heights") && !(three_d && !solid))
+    entry.fail("heights",
+               three_d ? "'heights' extrudes a 2D geometry; '" + info->type + "' is 3D already"
+                       : std::string("'heights' is for 3D scenarios (map.bounds has 4 numbers)"),
+               three_d ? "no 'heights' on a 3D geometry" : "no 'heights' in a 2D scenario");
   std::vector<std::string> keys;
   for (const core::ParamSpec& p : info->params) keys.push_back(p.name);
+  if (three_d && !solid) keys.push_back("heights");
   entry.checkKeys(keys);
+  if (three_d && (entry.has("motion") || entry.has("known")))
+    entry.fail(entry.has("motion") ? "motion" : "known",
+               "moving and unknown obstacles are 2D only for now (the scenario is 3D)",
+               "static, known obstacles in a 3D scenario");
   info->build(entry, out);
+  // A 2D geometry in a 3D scenario: its pieces extruded between the heights (default: the map's).
+  double z0 = source.min_z, z1 = source.max_z;
+  if (three_d && !solid && entry.has("heights")) {
+    if (entry.listSize("heights") != 2) entry.fail("heights", "heights is not a list of 2 numbers", "[z_min, z_max] in metres");
+    z0 = entry.numberAt("heights", 0, "heights[0]");
+    z1 = entry.numberAt("heights", 1, "heights[1]");
+    if (!(z1 > z0)) entry.fail("heights", "heights is empty", "[z_min, z_max] with z_min < z_max");
+  }
+  if (three_d && !solid)
+    for (std::size_t i = first; i < out.size(); ++i) {
+      out[i].z_min = z0;
+      out[i].z_max = z1;
+    }
   // Keys any obstacle may carry (issue 14): its motion and whether the planner knows it.
   Motion motion;
   if (const std::unique_ptr<EntryReader> m = entry.child("motion")) motion = parseMotion(*m);

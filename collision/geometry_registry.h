@@ -17,6 +17,12 @@ namespace swarmform::collision {
 // appends one or more obstacles. Errors go through entry.fail() (or InputError naming another file).
 using GeometryBuilder = std::function<void(const EntryReader& entry, std::vector<Obstacle>& out)>;
 
+// Which scenarios a geometry builds in. kPlanar: 2D pieces, in a 3D scenario extruded between the
+// entry's `heights`; kSolid: 3D pieces (Obstacle::solids), in 3D scenarios only.
+enum class GeometryDimensions { kPlanar, kSolid };
+// "2D, 3D extruded" / "3D", as `swarmform list geometries` shows it.
+const char* dimensionsLabel(GeometryDimensions d);
+
 struct GeometryInfo {
   std::string type;
   std::string description;  // one line
@@ -25,6 +31,7 @@ struct GeometryInfo {
   // ranges with its own messages; the specs are what `list` and the docs show.
   std::vector<core::ParamSpec> params;
   GeometryBuilder build;
+  GeometryDimensions dimensions = GeometryDimensions::kPlanar;
 };
 
 class GeometryRegistry {

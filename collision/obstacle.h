@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "collision/motion.h"
+#include "collision/solid.h"
 #include "core/vec2.h"
 
 namespace swarmform::collision {
@@ -34,6 +35,11 @@ struct Obstacle {
   Motion motion;
   // false: hidden from the global planner until an agent senses it (scenario key `known`).
   bool known = true;
+  // 3D scenarios (docs/3d.md): a 3D geometry's pieces, and the heights [z_min, z_max] between which
+  // the 2D pieces above (circles, convex_pieces) are extruded. Both unused in 2D.
+  std::vector<Solid> solids;
+  double z_min = 0.0;
+  double z_max = 0.0;
 };
 
 }  // namespace swarmform::collision

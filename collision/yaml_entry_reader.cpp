@@ -96,6 +96,17 @@ class YamlEntryReader final : public EntryReader {
   std::vector<Vec2> points(const std::string& key) const override {
     return pointsOf(required(key, key + ": [[x, y], ...]"), "'" + key + "'");
   }
+  core::Vec3 point3(const std::string& key) const override {
+    return vec3(required(key, key + ": [x, y, z]"), "'" + key + "'");
+  }
+  std::vector<core::Vec3> points3(const std::string& key) const override {
+    const YAML::Node v = required(key, key + ": [[x, y, z], ...]");
+    if (!v.IsSequence()) failAt(v, lineOf(node_), "'" + key + "' is " + describe(v), "a list of [x, y, z]");
+    std::vector<core::Vec3> pts;
+    pts.reserve(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) pts.push_back(vec3(v[i], key + "[" + std::to_string(i) + "]"));
+    return pts;
+  }
   std::vector<std::vector<Vec2>> pointLists(const std::string& key) const override {
     const std::string expected = key + ": [[[x, y], ...], ...]";
     const YAML::Node h = required(key, expected);
@@ -127,7 +138,8 @@ class YamlEntryReader final : public EntryReader {
     core::checkYamlExpansion(doc, path);
     core::refuseDuplicateKeys(doc, path);
     return std::make_unique<YamlEntryReader>(
-        doc, GeometrySource{path, std::filesystem::path(path).parent_path().string(), source().name}, type());
+        doc, GeometrySource{path, std::filesystem::path(path).parent_path().string(), source().name,
+                            source().dimensions, source().min_z, source().max_z}, type());
   }
 
   std::unique_ptr<EntryReader> child(const std::string& key) const override {
@@ -172,6 +184,12 @@ class YamlEntryReader final : public EntryReader {
   Vec2 vec2(const YAML::Node& value, const std::string& what) const {
     if (!value.IsSequence() || value.size() != 2) failAtNode(value, what + " is " + describe(value), "[x, y]");
     return {toNumber(value[0], what + "[0]", lineOf(value)), toNumber(value[1], what + "[1]", lineOf(value))};
+  }
+
+  core::Vec3 vec3(const YAML::Node& value, const std::string& what) const {
+    if (!value.IsSequence() || value.size() != 3) failAtNode(value, what + " is " + describe(value), "[x, y, z]");
+    return {toNumber(value[0], what + "[0]", lineOf(value)), toNumber(value[1], what + "[1]", lineOf(value)),
+            toNumber(value[2], what + "[2]", lineOf(value))};
   }
 
   std::vector<Vec2> pointsOf(const YAML::Node& value, const std::string& what) const {

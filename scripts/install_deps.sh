@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ccache pkg-config
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libfcl-dev libccd-dev libeigen3-dev
+  libfcl-dev libccd-dev libeigen3-dev liboctomap-dev libassimp-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev libpng-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
