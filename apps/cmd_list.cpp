@@ -74,6 +74,7 @@ void listPlanners(bool json) {
                     {{"optimizing", t.capabilities.optimizing},
                      {"anytime", t.capabilities.anytime},
                      {"deterministic", t.capabilities.deterministic}}},
+                   {"dimensions", t.capabilities.plans_3d ? nlohmann::json::array({2, 3}) : nlohmann::json::array({2})},
                    {"params", paramsJson(t.params)}});
     }
     std::cout << j.dump(2) << "\n";
@@ -84,7 +85,8 @@ void listPlanners(bool json) {
   for (const auto& [id, t] : all) {
     std::cout << "\n"
               << id << "  (type " << t.type << ")\n  " << t.description
-              << "\n  capabilities: " << capabilities(t.capabilities) << "\n";
+              << "\n  capabilities: " << capabilities(t.capabilities)
+              << "\n  dimensions: " << (t.capabilities.plans_3d ? "2D, 3D" : "2D") << "\n";
     if (t.params.empty()) std::cout << "  parameters: none\n";
     for (const auto& p : t.params) std::cout << paramLine(p) << "\n";
   }
@@ -95,13 +97,18 @@ void listGeometries(bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& [type, g] : all)
-      j.push_back({{"id", type}, {"description", g.description}, {"params", paramsJson(g.params)}});
+      j.push_back({{"id", type},
+                   {"description", g.description},
+                   {"dimensions", collision::dimensionsLabel(g.dimensions)},
+                   {"params", paramsJson(g.params)}});
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::cout << "Obstacle geometries (the `type:` of an obstacle entry; every entry may also carry `name:`):\n";
+  std::cout << "Obstacle geometries (the `type:` of an obstacle entry; every entry may also carry `name:`; in a 3D\n"
+               "scenario a 2D geometry also takes `heights: [z_min, z_max]`, default the map's):\n";
   for (const auto& [type, g] : all) {
-    std::cout << "\n" << type << "\n  " << g.description << "\n";
+    std::cout << "\n" << type << "\n  " << g.description << "\n  dimensions: " << collision::dimensionsLabel(g.dimensions)
+              << "\n";
     for (const auto& p : g.params) std::cout << paramLine(p) << "\n";
   }
 }

@@ -89,8 +89,13 @@ std::string fmt(double v, int digits = 8) {
 // A grid path point (y up, cell centres at +0.5) back in MovingAI coordinates (row from the top).
 Vec2 toMovingAiPoint(const collision::OccupancyGrid& g, Vec2 p) { return {p.x - 0.5, g.height - 0.5 - p.y}; }
 
-void printResult(const PlanResult& r, const std::string& planner, const std::string& type,
-                 const std::vector<Vec2>& path, bool json) {
+// The path's points as JSON: [x, y] in 2D, [x, y, z] in 3D.
+nlohmann::json pointJson(const Vec2& p) { return {p.x, p.y}; }
+nlohmann::json pointJson(const core::Vec3& p) { return {p.x, p.y, p.z}; }
+
+template <class Point>
+void printResult(const planners::BasicPlanResult<Point>& r, const std::string& planner, const std::string& type,
+                 const std::vector<Point>& path, bool json) {
   if (json) {
     nlohmann::json j;
     j["planner"] = planner;
@@ -101,7 +106,7 @@ void printResult(const PlanResult& r, const std::string& planner, const std::str
     j["expansions"] = r.expansions;
     j["message"] = r.message;
     nlohmann::json pts = nlohmann::json::array();
-    for (const Vec2& p : path) pts.push_back({p.x, p.y});
+    for (const Point& p : path) pts.push_back(pointJson(p));
     j["path"] = pts;
     std::cout << j.dump(2) << "\n";
     return;
@@ -132,6 +137,18 @@ int planScenario(const PlanArgs& a) {
     };
   const sim::RunSetup setup = sim::loadRunSetup(a.scenario, a.sets, edit);
   const sim::Scenario& s = setup.scenario;
+  if (s.dimensions == 3) {
+    // A 3D scenario (docs/3d.md): the planner on the solid world, start and goal with their heights.
+    planners::PlanningSpace space;
+    space.dimensions = 3;
+    space.solids = setup.solids.get();
+    space.bounds = s.bounds;
+    space.bounds3 = sim::bounds3(s);
+    const std::unique_ptr<planners::Planner> planner = sim::makePlanner(setup, space);
+    const planners::PlanResult3 r = planner->plan3(sim::planRequest3(s, a.seed_given ? a.seed : s.seed));
+    printResult(r, s.planner.id, s.planner.type, r.path, a.json);
+    return planners::solved(r.status) ? 0 : 1;
+  }
   // Unknown obstacles are not on the map the swarm plans on at t = 0 (docs/dynamic.md).
   collision::ObstacleWorld map;
   const bool unknown = sim::hasUnknownObstacles(s);

@@ -63,6 +63,7 @@ int runCommand(const RunArgs& a) {
     }
   }();
   const sim::Scenario& scenario = setup.scenario;
+  sim::requirePlanarRun(scenario);
   const std::string dir = a.out.empty() ? "out/" + scenario.name : a.out;
   // Every option is checked before the run: a refused folder or video name costs nothing.
   report::OutputFolder folder = report::OutputFolder::check(dir, report::FolderKind::kRun, a.force);

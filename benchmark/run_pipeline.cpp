@@ -104,6 +104,9 @@ void fillRow(const BenchScenario& bs, const Scenario& s, const collision::Obstac
 void validateScenarios(BenchConfig& config) {
   for (BenchScenario& bs : config.scenarios) {
     const Scenario s = loadScenario(bs.file, bs.overrides);
+    if (s.dimensions == 3)
+      throw InputError(config.file, bs.line, "scenario '" + bs.name + "' is 3D; the bench runs the swarm, which flies in 2D only",
+                       "a 2D scenario (map.bounds with 4 numbers)");
     if (bs.time_limit_s <= 0.0) bs.time_limit_s = s.duration;
     if (bs.time_limit_s < s.dt)
       throw InputError(config.file, bs.line, "scenario '" + bs.name + "': time_limit_s is shorter than one step dt");

@@ -21,4 +21,16 @@ inline planners::PlanRequest planRequest(const Scenario& s, std::uint64_t seed) 
   return req;
 }
 
+// The same problem of a 3D scenario (docs/3d.md): start and goal with their heights.
+inline planners::PlanRequest3 planRequest3(const Scenario& s, std::uint64_t seed) {
+  const planners::PlanRequest flat = planRequest(s, seed);
+  planners::PlanRequest3 req;
+  req.start = start3(s);
+  req.goal = goal3(s);
+  req.clearance = flat.clearance;
+  req.time_budget_s = flat.time_budget_s;
+  req.seed = flat.seed;
+  return req;
+}
+
 }  // namespace swarmform::sim

@@ -52,16 +52,24 @@ RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& o
       throw std::logic_error("loadRunSetup: the edit changed what the world, layers or controller were built from");
   }
   setup.world = std::move(parts.world);
+  setup.solids = std::move(parts.solids);
   setup.layers = std::move(parts.layers);
   setup.controller = std::move(parts.controller);
   setup.planner_params = validatedPlannerParams(setup.scenario);
   return setup;
 }
 
+void requirePlanarRun(const Scenario& s) {
+  if (s.dimensions == 3)
+    throw InputError(s.file, 0, "the scenario is 3D (map.bounds has 6 numbers); the swarm flies in 2D only",
+                     "a 2D scenario for run and bench; swarmform plan plans a 3D one");
+}
+
 RunSetup makeRunSetup(Scenario scenario) {
   RunSetup setup;
   setup.scenario = std::move(scenario);
   const Scenario& s = setup.scenario;
+  requirePlanarRun(s);
   auto world = std::make_shared<collision::ObstacleWorld>();
   for (const collision::Obstacle& o : s.obstacles) world->add(o);
   setup.world = std::move(world);
@@ -83,6 +91,9 @@ std::unique_ptr<planners::Planner> makePlanner(const RunSetup& setup, const plan
   const Scenario& s = setup.scenario;
   const planners::PlannerType* type = planners::PlannerRegistry::instance().find(s.planner.type);
   if (type == nullptr || !type->factory) throw std::logic_error("planner type '" + s.planner.type + "' has no factory");
+  if (space.dimensions == 3 && !type->capabilities.plans_3d)
+    throw InputError(s.file, 0, "planner '" + s.planner.id + "' plans in 2D only, the scenario is 3D",
+                     "a planner that plans in 3D (swarmform list planners: dimensions)");
   try {
     return type->factory(space, setup.planner_params);
   } catch (const std::invalid_argument& e) {

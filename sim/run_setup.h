@@ -15,13 +15,15 @@
 
 namespace swarmform::collision {
 class ObstacleWorld;
+class SolidWorld;
 }
 
 namespace swarmform::sim {
 
 struct RunSetup {
   Scenario scenario;
-  std::shared_ptr<const collision::ObstacleWorld> world;  // scenario.obstacles
+  std::shared_ptr<const collision::ObstacleWorld> world;  // scenario.obstacles (2D scenarios)
+  std::shared_ptr<const collision::SolidWorld> solids;    // scenario.obstacles (3D scenarios)
   std::shared_ptr<const formation::ShapeLayers> layers;   // scenario.shape for scenario.n agents
   std::shared_ptr<const formation::Controller> controller;
   planners::Params planner_params;  // scenario.planner.type's parameters: validated, defaults filled in
@@ -38,6 +40,10 @@ RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& o
                       const ScenarioEdit& edit = {});
 // The same parts for an in-memory scenario (a library user's, or one changed after loading).
 RunSetup makeRunSetup(Scenario scenario);
+
+// The swarm flies in 2D only (3D part 2 is to come): a run of a 3D scenario is refused with one line
+// (InputError naming the scenario file), before anything is written. `swarmform plan` plans it.
+void requirePlanarRun(const Scenario& scenario);
 
 // The setup's planner on `space` (its factory with the validated parameters). A factory's
 // std::invalid_argument becomes InputError "file:0: planner 'id': ...".

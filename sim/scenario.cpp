@@ -18,6 +18,7 @@
 #include "core/yaml_read.h"
 #include "core/yaml_errors.h"
 #include "collision/geometry_registry.h"
+#include "collision/solid_world.h"
 #include "collision/world.h"
 #include "collision/yaml_entry_reader.h"
 #include "sim/world_limits.h"
@@ -756,7 +757,38 @@ void parsePlanner(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (!plannerIdProblem(s, ps.id, problem, expected)) {
     r.fail(id_node.IsDefined() ? id_node : (p.IsDefined() ? p : root), "planner.id", problem, expected);
   }
-  selectPlanner(s, ps.id);
+  try {
+    selectPlanner(s, ps.id);
+  } catch (const InputError& e) {
+    r.fail(id_node.IsDefined() ? id_node : (p.IsDefined() ? p : root), "planner.id", e.problem(), e.expected());
+  }
+}
+
+// A 3D scenario's world (docs/3d.md): the obstacles in FCL's 3D geometry, and its start and goal
+// inside the map and farther than body_radius from every obstacle. The swarm itself flies in 2D only
+// (swarmform run refuses a 3D scenario), so nothing of the 2D world is built.
+void finishSolidWorld(const Reader& r, const YAML::Node& root, const YAML::Node& obs, const Scenario& s,
+                      ScenarioParts* parts) {
+  auto solids = std::make_shared<collision::SolidWorld>();
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    try {
+      solids->add(s.obstacles[i]);
+    } catch (const std::exception& e) {
+      r.fail(obs, "obstacles", "obstacle '" + s.obstacles[i].name + "': " + e.what(), "a valid obstacle");
+    }
+  }
+  const core::Bounds3 box = bounds3(s);
+  for (const char* key : {"start", "goal"}) {
+    const core::Vec3 p = std::string(key) == "start" ? start3(s) : goal3(s);
+    const std::string where = std::string(key) + " (" + core::messageNumber(p.x) + ", " + core::messageNumber(p.y) +
+                              ", " + core::messageNumber(p.z) + ")";
+    if (!box.contains(p)) r.fail(root[key], key, where + " is outside the map", "a point inside map.bounds");
+    if (!solids->sphereFree(p, s.agents.body_radius))
+      r.fail(root[key], key,
+             where + " is inside an obstacle (distance " + core::messageNumber(solids->distance(p)) + " m)",
+             "a point farther than body_radius " + core::messageNumber(s.agents.body_radius) + " m from every obstacle");
+  }
+  if (parts) parts->solids = std::move(solids);
 }
 
 Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, ScenarioParts* parts) {
@@ -779,21 +811,51 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   r.requireMap(map, "map");
   r.checkKeys(map, "map", {"bounds"});
   const YAML::Node b = map["bounds"];
-  if (!b.IsDefined()) r.fail(map, "map.bounds", "missing key 'map.bounds'", "[min_x, min_y, max_x, max_y]");
-  if (!b.IsSequence() || b.size() != 4)
-    r.fail(b, "map.bounds", "map.bounds is not a list of 4 numbers", "[min_x, min_y, max_x, max_y]");
-  s.bounds = {r.real(b[0], "map.bounds[0]"), r.real(b[1], "map.bounds[1]"), r.real(b[2], "map.bounds[2]"),
-              r.real(b[3], "map.bounds[3]")};
-  if (!(s.bounds.max_x > s.bounds.min_x && s.bounds.max_y > s.bounds.min_y)) {
-    r.fail(b, "map.bounds", "map.bounds is empty", "min_x < max_x and min_y < max_y");
+  const char* kBoundsForms = "[min_x, min_y, max_x, max_y] (2D) or [min_x, min_y, min_z, max_x, max_y, max_z] (3D)";
+  if (!b.IsDefined()) r.fail(map, "map.bounds", "missing key 'map.bounds'", kBoundsForms);
+  if (!b.IsSequence() || (b.size() != 4 && b.size() != 6))
+    r.fail(b, "map.bounds", "map.bounds is not a list of 4 or 6 numbers", kBoundsForms);
+  if (b.size() == 6) {
+    // Six numbers make the scenario 3D (docs/3d.md); `bounds` keeps the xy part.
+    s.dimensions = 3;
+    s.bounds = {r.real(b[0], "map.bounds[0]"), r.real(b[1], "map.bounds[1]"), r.real(b[3], "map.bounds[3]"),
+                r.real(b[4], "map.bounds[4]")};
+    s.min_z = r.real(b[2], "map.bounds[2]");
+    s.max_z = r.real(b[5], "map.bounds[5]");
+    if (!(s.bounds.max_x > s.bounds.min_x && s.bounds.max_y > s.bounds.min_y && s.max_z > s.min_z))
+      r.fail(b, "map.bounds", "map.bounds is empty", "min_x < max_x, min_y < max_y and min_z < max_z");
+    if (const std::string far = mapBoundsProblem({s.min_z, s.min_z, s.max_z, s.max_z}); !far.empty())
+      r.fail(b, "map.bounds", far, "a map within +-" + core::messageNumber(kMaxMapCoordinate) + " m (docs/reliability.md)");
+  } else {
+    s.bounds = {r.real(b[0], "map.bounds[0]"), r.real(b[1], "map.bounds[1]"), r.real(b[2], "map.bounds[2]"),
+                r.real(b[3], "map.bounds[3]")};
+    if (!(s.bounds.max_x > s.bounds.min_x && s.bounds.max_y > s.bounds.min_y)) {
+      r.fail(b, "map.bounds", "map.bounds is empty", "min_x < max_x and min_y < max_y");
+    }
   }
   if (const std::string far = mapBoundsProblem(s.bounds); !far.empty())
     r.fail(b, "map.bounds", far, "a map within +-" + core::messageNumber(kMaxMapCoordinate) + " m (docs/reliability.md)");
-  // start, goal
+  // start, goal: as many numbers as the map has dimensions.
   for (const char* key : {"start", "goal"}) {
     const YAML::Node n = root[key];
+    const bool is_start = std::string(key) == "start";
+    if (s.dimensions == 3) {
+      if (!n.IsDefined()) r.fail(root, key, std::string("missing key '") + key + "'", "[x, y, z] in metres");
+      if (n.IsSequence() && n.size() == 2)
+        r.fail(n, key, std::string(key) + " has 2 numbers, the scenario is 3D (map.bounds has 6)", "[x, y, z] in metres");
+      if (!n.IsSequence() || n.size() != 3) r.fail(n, key, std::string(key) + " is not a point", "[x, y, z]");
+      const double x = r.real(n[0], std::string(key) + "[0]");
+      const double y = r.real(n[1], std::string(key) + "[1]");
+      const double z = r.real(n[2], std::string(key) + "[2]");
+      (is_start ? s.start : s.goal) = Vec2{x, y};
+      (is_start ? s.start_z : s.goal_z) = z;
+      continue;
+    }
     if (!n.IsDefined()) r.fail(root, key, std::string("missing key '") + key + "'", "[x, y] in metres");
-    (std::string(key) == "start" ? s.start : s.goal) = r.vec2(n, key);
+    if (n.IsSequence() && n.size() == 3)
+      r.fail(n, key, std::string(key) + " has 3 numbers, the scenario is 2D (map.bounds has 4)",
+             "[x, y] in metres, or map.bounds with 6 numbers for a 3D scenario");
+    (is_start ? s.start : s.goal) = r.vec2(n, key);
   }
   // time
   s.dt = r.real(root, "", "dt", s.dt);
@@ -936,7 +998,9 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
       if (!obs[i].IsMap()) r.fail(obs[i], label, label + " is not a mapping", "{type: point, position: [x, y]}");
       const std::size_t first = s.obstacles.size();
       try {
-        collision::buildObstacles(obs[i], collision::GeometrySource{r.file(), s.base_dir, label}, s.obstacles);
+        collision::buildObstacles(
+            obs[i], collision::GeometrySource{r.file(), s.base_dir, label, s.dimensions, s.min_z, s.max_z},
+            s.obstacles);
       } catch (const InputError& e) {
         throw obstacleEntryError(r, obs[i], i, label, e);
       } catch (const std::exception& e) {
@@ -964,6 +1028,10 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   // A constant-velocity obstacle bounces at the map edge (issue 14).
   for (collision::Obstacle& o : s.obstacles)
     if (o.motion.kind == collision::Motion::Kind::kVelocity) o.motion.bounce = s.bounds;
+  if (s.dimensions == 3) {
+    finishSolidWorld(r, root, obs, s, parts);
+    return s;
+  }
   auto world_ptr = std::make_shared<collision::ObstacleWorld>();
   collision::ObstacleWorld& world = *world_ptr;
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -1037,10 +1105,30 @@ Scenario loadFromNode(YAML::Node root, const std::string& file, const std::strin
 
 }  // namespace
 
+namespace {
+
+// A 3D scenario takes only planners that plan in 3D (Capabilities::plans_3d).
+void requireDimensions(const Scenario& s, const std::string& id, const std::string& type) {
+  if (s.dimensions != 3) return;
+  const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
+  const planners::PlannerType* t = reg.find(type);
+  if (t == nullptr || t->capabilities.plans_3d) return;
+  std::string three;
+  for (const auto& [name, other] : reg.all())
+    if (other.capabilities.plans_3d) three += (three.empty() ? "" : ", ") + name;
+  throw InputError(s.file, 0,
+                   "planner '" + id + "'" + (id == type ? "" : " (" + type + ")") +
+                       " plans in 2D only, the scenario is 3D (map.bounds has 6 numbers)",
+                   "a planner that plans in 3D: " + (three.empty() ? std::string("none is registered") : three));
+}
+
+}  // namespace
+
 void selectPlanner(Scenario& s, const std::string& id) {
   PlannerSpec& ps = s.planner;
   for (const planners::PlannerInstance& inst : ps.instances) {
     if (inst.id == id) {
+      requireDimensions(s, id, inst.type);
       ps.id = id;
       ps.type = inst.type;
       ps.params = inst.params;
@@ -1049,6 +1137,7 @@ void selectPlanner(Scenario& s, const std::string& id) {
   }
   const planners::PlannerRegistry& reg = planners::PlannerRegistry::instance();
   if (reg.find(id)) {
+    requireDimensions(s, id, id);
     ps.id = id;
     ps.type = id;
     ps.params.clear();

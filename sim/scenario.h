@@ -12,6 +12,7 @@
 
 #include "collision/obstacle.h"
 #include "core/vec2.h"
+#include "core/vec3.h"
 #include "formation/controller.h"
 #include "formation/shape_raster.h"
 #include "planners/registry.h"
@@ -20,6 +21,7 @@
 
 namespace swarmform::collision {
 class ObstacleWorld;
+class SolidWorld;
 }
 
 namespace swarmform::sim {
@@ -100,6 +102,12 @@ struct Scenario {
   std::vector<collision::Obstacle> obstacles;
   Vec2 start{10.0, 10.0};
   Vec2 goal{40.0, 40.0};
+  // 3 when map.bounds has six numbers [min_x, min_y, min_z, max_x, max_y, max_z] (docs/3d.md): then
+  // the heights below are set, start and goal have three numbers, and `bounds`, `start`, `goal` hold
+  // their xy parts. 2D scenarios leave them at 0.
+  int dimensions = 2;
+  double min_z = 0.0, max_z = 0.0;
+  double start_z = 0.0, goal_z = 0.0;
 
   std::size_t n = 30;  // swarm.n
   PlacementSpec placement;
@@ -125,6 +133,13 @@ struct Scenario {
   std::size_t steps() const;  // round(duration / dt)
 };
 
+// The 3D views of a 3D scenario's map and end points (for a 2D one, at height 0).
+inline core::Bounds3 bounds3(const Scenario& s) {
+  return {s.bounds.min_x, s.bounds.min_y, s.min_z, s.bounds.max_x, s.bounds.max_y, s.max_z};
+}
+inline core::Vec3 start3(const Scenario& s) { return {s.start, s.start_z}; }
+inline core::Vec3 goal3(const Scenario& s) { return {s.goal, s.goal_z}; }
+
 // The clearance the planner must keep: planner.clearance, or 2 r_avoid (about the swarm's radius)
 // when the scenario gives none. The one place that fallback is written.
 inline double planClearance(const Scenario& s) {
@@ -143,7 +158,8 @@ inline constexpr std::size_t kMaxShapeVertices = 100'000;
 // layers and the controller to check the shape and the gains), handed out so a run does not build it
 // again (sim/run_setup.h).
 struct ScenarioParts {
-  std::shared_ptr<const collision::ObstacleWorld> world;
+  std::shared_ptr<const collision::ObstacleWorld> world;   // 2D scenarios
+  std::shared_ptr<const collision::SolidWorld> solids;     // 3D scenarios
   std::shared_ptr<const formation::ShapeLayers> layers;
   std::shared_ptr<const formation::Controller> controller;
 };

@@ -788,6 +788,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
 RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   const Scenario& s = setup.scenario;
+  requirePlanarRun(s);
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   result.seed = s.seed;

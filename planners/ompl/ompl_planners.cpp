@@ -1,5 +1,6 @@
 // The OMPL 1.5.2 adapter behind the Planner interface (issue 3): registers every row of the type table
-// (type_table.h) as a planner type, and plans with it. Each plan() builds a fresh 2D state space,
+// (type_table.h) as a planner type, and plans with it, in 2D and in 3D (one template over the point
+// type: R^2 or R^3, docs/3d.md). Each plan() builds a fresh state space,
 // SpaceInformation (state_space_bridge.h), problem and planner, so the result depends only on (space,
 // params, request) and a re-seeded OMPL RNG; see "Determinism".
 //
@@ -34,6 +35,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -85,20 +87,26 @@ class OmplPlanner : public Planner {
  public:
   OmplPlanner(const PlanningSpace& space, AdapterConfig config) : space_(space), config_(std::move(config)) {}
 
-  PlanResult plan(const PlanRequest& request) override;
+  PlanResult plan(const PlanRequest& request) override { return planIn(request); }
+  PlanResult3 plan3(const PlanRequest3& request) override { return planIn(request); }
   // Every plan() starts from a fresh OMPL planner, so there is nothing to forget.
   void clear() override {}
 
  private:
-  PlanResult planLocked(const PlanRequest& request, const CollisionModel& model, Clock::time_point t0);
+  template <class Point>
+  BasicPlanResult<Point> planIn(const BasicPlanRequest<Point>& request);
+  template <class Point>
+  BasicPlanResult<Point> planLocked(const BasicPlanRequest<Point>& request, const CollisionModel& model,
+                                    Clock::time_point t0);
 
   PlanningSpace space_;
   AdapterConfig config_;
 };
 
-PlanResult OmplPlanner::plan(const PlanRequest& request) {
+template <class Point>
+BasicPlanResult<Point> OmplPlanner::planIn(const BasicPlanRequest<Point>& request) {
   const auto t0 = Clock::now();
-  PlanResult result;
+  BasicPlanResult<Point> result;
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
@@ -110,17 +118,19 @@ PlanResult OmplPlanner::plan(const PlanRequest& request) {
   model.grid = space_.grid;
   model.bounds = space_.bounds;
   model.clearance = request.clearance;
+  model.solids = space_.solids;
+  model.bounds3 = space_.bounds3;
   if (!std::isfinite(request.clearance) || request.clearance < 0.0)
     return finish(PlanStatus::kInvalidStart, "clearance must be finite and >= 0");
   // The clearance is named, so the message says what to change (planner.clearance).
   const std::string at_clearance = " is not clear of obstacles at the clearance " +
                                    core::messageNumber(request.clearance) + " m (planner.clearance)";
   if (!model.pointFree(request.start))
-    return finish(PlanStatus::kInvalidStart, model.bounds.contains(request.start) ? "start" + at_clearance
-                                                                                  : "start is outside the map bounds");
+    return finish(PlanStatus::kInvalidStart, model.inBounds(request.start) ? "start" + at_clearance
+                                                                           : "start is outside the map bounds");
   if (!model.pointFree(request.goal))
-    return finish(PlanStatus::kInvalidGoal, model.bounds.contains(request.goal) ? "goal" + at_clearance
-                                                                                : "goal is outside the map bounds");
+    return finish(PlanStatus::kInvalidGoal, model.inBounds(request.goal) ? "goal" + at_clearance
+                                                                         : "goal is outside the map bounds");
   if (request.cancel != nullptr && request.cancel->load()) return finish(PlanStatus::kCancelled, "cancelled");
   if (request.start == request.goal) {
     result.path = {request.start, request.goal};
@@ -131,24 +141,35 @@ PlanResult OmplPlanner::plan(const PlanRequest& request) {
     result = planLocked(request, model, t0);
   } catch (const std::exception& e) {
     // Parameters were checked when the planner was made; anything OMPL throws now is a failed plan.
-    result = PlanResult{};
+    result = BasicPlanResult<Point>{};
     return finish(PlanStatus::kNoPath, std::string("OMPL error: ") + e.what());
   }
   result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }
 
-PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionModel& model, Clock::time_point t0) {
+template <class Point>
+BasicPlanResult<Point> OmplPlanner::planLocked(const BasicPlanRequest<Point>& request, const CollisionModel& model,
+                                               Clock::time_point t0) {
+  constexpr bool k3d = std::is_same_v<Point, Vec3>;
   silenceOmpl();
   ompl::RNG::setSeed(omplSeed(request.seed));  // before any RNG of this plan exists
 
-  const ob::SpaceInformationPtr si = makeSpaceInformation(model.bounds, &model);
+  ob::SpaceInformationPtr si;
+  if constexpr (k3d)
+    si = makeSpaceInformation(model.bounds3, &model);
+  else
+    si = makeSpaceInformation(model.bounds, &model);
 
   ob::ScopedState<ob::RealVectorStateSpace> start(si), goal(si);
   start[0] = request.start.x;
   start[1] = request.start.y;
   goal[0] = request.goal.x;
   goal[1] = request.goal.y;
+  if constexpr (k3d) {
+    start[2] = request.start.z;
+    goal[2] = request.goal.z;
+  }
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal);
   ob::OptimizationObjectivePtr objective;
@@ -197,7 +218,7 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
       }));
   const ob::PlannerStatus status = planner->solve(ptc);
 
-  PlanResult result;
+  BasicPlanResult<Point> result;
   if (made.size) {
     result.expansions = made.size();
   } else {
@@ -223,17 +244,22 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
   auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
   og::PathGeometric path(*geometric);
   auto toPolyline = [](const og::PathGeometric& p) {
-    std::vector<Vec2> out;
+    std::vector<Point> out;
     out.reserve(p.getStateCount());
-    for (std::size_t i = 0; i < p.getStateCount(); ++i) out.push_back(toVec(p.getState(i)));
+    for (std::size_t i = 0; i < p.getStateCount(); ++i) {
+      if constexpr (k3d)
+        out.push_back(toVec3(p.getState(i)));
+      else
+        out.push_back(toVec(p.getState(i)));
+    }
     return out;
   };
-  auto allFree = [&](const std::vector<Vec2>& poly) {
+  auto allFree = [&](const std::vector<Point>& poly) {
     for (std::size_t i = 1; i < poly.size(); ++i)
       if (!model.segmentFree(poly[i - 1], poly[i])) return false;
     return true;
   };
-  std::vector<Vec2> polyline = toPolyline(path);
+  std::vector<Point> polyline = toPolyline(path);
   if (config_.simplify && path.getStateCount() > 2) {
     og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
     // A few rounds of OMPL's randomised shortcutting (each round is cheap on a 2D path), until a round
@@ -246,7 +272,7 @@ PlanResult OmplPlanner::planLocked(const PlanRequest& request, const CollisionMo
       if (after > before * (1.0 - 1e-3)) break;
       before = after;
     }
-    std::vector<Vec2> simplified = greedyShortcut(toPolyline(path), model);
+    std::vector<Point> simplified = greedyShortcut(toPolyline(path), model);
     // The simplifier only uses the exact validator, so this guard should never fire.
     if (simplified.size() >= 2 && simplified.front() == polyline.front() && allFree(simplified))
       polyline = std::move(simplified);
@@ -297,16 +323,24 @@ void registerOmplPlanners(PlannerRegistry& registry) {
     type.type = def.id;
     type.description = def.description;
     type.capabilities = def.capabilities;
+    type.capabilities.plans_3d = true;  // every OMPL planner here plans in R^2 and R^3
     type.params = def.ompl_params;
     for (ParamSpec& p : commonParams(def)) type.params.push_back(std::move(p));
     const AlgorithmFactory make = def.make;
     const std::vector<ParamSpec> specs = type.params;
     type.factory = [make, specs, id = def.id](const PlanningSpace& space,
                                               const Params& params) -> std::unique_ptr<Planner> {
-      if ((space.world == nullptr) == (space.grid == nullptr))
-        throw std::invalid_argument(id + ": the planning space needs exactly one of an obstacle world or a grid");
-      if (!(space.bounds.max_x > space.bounds.min_x) || !(space.bounds.max_y > space.bounds.min_y))
-        throw std::invalid_argument(id + ": the planning space bounds are empty");
+      if (space.dimensions == 3) {
+        const core::Bounds3& b = space.bounds3;
+        if (space.solids == nullptr) throw std::invalid_argument(id + ": the 3D planning space has no solid world");
+        if (!(b.max_x > b.min_x) || !(b.max_y > b.min_y) || !(b.max_z > b.min_z))
+          throw std::invalid_argument(id + ": the planning space bounds are empty");
+      } else {
+        if ((space.world == nullptr) == (space.grid == nullptr))
+          throw std::invalid_argument(id + ": the planning space needs exactly one of an obstacle world or a grid");
+        if (!(space.bounds.max_x > space.bounds.min_x) || !(space.bounds.max_y > space.bounds.min_y))
+          throw std::invalid_argument(id + ": the planning space bounds are empty");
+      }
       AdapterConfig config;
       config.make = make;
       for (const ParamSpec& spec : specs) {
@@ -323,7 +357,7 @@ void registerOmplPlanners(PlannerRegistry& registry) {
           config.allow_approximate = params.boolean(name);
         } else if (name == "objective") {
           config.objective = params.text(name);
-          if (config.objective == "max_min_clearance" && space.world == nullptr)
+          if (config.objective == "max_min_clearance" && space.world == nullptr && space.solids == nullptr)
             throw std::invalid_argument(id + ": objective max_min_clearance needs an obstacle world, not a grid");
         } else if (!isCommonParam(name)) {
           // OMPL parses booleans as 0/1; reals and ints go through as validated text.
