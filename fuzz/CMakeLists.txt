@@ -8,7 +8,7 @@ endif()
 
 set(fuzz_targets fuzz_scenario fuzz_bench_config fuzz_image fuzz_movingai fuzz_geojson fuzz_ros_map fuzz_positions_csv
     fuzz_shape_file fuzz_bench_results fuzz_replay_page fuzz_trajectory_csv fuzz_placement_file fuzz_slurm_script
-    fuzz_set_override)
+    fuzz_set_override fuzz_mesh fuzz_octomap)
 foreach(t ${fuzz_targets})
   add_executable(${t} ${t}.cpp)
   target_include_directories(${t} PRIVATE ${SWARMFORM_INCLUDE_ROOT})

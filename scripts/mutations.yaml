@@ -1147,3 +1147,49 @@ faults:
     file: benchmark/sweep_config.cpp
     find: "    for (std::uint64_t s = lo; s <= hi; ++s) {"
     replace: "    if (lo == 0) throw InputError(file, line, \"seed 0 is not allowed\", expected);\n    for (std::uint64_t s = lo; s <= hi; ++s) {"
+
+  # ---- 3D worlds (issue 24, world side): solids, extrusion, dimensions, OMPL in R^3 ---------------
+  - id: solid-segment-checks-ends-only
+    file: collision/solid_world.cpp
+    find: "  if (len == 0.0) return sphereFree(a, r);"
+    replace: "  return sphereFree(a, r) && sphereFree(b, r);"
+  - id: solid-rotation-ignores-yaw
+    file: collision/solid_world.cpp
+    find: "tf.linear() = (Eigen::AngleAxisd(pose.rpy[2], Eigen::Vector3d::UnitZ()) *"
+    replace: "tf.linear() = (Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()) *"
+  - id: solid-extrusion-full-height
+    file: collision/solid_world.cpp
+    find: "impl_->addObject(std::make_shared<fcl::Cylinderd>(r, o.z_max - o.z_min), tf);"
+    replace: "impl_->addObject(std::make_shared<fcl::Cylinderd>(r, 1e3), tf);"
+  - id: solid-hull-faces-inward
+    file: collision/convex_hull3.cpp
+    find: "faces.push_back(above ? std::array<std::uint32_t, 3>{i, k, j} : std::array<std::uint32_t, 3>{i, j, k});"
+    replace: "faces.push_back(above ? std::array<std::uint32_t, 3>{i, j, k} : std::array<std::uint32_t, 3>{i, k, j});"
+  - id: geometry-solid-in-2d-accepted
+    file: collision/geometry_registry.cpp
+    find: "  if (solid && !three_d)"
+    replace: "  if (false)"
+  - id: geometry-heights-default-zero
+    file: collision/geometry_registry.cpp
+    find: "  double z0 = source.min_z, z1 = source.max_z;"
+    replace: "  double z0 = 0.0, z1 = 0.0;"
+  - id: registry-2d-planner-on-3d-space
+    file: planners/registry.cpp
+    find: "    if (!t->capabilities.plans_3d) {"
+    replace: "    if (false) {"
+  - id: scenario-3-number-start-in-2d
+    file: sim/scenario.cpp
+    find: "    if (n.IsSequence() && n.size() == 3)"
+    replace: "    if (false)"
+  - id: scenario-3d-start-not-checked
+    file: sim/scenario.cpp
+    find: "    if (!solids->sphereFree(p, s.agents.body_radius))"
+    replace: "    if (false)"
+  - id: ompl-3d-start-height-dropped
+    file: planners/ompl/ompl_planners.cpp
+    find: "    start[2] = request.start.z;"
+    replace: "    start[2] = 0.0;"
+  - id: ompl-3d-bounds-z-open
+    file: planners/ompl/state_space_bridge.cpp
+    find: "  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !bounds3.contains(p)) return false;"
+    replace: "  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !bounds.contains(p.xy())) return false;"
