@@ -107,9 +107,9 @@ void listGeometries(bool json) {
   std::cout << "Obstacle geometries (the `type:` of an obstacle entry; every entry may also carry `name:`; in a 3D\n"
                "scenario a 2D geometry also takes `heights: [z_min, z_max]`, default the map's):\n";
   for (const auto& [type, g] : all) {
-    std::cout << "\n" << type << "\n  " << g.description << "\n  dimensions: " << collision::dimensionsLabel(g.dimensions)
-              << "\n";
+    std::cout << "\n" << type << "\n  " << g.description << "\n";
     for (const auto& p : g.params) std::cout << paramLine(p) << "\n";
+    std::cout << "  dimensions: " << collision::dimensionsLabel(g.dimensions) << "\n";
   }
 }
 

@@ -31,9 +31,10 @@ const GeometryInfo* GeometryRegistry::find(const std::string& type) const {
   return it == entries_.end() ? nullptr : &it->second;
 }
 
-std::string GeometryRegistry::typeList() const {
+std::string GeometryRegistry::typeList(int dimensions) const {
   std::string s;
-  for (const auto& [type, info] : entries_) s += (s.empty() ? "" : ", ") + type;
+  for (const auto& [type, info] : entries_)
+    if (dimensions == 3 || info.dimensions == GeometryDimensions::kPlanar) s += (s.empty() ? "" : ", ") + type;
   return s;
 }
 
@@ -58,17 +59,17 @@ void buildObstacles(EntryReader& entry, std::vector<Obstacle>& out) {
   const std::string label = source.name.empty() ? std::string("obstacle") : source.name;
   if (!entry.isMapping())
     throw InputError(source.file, entry.line(), label + " is not a mapping",
-                     "a mapping with 'type': one of " + registry.typeList());
+                     "a mapping with 'type': one of " + registry.typeList(source.dimensions));
   if (!entry.has("type"))
-    throw InputError(source.file, entry.line(), label + ": missing key 'type'", "one of " + registry.typeList());
+    throw InputError(source.file, entry.line(), label + ": missing key 'type'", "one of " + registry.typeList(source.dimensions));
   const std::optional<std::string> type = entry.scalar("type");
   if (!type)
     throw InputError(source.file, entry.line("type"), label + ": 'type' is not a string",
-                     "one of " + registry.typeList());
+                     "one of " + registry.typeList(source.dimensions));
   const GeometryInfo* info = registry.find(*type);
   if (!info)
     throw InputError(source.file, entry.line("type"), label + ": unknown obstacle type '" + *type + "'",
-                     "one of " + registry.typeList());
+                     "one of " + registry.typeList(source.dimensions));
   const std::size_t first = out.size();
   entry.setType(info->type);
   const bool solid = info->dimensions == GeometryDimensions::kSolid;

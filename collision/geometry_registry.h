@@ -43,8 +43,9 @@ class GeometryRegistry {
   // nullptr when unknown.
   const GeometryInfo* find(const std::string& type) const;
   const std::map<std::string, GeometryInfo>& all() const { return entries_; }
-  // "box, circle, ..." for error messages.
-  std::string typeList() const;
+  // "box, circle, ..." for error messages: the types a scenario of `dimensions` takes (2: the 2D
+  // geometries, so a 2D scenario's messages list what it can use; 3: every type).
+  std::string typeList(int dimensions = 2) const;
 
  private:
   std::map<std::string, GeometryInfo> entries_;

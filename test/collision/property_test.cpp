@@ -78,6 +78,8 @@ TEST(Property, DistanceGridAndCountAgreeForEveryGeometry) {
   std::mt19937_64 rng(2024);
   int checked_inside = 0, checked_blocked_free = 0;
   for (const auto& [type, info] : GeometryRegistry::instance().all()) {
+    // The 2D world's property; the 3D solids are checked in solid_world_test.cpp.
+    if (info.dimensions == GeometryDimensions::kSolid) continue;
     SCOPED_TRACE(type);
     for (int trial = 0; trial < 4; ++trial) {
       ObstacleWorld w;
