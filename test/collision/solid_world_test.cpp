@@ -37,7 +37,7 @@ TEST(Vec3, CrossAndNorm) {
   EXPECT_EQ(Vec3(core::Vec2{1, 2}, 3).xy(), core::Vec2(1, 2));
 }
 
-TEST(ConvexHull3, CubeHasTwelveTrianglesFlatHasNone) {
+TEST(ConvexHull3, CubeTetrahedronAndFlatSet) {
   std::vector<Vec3> cube;
   for (int i = 0; i < 8; ++i) cube.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
   // 6 square faces; each square's 4 corners give the 4 triangles of its 4 triples, all on the hull plane.
