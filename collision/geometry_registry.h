@@ -17,6 +17,12 @@ namespace swarmform::collision {
 // appends one or more obstacles. Errors go through entry.fail() (or InputError naming another file).
 using GeometryBuilder = std::function<void(const EntryReader& entry, std::vector<Obstacle>& out)>;
 
+// Which scenarios a geometry builds in. kPlanar: 2D pieces, in a 3D scenario extruded between the
+// entry's `heights`; kSolid: 3D pieces (Obstacle::solids), in 3D scenarios only.
+enum class GeometryDimensions { kPlanar, kSolid };
+// "2D, 3D extruded" / "3D", as `swarmform list geometries` shows it.
+const char* dimensionsLabel(GeometryDimensions d);
+
 struct GeometryInfo {
   std::string type;
   std::string description;  // one line
@@ -25,6 +31,7 @@ struct GeometryInfo {
   // ranges with its own messages; the specs are what `list` and the docs show.
   std::vector<core::ParamSpec> params;
   GeometryBuilder build;
+  GeometryDimensions dimensions = GeometryDimensions::kPlanar;
 };
 
 class GeometryRegistry {
@@ -36,8 +43,9 @@ class GeometryRegistry {
   // nullptr when unknown.
   const GeometryInfo* find(const std::string& type) const;
   const std::map<std::string, GeometryInfo>& all() const { return entries_; }
-  // "box, circle, ..." for error messages.
-  std::string typeList() const;
+  // "box, circle, ..." for error messages: the types a scenario of `dimensions` takes (2: the 2D
+  // geometries, so a 2D scenario's messages list what it can use; 3: every type).
+  std::string typeList(int dimensions = 2) const;
 
  private:
   std::map<std::string, GeometryInfo> entries_;
