@@ -316,14 +316,14 @@ faults:
     replace: "core::KeyedDraws draws(core::splitmix64(seed ^ reinterpret_cast<std::uintptr_t>(&values)), values.size());"
   - id: rank-collided-path-can-be-best
     hole: valid-ranking
-    file: benchmark/sweep_tables.cpp
-    find: "auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };"
-    replace: "auto ranksOnPath = [](const SummaryRow& r) { return r.collided >= 0; };"
+    file: benchmark/sweep_tables.h
+    find: "bool ranks() const { return valid > 0 && collided == 0; }"
+    replace: "bool ranks() const { return valid > 0 && collided >= 0; }"
   - id: rank-invalid-row-can-be-best
     hole: valid-ranking
-    file: benchmark/sweep_tables.cpp
-    find: "auto ranks = [](const SummaryRow& r) { return r.valid > 0; };"
-    replace: "auto ranks = [](const SummaryRow& r) { return r.runs > 0; };"
+    file: benchmark/sweep_tables.h
+    find: "bool ranks() const { return valid > 0 && collided == 0; }"
+    replace: "bool ranks() const { return runs > 0 && collided == 0; }"
   - id: rank-collision-ignored
     hole: valid-ranking
     file: benchmark/sweep_tables.cpp
