@@ -579,16 +579,16 @@ faults:
     replace: "(void)0;"
   - id: dstar-change-updates-only-the-cell
     file: planners/dstar_lite.cpp
-    find: "if (grid_.inBounds(nx, ny)) updateVertex("
-    replace: "if (false) updateVertex("
+    find: "  forEachNeighbour(c, [&](std::uint32_t n) { updateVertex(n); }, true);\n  return true;"
+    replace: "  return true;"
   - id: dstar-km-not-raised
     file: planners/dstar_lite.cpp
     find: "km_ += old_h_to_new;"
     replace: "km_ += 0.0 * old_h_to_new;"
   - id: dstar-corner-rule-needs-both
     file: planners/dstar_lite.cpp
-    find: "(grid_.isBlocked(vx, uy) || grid_.isBlocked(ux, vy))) return kInf;"
-    replace: "(grid_.isBlocked(vx, uy) && grid_.isBlocked(ux, vy))) return kInf;"
+    find: "for (int mask = 1; mask + 1 < (1 << D); ++mask) {"
+    replace: "for (int mask = 1; mask + 1 < (1 << D) && D != 2; ++mask) {"
   - id: dstar-stops-before-ties
     file: planners/dstar_lite.cpp
     find: "const bool at_or_below = top.key.k1 < ks.k1 + tol;"
@@ -995,8 +995,8 @@ faults:
     replace: "  place(i, last);\n  siftDown(i);"
   - id: dstar-diagonal-costs-one
     file: planners/dstar_lite.cpp
-    find: "  return kDiagonalStepCost;\n}"
-    replace: "  return 1.0;\n}"
+    find: "  return axes == 2 ? kDiagonalStepCost : kSpaceDiagonalStepCost;"
+    replace: "  return axes == 2 ? 1.0 : kSpaceDiagonalStepCost;"
   - id: dstar-read-off-ignores-the-budget
     file: planners/dstar_lite.cpp
     find: "    rest.time_budget_s = std::max(1e-6, limits.time_budget_s - used);"
