@@ -57,8 +57,10 @@ add_test(NAME layering.rejects_wrong_includes COMMAND ${Python3_EXECUTABLE}
 
 # perf/compare.sh on one build against itself, cheap measurements only: it runs, prints one row per
 # measurement with a ratio, and refuses a folder that is not a build with one line, exit 2.
+if(SWARMFORM_BUILD_BENCH)  # it times the perf/ binaries
 add_test(NAME perf.compare_script COMMAND bash -c
          "out=$(${PROJECT_SOURCE_DIR}/perf/compare.sh ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR} --reps 1 --filter 'cli/help|astar/Wall') && echo \"$out\" && echo \"$out\" | grep -Eq '^[|] cli/help [|].*[|] [0-9.]+ [|]$' && echo \"$out\" | grep -Eq '^[|] astar/Wall/1024 [|]' && { ${PROJECT_SOURCE_DIR}/perf/compare.sh /nonexistent ${PROJECT_BINARY_DIR} 2>&1; test $? -eq 2; }")
+endif()
 
 # The bench's statistics against SciPy's (Debian python3-scipy, scripts/install_deps.sh), computed at
 # test time. The Debian interpreter has SciPy; another python3 first in PATH may not.

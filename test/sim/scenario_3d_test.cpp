@@ -9,6 +9,7 @@
 #include "sim/plan_request.h"
 #include "sim/run_setup.h"
 #include "sim/scenario.h"
+#include "test/common/ompl_available.h"
 #include "sim_fixtures.h"
 
 namespace swarmform::sim {
@@ -60,6 +61,7 @@ class Scenario3dTest : public ::testing::Test {
 };
 
 TEST_F(Scenario3dTest, SixBoundsMakeIt3d) {
+  if (!test::omplPlannersRegistered()) GTEST_SKIP() << test::kNoOmplReason;  // the 3D planners are OMPL's
   ScenarioParts parts;
   const Scenario s = load(base3d, &parts);
   EXPECT_EQ(s.dimensions, 3);
@@ -109,6 +111,7 @@ TEST_F(Scenario3dTest, MixingIsOneLine) {
 }
 
 TEST_F(Scenario3dTest, StartAndGoalInsideTheBoxAndClear) {
+  if (!test::omplPlannersRegistered()) GTEST_SKIP() << test::kNoOmplReason;  // the 3D planners are OMPL's
   EXPECT_NE(error(replace(base3d, "start: [8, 8, 1]", "start: [8, 8, 13]")).find("start (8, 8, 13) is outside the map"),
             std::string::npos);
   EXPECT_NE(error(replace(base3d, "goal: [20, 20, 3]", "goal: [22, 8, 6]")).find("goal (22, 8, 6) is inside an obstacle"),
@@ -121,12 +124,14 @@ TEST_F(Scenario3dTest, TwoDOnlyPlannerIsRefused) {
 }
 
 TEST_F(Scenario3dTest, MovingObstaclesAreTwoDOnlyForNow) {
+  if (!test::omplPlannersRegistered()) GTEST_SKIP() << test::kNoOmplReason;  // the 3D planners are OMPL's
   EXPECT_NE(error(replace(base3d, "radius: 2, heights: [0, 8]}", "radius: 2, motion: {velocity: [1, 0]}}"))
                 .find("moving and unknown obstacles are 2D only for now"),
             std::string::npos);
 }
 
 TEST_F(Scenario3dTest, RunRefusesA3dScenario) {
+  if (!test::omplPlannersRegistered()) GTEST_SKIP() << test::kNoOmplReason;  // the 3D planners are OMPL's
   const Scenario s = load(base3d);
   try {
     requirePlanarRun(s);
@@ -141,6 +146,7 @@ TEST_F(Scenario3dTest, RunRefusesA3dScenario) {
 // The bundled 3D scenario (extruded footprints, an STL mesh, an OctoMap, primitives) planned by RRT*,
 // PRM and BIT*: every path inside the box and collision-free against the FCL world at the clearance.
 TEST(City3d, SamplingPlannersFindCollisionFreePaths) {
+  if (!test::omplPlannersRegistered()) GTEST_SKIP() << test::kNoOmplReason;  // the 3D planners are OMPL's
   ScenarioParts parts;
   Scenario s = loadScenario(SWARMFORM_SOURCE_DIR "/data/scenarios/city3d.yaml", {}, &parts);
   ASSERT_EQ(s.dimensions, 3);
