@@ -94,6 +94,25 @@ if(SWARMFORM_UNITY_BUILD)
 endif()
 add_subdirectory(examples)
 
+# The Python API (python/): a pybind11 module over the libraries, a layer above apps/. Built for
+# Debian's /usr/bin/python3 (where python3-numpy, python3-pandas and pybind11-dev live) unless
+# Python_EXECUTABLE says otherwise; off when pybind11 is missing.
+option(SWARMFORM_WITH_PYTHON "Build the Python module (python/; needs pybind11-dev)" ON)
+if(SWARMFORM_WITH_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "swarmform: no pybind11 or Python development files; the Python module is not built")
+    set(SWARMFORM_WITH_PYTHON OFF)
+  endif()
+endif()
+
 if(SWARMFORM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)

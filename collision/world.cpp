@@ -354,6 +354,15 @@ void ObstacleWorld::setTime(double t) {
   im.cover_stale.store(true, std::memory_order_release);
 }
 
+void ObstacleWorld::setPose(std::size_t obstacle, const Pose& pose) {
+  if (obstacle >= size()) throw std::out_of_range("setPose: obstacle index out of range");
+  auto& im = *impl_;
+  std::vector<fcl::CollisionObjectd*> touched;
+  im.applyPose(obstacle, pose, touched);
+  if (!im.dirty.load(std::memory_order_relaxed)) im.manager.update(touched);
+  im.cover_stale.store(true, std::memory_order_release);
+}
+
 void ObstacleWorld::setHidden(std::size_t obstacle, bool hide) {
   if (obstacle >= size()) throw std::out_of_range("setHidden: obstacle index out of range");
   auto& im = *impl_;

@@ -66,6 +66,10 @@ class ObstacleWorld {
   bool present(std::size_t obstacle) const { return pose(obstacle).present; }
   // The geometry of obstacle i where it is now (its circles and convex pieces moved; the outline too).
   Obstacle currentShape(std::size_t obstacle) const;
+  // Puts obstacle i at `pose` now (a caller driving the world step by step, e.g. the Python API):
+  // the same move setTime() makes for a motion, so it lasts until the obstacle's own motion (if it
+  // has one) moves it at the next setTime(). Not concurrent with queries.
+  void setPose(std::size_t obstacle, const Pose& pose);
   // Unknown obstacles (issue 14): a hidden obstacle is skipped by every query, like an absent one, so
   // a copy of the world with the undiscovered obstacles hidden is the swarm's map. The broad phase is
   // updated in place. Not concurrent with queries.

@@ -41,10 +41,9 @@ bool sameBuildInputs(const Scenario& a, const Scenario& b) {
 
 }  // namespace
 
-RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& overrides, const ScenarioEdit& edit) {
-  ScenarioParts parts;
-  RunSetup setup;
-  setup.scenario = loadScenario(path, overrides, &parts);
+namespace {
+
+RunSetup finishSetup(RunSetup setup, ScenarioParts parts, const ScenarioEdit& edit) {
   if (edit) {
     const Scenario before = setup.scenario;
     edit(setup.scenario);
@@ -56,6 +55,23 @@ RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& o
   setup.controller = std::move(parts.controller);
   setup.planner_params = validatedPlannerParams(setup.scenario);
   return setup;
+}
+
+}  // namespace
+
+RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& overrides, const ScenarioEdit& edit) {
+  ScenarioParts parts;
+  RunSetup setup;
+  setup.scenario = loadScenario(path, overrides, &parts);
+  return finishSetup(std::move(setup), std::move(parts), edit);
+}
+
+RunSetup loadRunSetupFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
+                                const std::vector<std::string>& overrides, const ScenarioEdit& edit) {
+  ScenarioParts parts;
+  RunSetup setup;
+  setup.scenario = loadScenarioFromString(yaml_text, file, base_dir, overrides, &parts);
+  return finishSetup(std::move(setup), std::move(parts), edit);
 }
 
 RunSetup makeRunSetup(Scenario scenario) {

@@ -36,6 +36,9 @@ using ScenarioEdit = std::function<void(Scenario&)>;
 // then the planner parameters validated once. Throws core::InputError on bad input.
 RunSetup loadRunSetup(const std::string& path, const std::vector<std::string>& overrides = {},
                       const ScenarioEdit& edit = {});
+// The same from YAML text (`file` names it in messages, `base_dir` resolves its relative paths).
+RunSetup loadRunSetupFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
+                                const std::vector<std::string>& overrides = {}, const ScenarioEdit& edit = {});
 // The same parts for an in-memory scenario (a library user's, or one changed after loading).
 RunSetup makeRunSetup(Scenario scenario);
 

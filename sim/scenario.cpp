@@ -1084,3 +1084,25 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 }
 
 }  // namespace swarmform::sim
+
+namespace swarmform::sim {
+
+std::string applyOverridesToYaml(const std::string& yaml_text, const std::string& file,
+                                 const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "bad YAML: " + core::yamlMessage(e),
+                     "a YAML mapping");
+  }
+  return core::guardYaml(file, [&] {
+    core::checkYamlExpansion(root, file);
+    for (const std::string& kv : overrides) applyOverride(root, kv);
+    YAML::Emitter out;
+    out << root;
+    return std::string(out.c_str());
+  });
+}
+
+}  // namespace swarmform::sim

@@ -167,6 +167,12 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& file, const std::string& base_dir,
                                 const std::vector<std::string>& overrides = {}, ScenarioParts* parts = nullptr);
 
+// The scenario's YAML text with `overrides` (--set) applied, as one document (what a scenario written
+// out with those keys would hold). Throws core::InputError as loadScenarioFromString does for a
+// malformed document or override; nothing else is validated.
+std::string applyOverridesToYaml(const std::string& yaml_text, const std::string& file,
+                                 const std::vector<std::string>& overrides);
+
 // Applies the (already validated) planner id: instance or type. Throws InputError listing valid ids.
 void selectPlanner(Scenario& scenario, const std::string& id);
 

@@ -315,24 +315,41 @@ Simulation::Simulation(const formation::AgentParams& agents, std::vector<Vec2> p
   pool_ = std::make_unique<core::ThreadPool>(options_.threads);
   uncertain_ = options_.uncertainty.on();
   health_.assign(n, FaultKind::kHealthy);
-  if (uncertain_) {
-    const UncertaintySpec& u = options_.uncertainty;
-    planned_faults_ = plannedFaults(u.faults, n, options_.seed);
-    drift_vel_.assign(n, Vec2{});
-    silent_.assign(n, 0);
-    speed_limit_ = speedLimits(n, agents_.v_max, u.actuation.speed_spread, options_.seed);
-    lagged_.assign(n, Vec2{});
-    view_head_.assign(n, options_.heading);
-    informed_now_ = informed_;
-    ignore_obstacles_.assign(n, 0);
-    channel_ = std::make_unique<formation::MessageChannel>(n, u.comm.delay_steps, u.comm.period_steps);
-  }
+  if (uncertain_) startUncertainState();
   refreshLayerPoses();
   for (std::size_t i = 0; i < n; ++i) target_[i] = carrot(path_, est_[i], lookahead_);
   rebuildNeighbours();
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::startUncertainState() {
+  const std::size_t n = pos_.size();
+  const UncertaintySpec& u = options_.uncertainty;
+  uncertain_ = true;
+  planned_faults_ = plannedFaults(u.faults, n, options_.seed);
+  drift_vel_.assign(n, Vec2{});
+  silent_.assign(n, 0);
+  speed_limit_ = speedLimits(n, agents_.v_max, u.actuation.speed_spread, options_.seed);
+  lagged_.assign(n, Vec2{});
+  view_head_.assign(n, options_.heading);
+  informed_now_ = informed_;
+  ignore_obstacles_.assign(n, 0);
+  channel_ = std::make_unique<formation::MessageChannel>(n, u.comm.delay_steps, u.comm.period_steps);
+}
+
+void Simulation::failAgent(std::size_t agent, FaultKind kind) {
+  if (agent >= pos_.size()) throw std::out_of_range("failAgent: agent index out of range");
+  if (kind == FaultKind::kHealthy) throw std::invalid_argument("failAgent: a failure kind, not healthy");
+  // A perfect simulation starts its uncertain state now: every model off, only the failure differs.
+  if (!uncertain_) {
+    startUncertainState();
+    next_fault_ = 0;
+  }
+  // Due now: it lands before every later planned failure, so the list stays in time order.
+  planned_faults_.insert(planned_faults_.begin() + static_cast<std::ptrdiff_t>(next_fault_),
+                         FaultEvent{agent, time(), kind});
+}
 
 double Simulation::referenceArc() const { return motion_.arcAt(time() - path_t0_, path_.length()); }
 Vec2 Simulation::referencePosition() const { return path_.pointAt(referenceArc()); }

@@ -150,6 +150,10 @@ class Simulation {
   // The time the last healthy informed agent failed (no agent pulls toward the reference after it).
   std::optional<double> informedLostAt() const { return informed_lost_at_; }
   const std::vector<FaultEvent>& faultsSoFar() const { return occurred_; }  // in order
+  // Fails `agent` as of now (a step-by-step user's event, like a scenario's faults.events entry): it
+  // takes effect at the next advance(). A perfect simulation switches to the uncertain step with every
+  // model off. Throws std::out_of_range / std::invalid_argument for a bad agent or kHealthy.
+  void failAgent(std::size_t agent, FaultKind kind);
   std::size_t placementResamples() const { return resamples_; }  // scenario constructor's placement; 0 from parts
   const std::string& placementMode() const { return mode_; }
 
@@ -162,6 +166,7 @@ class Simulation {
   void computeAll();
   // The uncertain step (options_.uncertainty.on()): faults, channel, measured views, actuation.
   void applyFaults();
+  void startUncertainState();
   void advanceUncertain();
   void computeMeasured();
   void filterGraphs();
