@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ompl-demos python3 python3-scipy
   python3-pip pybind11-dev python3-numpy python3-pandas python3-setuptools python3-pytest
-  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib
+  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib python3-venv
   libopenmpi-dev openmpi-bin
   chromium chromium-driver ffmpeg fonts-dejavu-core
   slurm-wlm munge
