@@ -125,3 +125,17 @@ if(TARGET swarmform)
            $<TARGET_FILE:swarmform> ${PROJECT_SOURCE_DIR})
   set_tests_properties(apps.slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# The Python API (issue 26): the pytest suite against the build's package (build/python) and CLI,
+# the example notebook executed headless, and the README's pip install from another folder.
+if(TARGET swarmform_python AND TARGET swarmform)
+  set(SWARMFORM_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "SWARMFORM_CLI=$<TARGET_FILE:swarmform>"
+      "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME python.api COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.api PROPERTIES ENVIRONMENT "${SWARMFORM_PY_ENV}" TIMEOUT 900)
+  add_test(NAME python.notebook COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/notebook_check.py)
+  set_tests_properties(python.notebook PROPERTIES ENVIRONMENT "${SWARMFORM_PY_ENV}" TIMEOUT 600)
+  add_test(NAME python.pip_install COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_check.py
+           ${PROJECT_BINARY_DIR})
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900 RESOURCE_LOCK swarmform_python_build)
+endif()

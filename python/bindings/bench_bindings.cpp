@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "benchmark/sweep_config.h"
 #include "benchmark/sweep_runner.h"
@@ -18,12 +19,15 @@ namespace swarmform::python {
 namespace {
 
 py::dict bench(const std::string& config_path, const std::string& out_dir, int jobs, bool force, bool plots,
-               bool quiet) {
+               bool quiet, const py::object& seeds) {
+  const std::optional<std::string> seed_list =
+      seeds.is_none() ? std::nullopt : std::optional<std::string>(py::str(seeds).cast<std::string>());
   if (jobs < 0) throw core::InputError("jobs", 0, "negative job count", "N >= 1, or 0 for all cores");
   benchmark::SweepResult result;
   {
     py::gil_scoped_release unlocked;
     benchmark::BenchConfig config = benchmark::loadBenchConfig(config_path);
+    if (seed_list) config.seeds = benchmark::parseSeedList(*seed_list, "seeds", 0);  // the CLI's --seeds
     benchmark::validateScenarios(config);
     report::OutputFolder folder = report::OutputFolder::check(out_dir, report::FolderKind::kBench, force, false, "out");
     benchmark::checkBenchOutputFolder(out_dir);
@@ -52,7 +56,7 @@ py::dict bench(const std::string& config_path, const std::string& out_dir, int j
 
 void bindBench(py::module_& m) {
   m.def("bench", &bench, py::arg("config"), py::arg("out"), py::arg("jobs") = 0, py::arg("force") = false,
-        py::arg("plots") = false, py::arg("quiet") = true);
+        py::arg("plots") = false, py::arg("quiet") = true, py::arg("seeds") = py::none());
 }
 
 }  // namespace swarmform::python

@@ -130,9 +130,10 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("plan_status",
                              [](const LiveSimulation& s) { return std::string(planners::toString(s.plan().status)); })
       .def_property_readonly("obstacle_count", [](const LiveSimulation& s) { return s.world().size(); })
-      .def("obstacle_distance", [](const LiveSimulation& s, double x, double y) {
-        return s.world().nearest({x, y}).distance;
-      });
+      .def(
+          "obstacle_distance",
+          [](const LiveSimulation& s, double x, double y) { return s.world().nearest({x, y}).distance; },
+          py::arg("x"), py::arg("y"));
 }
 
 }  // namespace swarmform::python

@@ -226,12 +226,14 @@ def _absolute_files(config: dict, base_dir: str) -> dict:
 
 
 def bench(config, jobs: int = 0, out: Optional[Union[str, os.PathLike]] = None, force: bool = False,
-          plots: bool = False, quiet: bool = True, base_dir: Optional[str] = None) -> BenchResult:
+          plots: bool = False, quiet: bool = True, base_dir: Optional[str] = None,
+          seeds: Optional[str] = None) -> BenchResult:
     """Runs a sweep as ``swarmform bench`` does and returns its tables as DataFrames.
 
     ``config``: a bench YAML file or a dict with its keys (relative scenario files resolve against
     ``base_dir``, default the working folder). ``out``: the folder (the CLI's rules); None: a new
-    temporary folder (its path is ``.out``; the caller removes it).
+    temporary folder (its path is ``.out``; the caller removes it). ``jobs``: worker threads (0: all
+    cores); ``seeds``: the CLI's --seeds ("1-5,9"); ``plots``: also the plots (off by default).
     """
     if out is None:
         out = tempfile.mkdtemp(prefix="swarmform_bench_")
@@ -244,5 +246,5 @@ def bench(config, jobs: int = 0, out: Optional[Union[str, os.PathLike]] = None, 
             f.write(_core.to_yaml(_absolute_files(config, base_dir or os.getcwd())))
     else:
         path = os.fspath(config)
-    counts = _core.bench(path, out, jobs, force, plots, quiet)
+    counts = _core.bench(path, out, jobs, force, plots, quiet, None if seeds is None else str(seeds))
     return BenchResult(out, counts)

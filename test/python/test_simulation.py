@@ -1,0 +1,74 @@
+"""Simulation step by step: step(k), time, read-only positions / velocities, metrics(), moving an
+obstacle and failing an agent between steps."""
+import numpy as np
+import pytest
+
+import swarmform
+from conftest import PAPER
+
+
+def test_stepping_the_whole_run_is_the_run(root):
+    sc = swarmform.Scenario.load(PAPER).set("duration", 3.0)
+    r = swarmform.run(sc, seed=4)
+    sim = swarmform.Simulation(sc, seed=4)
+    assert sim.time == 0.0 and sim.n == 30
+    assert np.array_equal(sim.positions, r.trajectories[0])
+    sim.step(150)
+    assert sim.step_index == 150 and sim.time == pytest.approx(1.5)
+    sim.step(150)
+    assert np.array_equal(sim.positions, r.trajectories[-1])
+    assert np.array_equal(sim.velocities, r.velocities[-1])
+    m = sim.metrics()
+    assert m["entering"] == pytest.approx(r.metrics.entering.iloc[-1], abs=1e-6)
+    assert set(m) == set(r.metrics.columns)
+
+
+def test_views_are_read_only_and_live(root):
+    sim = swarmform.Simulation(swarmform.Scenario.load(PAPER), seed=1)
+    p = sim.positions
+    with pytest.raises(ValueError):
+        p[0, 0] = 1.0
+    before = p.copy()
+    sim.step(10)
+    assert not np.array_equal(p, before)  # the same memory, now the state after 10 steps
+    assert np.array_equal(p, sim.positions)
+
+
+def test_failing_an_agent_stops_it(root):
+    sim = swarmform.Simulation(swarmform.Scenario.load(PAPER), seed=1)
+    sim.step(100)
+    sim.fail_agent(3, "stop")
+    sim.step(1)
+    assert sim.health[3] == "stop" and sim.health.count("healthy") == 29
+    at = sim.positions[3].copy()
+    sim.step(50)
+    assert np.array_equal(sim.positions[3], at)
+    assert np.all(sim.velocities[3] == 0.0)
+
+
+def test_moving_an_obstacle_between_steps(root):
+    sim = swarmform.Simulation(swarmform.Scenario.load(PAPER), seed=1)
+    d0 = sim.obstacle_distance(45.0, 45.0)
+    x0 = swarmform.Scenario.load(PAPER).to_dict()["obstacles"][0]["position"]
+    # Obstacle 0 moved onto (45, 45): its distance from there becomes ~0 (a point obstacle).
+    sim.move_obstacle(0, 45.0 - x0[0], 45.0 - x0[1])
+    assert sim.obstacle_distance(45.0, 45.0) == pytest.approx(0.0, abs=1e-9)
+    assert d0 > 1.0
+    sim.step(5)
+    sim.move_obstacle(0, 0.0, 0.0)
+    assert sim.obstacle_distance(45.0, 45.0) == pytest.approx(d0)
+
+
+def test_an_obstacle_moved_into_the_swarm_is_avoided(root):
+    """The agents see the moved obstacle: one put among them pushes them away from it."""
+    sc = swarmform.Scenario.load(PAPER)
+    free = swarmform.Simulation(sc, seed=1)
+    moved = swarmform.Simulation(sc, seed=1)
+    c = moved.positions.mean(axis=0)
+    x0 = sc.to_dict()["obstacles"][0]["position"]
+    moved.move_obstacle(0, c[0] - x0[0], c[1] - x0[1])
+    free.step(20)
+    moved.step(20)
+    d_free = np.linalg.norm(free.positions - c, axis=1).min()
+    d_moved = np.linalg.norm(moved.positions - c, axis=1).min()
+    assert d_moved > d_free
