@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails on an #include that points up or across the layering (docs/architecture.md).
 
-    apps -> benchmark -> report -> sim -> {formation, planners} -> collision -> core
+    python -> apps' libraries; apps -> benchmark -> report -> sim -> {formation, planners} -> collision -> core
     planners/ompl -> planners (a planner library; only executables link it)
 
 A folder may include its own headers and those of the folders below it, nothing else. formation/
@@ -30,10 +30,12 @@ BELOW = {
     "report": ["sim", "formation", "planners", "collision", "core"],
     "benchmark": ["report", "sim", "formation", "planners", "collision", "core"],
     "apps": ["benchmark", "report", "sim", "formation", "planners", "planners/ompl", "collision", "core"],
+    # The Python module sits beside the CLI, over the same libraries (never the CLI's own files).
+    "python": ["benchmark", "report", "sim", "formation", "planners", "planners/ompl", "collision", "core"],
 }
 # Folders on top of everything: they may include any library (fuzz also reaches the CLI's parsers).
 TOP = {
-    "perf": [m for m in BELOW if m != "apps"],
+    "perf": [m for m in BELOW if m not in ("apps", "python")],
     "fuzz": list(BELOW),
     "examples": ["planners", "collision", "core"],  # plugins see only the planner interface
 }

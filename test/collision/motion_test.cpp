@@ -230,6 +230,25 @@ TEST(MovingWorld, HiddenObstaclesAreSkippedByEveryQuery) {
   EXPECT_THROW(w.setHidden(2, true), std::out_of_range);
 }
 
+// Issue 26 (the Python API moves obstacles between steps): setPose moves a static obstacle as a
+// motion would, and every query sees it there.
+TEST(MovingWorld, SetPoseMovesAStaticObstacle) {
+  ObstacleWorld w;
+  w.add(build("{type: circle, center: [5, 5], radius: 1}")[0]);
+  w.add(build("{type: circle, center: [20, 5], radius: 1}")[0]);
+  EXPECT_FALSE(w.discFree({5, 5}, 0.1));
+  Pose p = w.pose(0);
+  p.offset = {0.0, 10.0};  // circle 0 now at (5, 15)
+  w.setPose(0, p);
+  EXPECT_TRUE(w.discFree({5, 5}, 0.1));
+  EXPECT_FALSE(w.discFree({5, 15}, 0.1));
+  EXPECT_NEAR(w.nearest({5, 12}).distance, 2.0, 1e-12);  // |(5,12) - (5,15)| - 1
+  EXPECT_EQ(w.nearest({5, 12}).obstacle, 0u);
+  EXPECT_FALSE(w.segmentFree({0, 15}, {10, 15}, 0.1));
+  EXPECT_EQ(w.countOverlaps({5, 15}, 0.5), 1u);
+  EXPECT_THROW(w.setPose(2, p), std::out_of_range);
+}
+
 // Bug fixed with issue 14: rasterisation read the written geometry, so a planner saw a door before
 // it closed, a moving obstacle where it started and an unknown obstacle at once.
 TEST(MovingWorld, RasterisationSeesTheWorldAsQueriesDo) {
