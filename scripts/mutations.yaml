@@ -198,6 +198,28 @@ faults:
     find: "agent_events_ += newKeys(pairs_, next_pairs_);"
     replace: "agent_events_ += next_pairs_.size();"
 
+  # ---- sim + collision: what the Python API's step-by-step simulation and scenarios rest on (issue 26)
+  - id: sim-fail-agent-later
+    file: sim/simulation.cpp
+    find: "FaultEvent{agent, time(), kind});"
+    replace: "FaultEvent{agent, time() + dt_, kind});"
+  - id: sim-fail-agent-stays-perfect
+    file: sim/simulation.cpp
+    find: "  if (!uncertain_) {\n    startUncertainState();"
+    replace: "  if (false) {\n    startUncertainState();"
+  - id: sim-setup-from-text-drops-overrides
+    file: sim/run_setup.cpp
+    find: "setup.scenario = loadScenarioFromString(yaml_text, file, base_dir, overrides, &parts);"
+    replace: "setup.scenario = loadScenarioFromString(yaml_text, file, base_dir, {}, &parts);"
+  - id: sim-overrides-to-yaml-ignored
+    file: sim/scenario.cpp
+    find: "for (const std::string& kv : overrides) applyOverride(root, kv);"
+    replace: "(void)overrides;"
+  - id: collision-set-pose-does-not-move
+    file: collision/world.cpp
+    find: "im.applyPose(obstacle, pose, touched);"
+    replace: "(void)pose;"
+
   # ---- report -------------------------------------------------------------------------------------
   - id: report-png-channels-swapped
     file: report/png_encode.cpp
