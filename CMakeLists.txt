@@ -98,6 +98,11 @@ add_subdirectory(examples)
 # Debian's /usr/bin/python3 (where python3-numpy, python3-pandas and pybind11-dev live) unless
 # Python_EXECUTABLE says otherwise; off when pybind11 is missing.
 option(SWARMFORM_WITH_PYTHON "Build the Python module (python/; needs pybind11-dev)" ON)
+if(SWARMFORM_WITH_PYTHON AND SWARMFORM_SANITIZE)
+  # An AddressSanitizer module cannot load into a Python that was not started with the ASan runtime.
+  message(STATUS "swarmform: the Python module is not built with SWARMFORM_SANITIZE")
+  set(SWARMFORM_WITH_PYTHON OFF)
+endif()
 if(SWARMFORM_WITH_PYTHON)
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
