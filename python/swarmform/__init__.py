@@ -13,6 +13,7 @@ See docs/python.md.
 """
 import json
 import os
+import shutil
 import tempfile
 import warnings as _warnings
 from typing import Any, Dict, List, Optional, Union
@@ -112,6 +113,8 @@ class Run:
         swarmform did not write never.
         """
         out = os.fspath(out_dir)
+        if isinstance(formats, str):  # "png,svg" as the CLI's --format
+            formats = formats.split(",")
         self._r.write(out, force, figures, replay, list(formats))
         return out
 
@@ -239,12 +242,18 @@ def bench(config, jobs: int = 0, out: Optional[Union[str, os.PathLike]] = None, 
         out = tempfile.mkdtemp(prefix="swarmform_bench_")
         os.rmdir(out)  # the sweep creates it (an empty folder would do too)
     out = os.fspath(out)
-    if isinstance(config, dict):
-        d = tempfile.mkdtemp(prefix="swarmform_config_")
-        path = os.path.join(d, (config.get("name") or "bench") + ".yaml")
+    if not isinstance(config, dict):
+        counts = _core.bench(os.fspath(config), out, jobs, force, plots, quiet, None if seeds is None else str(seeds))
+        return BenchResult(out, counts)
+    # A dict is written to a scratch file of a fixed name (the config's `name` is data, never a
+    # path: "../x" must not write outside the scratch folder), removed after the sweep.
+    text = _core.to_yaml(_absolute_files(config, base_dir or os.getcwd()))
+    d = tempfile.mkdtemp(prefix="swarmform_config_")
+    try:
+        path = os.path.join(d, "bench.yaml")
         with open(path, "w", encoding="utf-8") as f:
-            f.write(_core.to_yaml(_absolute_files(config, base_dir or os.getcwd())))
-    else:
-        path = os.fspath(config)
-    counts = _core.bench(path, out, jobs, force, plots, quiet, None if seeds is None else str(seeds))
+            f.write(text)
+        counts = _core.bench(path, out, jobs, force, plots, quiet, None if seeds is None else str(seeds))
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
     return BenchResult(out, counts)

@@ -1,4 +1,6 @@
 """bench(): runs.csv and the summary tables as DataFrames, the same results as the CLI."""
+import os
+
 import pandas as pd
 
 import swarmform
@@ -39,3 +41,19 @@ def test_bench_from_a_dict_into_a_temporary_folder(root):
     b = swarmform.bench(config, jobs=1)
     assert len(b.runs) == 1 and b.runs.planner[0] == "astar"
     assert b.out and (b.runs.seed == 1).all()
+
+
+def test_a_dict_configs_name_is_never_a_path(root, tmp_path, monkeypatch):
+    """The name "../../x" once named the scratch config file: it wrote x.yaml two folders up."""
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    monkeypatch.setattr("tempfile.tempdir", str(scratch))
+    victim = tmp_path / "thesis.yaml"
+    victim.write_text("my own file")
+    config = {"name": os.path.join("..", "..", "thesis"), "seeds": "1", "planners": {"astar": {"type": "grid_astar"}},
+              "scenarios": [{"file": "data/scenarios/paper.yaml", "name": "paper", "time_limit_s": 1}]}
+    b = swarmform.bench(config, jobs=1, out=str(tmp_path / "b"))
+    assert len(b.runs) == 1
+    assert victim.read_text() == "my own file"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["b", "scratch", "thesis.yaml"]
+    assert list(scratch.iterdir()) == []  # the scratch config is removed after the sweep
