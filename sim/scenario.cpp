@@ -1087,6 +1087,40 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 
 namespace swarmform::sim {
 
+namespace {
+
+// `node` as YAML text that reads back the same: a quoted scalar stays quoted (yaml-cpp's own node
+// emitter drops the quotes, so a name "007" would read back as the number 7).
+void emitNode(YAML::Emitter& out, const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      if (node.Style() == YAML::EmitterStyle::Flow) out << YAML::Flow;
+      out << YAML::BeginMap;
+      for (const auto& kv : node) {
+        out << YAML::Key;
+        emitNode(out, kv.first);
+        out << YAML::Value;
+        emitNode(out, kv.second);
+      }
+      out << YAML::EndMap;
+      break;
+    case YAML::NodeType::Sequence:
+      if (node.Style() == YAML::EmitterStyle::Flow) out << YAML::Flow;
+      out << YAML::BeginSeq;
+      for (const auto& item : node) emitNode(out, item);
+      out << YAML::EndSeq;
+      break;
+    case YAML::NodeType::Scalar:
+      if (node.Tag() == "!") out << YAML::DoubleQuoted;
+      out << node.Scalar();
+      break;
+    default:
+      out << YAML::Null;
+  }
+}
+
+}  // namespace
+
 std::string applyOverridesToYaml(const std::string& yaml_text, const std::string& file,
                                  const std::vector<std::string>& overrides) {
   YAML::Node root;
@@ -1100,7 +1134,7 @@ std::string applyOverridesToYaml(const std::string& yaml_text, const std::string
     core::checkYamlExpansion(root, file);
     for (const std::string& kv : overrides) applyOverride(root, kv);
     YAML::Emitter out;
-    out << root;
+    emitNode(out, root);
     return std::string(out.c_str());
   });
 }

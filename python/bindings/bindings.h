@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,11 +28,14 @@ struct ScenarioSource {
 // The setup the CLI would build for `source` plus `extra` overrides (`--seed` etc. as --set). Throws
 // core::InputError. Call without the GIL: a Python controller's factory takes it itself.
 sim::RunSetup loadSetup(const ScenarioSource& source, const std::vector<std::string>& extra = {});
+// A seed argument as its decimal text (None: nullopt); TypeError for a non-integer, ValueError below 0.
+std::optional<std::string> seedText(const py::object& seed);
 // "seed=N", "planner.id=ID", "controller.name=NAME" for the arguments that are not None.
 std::vector<std::string> runOverrides(const py::object& seed, const py::object& planner, const py::object& controller);
 
 // Python value <-> YAML text (flow style for a --set value; block style for a whole scenario).
-std::string toYaml(const py::handle& value, bool flow);
+// `what` names the value in the InputError a too deeply nested (or self-holding) value raises.
+std::string toYaml(const py::handle& value, bool flow, const std::string& what = "the value");
 py::object fromYaml(const std::string& text);
 
 // A NumPy array of `rows` x `cols` doubles over `data` (no copy), read-only, keeping `owner` alive.

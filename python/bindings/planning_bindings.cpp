@@ -56,9 +56,16 @@ py::dict planScenario(const ScenarioSource& source, const py::object& planner, c
                       const py::dict& params) {
   std::vector<std::string> extra = runOverrides(py::none(), planner, py::none());
   const planners::ParamValues values = paramValues(params);
-  const std::optional<long long> plan_seed =
-      seed.is_none() ? std::nullopt : std::optional<long long>(seed.cast<long long>());
-  if (plan_seed && *plan_seed < 0) throw py::value_error("seed must be >= 0");
+  const std::optional<std::string> seed_text = seedText(seed);
+  std::optional<long long> plan_seed;
+  if (seed_text) {
+    // The loader's seed range (a scenario's seed: is a signed 64-bit number).
+    try {
+      plan_seed = std::stoll(*seed_text);
+    } catch (const std::out_of_range&) {
+      throw core::InputError("seed", 0, "seed = " + *seed_text + " is too large", "a whole number below 9.2e18");
+    }
+  }
   planners::PlanResult r;
   std::string id, type;
   {

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "core/error.h"
 #include "python/bindings/bindings.h"
 #include "python/bindings/run_handle.h"
 #include "report/output_folder.h"
@@ -70,6 +71,10 @@ std::shared_ptr<RunHandle> runScenario(const ScenarioSource& source, const py::o
 
 void writeRun(const RunHandle& h, const std::string& dir, bool force, bool figures, bool replay,
               const std::vector<std::string>& formats) {
+  // As the CLI's --format: refused before the folder is touched (nothing written).
+  for (const std::string& f : formats)
+    if (f != "png" && f != "svg" && f != "pdf")
+      throw core::InputError("formats", 0, "unknown figure format '" + f + "'", "png, svg or pdf");
   py::gil_scoped_release unlocked;
   report::OutputFolder folder = report::OutputFolder::check(dir, report::FolderKind::kRun, force);
   report::OutputOptions o;

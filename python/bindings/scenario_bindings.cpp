@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "core/input_file.h"
 #include "core/text_input.h"
@@ -46,13 +47,21 @@ sim::RunSetup loadSetup(const ScenarioSource& source, const std::vector<std::str
   return sim::loadRunSetupFromString(source.text, source.file, source.base_dir, overrides);
 }
 
+std::optional<std::string> seedText(const py::object& seed) {
+  if (seed.is_none()) return std::nullopt;
+  // An int (or a NumPy integer); not a bool, a float or a string, whose meaning would be a guess.
+  if (py::isinstance<py::bool_>(seed) || !py::hasattr(seed, "__index__"))
+    throw py::type_error("seed must be a whole number >= 0, not " +
+                         py::str(py::type::of(seed).attr("__name__")).cast<std::string>());
+  const py::object v = seed.attr("__index__")();
+  if (v < py::int_(0)) throw py::value_error("seed must be >= 0");
+  return v.attr("__str__")().cast<std::string>();
+}
+
 std::vector<std::string> runOverrides(const py::object& seed, const py::object& planner, const py::object& controller) {
   std::vector<std::string> o;
-  if (!seed.is_none()) {
-    const long long v = seed.cast<long long>();
-    if (v < 0) throw py::value_error("seed must be >= 0");
-    o.push_back("seed=" + std::to_string(v));
-  }
+  // The seed as typed, for the loader to range-check as it does --seed (too large is its message).
+  if (const std::optional<std::string> v = seedText(seed)) o.push_back("seed=" + *v);
   // As the CLI's --planner / --controller: the name as typed.
   if (!planner.is_none()) o.push_back("planner.id=" + py::str(planner).cast<std::string>());
   if (!controller.is_none()) o.push_back("controller.name=" + py::str(controller).cast<std::string>());
@@ -67,7 +76,7 @@ void bindScenario(py::module_& m) {
       .def_static(
           "from_dict",
           [](const py::dict& d, const std::string& base_dir, const std::string& name) {
-            return fromText(toYaml(d, false), name, base_dir);
+            return fromText(toYaml(d, false, name), name, base_dir);
           },
           py::arg("d"), py::arg("base_dir") = ".", py::arg("name") = "<dict>")
       .def_static("from_yaml", &fromText, py::arg("text"), py::arg("file") = "<yaml>", py::arg("base_dir") = ".")
@@ -84,7 +93,7 @@ void bindScenario(py::module_& m) {
             // A string is the --set text itself (parsed as YAML, as the CLI does); anything else is
             // written as the YAML value it is.
             const std::string text =
-                py::isinstance<py::str>(value) ? value.cast<std::string>() : toYaml(value, true);
+                py::isinstance<py::str>(value) ? value.cast<std::string>() : toYaml(value, true, "--set " + key);
             next.overrides.push_back(key + "=" + text);
             validate(next);
             s = std::move(next);

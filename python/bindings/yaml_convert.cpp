@@ -7,6 +7,7 @@
 #include <regex>
 #include <string>
 
+#include "core/error.h"
 #include "python/bindings/bindings.h"
 
 namespace swarmform::python {
@@ -24,7 +25,14 @@ std::string number(double v) {
   return s;
 }
 
-void emit(YAML::Emitter& out, const py::handle& v) {
+// Deeper than the YAML parser reads back (and a dict that holds itself never ends).
+constexpr int kMaxDepth = 100;
+
+void emit(YAML::Emitter& out, const py::handle& v, const std::string& what, int depth) {
+  if (depth > kMaxDepth)
+    throw core::InputError(what, 0, "the value nests deeper than " + std::to_string(kMaxDepth) +
+                                        " levels (or holds itself)",
+                           "plain values, lists and dicts nested at most " + std::to_string(kMaxDepth) + " deep");
   if (v.is_none()) {
     out << YAML::Null;
   } else if (py::isinstance<py::bool_>(v)) {
@@ -39,14 +47,14 @@ void emit(YAML::Emitter& out, const py::handle& v) {
     out << YAML::BeginMap;
     for (const auto& [k, val] : v.cast<py::dict>()) {
       out << YAML::Key << py::str(k).cast<std::string>() << YAML::Value;
-      emit(out, val);
+      emit(out, val, what, depth + 1);
     }
     out << YAML::EndMap;
   } else if (py::hasattr(v, "tolist")) {  // NumPy arrays and scalars
-    emit(out, v.attr("tolist")());
+    emit(out, v.attr("tolist")(), what, depth + 1);
   } else if (py::isinstance<py::sequence>(v)) {
     out << YAML::BeginSeq;
-    for (const auto& item : v.cast<py::sequence>()) emit(out, item);
+    for (const auto& item : v.cast<py::sequence>()) emit(out, item, what, depth + 1);
     out << YAML::EndSeq;
   } else if (py::hasattr(v, "__float__")) {
     out << number(py::reinterpret_borrow<py::object>(v).attr("__float__")().cast<double>());
@@ -93,10 +101,10 @@ py::object convert(const YAML::Node& n) {
 
 }  // namespace
 
-std::string toYaml(const py::handle& value, bool flow) {
+std::string toYaml(const py::handle& value, bool flow, const std::string& what) {
   YAML::Emitter out;
   if (flow) out << YAML::Flow;
-  emit(out, value);
+  emit(out, value, what, 0);
   return out.c_str();
 }
 

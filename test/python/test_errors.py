@@ -84,3 +84,23 @@ def test_translation_of_each_project_exception_type(root):
     assert issubclass(swarmform.InputError, ValueError)
     assert issubclass(swarmform.OutOfRangeError, IndexError)
     assert issubclass(swarmform.InternalError, swarmform.SwarmformError)
+
+
+@pytest.mark.parametrize("seed", [2**64, 1.5, "3", float("nan"), True])
+def test_a_bad_seed_is_a_type_or_input_error(root, seed):
+    sc = swarmform.Scenario.load("data/scenarios/paper.yaml").set("duration", 0.1)
+    for f in (lambda: swarmform.run(sc, seed=seed), lambda: swarmform.Simulation(sc, seed=seed),
+              lambda: swarmform.plan(sc, seed=seed)):
+        with pytest.raises((TypeError, swarmform.InputError)) as e:
+            f()
+        assert "seed" in str(e.value)
+
+
+def test_a_bad_figure_format_writes_nothing(root, tmp_path):
+    r = swarmform.run(swarmform.Scenario.load("data/scenarios/paper.yaml").set("duration", 0.1), seed=1)
+    with pytest.raises(swarmform.InputError) as e:
+        r.write(str(tmp_path / "out"), formats=["exe"])
+    assert "exe" in e.value.message
+    assert not (tmp_path / "out").exists()
+    r.write(str(tmp_path / "svg"), formats="png,svg", replay=False)  # a string is the CLI's --format list
+    assert sorted(p.suffix for p in (tmp_path / "svg").glob("fig_trajectories.*")) == [".png", ".svg"]

@@ -53,3 +53,25 @@ def test_from_dict_validates_like_the_loader(root):
     assert "bogus" in e.value.message
     assert isinstance(e.value, ValueError)
     assert e.value.file == "<dict>" and e.value.line > 0
+
+
+def test_a_dict_that_holds_itself_is_an_input_error_not_a_crash(root):
+    d = swarmform.Scenario.load(PAPER).to_dict()
+    d["swarm"]["loop"] = d  # a cycle: writing it as YAML would never end
+    with pytest.raises(swarmform.InputError) as e:
+        swarmform.Scenario.from_dict(d, base_dir="data/scenarios")
+    assert e.value.file == "<dict>" and "nests deeper" in e.value.message
+    deep = [1.0]
+    for _ in range(10000):
+        deep = [deep]
+    with pytest.raises(swarmform.InputError) as e:
+        swarmform.Scenario.load(PAPER).set("start", deep)
+    assert e.value.file == "--set start"
+
+
+def test_a_quoted_string_stays_a_string_through_to_dict(root):
+    d = swarmform.Scenario.load(PAPER).to_dict()
+    d["name"] = "007"
+    sc = swarmform.Scenario.from_dict(d, base_dir="data/scenarios")
+    assert sc.to_dict()["name"] == "007"
+    assert swarmform.Scenario.from_dict(sc.to_dict(), base_dir="data/scenarios").to_dict()["name"] == "007"

@@ -1,6 +1,7 @@
 // What the Python API's step-by-step simulation and scenarios rest on (issue 26): an agent failed
 // between steps, a setup built from YAML text, a scenario's YAML with its --set overrides applied.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <string>
 
@@ -75,6 +76,17 @@ TEST_F(StepByStepTest, OverridesAppliedToTheYamlText) {
   EXPECT_EQ(applyOverridesToYaml(text, "mini.yaml", {}).find("swarm.n"), std::string::npos);
   EXPECT_THROW(applyOverridesToYaml(text, "mini.yaml", {"swarm.n"}), core::InputError);  // no '='
   EXPECT_THROW(applyOverridesToYaml("a: [1, 2", "bad.yaml", {}), core::InputError);
+}
+
+// A quoted scalar stays quoted: a name "007" read back as the number 7 would be another value.
+TEST_F(StepByStepTest, OverridesKeepQuotedScalarsQuoted) {
+  const std::string out = applyOverridesToYaml("name: \"007\"\nseed: 3\nxs: [1, \"2\"]\n", "q.yaml", {});
+  const YAML::Node root = YAML::Load(out);
+  EXPECT_EQ(root["name"].Tag(), "!") << out;
+  EXPECT_EQ(root["name"].Scalar(), "007");
+  EXPECT_EQ(root["seed"].Tag(), "?") << out;
+  EXPECT_EQ(root["xs"][1].Tag(), "!") << out;
+  EXPECT_EQ(root["xs"].Style(), YAML::EmitterStyle::Flow) << out;
 }
 
 }  // namespace
