@@ -3,16 +3,19 @@
 // read-only views of the live state; obstacles move and agents fail between steps.
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "collision/world.h"
+#include "core/param_spec.h"
 #include "python/bindings/bindings.h"
 #include "sim/metric_table.h"
 #include "sim/plan_request.h"
 #include "sim/run_setup.h"
 #include "sim/simulation.h"
+#include "sim/world_limits.h"
 
 namespace swarmform::python {
 
@@ -66,6 +69,12 @@ class LiveSimulation {
     if (i >= world_.size())
       throw py::index_error("obstacle " + std::to_string(i) + " does not exist (the scenario has " +
                             std::to_string(world_.size()) + ")");
+    // As the loader caps every length: finite, and no farther than the map's reach span (issue 32:
+    // coordinates near 1e154 overflow FCL).
+    const double reach = sim::reachSpan(setup_->scenario.bounds);
+    if (!(std::fabs(dx) <= reach) || !(std::fabs(dy) <= reach))
+      throw py::value_error("move_obstacle: the offset (" + core::messageNumber(dx) + ", " + core::messageNumber(dy) +
+                            ") must be finite and at most " + core::messageNumber(reach) + " m on each axis");
     collision::Pose pose = world_.pose(i);
     pose.offset = {dx, dy};
     world_.setPose(i, pose);

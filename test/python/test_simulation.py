@@ -72,3 +72,13 @@ def test_an_obstacle_moved_into_the_swarm_is_avoided(root):
     d_free = np.linalg.norm(free.positions - c, axis=1).min()
     d_moved = np.linalg.norm(moved.positions - c, axis=1).min()
     assert d_moved > d_free
+
+
+@pytest.mark.parametrize("offset", [(float("nan"), 0.0), (0.0, float("inf")), (1e308, 1e308)])
+def test_an_obstacle_cannot_be_moved_to_nan_or_far_away(root, offset):
+    sim = swarmform.Simulation(swarmform.Scenario.load(PAPER), seed=1)
+    d0 = sim.obstacle_distance(45.0, 45.0)
+    with pytest.raises(ValueError) as e:
+        sim.move_obstacle(0, *offset)
+    assert "move_obstacle" in str(e.value)
+    assert sim.obstacle_distance(45.0, 45.0) == d0  # left where it was
