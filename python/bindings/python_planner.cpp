@@ -10,8 +10,10 @@
 #include <mutex>
 
 #include "collision/world.h"
+#include "core/param_spec.h"
 #include "planners/registry.h"
 #include "python/bindings/bindings.h"
+#include "sim/world_limits.h"
 
 namespace swarmform::python {
 
@@ -67,12 +69,18 @@ class PythonPlanner : public planners::Planner {
       // None or an empty path: no path; otherwise a sequence of (x, y) from start to goal.
       if (!out.is_none()) {
         const py::array_t<double, py::array::c_style | py::array::forcecast> a(out);
-        if (a.ndim() != 2 || (a.shape(0) > 0 && a.shape(1) != 2))
+        const bool empty = a.size() == 0 && a.ndim() <= 2;  // [] as well as an empty N x 2 array
+        if (!empty && (a.ndim() != 2 || a.shape(1) != 2))
           throw py::value_error("a Python planner's plan() must return N x 2 points (x, y) or None");
-        for (py::ssize_t k = 0; k < a.shape(0); ++k) {
+        // As a scenario's positions: inside the map grown by its reach margin (sim/world_limits.h).
+        const core::Bounds reach = sim::reachRegion(view_->space().bounds);
+        for (py::ssize_t k = 0; !empty && k < a.shape(0); ++k) {
           const core::Vec2 p{a.at(k, 0), a.at(k, 1)};
           if (!std::isfinite(p.x) || !std::isfinite(p.y))
             throw py::value_error("a Python planner's plan() returned a point that is not finite");
+          if (!reach.contains(p))
+            throw py::value_error("a Python planner's plan() returned the point (" + core::messageNumber(p.x) + ", " +
+                                  core::messageNumber(p.y) + "), far outside the map");
           r.path.push_back(p);
         }
       }
@@ -104,6 +112,9 @@ void registerPlanner(const std::string& id, const py::object& cls, const std::st
   auto& classes = pythonPlanners();
   if (reg.find(id) != nullptr && classes.count(id) == 0)
     throw py::value_error("planner id '" + id + "' is taken by a C++ planner");
+  // Every scenario's built-in instance `astar` (grid A*) wins over a type of that name: a Python
+  // planner called astar would never be used.
+  if (id == "astar") throw py::value_error("planner id 'astar' is taken by the built-in grid A* instance");
   const bool known = classes.count(id) != 0;
   classes[id] = cls;
   if (known) return;

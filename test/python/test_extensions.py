@@ -70,3 +70,31 @@ def test_bad_python_extensions_are_refused(root):
     swarmform.register_controller("py_boom", boom)
     with pytest.raises(KeyError):  # a Python exception comes back as itself
         swarmform.run(swarmform.Scenario.load(PAPER).set("duration", 0.1), controller="py_boom")
+
+
+def test_a_python_planner_cannot_hide_behind_the_builtin_astar(root):
+    class Shadow(swarmform.Planner):
+        def plan(self, request):
+            return None
+    with pytest.raises(ValueError, match="astar"):
+        swarmform.register_planner(Shadow, id="astar")  # run(planner="astar") would still fly grid A*
+
+
+def test_python_planner_paths_empty_or_far_away(root):
+    class Empty(swarmform.Planner):
+        id = "py_empty"
+
+        def plan(self, request):
+            return []  # no path, as None
+
+    class Far(swarmform.Planner):
+        id = "py_far"
+
+        def plan(self, request):
+            return [request.start, (1e300, 1e300), request.goal]
+    swarmform.register_planner(Empty)
+    swarmform.register_planner(Far)
+    sc = swarmform.Scenario.load(PAPER).set("duration", 0.1)
+    assert swarmform.plan(sc, planner="py_empty")["status"] == "no_path"
+    with pytest.raises(ValueError, match="far outside the map"):
+        swarmform.run(sc, planner="py_far")
