@@ -4,6 +4,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <future>
 #include <memory>
 
 #include "core/error.h"
@@ -64,7 +67,28 @@ std::shared_ptr<RunHandle> runScenario(const ScenarioSource& source, const py::o
   h->warnings = sim::scenarioWarnings(h->setup->scenario);
   sim::RunOptions options;
   options.threads = threads;
-  h->result = std::make_shared<sim::RunResult>(sim::runScenario(*h->setup, options));
+  // The run goes on in a worker thread while this one waits with the GIL released, looking for
+  // Ctrl-C every 50 ms: Python runs signal handlers in the main thread only, which would otherwise
+  // sit in C++ until the run ends. An interrupt cancels the run and raises KeyboardInterrupt.
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  std::future<sim::RunResult> done =
+      std::async(std::launch::async, [&] { return sim::runScenario(*h->setup, options); });
+  bool interrupted = false;
+  while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+    if (interrupted) continue;
+    py::gil_scoped_acquire locked;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted = true;  // the KeyboardInterrupt stays pending in this thread until the worker ends
+      cancel = true;
+    }
+  }
+  if (interrupted) {
+    done.wait();
+    py::gil_scoped_acquire locked;
+    throw py::error_already_set();
+  }
+  h->result = std::make_shared<sim::RunResult>(done.get());
   for (std::string& w : sim::runWarnings(h->setup->scenario, *h->result)) h->warnings.push_back(std::move(w));
   return h;
 }

@@ -3,7 +3,9 @@
 // read-only views of the live state; obstacles move and agents fail between steps.
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,10 +48,17 @@ class LiveSimulation {
   void step(long k) {
     if (k < 0) throw py::value_error("step(k): k must be >= 0");
     py::gil_scoped_release unlocked;
+    auto checked = std::chrono::steady_clock::now();
     for (long i = 0; i < k; ++i) {
       // As a run: step k moves the agents from t = (k - 1) dt and sees the world then.
       if (world_.hasMotions()) world_.setTime(sim_->time());
       sim_->advance();
+      // Ctrl-C between two steps (every 50 ms): KeyboardInterrupt, the state as it is after step i.
+      if (std::chrono::steady_clock::now() - checked > std::chrono::milliseconds(50)) {
+        py::gil_scoped_acquire locked;
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        checked = std::chrono::steady_clock::now();
+      }
     }
   }
 
@@ -89,7 +98,14 @@ class LiveSimulation {
     else if (kind == "vanish") k = sim::FaultKind::kVanish;
     else if (kind == "drift") k = sim::FaultKind::kDrift;
     else throw py::value_error("unknown failure kind '" + kind + "' (expected stop, vanish or drift)");
+    // An agent fails once (the simulator keeps the first failure): a second call would be ignored.
+    const sim::FaultKind now = sim_->health()[i];
+    if (now != sim::FaultKind::kHealthy || failed_.count(i) != 0)
+      throw py::value_error("agent " + std::to_string(i) + " has already failed (" +
+                            (now != sim::FaultKind::kHealthy ? sim::toString(now) : sim::toString(failed_.at(i))) +
+                            "); an agent fails once");
     sim_->failAgent(i, k);
+    failed_[i] = k;
   }
 
   const sim::Simulation& sim() const { return *sim_; }
@@ -102,6 +118,7 @@ class LiveSimulation {
   planners::PlanResult plan_;
   std::vector<core::Vec2> path_;
   std::unique_ptr<sim::Simulation> sim_;  // last: it refers to world_ and path_
+  std::map<std::size_t, sim::FaultKind> failed_;  // by fail_agent, due from the next step
 };
 
 py::object agentView(const py::object& self, const std::vector<core::Vec2>& v) {

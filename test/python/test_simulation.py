@@ -82,3 +82,42 @@ def test_an_obstacle_cannot_be_moved_to_nan_or_far_away(root, offset):
         sim.move_obstacle(0, *offset)
     assert "move_obstacle" in str(e.value)
     assert sim.obstacle_distance(45.0, 45.0) == d0  # left where it was
+
+
+@pytest.mark.parametrize("call", ["swarmform.Simulation(sc, seed=1).step(10**9)",
+                                  "swarmform.run(sc.set('duration', 1e5), seed=1)"])
+def test_ctrl_c_interrupts_a_long_step_or_run(root, call):
+    """The GIL is released while C++ steps, so Python's Ctrl-C handler only runs if the binding asks."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    code = ("import sys, swarmform\n"
+            f"sc = swarmform.Scenario.load({PAPER!r})\n"
+            "print('started', flush=True)\n"
+            "try:\n"
+            f"    {call}\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted', flush=True)\n"
+            "    sys.exit(0)\n"
+            "sys.exit(3)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "started"
+        time.sleep(1.0)
+        p.send_signal(signal.SIGINT)
+        out, _ = p.communicate(timeout=20)
+    finally:
+        p.kill()
+    assert p.returncode == 0 and "interrupted" in out
+
+
+def test_an_agent_fails_once(root):
+    sim = swarmform.Simulation(swarmform.Scenario.load(PAPER), seed=1)
+    sim.fail_agent(3, "stop")
+    with pytest.raises(ValueError, match="already failed"):
+        sim.fail_agent(3, "vanish")  # the simulator keeps the first failure: it would be ignored
+    sim.step(1)
+    with pytest.raises(ValueError, match="already failed"):
+        sim.fail_agent(3, "drift")
+    assert sim.health[3] == "stop"
