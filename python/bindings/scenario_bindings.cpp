@@ -1,6 +1,7 @@
 // swarmform.Scenario: a scenario file, dict or YAML text plus --set overrides, validated by the one
 // scenario loader each time it changes, so its errors are the CLI's.
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 #include <optional>
@@ -72,14 +73,21 @@ void bindScenario(py::module_& m) {
   m.def("to_yaml", [](const py::object& v) { return toYaml(v, false); }, py::arg("value"));
   m.def("from_yaml", [](const std::string& text) { return fromYaml(text); }, py::arg("text"));
   py::class_<ScenarioSource>(m, "Scenario")
-      .def_static("load", &loadFile, py::arg("path"))
+      // A str or any os.PathLike (pathlib.Path), as run() and Run.write() take.
+      .def_static(
+          "load", [](const std::filesystem::path& path) { return loadFile(path.string()); }, py::arg("path"))
       .def_static(
           "from_dict",
-          [](const py::dict& d, const std::string& base_dir, const std::string& name) {
-            return fromText(toYaml(d, false, name), name, base_dir);
+          [](const py::dict& d, const std::filesystem::path& base_dir, const std::string& name) {
+            return fromText(toYaml(d, false, name), name, base_dir.string());
           },
           py::arg("d"), py::arg("base_dir") = ".", py::arg("name") = "<dict>")
-      .def_static("from_yaml", &fromText, py::arg("text"), py::arg("file") = "<yaml>", py::arg("base_dir") = ".")
+      .def_static(
+          "from_yaml",
+          [](const std::string& text, const std::string& file, const std::filesystem::path& base_dir) {
+            return fromText(text, file, base_dir.string());
+          },
+          py::arg("text"), py::arg("file") = "<yaml>", py::arg("base_dir") = ".")
       .def("to_dict",
            [](const ScenarioSource& s) {
              const std::string text = sim::applyOverridesToYaml(s.text, s.file, s.overrides);

@@ -75,3 +75,11 @@ def test_a_quoted_string_stays_a_string_through_to_dict(root):
     sc = swarmform.Scenario.from_dict(d, base_dir="data/scenarios")
     assert sc.to_dict()["name"] == "007"
     assert swarmform.Scenario.from_dict(sc.to_dict(), base_dir="data/scenarios").to_dict()["name"] == "007"
+
+
+def test_load_takes_a_pathlib_path(root):
+    import pathlib
+    sc = swarmform.Scenario.load(pathlib.Path(PAPER))
+    assert sc.file == PAPER
+    again = swarmform.Scenario.from_dict(sc.to_dict(), base_dir=pathlib.Path("data/scenarios"))
+    assert again.base_dir == "data/scenarios"
