@@ -149,7 +149,7 @@ def plan(scenario_or_map, planner: Optional[str] = None, seed: Optional[int] = N
     if isinstance(scenario_or_map, (str, os.PathLike)):
         path = os.fspath(scenario_or_map)
         if path.endswith(".scen"):
-            return _plan_scen(path, planner or "grid_astar", clearance, time_budget_s, seed or 1, params)
+            return _plan_scen(path, planner or "grid_astar", clearance, time_budget_s, 1 if seed is None else seed, params)
         if path.endswith(".map"):
             if start is None or goal is None:
                 raise InputError(f"{path}: a map needs start and goal (expected start=(X, Y), goal=(X, Y))",

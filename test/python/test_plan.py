@@ -52,3 +52,17 @@ def test_planners_carry_the_registry_descriptions(cli):
     res = next(p for p in astar["params"] if p["name"] == "resolution")
     assert res["unit"] == "m" and res["description"] and res["default"]
     assert {c["id"] for c in swarmform.controllers()} >= {"paper", "shape_assembly", "guided"}
+
+
+def test_movingai_scen_with_seed_zero_plans_with_seed_zero(root):
+    seen = []
+
+    class Recorder(swarmform.Planner):
+        id = "py_seed_recorder"
+
+        def plan(self, request):
+            seen.append(request.seed)
+            return None
+    swarmform.register_planner(Recorder)
+    swarmform.plan("data/maps/rooms64.map.scen", planner="py_seed_recorder", seed=0)
+    assert seen and set(seen) == {0}  # `seed or 1` once turned 0 into 1
