@@ -366,13 +366,22 @@ void Simulation::switchPath(const std::vector<Vec2>& path) {
 
 void Simulation::setNavigationField(const NavigationField* field) {
   field_ = field;
-  if (!field_) guide_.clear();
+  if (!field_) guide_.clear(), guide_blocked_.clear();
 }
 
 void Simulation::refreshGuide() {
   if (!field_) return;
   guide_.resize(pos_.size());
-  for (std::size_t i = 0; i < pos_.size(); ++i) guide_[i] = field_->direction(pos_[i]);
+  // Only where the straight way to the goal crosses what the map knows: there the agent's own pull
+  // (toward the goal's shape) leads into the obstacle, wherever it stands. Guiding only the agents in
+  // contact left a packed group jammed in a concave trap: the contact row was guided out, the rows
+  // behind it, out of the obstacle's range, kept pressing it in (issue 29, trap_concave).
+  const Vec2 goal = field_->goal();
+  guide_blocked_.resize(pos_.size());
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    guide_[i] = field_->direction(pos_[i]);
+    guide_blocked_[i] = field_->lineClear(pos_[i], goal) ? 0 : 1;
+  }
 }
 
 std::size_t Simulation::pushOutOf(const collision::ObstacleWorld& world, const std::vector<std::size_t>& appeared) {
@@ -537,6 +546,7 @@ void Simulation::computeAll() {
   view.world = world_->empty() ? nullptr : world_;
   refreshGuide();
   view.guide = guide_;
+  view.guide_blocked = guide_blocked_;
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
     controller_->computeCommands(view, b, e, cmd_);
   };
@@ -596,6 +606,7 @@ void Simulation::computeMeasured() {
   refreshGuide();
   const std::function<void(std::size_t, std::size_t)> job = [&](std::size_t b, std::size_t e) {
     std::vector<Vec2> lp, lv, lt, lpt, lr, ls(1), lg;
+    std::vector<std::uint8_t> lb;
     std::vector<formation::Pose> lpose;
     formation::Neighbours lnb;
     Vec2 out1[1];
@@ -653,7 +664,9 @@ void Simulation::computeMeasured() {
       view.obstacle_shift = ls;
       if (field_) {
         lg.assign(k, guide_[i]);
+        lb.assign(k, guide_blocked_[i]);
         view.guide = lg;
+        view.guide_blocked = lb;
       }
       controller_->computeCommands(view, 0, 1, std::span<Vec2>(out1, 1));
       cmd_[i] = out1[0];
@@ -805,6 +818,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
 RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   const Scenario& s = setup.scenario;
+  requirePlanarRun(s);
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
   result.seed = s.seed;
@@ -920,12 +934,13 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
       p.push_back(map_world->present(o) && !map_world->hidden(o) ? 1 : 0);
     return p;
   };
-  if (s.replan.enabled && planned && !s.obstacles.empty()) {
+  if (s.replan.enabled && s.replan.navigation_field && planned && !s.obstacles.empty()) {
     const double res = std::clamp(std::max(s.bounds.width(), s.bounds.height()) / 250.0, 0.2, 1.0);
     field.emplace(s.bounds, res);
     field_presence = mapPresence();
     field->build(*map_world, s.goal, 0.5 * s.agents.r_avoid);
     sim.setNavigationField(&*field);
+    result.navigation_field = true;
   }
   result.uncertain = s.uncertainty.on();
   Vec2 last_centroid = healthyCentroid(sim.positions(), sim.health());
