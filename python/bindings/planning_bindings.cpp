@@ -16,6 +16,7 @@
 #include "sim/plan_request.h"
 #include "sim/replanner.h"
 #include "sim/run_setup.h"
+#include "sim/scenario.h"
 
 namespace swarmform::python {
 
@@ -67,9 +68,10 @@ py::dict planScenario(const ScenarioSource& source, const py::object& planner, c
     }
   }
   planners::PlanResult r;
+  planners::PlanResult3 r3;
+  bool three = false;
   std::string id, type;
-  {
-    py::gil_scoped_release unlocked;
+  auto plan = [&] {
     sim::ScenarioEdit edit;
     if (!values.empty())
       edit = [&values](sim::Scenario& s) {
@@ -84,15 +86,51 @@ py::dict planScenario(const ScenarioSource& source, const py::object& planner, c
         }(),
         edit);
     const sim::Scenario& s = setup.scenario;
+    const std::uint64_t req_seed = plan_seed ? static_cast<std::uint64_t>(*plan_seed) : s.seed;
+    id = s.planner.id;
+    type = s.planner.type;
+    if (s.dimensions == 3) {
+      // As `swarmform plan` on a 3D scenario (docs/3d.md): the planner on the solid world.
+      planners::PlanningSpace space;
+      space.dimensions = 3;
+      space.solids = setup.solids.get();
+      space.bounds = s.bounds;
+      space.bounds3 = sim::bounds3(s);
+      const std::unique_ptr<planners::Planner> p = sim::makePlanner(setup, space);
+      r3 = p->plan3(sim::planRequest3(s, req_seed));
+      three = true;
+      return;
+    }
     // As `swarmform plan`: unknown obstacles are not on the map the swarm plans on at t = 0.
     collision::ObstacleWorld map;
     const bool unknown = sim::hasUnknownObstacles(s);
     if (unknown) sim::buildSwarmMap(s, map);
     planners::PlanningSpace space{unknown ? &map : setup.world.get(), nullptr, s.bounds};
     const std::unique_ptr<planners::Planner> p = sim::makePlanner(setup, space);
-    r = p->plan(sim::planRequest(s, plan_seed ? static_cast<std::uint64_t>(*plan_seed) : s.seed));
-    id = s.planner.id;
-    type = s.planner.type;
+    r = p->plan(sim::planRequest(s, req_seed));
+  };
+  {
+    py::gil_scoped_release unlocked;
+    plan();
+  }
+  if (three) {
+    // The path as N x 3 points (x, y, z); the other fields as in 2D.
+    planners::PlanResult flat;
+    flat.status = r3.status;
+    flat.length = r3.length;
+    flat.time_s = r3.time_s;
+    flat.expansions = r3.expansions;
+    flat.message = r3.message;
+    py::dict d = planDict(flat, {}, id, type);
+    py::array_t<double> a({static_cast<py::ssize_t>(r3.path.size()), py::ssize_t{3}});
+    auto w = a.mutable_unchecked<2>();
+    for (std::size_t k = 0; k < r3.path.size(); ++k) {
+      w(k, 0) = r3.path[k].x;
+      w(k, 1) = r3.path[k].y;
+      w(k, 2) = r3.path[k].z;
+    }
+    d["path"] = a;
+    return d;
   }
   return planDict(r, r.path, id, type);
 }

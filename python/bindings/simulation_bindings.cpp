@@ -15,6 +15,7 @@
 #include "python/bindings/bindings.h"
 #include "sim/metric_table.h"
 #include "sim/plan_request.h"
+#include "sim/replanner.h"
 #include "sim/run_setup.h"
 #include "sim/simulation.h"
 #include "sim/world_limits.h"
@@ -29,20 +30,34 @@ class LiveSimulation {
                  const py::object& controller, int threads) {
     if (threads < 1 || threads > 256) throw py::value_error("threads must be from 1 to 256");
     const std::vector<std::string> extra = runOverrides(seed, planner, controller);
-    py::gil_scoped_release unlocked;
-    setup_ = std::make_unique<sim::RunSetup>(loadSetup(source, extra));
-    const sim::Scenario& s = setup_->scenario;
-    // Its own world, so obstacles can be moved without touching the setup's.
-    for (const collision::Obstacle& o : s.obstacles) world_.add(o);
-    planners::PlanningSpace space{&world_, nullptr, s.bounds};
-    std::unique_ptr<planners::Planner> p = sim::makePlanner(*setup_, space);
-    plan_ = p->plan(sim::planRequest(s, s.seed));
-    const bool planned = planners::solved(plan_.status) && !plan_.path.empty();
-    path_ = planned ? plan_.path : std::vector<core::Vec2>{s.start};
-    formation::AgentParams agents = s.agents;
-    agents.dt = s.dt;
-    sim_ = std::make_unique<sim::Simulation>(agents, sim::placeAgents(s, world_), world_, path_, setup_->layers,
-                                             setup_->controller, sim::swarmOptions(s, threads));
+    bool replans = false;
+    {
+      py::gil_scoped_release unlocked;
+      setup_ = std::make_unique<sim::RunSetup>(loadSetup(source, extra));
+      const sim::Scenario& s = setup_->scenario;
+      sim::requirePlanarRun(s);  // as run(): the swarm flies in 2D only
+      // Its own world, so obstacles can be moved without touching the setup's.
+      for (const collision::Obstacle& o : s.obstacles) world_.add(o);
+      // As run(): with unknown obstacles or replanning the first plan is made on the swarm's map.
+      replans = sim::hasUnknownObstacles(s) || s.replan.enabled;
+      collision::ObstacleWorld map;
+      if (replans) sim::buildSwarmMap(s, map);
+      planners::PlanningSpace space{replans ? &map : &world_, nullptr, s.bounds};
+      std::unique_ptr<planners::Planner> p = sim::makePlanner(*setup_, space);
+      plan_ = p->plan(sim::planRequest(s, s.seed));
+      const bool planned = planners::solved(plan_.status) && !plan_.path.empty();
+      path_ = planned ? plan_.path : std::vector<core::Vec2>{s.start};
+      formation::AgentParams agents = s.agents;
+      agents.dt = s.dt;
+      sim_ = std::make_unique<sim::Simulation>(agents, sim::placeAgents(s, world_), world_, path_, setup_->layers,
+                                               setup_->controller, sim::swarmOptions(s, threads));
+    }
+    if (replans &&
+        PyErr_WarnEx(PyExc_UserWarning,
+                     "this scenario replans (replan: or unknown obstacles); a Simulation plans once and never "
+                     "replans, so after run()'s first replan its states differ from run()'s",
+                     1) != 0)
+      throw py::error_already_set();
   }
 
   void step(long k) {

@@ -121,3 +121,26 @@ def test_an_agent_fails_once(root):
     with pytest.raises(ValueError, match="already failed"):
         sim.fail_agent(3, "drift")
     assert sim.health[3] == "stop"
+
+
+def test_a_replanning_scenario_warns_that_the_simulation_does_not_replan(root):
+    sc = swarmform.Scenario.load("data/scenarios/unknown_wall.yaml")
+    with pytest.warns(UserWarning, match="never replans"):
+        sim = swarmform.Simulation(sc, seed=1)
+    r = swarmform.run(sc, seed=1)
+    assert len(r.plans) > 1
+    # The first plan is run()'s (made on the swarm's map, without the unknown wall), so up to the
+    # first replan the states are run()'s.
+    assert sim.plan_status == r.plan["status"]
+    k = int(np.searchsorted(r.times, r.plans[1]["t_s"])) - 1
+    assert k > 0
+    sim.step(int(round(r.times[k] / sc.to_dict()["dt"])))
+    assert np.array_equal(sim.positions, r.trajectories[k])
+
+
+def test_a_3d_scenario_is_refused_by_the_simulation_and_planned_by_plan(root):
+    sc = swarmform.Scenario.load("data/scenarios/city3d.yaml")
+    with pytest.raises(swarmform.InputError, match="3D"):
+        swarmform.Simulation(sc)
+    p = swarmform.plan(sc)
+    assert p["path"].shape[1] == 3
