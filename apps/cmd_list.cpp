@@ -1,6 +1,7 @@
-// swarmform list planners|geometries|controllers: what the registries hold, with parameters,
-// defaults, ranges and units, so a scenario can be written without reading the source. In --json
-// every entry is named by "id" (the name a scenario uses) and every parameter says "required".
+// swarmform list planners|geometries|controllers|metrics|shapes: what the registries hold, with
+// parameters, defaults, ranges and units, so a scenario can be written without reading the source, and
+// where each type comes from ("built-in" or the plugin file). In --json every entry is named by "id"
+// (the name a scenario uses), carries "origin", and every parameter says "required".
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -13,13 +14,25 @@
 #include "collision/geometry_registry.h"
 #include "core/param_spec.h"
 #include "formation/controller.h"
+#include "formation/shape_source.h"
 #include "planners/registry.h"
+#include "sim/metric_registry.h"
+#include "sim/plugin_loader.h"
 
 namespace swarmform::apps {
 
 namespace {
 
-const char* kTopics = "planners, geometries, controllers";
+const char* kTopics = "planners, geometries, controllers, metrics, shapes";
+
+using sim::PluginKind;
+using sim::typeOrigin;
+
+// "  origin: built-in" or "  origin: plugin path/lib.so".
+std::string originLine(PluginKind kind, const std::string& name) {
+  const std::string o = typeOrigin(kind, name);
+  return "  origin: " + (o == "built-in" ? o : "plugin " + o) + "\n";
+}
 
 // "  name (kind, default D, [min, max], unit U): description"; "required" for a key without default.
 std::string paramLine(const core::ParamSpec& p) {
@@ -74,7 +87,8 @@ void listPlanners(bool json) {
                     {{"optimizing", t.capabilities.optimizing},
                      {"anytime", t.capabilities.anytime},
                      {"deterministic", t.capabilities.deterministic}}},
-                   {"params", paramsJson(t.params)}});
+                   {"params", paramsJson(t.params)},
+                   {"origin", typeOrigin(PluginKind::kPlanner, id)}});
     }
     std::cout << j.dump(2) << "\n";
     return;
@@ -84,7 +98,8 @@ void listPlanners(bool json) {
   for (const auto& [id, t] : all) {
     std::cout << "\n"
               << id << "  (type " << t.type << ")\n  " << t.description
-              << "\n  capabilities: " << capabilities(t.capabilities) << "\n";
+              << "\n  capabilities: " << capabilities(t.capabilities) << "\n"
+              << originLine(PluginKind::kPlanner, id);
     if (t.params.empty()) std::cout << "  parameters: none\n";
     for (const auto& p : t.params) std::cout << paramLine(p) << "\n";
   }
@@ -95,13 +110,16 @@ void listGeometries(bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& [type, g] : all)
-      j.push_back({{"id", type}, {"description", g.description}, {"params", paramsJson(g.params)}});
+      j.push_back({{"id", type},
+                   {"description", g.description},
+                   {"params", paramsJson(g.params)},
+                   {"origin", typeOrigin(PluginKind::kGeometry, type)}});
     std::cout << j.dump(2) << "\n";
     return;
   }
   std::cout << "Obstacle geometries (the `type:` of an obstacle entry; every entry may also carry `name:`):\n";
   for (const auto& [type, g] : all) {
-    std::cout << "\n" << type << "\n  " << g.description << "\n";
+    std::cout << "\n" << type << "\n  " << g.description << "\n" << originLine(PluginKind::kGeometry, type);
     for (const auto& p : g.params) std::cout << paramLine(p) << "\n";
   }
 }
@@ -115,7 +133,8 @@ void listControllers(bool json) {
                    {"description", c.description},
                    {"default", c.name == formation::defaultControllerName()},
                    {"placement", c.placement},
-                   {"params", paramsJson(c.params)}});
+                   {"params", paramsJson(c.params)},
+                   {"origin", typeOrigin(PluginKind::kController, c.name)}});
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -123,8 +142,64 @@ void listControllers(bool json) {
   for (const auto& c : all) {
     std::cout << "\n"
               << c.name << (c.name == formation::defaultControllerName() ? "  (default)" : "") << "\n  "
-              << c.description << "\n  shape placement when `auto`: " << c.placement << "\n";
+              << c.description << "\n  shape placement when `auto`: " << c.placement << "\n"
+              << originLine(PluginKind::kController, c.name);
     for (const auto& p : c.params) std::cout << paramLine(p) << "\n";
+  }
+}
+
+const char* betterName(sim::Better b) { return b == sim::Better::kHigher ? "higher" : "lower"; }
+
+// The built-in step metrics (sim/metric_table.h) and the registered ones, in metrics.csv order.
+void listMetrics(bool json) {
+  const auto& plugins = sim::MetricRegistry::instance().all();
+  if (json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const sim::StepMetricInfo& m : sim::stepMetrics())
+      j.push_back({{"id", m.column},
+                   {"description", m.label},
+                   {"unit", m.unit},
+                   {"better", betterName(m.better)},
+                   {"origin", "built-in"}});
+    for (const sim::MetricType& m : plugins)
+      j.push_back({{"id", m.name},
+                   {"description", m.description},
+                   {"unit", m.unit},
+                   {"better", betterName(m.better)},
+                   {"run_figure", sim::finalColumn(m)},
+                   {"origin", typeOrigin(PluginKind::kMetric, m.name)}});
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "Step metrics (metrics.csv columns; a plugin metric's final value is also the runs.csv column\n"
+               "final_<id> and summary.json /final/<id>):\n";
+  for (const sim::StepMetricInfo& m : sim::stepMetrics())
+    std::cout << "\n" << m.column << "\n  " << m.label << (m.unit[0] ? std::string(", unit ") + m.unit : "")
+              << ", " << betterName(m.better) << " is better\n  origin: built-in\n";
+  for (const sim::MetricType& m : plugins)
+    std::cout << "\n" << m.name << "\n  " << m.description << (m.unit.empty() ? "" : ", unit " + m.unit) << ", "
+              << betterName(m.better) << " is better\n  run figure: " << sim::finalColumn(m) << "\n"
+              << originLine(PluginKind::kMetric, m.name);
+}
+
+void listShapes(bool json) {
+  const auto& all = formation::ShapeSourceRegistry::instance().all();
+  if (json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& t : all)
+      j.push_back({{"id", t.name},
+                   {"description", t.description},
+                   {"params", paramsJson(t.params)},
+                   {"origin", typeOrigin(PluginKind::kShape, t.name)}});
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "Shape sources (`shape: {type: ID, ...}` in a scenario; besides them every scenario may give\n"
+               "shape.file (PGM/PNG image or polygon YAML) or shape.polygon, built in):\n";
+  if (all.empty()) std::cout << "\n(none registered; plugins add them)\n";
+  for (const auto& t : all) {
+    std::cout << "\n" << t.name << "\n  " << t.description << "\n" << originLine(PluginKind::kShape, t.name);
+    for (const auto& p : t.params) std::cout << paramLine(p) << "\n";
   }
 }
 
@@ -135,7 +210,7 @@ Command addListCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand("list",
                                      "List what can be selected by name: planners (types, capabilities, "
-                                     "parameters with defaults and ranges), geometries, controllers");
+                                     "parameters with defaults and ranges), geometries, controllers, metrics, shape sources");
   sub->add_option("topic", *topic, std::string("What to list: ") + kTopics)->required()->type_name("TOPIC");
   sub->add_flag("--json", *json, "print the registry as JSON");
   return Command{sub, [topic, json](const GlobalOptions&) -> int {
@@ -145,6 +220,10 @@ Command addListCommand(CLI::App& app) {
                      listGeometries(*json);
                    } else if (*topic == "controllers") {
                      listControllers(*json);
+                   } else if (*topic == "metrics") {
+                     listMetrics(*json);
+                   } else if (*topic == "shapes") {
+                     listShapes(*json);
                    } else {
                      throw std::invalid_argument("list: unknown topic '" + *topic + "' (valid: " + kTopics + ")");
                    }

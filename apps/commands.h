@@ -29,11 +29,11 @@ Command addListCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addReplayCommand(CLI::App& app);
 
-// Loads each --plugin library into the planner registry (throws with a one-line message), and
-// installs loadScenarioPlugin as the loader of scenarios' `plugins:` lists (sim::setPluginLoader),
+// Loads each --plugin library into the process-wide registries (a bare name is looked up in the
+// directories of SWARMFORM_PLUGIN_PATH; throws with a one-line message), and installs loadScenarioPlugin as the loader of scenarios' `plugins:` lists (sim::setPluginLoader),
 // before any subcommand loads a scenario.
 void loadPlugins(const std::vector<std::string>& paths);
-// One scenario plugin into the planner registry; a library named again (by any spelling of its
+// One scenario plugin into the process-wide registries; a library named again (by any spelling of its
 // path) is not loaded twice.
 void loadScenarioPlugin(const std::string& path);
 

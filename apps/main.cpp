@@ -44,8 +44,9 @@ int main(int argc, char** argv) {
   app.fallthrough();
   GlobalOptions global;
   app.add_option("--plugin", global.plugins,
-                 "Shared library registering more planners (repeatable; before or after the subcommand); see "
-                 "docs/plugins.md")
+                 "Shared library registering more planners, geometries, controllers, metrics or shape sources "
+                 "(repeatable; before or after the subcommand; a bare name is looked up in SWARMFORM_PLUGIN_PATH); "
+                 "see docs/plugins.md")
       ->type_name("PATH.so");
 
   std::vector<Command> commands = {addRunCommand(app), addScoreCommand(app), addPlanCommand(app),

@@ -1,32 +1,23 @@
-// Planner plugins: --plugin PATH and the `plugins:` list of a scenario. Each library registers its
-// planners into the process-wide registry. The scenario loader only records the paths it resolves; it
-// hands each to the loader installed here (before it reads the planner section).
-#include <filesystem>
-#include <mutex>
-#include <set>
+// Plugins: --plugin PATH (repeatable; a bare name is looked up in SWARMFORM_PLUGIN_PATH) and the
+// `plugins:` list of a scenario. Each library registers its types into the process-wide registries
+// (sim/plugin_loader.h). The scenario loader only records the paths it resolves; it hands each to the
+// loader installed here (before it reads the sections that name plugin types).
+#include <cstdlib>
 #include <string>
-#include <system_error>
 
 #include "apps/commands.h"
-#include "planners/registry.h"
+#include "sim/plugin_loader.h"
 #include "sim/scenario.h"
 
 namespace swarmform::apps {
 
-void loadScenarioPlugin(const std::string& path) {
-  static std::mutex mutex;
-  static std::set<std::string> loaded;
-  std::lock_guard<std::mutex> lock(mutex);
-  std::error_code ec;
-  const std::string key = std::filesystem::weakly_canonical(path, ec).string();
-  if (loaded.count(key)) return;
-  planners::loadPlannerPlugin(path, planners::PlannerRegistry::instance());
-  loaded.insert(key);
-}
+void loadScenarioPlugin(const std::string& path) { sim::loadPlugin(path, sim::processRegistries()); }
 
 void loadPlugins(const std::vector<std::string>& paths) {
   sim::setPluginLoader(&loadScenarioPlugin);
-  for (const std::string& path : paths) planners::loadPlannerPlugin(path, planners::PlannerRegistry::instance());
+  const char* search = std::getenv("SWARMFORM_PLUGIN_PATH");
+  for (const std::string& path : paths)
+    sim::loadPlugin(sim::resolvePluginPath(path, search != nullptr ? search : ""), sim::processRegistries());
 }
 
 }  // namespace swarmform::apps

@@ -9,6 +9,7 @@
 #include "benchmark/sweep_runner.h"
 #include "core/error.h"
 #include "report/outputs.h"
+#include "sim/metric_registry.h"
 #include "sim/metric_table.h"
 #include "sim/run_setup.h"
 #include "sim/scenario.h"
@@ -69,6 +70,8 @@ void fillRow(const BenchScenario& bs, const Scenario& s, const collision::Obstac
 
   const auto& figures = sim::runFigures();
   for (std::size_t f = 0; f < kFigureCount; ++f) row.fig[f] = figures[f].compute(inputs);
+  row.plugin = sum.final_plugin;
+  row.plugin.resize(sim::MetricRegistry::instance().all().size(), kNaN);
 
   // Success rule (exact per-step times for the 0.95 thresholds, recorded rows otherwise).
   const SuccessRule& rule = bs.success;

@@ -32,6 +32,9 @@ struct RunRow {
   std::string plan_status;               // planners::toString(PlanStatus); empty when no plan was made
   bool success = false;                  // by the scenario's success rule
   std::array<double, kFigureCount> fig;  // NaN = not available; only runsCsvFigures() are kept in runs.csv
+  // The registered metrics' final values (sim/metric_registry.h), in registration order: runs.csv
+  // columns final_<name> after the built-in figures.
+  std::vector<double> plugin;
   std::string error;                     // one line, for status error/timeout (and failed plans' message)
   // Sampled metric curve (t, then sim::kProgressMetrics) for the OMPL log's progress properties; kept
   // in progress.csv, not runs.csv.

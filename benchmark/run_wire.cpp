@@ -9,7 +9,7 @@ namespace swarmform::benchmark {
 namespace {
 
 // Format tag: bumped whenever the layout below changes.
-constexpr std::uint32_t kWireVersion = 1;
+constexpr std::uint32_t kWireVersion = 2;  // 2: the registered metrics after the figures
 
 class WireWriter {
  public:
@@ -74,6 +74,8 @@ std::string encodeRunRow(const RunRow& row) {
   w.u64(row.success ? 1 : 0);
   w.u64(row.fig.size());
   for (double v : row.fig) w.f64(v);
+  w.u64(row.plugin.size());
+  for (double v : row.plugin) w.f64(v);
   w.u64(row.progress.size());
   for (const ProgressSample& p : row.progress)
     for (double v : p) w.f64(v);
@@ -92,6 +94,10 @@ RunRow decodeRunRow(const std::string& bytes) {
   row.success = r.u64() != 0;
   if (r.u64() != row.fig.size()) throw std::runtime_error("run message with another figure count");
   for (double& v : row.fig) v = r.f64();
+  const std::uint64_t plugin = r.u64();
+  if (plugin > bytes.size() / sizeof(double)) throw std::runtime_error("run message truncated");
+  row.plugin.resize(plugin);
+  for (double& v : row.plugin) v = r.f64();
   const std::uint64_t samples = r.u64();
   // Each sample needs its bytes: a corrupt count fails here instead of allocating without bound.
   if (samples > bytes.size() / sizeof(ProgressSample)) throw std::runtime_error("run message truncated");

@@ -10,6 +10,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "sim/metric_registry.h"
 
 namespace swarmform::benchmark {
 
@@ -86,6 +87,7 @@ std::vector<std::string> runColumns() {
     cols.push_back(sim::runFigures()[f].column);
     if (f == kSuccessAfter) cols.push_back("success");
   }
+  for (const sim::MetricType& m : sim::MetricRegistry::instance().all()) cols.push_back(sim::finalColumn(m));
   cols.push_back("error");
   return cols;
 }
@@ -100,6 +102,11 @@ std::string toCsvLine(const RunRow& r) {
     s += ',';
     s += formatNumber(r.fig[f]);
     if (f == kSuccessAfter) s += r.success ? ",1" : ",0";
+  }
+  const std::size_t plugins = sim::MetricRegistry::instance().all().size();
+  for (std::size_t k = 0; k < plugins; ++k) {
+    s += ',';
+    s += formatNumber(k < r.plugin.size() ? r.plugin[k] : kNaN);
   }
   s += ',';
   s += csvField(oneLine(r.error));
@@ -155,6 +162,10 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& pat
     for (RunFigure k : runsCsvFigures()) {
       const char* column = sim::runFigures()[k].column;
       r.fig[k] = parseNumberField(get(column), path, lineno, column);
+    }
+    for (const sim::MetricType& m : sim::MetricRegistry::instance().all()) {
+      const std::string column = sim::finalColumn(m);
+      r.plugin.push_back(parseNumberField(get(column), path, lineno, column.c_str()));
     }
     r.error = get("error");
     rows.push_back(std::move(r));

@@ -23,6 +23,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "report/plot.h"
+#include "sim/metric_registry.h"
 #include "report/stat_charts.h"
 
 namespace swarmform::benchmark {
@@ -210,6 +211,8 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
       row.planner_type = p.type;
       row.planner_params = p.paramsText();
       std::array<std::vector<double>, kFigureCount> values, tested;
+      const auto& plugin_metrics = sim::MetricRegistry::instance().all();
+      std::vector<std::vector<double>> plugin_values(plugin_metrics.size());
       for (const auto& r : rows) {
         if (r.scenario != s.name || r.planner != p.id) continue;
         ++row.runs;
@@ -224,7 +227,10 @@ std::vector<SummaryRow> summarise(const BenchConfig& config, const std::vector<R
           values[f].push_back(r.fig[f]);
           if (!pathCollides(r)) tested[f].push_back(r.fig[f]);
         }
+        for (std::size_t k = 0; k < plugin_values.size() && k < r.plugin.size(); ++k)
+          if (std::isfinite(r.plugin[k])) plugin_values[k].push_back(r.plugin[k]);
       }
+      for (std::vector<double>& v : plugin_values) row.plugin.push_back(summariseValues(std::move(v)));
       if (row.runs > 0) {
         row.success_rate = static_cast<double>(row.successes) / static_cast<double>(row.runs);
         row.success_ci = wilsonInterval(row.successes, row.runs);
@@ -317,6 +323,10 @@ void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& sum
   for (RunFigure f : runsCsvFigures())
     out << "," << info[f].column << "_median," << info[f].column << "_iqr," << info[f].column << "_n,"
         << info[f].column << "_median_ci_lo," << info[f].column << "_median_ci_hi";
+  for (const sim::MetricType& m : sim::MetricRegistry::instance().all()) {
+    const std::string c = sim::finalColumn(m);
+    out << "," << c << "_median," << c << "_iqr," << c << "_n";
+  }
   out << ",best,better_than\n";
   for (const auto& r : summary) {
     out << csvField(r.scenario) << "," << csvField(r.planner) << "," << csvField(r.planner_type) << ","
@@ -332,6 +342,8 @@ void writeSummaryCsv(const std::string& path, const std::vector<SummaryRow>& sum
         best += info[f].column;
       }
     }
+    for (const FigureSummary& fs : r.plugin)
+      out << "," << formatNumber(fs.median) << "," << formatNumber(fs.iqr()) << "," << fs.n;
     out << "," << best << "," << csvField(betterThanText(r, ";", " ", false)) << "\n";
   }
   writeText(path, out.str());
@@ -387,8 +399,11 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
         << " s, success: " << s.success.describe() << ".\n\n";
     out << "| planner | type | success |";
     for (RunFigure f : runsCsvFigures()) out << " " << info[f].label << " |";
+    const auto& plugin_metrics = sim::MetricRegistry::instance().all();
+    for (const sim::MetricType& m : plugin_metrics)
+      out << " " << m.name << (m.unit.empty() ? "" : " (" + m.unit + ")") << " |";
     out << " better than |\n|---|---|---|";
-    for (std::size_t i = 0; i < runsCsvFigures().size(); ++i) out << "---|";
+    for (std::size_t i = 0; i < runsCsvFigures().size() + plugin_metrics.size(); ++i) out << "---|";
     out << "---|\n";
     for (const auto& r : summary) {
       if (r.scenario != s.name) continue;
@@ -410,6 +425,10 @@ void writeSummaryMarkdown(const std::string& path, const BenchConfig& config, co
         if (fs.n > 1 && std::abs(ci.hi - ci.lo) > 1e-9 * std::max(1.0, std::abs(fs.median)))
           cell += " " + interval(ci, integer);
         out << " " << cell << " |";
+      }
+      for (std::size_t k = 0; k < plugin_metrics.size(); ++k) {
+        const bool have = k < r.plugin.size() && r.plugin[k].n > 0;
+        out << " " << (have ? shortNumber(r.plugin[k].median, false) : std::string("-")) << " |";
       }
       const std::string better = betterThanText(r, "; ", ", ", true);
       out << " " << (better.empty() ? "-" : better) << " |\n";
@@ -448,6 +467,9 @@ void writeSummaryJson(const std::string& path, const BenchConfig& config, const 
         figs[info[f].column] = fj;
         if (r.best[f]) best.push_back(info[f].column);
       }
+      const auto& plugin_metrics = sim::MetricRegistry::instance().all();
+      for (std::size_t k = 0; k < plugin_metrics.size() && k < r.plugin.size(); ++k)
+        figs[sim::finalColumn(plugin_metrics[k])] = figureJson(r.plugin[k]);
       json tests = json::array();
       for (const PairTest& t : r.tests)
         tests.push_back({{"column", t.column},

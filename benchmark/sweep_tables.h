@@ -50,6 +50,9 @@ struct SummaryRow {
   Interval success_ci{kNaN, kNaN};                                            // Wilson 95%
   std::array<FigureSummary, kFigureCount> fig;
   std::array<Interval, kFigureCount> median_ci;  // bootstrap 95% of the median (seeded by the names)
+  // The registered metrics' final values (sim/metric_registry.h), in registration order: median and
+  // quartiles only (no best mark, no pairwise test).
+  std::vector<FigureSummary> plugin;
   bool best_success = false;              // highest success rate in its scenario
   std::array<bool, kFigureCount> best{};  // best median in its scenario (direction per sim::runFigures())
   std::vector<PairTest> tests;            // against every other planner of the scenario

@@ -26,10 +26,7 @@ void registerCircleGeometry(GeometryRegistry& registry) {
                  build::realKey("radius", "", 0.0, build::kInf, "m", "radius of the disc")},
                 [](const EntryReader& entry, std::vector<Obstacle>& out) {
                   const Vec2 c = entry.point("center");
-                  const double r = entry.number("radius");
-                  if (r < 0.0)
-                    entry.fail("radius", "radius " + entry.scalar("radius").value_or("") + " is negative",
-                               "a number >= 0");
+                  const double r = entry.number("radius");  // >= 0: checked by the registry
                   Obstacle ob;
                   ob.circles.push_back({c, r});
                   out.push_back(std::move(ob));

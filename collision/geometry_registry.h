@@ -21,8 +21,10 @@ struct GeometryInfo {
   std::string type;
   std::string description;  // one line
   // The keys it reads, in the order error messages list them (besides type, name and label, which
-  // every entry may carry). An empty default_value means the key is required. The builder checks the
-  // ranges with its own messages; the specs are what `list` and the docs show.
+  // every entry may carry). An empty default_value means the key is required. The registry checks
+  // every given key against its spec (kind, range, enum choices) and that required keys are there
+  // before the builder runs (validateEntry); the builder checks only what a spec cannot say (a
+  // point's components > 0, a polygon being simple).
   std::vector<core::ParamSpec> params;
   GeometryBuilder build;
 };
@@ -43,8 +45,14 @@ class GeometryRegistry {
   std::map<std::string, GeometryInfo> entries_;
 };
 
+// Checks an entry against the type's declared keys: a required key missing, a value of the wrong
+// kind, a number out of its range or not an integer, an enum value not among the choices. Throws the
+// entry's one-line InputError (file:line of the key).
+void validateEntry(const EntryReader& entry, const GeometryInfo& info);
+
 // Builds the obstacles of one entry through the registry: unknown `type` -> InputError listing the
-// valid types; keys other than the type's declared ones -> InputError listing those.
+// valid types; keys other than the type's declared ones -> InputError listing those; then
+// validateEntry, then the builder.
 void buildObstacles(EntryReader& entry, std::vector<Obstacle>& out);
 
 // Registers every built-in geometry. A new geometry adds one line here (in builtin_geometries.cpp):

@@ -15,6 +15,7 @@
 #include "report/dynamic_obstacles.h"
 #include "report/figures.h"
 #include "report/replay.h"
+#include "sim/metric_registry.h"
 #include "sim/metric_table.h"
 
 namespace swarmform::report {
@@ -173,6 +174,12 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
   sim::RunFigureInputs inputs(s, r);
   for (const sim::RunFigureInfo& info : sim::runFigures())
     if (info.summary_key) j[json::json_pointer(info.summary_key)] = summaryValue(info, info.compute(inputs));
+  // The registered metrics' final values (sim/metric_registry.h): /final/<name>, null when not a number.
+  const auto& plugin_metrics = sim::MetricRegistry::instance().all();
+  for (std::size_t k = 0; k < plugin_metrics.size(); ++k) {
+    const double v = k < sum.final_plugin.size() ? sum.final_plugin[k] : std::nan("");
+    j["final"][plugin_metrics[k].name] = std::isfinite(v) ? json(v) : json(nullptr);
+  }
   if (r.uncertain) {
     // Only with an uncertainty model on (docs/uncertainty.md): the figures above are over the healthy agents.
     json faults = json::array();
@@ -223,12 +230,18 @@ void writeRunOutputs(const std::string& dir, const Scenario& s, const RunResult&
   const auto& steps = sim::stepMetrics();
   std::string csv = "t";
   for (const sim::StepMetricInfo& m : steps) csv += std::string(",") + m.column;
+  const auto& plugin_metrics = sim::MetricRegistry::instance().all();  // after the built-in columns
+  for (const sim::MetricType& m : plugin_metrics) csv += "," + m.name;
   csv += '\n';
   for (const MetricsRow& row : r.metrics) {
     appendFixed(csv, row.t, 6);
     for (const sim::StepMetricInfo& m : steps) {
       csv += ',';
       appendFixed(csv, row.*m.value, 6);
+    }
+    for (std::size_t k = 0; k < plugin_metrics.size(); ++k) {
+      csv += ',';
+      if (k < row.plugin.size() && std::isfinite(row.plugin[k])) appendFixed(csv, row.plugin[k], 6);
     }
     csv += '\n';
   }

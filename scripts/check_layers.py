@@ -35,7 +35,7 @@ BELOW = {
 TOP = {
     "perf": [m for m in BELOW if m != "apps"],
     "fuzz": list(BELOW),
-    "examples": ["planners", "collision", "core"],  # plugins see only the planner interface
+    "examples": ["sim", "formation", "planners", "collision", "core"],  # plugins see the registries
 }
 # The MPI sweep's transport is the one file that sees MPI (the rest uses benchmark/sweep_transport.h).
 MPI_FILE = "benchmark/sweep_mpi.cpp"

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "sim/path_metrics.h"
 
@@ -26,6 +27,8 @@ struct RunResult;
 // Shape metrics of one state (the formulas are in sim/metrics.h).
 struct StateMetrics {
   double coverage = 0.0, entering = 0.0, uniformity = 0.0, polarisation = 0.0, min_separation = 0.0;
+  // The registered metrics' values (sim/metric_registry.h), in registration order; empty without any.
+  std::vector<double> plugin;
 };
 
 enum class Better { kLower, kHigher };

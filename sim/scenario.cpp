@@ -390,7 +390,20 @@ void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
   if (!sh.IsDefined() || sh.IsNull())
     r.fail(root, "shape", "missing key 'shape'", "shape: {file: IMAGE} or {polygon: ...}");
   r.requireMap(sh, "shape");
-  r.checkKeys(sh, "shape", {"file", "polygon", "resolution", "K", "heading", "placement"});
+  // A shape source (formation/shape_source.h, from a plugin): `type` plus its declared parameters.
+  const formation::ShapeSourceType* source = nullptr;
+  if (sh["type"].IsDefined()) {
+    const std::string name = r.text(sh["type"], "shape.type");
+    source = formation::ShapeSourceRegistry::instance().find(name);
+    if (source == nullptr)
+      r.fail(sh["type"], "shape.type", "unknown shape source '" + name + "'",
+             "one of " + formation::ShapeSourceRegistry::instance().nameList() + " (swarmform list shapes)");
+    std::vector<std::string> keys = {"type", "K", "heading", "placement"};
+    for (const core::ParamSpec& p : source->params) keys.push_back(p.name);
+    r.checkKeys(sh, "shape", keys);
+  } else {
+    r.checkKeys(sh, "shape", {"file", "polygon", "resolution", "K", "heading", "placement"});
+  }
   ShapeSpec& spec = s.shape;
   if (sh["K"].IsDefined()) {
     const long long k = r.integer(sh["K"], "shape.K");
@@ -405,6 +418,19 @@ void parseShape(const Reader& r, const YAML::Node& root, Scenario& s) {
       r.fail(sh["placement"], "shape.placement", "unknown shape placement '" + spec.placement + "'",
              "goal, travel or auto");
     }
+  }
+  if (source != nullptr) {
+    formation::ShapeParams values;
+    for (const core::ParamSpec& p : source->params)
+      if (sh[p.name].IsDefined()) values[p.name] = r.real(sh[p.name], "shape." + p.name);
+    spec.source = source->name;
+    try {
+      spec.source_params = formation::ShapeSourceRegistry::instance().validate(source->name, values);
+      spec.raster = formation::ShapeSourceRegistry::instance().create(source->name, spec.source_params);
+    } catch (const std::invalid_argument& e) {
+      r.fail(sh["type"], "shape", e.what());
+    }
+    return;
   }
   const YAML::Node file = sh["file"], poly = sh["polygon"];
   if (file.IsDefined() == poly.IsDefined()) {
@@ -817,7 +843,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   }
   s.agents.dt = s.dt;
 
-  // plugins first: they may add planner types the planner section names.
+  // plugins first: they may add the planner, geometry, controller and shape types the sections name.
   const YAML::Node plugins = root["plugins"];
   if (plugins.IsDefined() && !plugins.IsNull()) {
     if (!plugins.IsSequence()) r.fail(plugins, "plugins", "plugins is not a list", "[path/to/plugin.so, ...]");
@@ -826,7 +852,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
       try {
         if (pluginLoader()) pluginLoader()(path);
       } catch (const std::exception& e) {
-        r.fail(plugins[i], "plugins", e.what(), "a swarmform planner plugin library");
+        r.fail(plugins[i], "plugins", e.what(), "a swarmform plugin library");
       }
       s.plugins.push_back(path);
     }

@@ -14,6 +14,7 @@
 #include "core/vec2.h"
 #include "formation/controller.h"
 #include "formation/shape_raster.h"
+#include "formation/shape_source.h"
 #include "planners/registry.h"
 #include "sim/replan_spec.h"
 #include "sim/uncertainty.h"
@@ -52,6 +53,8 @@ struct ShapeSpec {
   // goal: the layer waits at the goal (end of the path); travel: it rides on each agent's reference
   // estimate (and the heading is negotiated); auto: goal for the paper law, travel for shape_assembly.
   std::string placement = "auto";
+  std::string source;                     // or a shape source's name (`shape.type`, from a plugin)
+  formation::ShapeParams source_params;  // its full parameter set (defaults filled in)
   formation::ShapeRaster raster;  // loaded/rasterised by loadScenario
 };
 

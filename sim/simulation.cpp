@@ -18,6 +18,7 @@
 #include "formation/channel.h"
 #include "formation/negotiation.h"
 #include "planners/registry.h"
+#include "sim/metric_registry.h"
 #include "sim/navigation_field.h"
 #include "sim/plan_request.h"
 #include "sim/run_setup.h"
@@ -769,6 +770,7 @@ StateMetrics Simulation::evaluate() {
     m.uniformity = uniformityFromNearest(healthy_nearest_, agents_.r_sense, uniformity_scratch_);
     m.polarisation = polarisation(healthy_vel_);
     m.min_separation = safety_.lastMinSeparation();
+    evaluatePlugins(healthy_pos_, healthy_vel_, meanPose(healthy_pose_), m);
     return m;
   }
   StateMetrics m;
@@ -779,7 +781,24 @@ StateMetrics Simulation::evaluate() {
   m.uniformity = uniformityFromNearest(safety_.nearestSquared(), agents_.r_sense, uniformity_scratch_);
   m.polarisation = polarisation(vel_);
   m.min_separation = safety_.lastMinSeparation();
+  evaluatePlugins(pos_, vel_, pose, m);
   return m;
+}
+
+void Simulation::evaluatePlugins(std::span<const Vec2> pos, std::span<const Vec2> vel, const formation::Pose& pose,
+                                 StateMetrics& m) const {
+  const std::vector<MetricType>& metrics = MetricRegistry::instance().all();
+  if (metrics.empty()) return;
+  MetricSnapshot snap;
+  snap.t = static_cast<double>(step_) * agents_.dt;
+  snap.position = pos;
+  snap.velocity = vel;
+  snap.pose = pose;
+  snap.layers = layers_.get();
+  snap.agents = &agents_;
+  snap.world = world_;
+  m.plugin.reserve(metrics.size());
+  for (const MetricType& metric : metrics) m.plugin.push_back(metric.compute(snap));
 }
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
@@ -970,6 +989,7 @@ RunResult runScenario(const RunSetup& setup, const RunOptions& options) {
   sum.final_entering = last.entering;
   sum.final_uniformity = last.uniformity;
   sum.final_polarisation = last.polarisation;
+  sum.final_plugin = last.plugin;
   const SafetyMonitor& safety = sim.safety();
   sum.collisions = safety.collisions();
   sum.agent_collisions = safety.agentCollisions();

@@ -101,6 +101,9 @@ class Simulation {
   void advance();
   // Shape metrics of the current state (coverage, entering, uniformity, polarisation, min separation).
   StateMetrics evaluate();
+  // The registered metrics (sim/metric_registry.h) of one state into m.plugin.
+  void evaluatePlugins(std::span<const Vec2> pos, std::span<const Vec2> vel, const formation::Pose& pose,
+                       StateMetrics& m) const;
 
   std::size_t stepIndex() const { return step_; }
   double time() const { return static_cast<double>(step_) * dt_; }
@@ -229,6 +232,7 @@ struct MetricsRow : StateMetrics {
 struct RunSummary {
   std::optional<double> t_enter95_s, t_cover95_s;  // first time the rate reaches 0.95
   double final_coverage = 0.0, final_entering = 0.0, final_uniformity = 0.0, final_polarisation = 0.0;
+  std::vector<double> final_plugin;  // the registered metrics at the final state (registration order)
   std::size_t collisions = 0, agent_collisions = 0, obstacle_collisions = 0, max_simultaneous_contacts = 0;
   // The part of obstacle_collisions with obstacles that change (move, appear, disappear).
   std::size_t moving_obstacle_collisions = 0;
