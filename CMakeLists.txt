@@ -93,6 +93,7 @@ if(SWARMFORM_UNITY_BUILD)
                               PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 add_subdirectory(examples)
+include(cmake/install.cmake)
 
 if(SWARMFORM_BUILD_TESTS)
   enable_testing()

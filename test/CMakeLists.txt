@@ -46,6 +46,9 @@ get_property(swarmform_test_plugins GLOBAL PROPERTY SWARMFORM_TEST_PLUGINS)
 if(TARGET test_planners AND swarmform_test_plugins)
   add_dependencies(test_planners ${swarmform_test_plugins})
 endif()
+if(TARGET test_apps AND swarmform_test_plugins)
+  add_dependencies(test_apps ${swarmform_test_plugins})  # plugin_abi_test.cpp loads them through the CLI
+endif()
 # --- end ompl helper block ---
 
 # The layering: the whole tree passes, and deliberately wrong includes fail with their file:line.
@@ -65,6 +68,14 @@ if(NOT SCIPY_PYTHON)
 endif()
 add_test(NAME benchmark.statistics_scipy COMMAND ${SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/statistics_scipy_test.py
          $<TARGET_FILE:stats_probe>)
+
+# The plugin SDK (issue 28): install into build/sdk_test, build examples/plugins/ out of tree against
+# the installed package, list, run and bench the four plugins with the installed executable.
+if(TARGET swarmform)
+  add_test(NAME sdk.plugins_out_of_tree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sdk/plugin_sdk_test.py
+           --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(sdk.plugins_out_of_tree PROPERTIES TIMEOUT 600)
+endif()
 
 # Docs as tests (issue 13): every shell command of README.md and docs/*.md runs against this build;
 # the harness itself must catch broken commands; stated facts agree with the code.

@@ -163,7 +163,12 @@ TEST_F(ExtensionPoints, GeometryIsSelectedByTypeAndItsKeysValidated) {
       << error(typo);
   std::string bad = text;
   bad.replace(bad.find("side: 2"), 7, "side: -2");
-  EXPECT_NE(error(bad).find("obstacles[0] 'sq' (test_square): side must be > 0"), std::string::npos) << error(bad);
+  // The registry checks the declared range (0, 1e9] before the builder runs (issue 28): its message,
+  // not the builder's own "side must be > 0".
+  EXPECT_NE(error(bad).find("obstacles[0] 'sq' (test_square): side -2 is out of range (0, 1e+09] (expected a number "
+                            "in (0, 1e+09])"),
+            std::string::npos)
+      << error(bad);
 }
 
 TEST_F(ExtensionPoints, PlannerTypeIsSelectedByIdAndItsParametersValidated) {
