@@ -993,6 +993,44 @@ faults:
     file: benchmark/summary_html.cpp
     find: "escape(named ? part[3].substr(part[3].find('_') + 1) : \"\")"
     replace: "escape(named ? part[3] : \"\")"
+  # ---- plugins for every extension point (issue 28) ------------------------------------------------
+  - id: plugin-abi-version-unchecked
+    file: sim/plugin_loader.cpp
+    find: "if (version != kPluginAbiVersion) {"
+    replace: "if (false) {"
+  - id: plugin-origin-not-recorded
+    file: sim/plugin_loader.cpp
+    find: "into.geometries.add(g), o[{PluginKind::kGeometry, id}] = path;"
+    replace: "into.geometries.add(g);"
+  - id: plugin-search-path-exact-name-only
+    file: sim/plugin_loader.cpp
+    find: "for (const std::string& file : {name, \"lib\" + name + \".so\", name + \".so\"}) {"
+    replace: "for (const std::string& file : {name}) {"
+  - id: geometry-registry-skips-range
+    file: collision/geometry_registry.cpp
+    find: "if (!core::inRange(p, v)) failRange(entry, p, v);"
+    replace: "(void)v;"
+  - id: geometry-registry-open-min-inclusive
+    file: collision/geometry_registry.cpp
+    find: "(p.min_exclusive ? \"<= \" : \"< \")"
+    replace: "(p.min_exclusive ? \"< \" : \"<= \")"
+  - id: plugin-metric-never-evaluated
+    file: sim/simulation.cpp
+    find: "if (metrics.empty()) return;"
+    replace: "return;"
+  - id: plugin-metric-not-in-runs-csv
+    file: benchmark/runs_csv.cpp
+    find: "for (const sim::MetricType& m : sim::MetricRegistry::instance().all()) cols.push_back(sim::finalColumn(m));"
+    replace: ""
+  - id: shape-source-range-unchecked
+    file: formation/shape_source.cpp
+    find: "if (!core::inRange(p, v)) throw std::invalid_argument(head + \" is out of range \" + core::rangeText(p));"
+    replace: ""
+  - id: shape-source-integer-unchecked
+    file: formation/shape_source.cpp
+    find: "if (p.kind == core::ParamKind::kInt && v != std::floor(v))"
+    replace: "if (false)"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "cli_runner.h"
@@ -104,6 +105,82 @@ TEST(PluginAbi, ABareNameIsFoundInTheSearchPath) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(lines(missing.err), 1u) << missing.err;
   EXPECT_NE(missing.err.find("plugin checking_geometry_plugin: cannot load"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+
+namespace {
+
+// The minimal scenario (12 agents) with the fixture's shape source instead of the image.
+std::string blockScenario(const fs::path& dir, const std::string& cells) {
+  std::string text = swarmform::test::minimalScenario(dir);
+  text.replace(text.find("shape:\n  file: square.pgm\n"), 26, "shape:\n  type: test_block\n  cells: " + cells + "\n");
+  return text + "success: {entering: 0, coverage: 0}\n";
+}
+
+TEST(PluginAbi, APluginMetricIsAColumnOfEveryOutputAndAShapeSourceMakesTheShape) {
+  const std::string lib = fixture("metric_shape");
+  const fs::path dir = swarmform::test::tempDir("plugin_abi_metric");
+  swarmform::test::writeText(dir / "block.yaml", blockScenario(dir, "16"));
+  const CliResult go = run("--plugin '" + lib + "' run '" + (dir / "block.yaml").string() +
+                           "' --quiet --no-figures --force --out '" + (dir / "out").string() + "'");
+  ASSERT_EQ(go.code, 0) << go.err;
+  // metrics.csv: the column after the built-in ones; 12 agents in every recorded state.
+  std::istringstream csv(swarmform::test::slurp(dir / "out" / "metrics.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t,coverage,entering,uniformity,polarisation,min_separation,agents_seen");
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), "12.000000") << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1u);
+  const auto summary = nlohmann::json::parse(swarmform::test::slurp(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["final"]["agents_seen"], 12.0);
+
+  // A bench: runs.csv's final_agents_seen, and the tables' column.
+  swarmform::test::writeText(dir / "bench.yaml",
+                             "name: metric\nseeds: \"1-2\"\nplanners:\n  astar: {type: grid_astar}\nscenarios:\n"
+                             "  - file: block.yaml\n    time_limit_s: 0.5\n");
+  const CliResult bench =
+      run("--plugin '" + lib + "' bench '" + (dir / "bench.yaml").string() + "' --quiet --out '" +
+          (dir / "bench").string() + "'");
+  ASSERT_EQ(bench.code, 0) << bench.err;
+  std::istringstream runs(swarmform::test::slurp(dir / "bench" / "runs.csv"));
+  std::getline(runs, line);
+  EXPECT_NE(line.find(",sim_wall_s,final_agents_seen,error"), std::string::npos) << line;
+  std::size_t bench_rows = 0;
+  while (std::getline(runs, line)) {
+    EXPECT_NE(line.find(",12,"), std::string::npos) << line;  // formatNumber(12) before the empty error
+    ++bench_rows;
+  }
+  EXPECT_EQ(bench_rows, 2u);
+  EXPECT_NE(swarmform::test::slurp(dir / "bench" / "summary.csv").find("final_agents_seen_median"), std::string::npos);
+  EXPECT_NE(swarmform::test::slurp(dir / "bench" / "summary.md").find("| agents_seen |"), std::string::npos);
+}
+
+TEST(PluginAbi, AShapeSourcesParametersAreCheckedByTheRegistry) {
+  const std::string lib = fixture("metric_shape");
+  const fs::path dir = swarmform::test::tempDir("plugin_abi_shape");
+  swarmform::test::writeText(dir / "tiny.yaml", blockScenario(dir, "1"));
+  const CliResult r = run("--plugin '" + lib + "' plan '" + (dir / "tiny.yaml").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  // Line 12 is `type: test_block`.
+  EXPECT_NE(r.err.find("tiny.yaml:12: shape source 'test_block': parameter 'cells' = 1 is out of range [2, 100]"),
+            std::string::npos)
+      << r.err;
+  swarmform::test::writeText(dir / "half.yaml", blockScenario(dir, "2.5"));
+  const CliResult half = run("--plugin '" + lib + "' plan '" + (dir / "half.yaml").string() + "'");
+  EXPECT_EQ(half.code, 2);
+  EXPECT_NE(half.err.find("parameter 'cells' = 2.5 is not an integer"), std::string::npos) << half.err;
+  // Without the plugin the type is unknown, and the message says where to look.
+  const CliResult unknown = run("plan '" + (dir / "tiny.yaml").string() + "'");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("tiny.yaml:12: unknown shape source 'test_block' (expected one of none"),
+            std::string::npos)
+      << unknown.err;
 }
 
 }  // namespace

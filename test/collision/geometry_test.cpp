@@ -78,12 +78,25 @@ TEST(Circle, DistanceAndErrors) {
   const ObstacleWorld w = world("type: circle\ncenter: [0, 0]\nradius: 2\n");
   EXPECT_DOUBLE_EQ(w.nearest({3, 4}).distance, 3.0);
   EXPECT_DOUBLE_EQ(w.nearest({0, 1}).distance, -1.0);
+  // The range [0, inf] is the registry's check (issue 28), before the builder runs.
   expectError("type: circle\ncenter: [0, 0]\nradius: -1\n",
               {"scen.yaml:3: obstacles[0] (circle): radius -1 is negative (expected a number >= 0)"});
+  expectError("type: circle\ncenter: [0, 0]\nradius: -inf\n", {"scen.yaml:3:", "radius"});
   expectError("type: circle\ncenter: [.nan, 0]\nradius: 1\n", {"scen.yaml:2:", "finite"});
   expectError("type: circle\ncenter: [0, 0]\nradius: big\n", {"scen.yaml:3:", "'big'", "a number"});
   expectError("type: circle\ncenter: [0, 0]\n", {"scen.yaml:1:", "missing key 'radius'"});
   expectError("type: circle\ncenter: 5\nradius: 1\n", {"scen.yaml:2:", "[x, y]"});
+}
+
+// The registry's range messages (issue 28): an open lower end "(0, inf]" reads "<= 0 (expected a
+// number > 0)"; a closed two-sided range names it; an occupancy threshold of 1.5 is outside [0, 1].
+TEST(Registry, DeclaredRangesAreCheckedBeforeTheBuilder) {
+  expectError("type: polyline\npoints: [[0, 0], [1, 0]]\nwidth: 0\n",
+              {"scen.yaml:3: obstacles[0] (polyline): width 0 is <= 0 (expected a number > 0)"});
+  expectError("type: polyline\npoints: [[0, 0], [1, 0]]\nwidth: -0.5\n", {"width -0.5 is <= 0"});
+  expectError("type: occupancy_image\nimage: x.pgm\nresolution: 1\noccupied_thresh: 1.5\n",
+              {"scen.yaml:4: obstacles[0] (occupancy_image): occupied_thresh 1.5 is out of range [0, 1] (expected a "
+               "number in [0, 1])"});
 }
 
 TEST(Box, AxisAlignedAndRotated) {
