@@ -270,6 +270,69 @@ std::vector<CellRect> mergeCells(const std::vector<std::uint8_t>& occ, int w, in
   return rects;
 }
 
+std::vector<CellRing> cellBoundaryRings(const std::vector<std::uint8_t>& occ, int w, int h) {
+  // Directed unit edges between an occupied cell and a free one (or the raster's edge), interior on
+  // the left, in lattice coordinates x = col, y = h - row (y up). Cells touching only at a corner
+  // are in one 8-connected component, so a chain never leaves its component.
+  struct Edge {
+    std::int64_t from, to;
+    std::size_t cell;
+  };
+  const std::int64_t stride = static_cast<std::int64_t>(w) + 1;
+  auto key = [stride](std::int64_t x, std::int64_t y) { return y * stride + x; };
+  auto occupied = [&](int c, int r) {
+    return c >= 0 && r >= 0 && c < w && r < h && occ[static_cast<std::size_t>(r) * w + c] != 0;
+  };
+  std::vector<Edge> edges;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      if (!occupied(c, r)) continue;
+      const std::size_t cell = static_cast<std::size_t>(r) * w + c;
+      const std::int64_t x0 = c, x1 = c + 1, y0 = h - 1 - r, y1 = h - r;
+      if (!occupied(c, r + 1)) edges.push_back({key(x0, y0), key(x1, y0), cell});  // bottom, +x
+      if (!occupied(c + 1, r)) edges.push_back({key(x1, y0), key(x1, y1), cell});  // right, +y
+      if (!occupied(c, r - 1)) edges.push_back({key(x1, y1), key(x0, y1), cell});  // top, -x
+      if (!occupied(c - 1, r)) edges.push_back({key(x0, y1), key(x0, y0), cell});  // left, -y
+    }
+  // Edges by start vertex (sorted), each used once.
+  std::vector<std::size_t> order(edges.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return edges[a].from != edges[b].from ? edges[a].from < edges[b].from : a < b;
+  });
+  std::vector<std::uint8_t> used(edges.size(), 0);
+  auto nextFrom = [&](std::int64_t vertex) -> std::size_t {
+    auto it = std::lower_bound(order.begin(), order.end(), vertex,
+                               [&](std::size_t e, std::int64_t v) { return edges[e].from < v; });
+    for (; it != order.end() && edges[*it].from == vertex; ++it)
+      if (!used[*it]) return *it;
+    return edges.size();
+  };
+  std::vector<CellRing> rings;
+  for (std::size_t first : order) {
+    if (used[first]) continue;
+    CellRing ring;
+    ring.cell = edges[first].cell;
+    std::size_t e = first;
+    while (e < edges.size() && !used[e]) {
+      used[e] = 1;
+      ring.corners.push_back({static_cast<int>(edges[e].from % stride), static_cast<int>(edges[e].from / stride)});
+      e = nextFrom(edges[e].to);
+    }
+    // Keep only the corners where the direction changes.
+    std::vector<CellCorner> kept;
+    const std::size_t n = ring.corners.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const CellCorner a = ring.corners[(i + n - 1) % n], b = ring.corners[i], c = ring.corners[(i + 1) % n];
+      const long cross = static_cast<long>(b.x - a.x) * (c.y - b.y) - static_cast<long>(b.y - a.y) * (c.x - b.x);
+      if (cross != 0) kept.push_back(b);
+    }
+    ring.corners = std::move(kept);
+    if (ring.corners.size() >= 4) rings.push_back(std::move(ring));
+  }
+  return rings;
+}
+
 void rasterObstacles(const std::vector<std::uint8_t>& occ, int w, int h, double res, Vec2 origin, double yaw,
                      const std::string& type, const std::string& name, std::vector<Obstacle>& out) {
   // 8-connected component labels.
@@ -303,9 +366,14 @@ void rasterObstacles(const std::vector<std::uint8_t>& occ, int w, int h, double 
   for (const CellRect& r : mergeCells(occ, w, h)) {
     Obstacle& ob = obs[static_cast<std::size_t>(label[static_cast<std::size_t>(r.row0) * w + r.col0])];
     const double x0 = r.col0 * res, x1 = r.col1 * res, y0 = (h - r.row1) * res, y1 = (h - r.row0) * res;
-    ConvexPolygon quad{{world(x0, y0), world(x1, y0), world(x1, y1), world(x0, y1)}};
-    ob.outline.push_back(quad.vertices);
-    ob.convex_pieces.push_back(std::move(quad));
+    ob.convex_pieces.push_back({{world(x0, y0), world(x1, y0), world(x1, y1), world(x0, y1)}});
+  }
+  // The figures draw each component's outline: the boundary of its cells' union (outer rings and
+  // holes), not the merged rectangles, which would show a seam between every two of them.
+  for (const CellRing& ring : cellBoundaryRings(occ, w, h)) {
+    std::vector<Vec2> pts;
+    for (const CellCorner& k : ring.corners) pts.push_back(world(k.x * res, k.y * res));
+    obs[static_cast<std::size_t>(label[ring.cell])].outline.push_back(std::move(pts));
   }
   for (int k = 0; k < components; ++k) {
     obs[k].type = type;

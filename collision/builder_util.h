@@ -41,8 +41,21 @@ struct CellRect {
 };
 // Greedy maximal rectangles covering exactly the occupied cells (row-major, row 0 on top).
 std::vector<CellRect> mergeCells(const std::vector<std::uint8_t>& occupied, int width, int height);
+// A lattice point of a raster: x = column, y = height - row (y up; (0, 0) is the lower-left corner).
+struct CellCorner {
+  int x, y;
+};
+// One closed boundary ring of the union of occupied cells: the corners where it turns, counter-
+// clockwise around the occupied side (outer rings CCW, holes CW), and one cell it borders.
+struct CellRing {
+  std::vector<CellCorner> corners;
+  std::size_t cell = 0;  // row * width + col of an occupied cell on the ring
+};
+// Every boundary ring of the occupied cells (row-major, row 0 on top), in a deterministic order.
+std::vector<CellRing> cellBoundaryRings(const std::vector<std::uint8_t>& occupied, int width, int height);
+
 // Connected components (8-neighbour) of the occupied cells: one obstacle per component, one
-// rectangle piece per merged rectangle. `cellCorner(col, row)` maps the lower-left corner of a cell...
+// rectangle piece per merged rectangle, and as outline the rings of cellBoundaryRings (the union).
 // Cell (col,row) covers local [col*res, (col+1)*res] x [(height-1-row)*res, (height-row)*res], rotated
 // by yaw about the origin and shifted by origin.
 void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution, core::Vec2 origin,

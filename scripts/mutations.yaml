@@ -1031,6 +1031,15 @@ faults:
     find: "if (p.kind == core::ParamKind::kInt && v != std::floor(v))"
     replace: "if (false)"
 
+  - id: raster-outline-keeps-collinear-corners
+    file: collision/builder_util.cpp
+    find: "if (cross != 0) kept.push_back(b);"
+    replace: "kept.push_back(b);"
+  - id: raster-outline-misses-top-edges
+    file: collision/builder_util.cpp
+    find: "if (!occupied(c, r - 1)) edges.push_back({key(x1, y1), key(x0, y1), cell});  // top, -x"
+    replace: ""
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

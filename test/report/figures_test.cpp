@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/builder_util.h"
 #include "report/plot.h"
 
 namespace swarmform::report {
@@ -147,6 +148,38 @@ TEST(Figures, PathFigureDrawsPathStartGoalObstacles) {
   const Vec2 a = mapFigurePixel(d, {0, 0}), b = mapFigurePixel(d, {10, 10});
   EXPECT_NEAR(b.x - a.x, a.y - b.y, 1e-9);
   EXPECT_GT(b.x - a.x, 100.0);
+}
+
+// An obstacle made of several pieces is drawn as one outline (issue 28). An L of 4 m raster cells at
+// (20, 20): rows (top first) "XX.", "XX.", "XXX" merge into the rectangles [20, 28] x [20, 32] and
+// [28, 32] x [20, 24], which share the edge x = 28, y in [20, 24]. Only the union's boundary is
+// stroked, so that shared edge is fill colour in the trajectories figure, while the L's own edge at
+// x = 32 is the darker edge colour.
+TEST(Figures, AMultiPieceObstacleIsDrawnAsOneOutline) {
+  FigureData d;
+  d.bounds = {0, 0, 50, 50};
+  d.start = {5, 5};
+  d.goal = {45, 45};
+  d.path = {d.start, d.goal};
+  const std::vector<std::uint8_t> occ = {1, 1, 0, 1, 1, 0, 1, 1, 1};
+  collision::build::rasterObstacles(occ, 3, 3, 4.0, {20, 20}, 0.0, "occupancy_image", "L", d.obstacles);
+  ASSERT_EQ(d.obstacles.size(), 1u);
+  ASSERT_EQ(d.obstacles[0].convex_pieces.size(), 2u);
+  ASSERT_EQ(d.obstacles[0].outline.size(), 1u);
+  EXPECT_EQ(d.obstacles[0].outline[0].size(), 6u);  // an L has 6 corners
+  const std::string png = outDir() + "/fig_trajectories_seam.png";
+  drawTrajectoriesFigure(d, png);
+  const RgbImage img = readPng(png);
+  const Color fill{0.85, 0.12, 0.10, 1.0}, edge{0.5, 0.0, 0.0, 1.0};
+  for (double y : {21.0, 22.0, 23.0}) {
+    const Color seam = pixelAt(img, d, {28.0, y});
+    EXPECT_TRUE(near(seam, fill, 0.12)) << "seam at y " << y << ": " << seam.r << " " << seam.g << " " << seam.b;
+  }
+  // The outer edge is stroked (one pixel inside x = 32 is still fill; on the line it is darker).
+  const Vec2 q = mapFigurePixel(d, {32.0, 22.0});
+  double darkest = 1.0;
+  for (int dx = -1; dx <= 1; ++dx) darkest = std::min(darkest, img.at(static_cast<int>(q.x) + dx, static_cast<int>(q.y)).r);
+  EXPECT_LT(darkest, 0.5 * (fill.r + edge.r));
 }
 
 TEST(Figures, TrajectoriesFigureShowsAgentsAndShape) {
