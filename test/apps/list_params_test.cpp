@@ -37,7 +37,7 @@ TEST(ListParams, TextShowsKindDefaultRangeAndUnit) {
   EXPECT_NE(c.find("  lag (real, default 0.1, (0, 1]): first-order lag"), std::string::npos) << c;
   EXPECT_NE(c.find("  shape placement when `auto`: travel\n"), std::string::npos) << c;
   const std::string g = listed("geometries");
-  EXPECT_NE(g.find("circle\n  a disc\n  center (point, required, unit m): centre of the disc\n"
+  EXPECT_NE(g.find("circle\n  a disc\n  origin: built-in\n  center (point, required, unit m): centre of the disc\n"
                    "  radius (real, required, [0, inf], unit m): radius of the disc\n"),
             std::string::npos)
       << g;

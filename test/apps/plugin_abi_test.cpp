@@ -167,8 +167,8 @@ TEST(PluginAbi, AShapeSourcesParametersAreCheckedByTheRegistry) {
   const CliResult r = run("--plugin '" + lib + "' plan '" + (dir / "tiny.yaml").string() + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1u) << r.err;
-  // Line 12 is `type: test_block`.
-  EXPECT_NE(r.err.find("tiny.yaml:12: shape source 'test_block': parameter 'cells' = 1 is out of range [2, 100]"),
+  // Line 14 is `type: test_block` (the minimal scenario's shape: is line 13).
+  EXPECT_NE(r.err.find("tiny.yaml:14: shape source 'test_block': parameter 'cells' = 1 is out of range [2, 100]"),
             std::string::npos)
       << r.err;
   swarmform::test::writeText(dir / "half.yaml", blockScenario(dir, "2.5"));
@@ -178,7 +178,7 @@ TEST(PluginAbi, AShapeSourcesParametersAreCheckedByTheRegistry) {
   // Without the plugin the type is unknown, and the message says where to look.
   const CliResult unknown = run("plan '" + (dir / "tiny.yaml").string() + "'");
   EXPECT_EQ(unknown.code, 2);
-  EXPECT_NE(unknown.err.find("tiny.yaml:12: unknown shape source 'test_block' (expected one of none"),
+  EXPECT_NE(unknown.err.find("tiny.yaml:14: unknown shape source 'test_block' (expected one of none"),
             std::string::npos)
       << unknown.err;
 }

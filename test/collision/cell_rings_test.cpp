@@ -49,7 +49,7 @@ TEST(CellRings, ADonutHasAnOuterRingAndAHole) {
 
 TEST(CellRings, EveryBoundaryEdgeIsOnARingOnce) {
   // Two cells touching at a corner and a lone cell: 4 + 4 + 4 unit edges, 3 squares' perimeters.
-  const std::vector<std::uint8_t> occ = {1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1};
+  const std::vector<std::uint8_t> occ = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1};
   const std::vector<CellRing> rings = cellBoundaryRings(occ, 4, 3);
   long perimeter = 0, area = 0;
   for (const CellRing& r : rings) {
