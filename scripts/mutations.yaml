@@ -1040,6 +1040,11 @@ faults:
     find: "if (!occupied(c, r - 1)) edges.push_back({key(x1, y1), key(x0, y1), cell});  // top, -x"
     replace: ""
 
+  - id: wire-drops-plugin-metrics
+    file: benchmark/run_wire.cpp
+    find: "w.u64(row.plugin.size());"
+    replace: "w.u64(0);"
+
   # ---- equivalent faults: listed, not run -----------------------------------------------------------
   - id: sim-pool-spins-fewer
     file: core/thread_pool.h

@@ -324,6 +324,7 @@ TEST(RunWire, RoundTripKeepsEveryBit) {
   r.fig[kSmoothness] = -0.0;
   r.fig[kTEnter95] = 5e-324;  // the smallest subnormal
   r.progress = {{0.0, 0.1, 0.2}, {0.5, 2.0 / 3.0, kNaN}};
+  r.plugin = {12.0, kNaN};  // two registered metrics' final values
   const std::string bytes = encodeRunRow(r);
   const RunRow b = decodeRunRow(bytes);
   EXPECT_EQ(b.run, r.run);
@@ -336,13 +337,17 @@ TEST(RunWire, RoundTripKeepsEveryBit) {
   ASSERT_EQ(b.progress.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k)
     for (std::size_t j = 0; j < 3; ++j) EXPECT_TRUE(sameBits(b.progress[k][j], r.progress[k][j])) << k << j;
+  ASSERT_EQ(b.plugin.size(), 2u);
+  EXPECT_EQ(b.plugin[0], 12.0);
+  EXPECT_TRUE(sameBits(b.plugin[1], kNaN));
   // The size, by hand: 3 words (version, run, seed) + 8 strings as (length word + bytes) + success
-  // word + figure count word + the figures + sample count word + 2 samples x 3 doubles.
+  // word + figure count word + the figures + plugin-metric count word + 2 values + sample count word
+  // + 2 samples x 3 doubles.
   std::size_t text = 0;
   for (auto field : {&RunRow::scenario, &RunRow::planner, &RunRow::planner_type, &RunRow::planner_params,
                      &RunRow::version, &RunRow::status, &RunRow::plan_status, &RunRow::error})
     text += (r.*field).size();
-  EXPECT_EQ(bytes.size(), 8 * (3 + 8 + 1 + 1 + kFigureCount + 1 + 6) + text);
+  EXPECT_EQ(bytes.size(), 8 * (3 + 8 + 1 + 1 + kFigureCount + 1 + 2 + 1 + 6) + text);
 }
 
 TEST(RunWire, TruncatedOrPaddedMessagesAreRefused) {

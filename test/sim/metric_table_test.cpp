@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <cstddef>
 #include <set>
 #include <string>
 
@@ -30,8 +31,10 @@ TEST(MetricTable, StepMetricsAreDistinctFieldsWithDistinctColumns) {
     EXPECT_NE(std::string(s.column), "t") << "t is the first column of every row, not a metric";
     EXPECT_TRUE(fields.insert(&(m.*s.value)).second) << s.column;
   }
-  // Every field of StateMetrics has an entry (a field without one would never be written).
-  EXPECT_EQ(fields.size() * sizeof(double), sizeof(StateMetrics));
+  // Every double of StateMetrics has an entry (a field without one would never be written); after
+  // them only the registered metrics' values (sim/metric_registry.h, written by their own loop).
+  EXPECT_EQ(fields.size() * sizeof(double) + sizeof(std::vector<double>), sizeof(StateMetrics));
+  EXPECT_EQ(offsetof(StateMetrics, plugin), fields.size() * sizeof(double));
   EXPECT_EQ(stepMetrics()[kStepUniformity].column, std::string("uniformity"));
   EXPECT_EQ(stepMetrics()[kStepMinSeparation].value, &StateMetrics::min_separation);
 }

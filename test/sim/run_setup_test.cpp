@@ -109,7 +109,7 @@ TEST_F(RunSetupTest, TheLoaderRecordsPluginPathsAndHandsThemToTheHook) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "p.yaml:18: plugin " + plain.plugins[0] + ": cannot load (expected a swarmform planner plugin library)");
+              "p.yaml:18: plugin " + plain.plugins[0] + ": cannot load (expected a swarmform plugin library)");
   }
 }
 
