@@ -1,5 +1,6 @@
 #include "benchmark/runs_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -132,6 +133,15 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& pat
   for (std::size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
   for (const auto& c : runColumns())
     if (index.count(c) == 0) throw InputError(path, 1, "missing column '" + c + "'", runCsvHeader());
+  // A final_<name> column this process does not know is a plugin metric's whose plugin is not loaded:
+  // reading on would drop its values from the merged or resumed tables without a word.
+  {
+    const std::vector<std::string> known = runColumns();
+    for (const auto& c : header)
+      if (c.rfind("final_", 0) == 0 && std::find(known.begin(), known.end(), c) == known.end())
+        throw InputError(path, 1, "column '" + c + "' is a metric this swarmform does not have",
+                         "the plugin that registers metric '" + c.substr(6) + "' loaded with --plugin");
+  }
   std::vector<RunRow> rows;
   std::vector<std::string> f;
   int lineno = 1;

@@ -16,6 +16,7 @@
 #include "benchmark/runs_csv.h"
 #include "benchmark/sweep_tables.h"
 #include "core/csv.h"
+#include "core/error.h"
 #include "sim/metric_table.h"
 
 namespace swarmform::benchmark {
@@ -190,6 +191,25 @@ TEST(MetricOutputs, ProgressColumnsAreTheTables) {
                      "0.5,0.25,0.125,;\n"),
             std::string::npos)
       << log;
+}
+
+// A runs.csv written with a plugin metric, read (bench merge, --resume) without that plugin: refused
+// with the column's name, not read on with the plugin's values dropped from the rewritten tables.
+TEST(MetricOutputs, UnknownPluginMetricColumnIsRefused) {
+  std::string header = runCsvHeader();
+  const std::string tail = ",error";
+  ASSERT_EQ(header.substr(header.size() - tail.size()), tail);
+  header.insert(header.size() - tail.size(), ",final_spread");
+  try {
+    parseRunsCsv(header + "\n", "d/runs.csv");
+    FAIL() << "a runs.csv with an unknown final_spread column was read";
+  } catch (const core::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("d/runs.csv:1"), std::string::npos) << what;
+    EXPECT_NE(what.find("final_spread"), std::string::npos) << what;
+    EXPECT_NE(what.find("--plugin"), std::string::npos) << what;
+  }
+  EXPECT_NO_THROW(parseRunsCsv(runCsvHeader() + "\n", "d/runs.csv"));
 }
 
 }  // namespace
