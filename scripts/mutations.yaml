@@ -199,6 +199,14 @@ faults:
     replace: "agent_events_ += next_pairs_.size();"
 
   # ---- report -------------------------------------------------------------------------------------
+  - id: report-figures-side-failure-lost
+    file: report/figures.cpp
+    find: "        failure[k] = std::current_exception();"
+    replace: "        (void)k;"
+  - id: report-figures-side-figure-skipped
+    file: report/figures.cpp
+    find: "std::future<void> side[2] = {std::async(std::launch::async, draws[0]), std::async(std::launch::async, draws[1])};"
+    replace: "std::future<void> side[2] = {std::async(std::launch::async, draws[0]), std::async(std::launch::async, draws[0])};"
   - id: report-png-channels-swapped
     file: report/png_encode.cpp
     find: "row[3 * x] = static_cast<unsigned char>(v >> 16);"
@@ -308,14 +316,14 @@ faults:
     replace: "core::KeyedDraws draws(core::splitmix64(seed ^ reinterpret_cast<std::uintptr_t>(&values)), values.size());"
   - id: rank-collided-path-can-be-best
     hole: valid-ranking
-    file: benchmark/sweep_tables.cpp
-    find: "auto ranksOnPath = [](const SummaryRow& r) { return r.valid > 0 && r.collided == 0; };"
-    replace: "auto ranksOnPath = [](const SummaryRow& r) { return r.collided >= 0; };"
+    file: benchmark/sweep_tables.h
+    find: "bool ranks() const { return valid > 0 && collided == 0; }"
+    replace: "bool ranks() const { return valid > 0 && collided >= 0; }"
   - id: rank-invalid-row-can-be-best
     hole: valid-ranking
-    file: benchmark/sweep_tables.cpp
-    find: "auto ranks = [](const SummaryRow& r) { return r.valid > 0; };"
-    replace: "auto ranks = [](const SummaryRow& r) { return r.runs > 0; };"
+    file: benchmark/sweep_tables.h
+    find: "bool ranks() const { return valid > 0 && collided == 0; }"
+    replace: "bool ranks() const { return runs > 0 && collided == 0; }"
   - id: rank-collision-ignored
     hole: valid-ranking
     file: benchmark/sweep_tables.cpp
@@ -779,6 +787,30 @@ faults:
     file: sim/navigation_field.cpp
     find: "if (k >= 4 && (!free[static_cast<std::size_t>(r * w_ + nc)] || !free[static_cast<std::size_t>(nr * w_ + c)]))"
     replace: "if (false)"
+  - id: nav-field-key-ignored
+    file: sim/simulation.cpp
+    find: "if (s.replan.enabled && s.replan.navigation_field && planned"
+    replace: "if (s.replan.enabled && planned"
+  - id: nav-field-key-not-read
+    file: sim/scenario.cpp
+    find: "      q.navigation_field = v;"
+    replace: "      (void)v;"
+  - id: nav-field-blocked-never-set
+    file: sim/simulation.cpp
+    find: "guide_blocked_[i] = field_->lineClear(pos_[i], goal) ? 0 : 1;"
+    replace: "guide_blocked_[i] = 0;"
+  - id: nav-field-line-skips-end
+    file: sim/navigation_field.cpp
+    find: "for (int k = 0; k <= samples; ++k) {"
+    replace: "for (int k = 0; k < samples; ++k) {"
+  - id: guided-blocked-ignored
+    file: formation/guided_controller.cpp
+    find: "(blocked || dir.dot(rep_obst) < 0.0)"
+    replace: "(dir.dot(rep_obst) < 0.0)"
+  - id: guided-blocked-outside-band
+    file: formation/guided_controller.cpp
+    find: "const bool blocked = xi < 1.0 && !view.guide_blocked.empty()"
+    replace: "const bool blocked = !view.guide_blocked.empty()"
   - id: nav-field-ignores-obstacles
     file: sim/navigation_field.cpp
     find: "if (!map.obstacles()[q.obstacle].motion.moves()) free[k] = 0;"
@@ -1199,3 +1231,49 @@ faults:
     file: benchmark/sweep_config.cpp
     find: "    for (std::uint64_t s = lo; s <= hi; ++s) {"
     replace: "    if (lo == 0) throw InputError(file, line, \"seed 0 is not allowed\", expected);\n    for (std::uint64_t s = lo; s <= hi; ++s) {"
+
+  # ---- 3D worlds (issue 24, world side): solids, extrusion, dimensions, OMPL in R^3 ---------------
+  - id: solid-segment-checks-ends-only
+    file: collision/solid_world.cpp
+    find: "  if (len == 0.0) return sphereFree(a, r);"
+    replace: "  return sphereFree(a, r) && sphereFree(b, r);"
+  - id: solid-rotation-ignores-yaw
+    file: collision/solid_world.cpp
+    find: "tf.linear() = (Eigen::AngleAxisd(pose.rpy[2], Eigen::Vector3d::UnitZ()) *"
+    replace: "tf.linear() = (Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()) *"
+  - id: solid-extrusion-full-height
+    file: collision/solid_world.cpp
+    find: "impl_->addObject(std::make_shared<fcl::Cylinderd>(r, o.z_max - o.z_min), tf);"
+    replace: "impl_->addObject(std::make_shared<fcl::Cylinderd>(r, 1e3), tf);"
+  - id: solid-hull-faces-inward
+    file: collision/convex_hull3.cpp
+    find: "faces.push_back(above ? std::array<std::uint32_t, 3>{i, k, j} : std::array<std::uint32_t, 3>{i, j, k});"
+    replace: "faces.push_back(above ? std::array<std::uint32_t, 3>{i, j, k} : std::array<std::uint32_t, 3>{i, k, j});"
+  - id: geometry-solid-in-2d-accepted
+    file: collision/geometry_registry.cpp
+    find: "  if (solid && !three_d)"
+    replace: "  if (false)"
+  - id: geometry-heights-default-zero
+    file: collision/geometry_registry.cpp
+    find: "  double z0 = source.min_z, z1 = source.max_z;"
+    replace: "  double z0 = 0.0, z1 = 0.0;"
+  - id: registry-2d-planner-on-3d-space
+    file: planners/registry.cpp
+    find: "    if (!t->capabilities.plans_3d) {"
+    replace: "    if (false) {"
+  - id: scenario-3-number-start-in-2d
+    file: sim/scenario.cpp
+    find: "    if (n.IsSequence() && n.size() == 3)"
+    replace: "    if (false)"
+  - id: scenario-3d-start-not-checked
+    file: sim/scenario.cpp
+    find: "    if (!solids->sphereFree(p, s.agents.body_radius))"
+    replace: "    if (false)"
+  - id: ompl-3d-start-height-dropped
+    file: planners/ompl/ompl_planners.cpp
+    find: "    start[2] = request.start.z;"
+    replace: "    start[2] = 0.0;"
+  - id: ompl-3d-bounds-z-open
+    file: planners/ompl/state_space_bridge.cpp
+    find: "  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !bounds3.contains(p)) return false;"
+    replace: "  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !bounds.contains(p.xy())) return false;"
