@@ -910,7 +910,10 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
   if (plugins.IsDefined() && !plugins.IsNull()) {
     if (!plugins.IsSequence()) r.fail(plugins, "plugins", "plugins is not a list", "[path/to/plugin.so, ...]");
     for (std::size_t i = 0; i < plugins.size(); ++i) {
-      const std::string path = resolvePath(s.base_dir, r.text(plugins[i], "plugins[" + std::to_string(i) + "]"));
+      const std::string entry = "plugins[" + std::to_string(i) + "]";
+      const std::string given = r.text(plugins[i], entry);
+      if (given.empty()) r.fail(plugins[i], "plugins", entry + " is empty", "path/to/plugin.so");
+      const std::string path = resolvePath(s.base_dir, given);
       try {
         if (pluginLoader()) pluginLoader()(path);
       } catch (const std::exception& e) {

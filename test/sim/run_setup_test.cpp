@@ -113,6 +113,22 @@ TEST_F(RunSetupTest, TheLoaderRecordsPluginPathsAndHandsThemToTheHook) {
   }
 }
 
+// An empty entry is refused as one, not resolved to the scenario's folder and handed to dlopen
+// ("plugin dir/: cannot load: ... Is a directory").
+TEST_F(RunSetupTest, AnEmptyPluginEntryIsRefusedAsEmpty) {
+  const std::string text = test::minimalScenario(dir) + "plugins: [\"\"]\n";
+  std::vector<std::string> seen;
+  setPluginLoader([&seen](const std::string& path) { seen.push_back(path); });
+  try {
+    loadScenarioFromString(text, "p.yaml", dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "p.yaml:18: plugins[0] is empty (expected path/to/plugin.so)");
+  }
+  EXPECT_TRUE(seen.empty());
+  setPluginLoader({});
+}
+
 // A Simulation from parts, as a library user builds it: no scenario, no YAML.
 TEST(SimulationFromParts, FliesAStraightPathAroundAnObstacleAndForms) {
   formation::AgentParams agents;  // body 0.2, r_avoid 1.5, r_sense 2.5, v_max 5
