@@ -80,17 +80,20 @@ TEST(PluginAbi, ListNamesEachTypesOrigin) {
   for (const auto& g : nlohmann::json::parse(json.out)) {
     if (g["id"] == "checked_square") {
       EXPECT_EQ(g["origin"], lib);
+      EXPECT_EQ(g["dimensions"], "2D, 3D extruded");  // a plugin geometry is 2D unless it declares kSolid
       ++plugin;
     }
     if (g["origin"] == "built-in") ++builtin;
   }
   EXPECT_EQ(plugin, 1u);
-  EXPECT_EQ(builtin, 10u);  // point circle box polygon polyline ellipse occupancy_image ros_map geojson movingai_map
+  // point circle box polygon polyline ellipse occupancy_image ros_map geojson movingai_map, and the 3D
+  // ones: sphere cuboid cylinder capsule cone polyhedron mesh octomap
+  EXPECT_EQ(builtin, 18u);
   // The version-1 planner plugin's type is its file's too.
   const std::string legacy = SWARMFORM_BINARY_DIR "/examples/libexample_plugin.so";
   const CliResult planners = run("--plugin '" + legacy + "' list planners");
   ASSERT_EQ(planners.code, 0) << planners.err;
-  EXPECT_NE(planners.out.find("capabilities: deterministic\n  origin: plugin " + legacy + "\n"), std::string::npos)
+  EXPECT_NE(planners.out.find("capabilities: deterministic\n  dimensions: 2D\n  origin: plugin " + legacy + "\n"), std::string::npos)
       << planners.out;
 }
 
