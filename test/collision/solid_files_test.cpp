@@ -62,14 +62,16 @@ TEST(MeshGeometry, UnitsScaleAndPose) {
   EXPECT_FALSE(w.sphereFree({9, 2.5, 1}, 0.6));
 }
 
+// Units and scale are checked by the geometry registry against the declared specs (issue 28) before
+// the builder reads the file.
 TEST(MeshGeometry, BadFilesAreOneLineNamingTheFile) {
   EXPECT_NE(error("{type: mesh, file: open_box.stl}").find("open_box.stl: the mesh is not watertight (4 of"),
             std::string::npos);
   EXPECT_NE(error("{type: mesh, file: empty.stl}").find("empty.stl"), std::string::npos);
   EXPECT_NE(error("{type: mesh, file: broken.ply}").find("broken.ply"), std::string::npos);
   EXPECT_NE(error("{type: mesh, file: missing.stl}").find("missing.stl"), std::string::npos);
-  EXPECT_NE(error("{type: mesh, file: cube.stl, units: furlong}").find("unknown units 'furlong'"), std::string::npos);
-  EXPECT_NE(error("{type: mesh, file: cube.stl, scale: 0}").find("scale 0 is not positive"), std::string::npos);
+  EXPECT_NE(error("{type: mesh, file: cube.stl, units: furlong}").find("units 'furlong' is not a choice (expected one of m, cm, mm, in, ft)"), std::string::npos);
+  EXPECT_NE(error("{type: mesh, file: cube.stl, scale: 0}").find("scale 0 is <= 0 (expected a number > 0)"), std::string::npos);
   EXPECT_NE(error("{type: mesh, file: open_box.stl}").find("(referenced from s.yaml:1)"), std::string::npos);
 }
 
