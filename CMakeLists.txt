@@ -93,6 +93,7 @@ if(SWARMFORM_UNITY_BUILD)
                               PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 add_subdirectory(examples)
+include(cmake/install.cmake)
 
 # The Python API (python/): a pybind11 module over the libraries, a layer above apps/. Built for
 # Debian's /usr/bin/python3 (where python3-numpy, python3-pandas and pybind11-dev live) unless

@@ -1,5 +1,6 @@
 #include "benchmark/runs_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "sim/metric_registry.h"
 
 namespace swarmform::benchmark {
 
@@ -86,6 +88,7 @@ std::vector<std::string> runColumns() {
     cols.push_back(sim::runFigures()[f].column);
     if (f == kSuccessAfter) cols.push_back("success");
   }
+  for (const sim::MetricType& m : sim::MetricRegistry::instance().all()) cols.push_back(sim::finalColumn(m));
   cols.push_back("error");
   return cols;
 }
@@ -100,6 +103,11 @@ std::string toCsvLine(const RunRow& r) {
     s += ',';
     s += formatNumber(r.fig[f]);
     if (f == kSuccessAfter) s += r.success ? ",1" : ",0";
+  }
+  const std::size_t plugins = sim::MetricRegistry::instance().all().size();
+  for (std::size_t k = 0; k < plugins; ++k) {
+    s += ',';
+    s += formatNumber(k < r.plugin.size() ? r.plugin[k] : kNaN);
   }
   s += ',';
   s += csvField(oneLine(r.error));
@@ -125,6 +133,15 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& pat
   for (std::size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
   for (const auto& c : runColumns())
     if (index.count(c) == 0) throw InputError(path, 1, "missing column '" + c + "'", runCsvHeader());
+  // A final_<name> column this process does not know is a plugin metric's whose plugin is not loaded:
+  // reading on would drop its values from the merged or resumed tables without a word.
+  {
+    const std::vector<std::string> known = runColumns();
+    for (const auto& c : header)
+      if (c.rfind("final_", 0) == 0 && std::find(known.begin(), known.end(), c) == known.end())
+        throw InputError(path, 1, "column '" + c + "' is a metric this swarmform does not have",
+                         "the plugin that registers metric '" + c.substr(6) + "' loaded with --plugin");
+  }
   std::vector<RunRow> rows;
   std::vector<std::string> f;
   int lineno = 1;
@@ -155,6 +172,10 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& pat
     for (RunFigure k : runsCsvFigures()) {
       const char* column = sim::runFigures()[k].column;
       r.fig[k] = parseNumberField(get(column), path, lineno, column);
+    }
+    for (const sim::MetricType& m : sim::MetricRegistry::instance().all()) {
+      const std::string column = sim::finalColumn(m);
+      r.plugin.push_back(parseNumberField(get(column), path, lineno, column.c_str()));
     }
     r.error = get("error");
     rows.push_back(std::move(r));

@@ -109,8 +109,24 @@ TEST_F(RunSetupTest, TheLoaderRecordsPluginPathsAndHandsThemToTheHook) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "p.yaml:18: plugin " + plain.plugins[0] + ": cannot load (expected a swarmform planner plugin library)");
+              "p.yaml:18: plugin " + plain.plugins[0] + ": cannot load (expected a swarmform plugin library)");
   }
+}
+
+// An empty entry is refused as one, not resolved to the scenario's folder and handed to dlopen
+// ("plugin dir/: cannot load: ... Is a directory").
+TEST_F(RunSetupTest, AnEmptyPluginEntryIsRefusedAsEmpty) {
+  const std::string text = test::minimalScenario(dir) + "plugins: [\"\"]\n";
+  std::vector<std::string> seen;
+  setPluginLoader([&seen](const std::string& path) { seen.push_back(path); });
+  try {
+    loadScenarioFromString(text, "p.yaml", dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "p.yaml:18: plugins[0] is empty (expected path/to/plugin.so)");
+  }
+  EXPECT_TRUE(seen.empty());
+  setPluginLoader({});
 }
 
 // A Simulation from parts, as a library user builds it: no scenario, no YAML.
