@@ -138,6 +138,8 @@ def test_a_replanning_scenario_warns_that_the_simulation_does_not_replan(root):
     assert np.array_equal(sim.positions, r.trajectories[k])
 
 
+@pytest.mark.skipif(not any(p["id"].startswith("ompl_") for p in swarmform.planners()),
+                    reason="the 3D planners are OMPL's and this build has no OMPL")
 def test_a_3d_scenario_is_refused_by_the_simulation_and_planned_by_plan(root):
     sc = swarmform.Scenario.load("data/scenarios/city3d.yaml")
     with pytest.raises(swarmform.InputError, match="3D"):
