@@ -148,27 +148,14 @@ int planScenario(const PlanArgs& a) {
     };
   const sim::RunSetup setup = sim::loadRunSetup(a.scenario, a.sets, edit);
   const sim::Scenario& s = setup.scenario;
-  if (s.dimensions == 3) {
-    // A 3D scenario (docs/3d.md): the planner on the solid world, start and goal with their heights.
-    planners::PlanningSpace space;
-    space.dimensions = 3;
-    space.solids = setup.solids.get();
-    space.bounds = s.bounds;
-    space.bounds3 = sim::bounds3(s);
-    const std::unique_ptr<planners::Planner> planner = sim::makePlanner(setup, space);
-    const planners::PlanResult3 r = planner->plan3(sim::planRequest3(s, a.seed_given ? a.seed : s.seed));
+  const std::uint64_t seed = a.seed_given ? a.seed : s.seed;
+  if (s.dimensions == 3) {  // docs/3d.md: the planner on the solid world, start and goal with their heights
+    const planners::PlanResult3 r = sim::planScenario3(setup, seed);
     printResult(r, s.planner.id, s.planner.type, r.path, a.json);
     return planners::solved(r.status) ? 0 : 1;
   }
-  // Unknown obstacles are not on the map the swarm plans on at t = 0 (docs/dynamic.md).
-  collision::ObstacleWorld map;
-  const bool unknown = sim::hasUnknownObstacles(s);
-  if (unknown) sim::buildSwarmMap(s, map);
-  planners::PlanningSpace space{unknown ? &map : setup.world.get(), nullptr, s.bounds};
-  const std::unique_ptr<planners::Planner> planner = sim::makePlanner(setup, space);
-  // The same request `swarmform run` makes, so the path here is the path of the run.
-  const planners::PlanRequest req = sim::planRequest(s, a.seed_given ? a.seed : s.seed);
-  const PlanResult r = planner->plan(req);
+  // The plan `swarmform run` makes first, so the path here is the path of the run.
+  const PlanResult r = sim::planScenario(setup, seed);
   printResult(r, s.planner.id, s.planner.type, r.path, a.json);
   return planners::solved(r.status) ? 0 : 1;
 }

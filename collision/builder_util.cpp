@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "collision/geometry2d.h"
 
@@ -380,6 +381,22 @@ void rasterObstacles(const std::vector<std::uint8_t>& occ, int w, int h, double 
     obs[k].name = name + "#" + std::to_string(k);
     out.push_back(std::move(obs[k]));
   }
+}
+
+Pose3 readPose(const EntryReader& entry, const std::string& origin_key) {
+  Pose3 pose;
+  if (entry.has(origin_key)) pose.position = entry.point3(origin_key);
+  if (entry.has("rpy")) {
+    const core::Vec3 r = entry.point3("rpy");
+    pose.rpy = {r.x, r.y, r.z};
+  }
+  return pose;
+}
+
+void pushSolid(Solid solid, std::vector<Obstacle>& out) {
+  Obstacle ob;
+  ob.solids.push_back(std::move(solid));
+  out.push_back(std::move(ob));
 }
 
 GrayImage readGrayImage(const std::string& path) {

@@ -61,6 +61,12 @@ std::vector<CellRing> cellBoundaryRings(const std::vector<std::uint8_t>& occupie
 void rasterObstacles(const std::vector<std::uint8_t>& occupied, int width, int height, double resolution, core::Vec2 origin,
                      double yaw, const std::string& type, const std::string& name, std::vector<Obstacle>& out);
 
+// A 3D solid's pose from its entry: the [x, y, z] at `origin_key` (zero when absent) and the
+// [roll, pitch, yaw] at "rpy" (zero when absent).
+Pose3 readPose(const EntryReader& entry, const std::string& origin_key);
+// The solid as an obstacle of its own.
+void pushSolid(Solid solid, std::vector<Obstacle>& out);
+
 // Occupancy images (collision/image_decode.h does the decoding).
 using core::GrayImage;
 using core::kMaxImageSide;

@@ -110,11 +110,7 @@ void registerMeshGeometry(GeometryRegistry& registry) {
         if (!(scale > 0.0)) entry.fail("scale", "scale " + entry.scalar("scale").value_or("") + " is not positive", "a number > 0");
         Solid s;
         s.kind = Solid::Kind::kMesh;
-        s.pose.position = entry.has("position") ? entry.point3("position") : Vec3{};
-        if (entry.has("rpy")) {
-          const Vec3 r = entry.point3("rpy");
-          s.pose.rpy = {r.x, r.y, r.z};
-        }
+        s.pose = build::readPose(entry, "position");
         core::checkInputFile(file, "the mesh file", kMaxMeshFileBytes);
         const auto fail = [&](const std::string& problem) {
           throw core::InputError(file, 0,
@@ -123,9 +119,7 @@ void registerMeshGeometry(GeometryRegistry& registry) {
                                  "a closed triangle mesh in STL, OBJ or PLY");
         };
         readMesh(file, unitScale(units) * scale, s, fail);
-        Obstacle ob;
-        ob.solids.push_back(std::move(s));
-        out.push_back(std::move(ob));
+        build::pushSolid(std::move(s), out);
       },
       GeometryDimensions::kSolid};
   registry.add(std::move(info));

@@ -125,14 +125,8 @@ void registerOctomapGeometry(GeometryRegistry& registry) {
         Solid s;
         s.kind = Solid::Kind::kOctree;
         s.octree = std::move(data);
-        if (entry.has("position")) s.pose.position = entry.point3("position");
-        if (entry.has("rpy")) {
-          const core::Vec3 r = entry.point3("rpy");
-          s.pose.rpy = {r.x, r.y, r.z};
-        }
-        Obstacle ob;
-        ob.solids.push_back(std::move(s));
-        out.push_back(std::move(ob));
+        s.pose = build::readPose(entry, "position");
+        build::pushSolid(std::move(s), out);
       },
       GeometryDimensions::kSolid};
   registry.add(std::move(info));

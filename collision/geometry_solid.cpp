@@ -14,23 +14,13 @@ using core::Vec3;
 
 namespace {
 
-// [x, y, z] at `key`; `fallback` when absent and one is given.
-Vec3 vec3(const EntryReader& entry, const std::string& key, const Vec3* fallback = nullptr) {
-  if (!entry.has(key) && fallback) return *fallback;
-  return entry.point3(key);
-}
-
 double positive(const EntryReader& entry, const std::string& key) {
   const double v = entry.number(key);
   if (!(v > 0.0)) entry.fail(key, key + " " + entry.scalar(key).value_or("") + " is not positive", "a number > 0");
   return v;
 }
 
-Pose3 poseOf(const EntryReader& entry) {
-  const Vec3 zero;
-  const Vec3 rpy = vec3(entry, "rpy", &zero);
-  return {vec3(entry, "center"), {rpy.x, rpy.y, rpy.z}};
-}
+Pose3 poseOf(const EntryReader& entry) { return build::readPose(entry, "center"); }  // centre: a required key
 
 core::ParamSpec centerKey() { return build::key("center", ParamKind::kList, "", "m", "[x, y, z]: centre of the solid"); }
 core::ParamSpec rpyKey() {
@@ -45,12 +35,6 @@ void add(GeometryRegistry& registry, std::string type, std::string description, 
   registry.add(std::move(info));
 }
 
-void push(Solid solid, std::vector<Obstacle>& out) {
-  Obstacle ob;
-  ob.solids.push_back(std::move(solid));
-  out.push_back(std::move(ob));
-}
-
 }  // namespace
 
 void registerSolidGeometry(GeometryRegistry& registry) {
@@ -61,18 +45,18 @@ void registerSolidGeometry(GeometryRegistry& registry) {
         Solid s;
         s.kind = Solid::Kind::kBox;
         s.pose = poseOf(entry);
-        s.size = vec3(entry, "size");
+        s.size = entry.point3("size");
         if (!(s.size.x > 0.0 && s.size.y > 0.0 && s.size.z > 0.0))
           entry.fail("size", "size has a side <= 0", "[x, y, z] with x, y, z > 0");
-        push(std::move(s), out);
+        build::pushSolid(std::move(s), out);
       });
   add(registry, "sphere", "a ball", {centerKey(), build::realKey("radius", "", 0.0, build::kInf, "m", "radius", true)},
       [](const EntryReader& entry, std::vector<Obstacle>& out) {
         Solid s;
         s.kind = Solid::Kind::kSphere;
-        s.pose.position = vec3(entry, "center");
+        s.pose.position = entry.point3("center");
         s.radius = positive(entry, "radius");
-        push(std::move(s), out);
+        build::pushSolid(std::move(s), out);
       });
   // Cylinder, capsule and cone share their keys: an axis along the local z, rotated by rpy.
   struct Round {
@@ -101,7 +85,7 @@ void registerSolidGeometry(GeometryRegistry& registry) {
           if (kind == Solid::Kind::kCapsule ? s.length < 0.0 : !(s.length > 0.0))
             entry.fail("length", "length " + entry.scalar("length").value_or("") + " is out of range",
                        kind == Solid::Kind::kCapsule ? "a number >= 0" : "a number > 0");
-          push(std::move(s), out);
+          build::pushSolid(std::move(s), out);
         });
   }
   add(registry, "polyhedron", "a convex polyhedron: the convex hull of its vertices",
@@ -118,7 +102,7 @@ void registerSolidGeometry(GeometryRegistry& registry) {
         s.vertices = entry.points3("vertices");
         if (convexHullTriangles(s.vertices).empty())
           entry.fail("vertices", "the vertices are flat (they span no volume)", "4 or more points not on one plane");
-        push(std::move(s), out);
+        build::pushSolid(std::move(s), out);
       });
 }
 

@@ -7,17 +7,14 @@
 // into the real one only when the entry point succeeded and no type id collides. A failed plugin thus
 // leaves the registry untouched and is unloaded again. A loaded plugin is never unloaded: its
 // factories live in its code.
-#include <dlfcn.h>
-
 #include <exception>
-#include <filesystem>
 #include <map>
 #include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
 
-#include "core/error.h"
+#include "core/plugin_library.h"
 #include "planners/registry.h"
 
 namespace swarmform::planners {
@@ -25,23 +22,6 @@ namespace swarmform::planners {
 namespace {
 
 using EntryPoint = int (*)(PlannerRegistry*);
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
-
-// An input error (the plugin named in a scenario or on the command line is input); "plugin <path>"
-// as its file keeps the message "plugin <path>: what".
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw core::InputError(oneLine("plugin " + path), 0, oneLine(what));
-}
-
-std::string dlErrorText() {
-  const char* e = dlerror();
-  return e != nullptr ? e : "unknown dlopen error";
-}
 
 // Libraries already loaded into each registry, by canonical path: naming one plugin twice (say with
 // --plugin and in a scenario's plugins: list) loads it once instead of failing on its own types.
@@ -58,11 +38,7 @@ class LoadedPlugins {
   }
 
  private:
-  static std::string key(const std::string& path) {
-    std::error_code ec;
-    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
-    return ec ? path : canonical.string();
-  }
+  static std::string key(const std::string& path) { return core::pluginKey(path); }
   static std::mutex& mutex() {
     static std::mutex m;
     return m;
@@ -76,24 +52,15 @@ class LoadedPlugins {
 }  // namespace
 
 void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry) {
-  if (path.empty()) fail(path, "empty plugin path (expected PATH.so)");
+  if (path.empty()) core::failPlugin(path, "empty plugin path (expected PATH.so)");
   if (LoadedPlugins::contains(path, registry)) return;
-  dlerror();  // clear any stale error
-  // RTLD_NOW: an unresolved symbol fails here, with dlerror naming it, instead of crashing later.
-  // RTLD_LOCAL: two plugins may define the same internal names.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) fail(path, "cannot load: " + dlErrorText());
-
-  dlerror();
-  void* symbol = dlsym(handle, SWARMFORM_PLUGIN_ENTRY_POINT);
-  if (symbol == nullptr) {
-    const std::string err = dlErrorText();
-    dlclose(handle);
-    fail(path, std::string("no entry point ") + SWARMFORM_PLUGIN_ENTRY_POINT +
-                   " (expected extern \"C\" int " SWARMFORM_PLUGIN_ENTRY_POINT
-                   "(swarmform::planners::PlannerRegistry*)): " +
-                   err);
-  }
+  core::PluginLibrary library(path);  // closed again when loading fails
+  void* symbol = library.symbol(SWARMFORM_PLUGIN_ENTRY_POINT);
+  if (symbol == nullptr)
+    core::failPlugin(path, std::string("no entry point ") + SWARMFORM_PLUGIN_ENTRY_POINT +
+                               " (expected extern \"C\" int " SWARMFORM_PLUGIN_ENTRY_POINT
+                               "(swarmform::planners::PlannerRegistry*)): " +
+                               library.symbolError());
   const auto entry = reinterpret_cast<EntryPoint>(symbol);
 
   std::string error;
@@ -129,11 +96,11 @@ void loadPlannerPlugin(const std::string& path, PlannerRegistry& registry) {
     if (error.empty()) {
       for (const auto& [id, type] : scratch.all()) registry.add(type);
       LoadedPlugins::add(path, registry);
-      return;  // keep the library loaded for the registry's lifetime (the process)
+      library.keep();  // loaded for the registry's lifetime (the process)
+      return;
     }
-  }  // the scratch registry (and any plugin-made std::function in it) is gone before dlclose
-  dlclose(handle);
-  fail(path, error);
+  }  // the scratch registry (and any plugin-made std::function in it) is gone before the library closes
+  core::failPlugin(path, error);
 }
 
 }  // namespace swarmform::planners

@@ -859,8 +859,8 @@ faults:
     replace: "if (s.replan.enabled && planned"
   - id: nav-field-key-not-read
     file: sim/scenario.cpp
-    find: "      q.navigation_field = v;"
-    replace: "      (void)v;"
+    find: "    q.navigation_field = r.boolean(rp, \"replan\", \"navigation_field\", q.navigation_field);"
+    replace: "    (void)r.boolean(rp, \"replan\", \"navigation_field\", q.navigation_field);"
   - id: nav-field-blocked-never-set
     file: sim/simulation.cpp
     find: "guide_blocked_[i] = field_->lineClear(pos_[i], goal) ? 0 : 1;"
@@ -1094,8 +1094,8 @@ faults:
   # ---- plugins for every extension point (issue 28) ------------------------------------------------
   - id: plugin-abi-version-unchecked
     file: sim/plugin_loader.cpp
-    find: "if (version != kPluginAbiVersion) {"
-    replace: "if (false) {"
+    find: "if (version != kPluginAbiVersion)"
+    replace: "if (false)"
   - id: plugin-origin-not-recorded
     file: sim/plugin_loader.cpp
     find: "into.geometries.add(g), o[{PluginKind::kGeometry, id}] = path;"

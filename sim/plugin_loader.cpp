@@ -4,8 +4,6 @@
 // name collides. A loaded plugin is never unloaded: its builders and functions live in its code.
 #include "sim/plugin_loader.h"
 
-#include <dlfcn.h>
-
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -15,7 +13,7 @@
 #include <utility>
 
 #include "collision/geometry_registry.h"
-#include "core/error.h"
+#include "core/plugin_library.h"
 #include "formation/controller.h"
 #include "formation/shape_source.h"
 #include "planners/registry.h"
@@ -30,27 +28,6 @@ namespace fs = std::filesystem;
 using AbiFunction = int (*)();
 using EntryFunction = int (*)(const PluginRegistries&);
 constexpr const char* kLegacyEntry = "swarmform_register_planners";
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw core::InputError(oneLine("plugin " + path), 0, oneLine(what));
-}
-
-std::string dlErrorText() {
-  const char* e = dlerror();
-  return e != nullptr ? e : "unknown dlopen error";
-}
-
-std::string canonicalKey(const std::string& path) {
-  std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(path, ec);
-  return ec ? path : canonical.string();
-}
 
 std::mutex& loaderMutex() {
   static std::mutex m;
@@ -124,40 +101,32 @@ PluginRegistries processRegistries() {
 }
 
 void loadPlugin(const std::string& path, const PluginRegistries& into) {
-  if (path.empty()) fail(path, "empty plugin path (expected PATH.so)");
+  if (path.empty()) core::failPlugin(path, "empty plugin path (expected PATH.so)");
   const std::lock_guard<std::mutex> lock(loaderMutex());
   std::set<std::string>& loaded = loadedLibraries()[&into.planners];
-  const std::string key = canonicalKey(path);
+  const std::string key = core::pluginKey(path);
   if (loaded.count(key) != 0) return;
 
-  dlerror();
-  // RTLD_NOW: an unresolved symbol fails here, naming it; RTLD_LOCAL: plugins may share internal names.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) fail(path, "cannot load: " + dlErrorText());
-  void* entry_symbol = dlsym(handle, SWARMFORM_PLUGIN_ENTRY_SYMBOL);
+  core::PluginLibrary library(path);  // closed again when loading fails
+  void* entry_symbol = library.symbol(SWARMFORM_PLUGIN_ENTRY_SYMBOL);
   if (entry_symbol == nullptr) {
-    const bool legacy = dlsym(handle, kLegacyEntry) != nullptr;
-    dlclose(handle);
-    if (!legacy)
-      fail(path, std::string("no entry point ") + SWARMFORM_PLUGIN_ENTRY_SYMBOL +
-                     " (expected a plugin written with SWARMFORM_PLUGIN from sim/plugin.h, or a version-1 planner "
-                     "plugin's " + kLegacyEntry + ")");
-    loadLegacyPlannerPlugin(path, into);
+    if (library.symbol(kLegacyEntry) == nullptr)
+      core::failPlugin(path, std::string("no entry point ") + SWARMFORM_PLUGIN_ENTRY_SYMBOL +
+                                 " (expected a plugin written with SWARMFORM_PLUGIN from sim/plugin.h, or a "
+                                 "version-1 planner plugin's " + kLegacyEntry + ")");
+    loadLegacyPlannerPlugin(path, into);  // the planner loader holds its own handle to the library
     loaded.insert(key);
     return;
   }
-  void* abi_symbol = dlsym(handle, SWARMFORM_PLUGIN_ABI_SYMBOL);
-  if (abi_symbol == nullptr) {
-    dlclose(handle);
-    fail(path, std::string("defines ") + SWARMFORM_PLUGIN_ENTRY_SYMBOL + " but not " + SWARMFORM_PLUGIN_ABI_SYMBOL +
-                   " (expected the SWARMFORM_PLUGIN macro of sim/plugin.h)");
-  }
+  void* abi_symbol = library.symbol(SWARMFORM_PLUGIN_ABI_SYMBOL);
+  if (abi_symbol == nullptr)
+    core::failPlugin(path, std::string("defines ") + SWARMFORM_PLUGIN_ENTRY_SYMBOL + " but not " +
+                               SWARMFORM_PLUGIN_ABI_SYMBOL + " (expected the SWARMFORM_PLUGIN macro of sim/plugin.h)");
   const int version = reinterpret_cast<AbiFunction>(abi_symbol)();
-  if (version != kPluginAbiVersion) {
-    dlclose(handle);
-    fail(path, "built for plugin ABI version " + std::to_string(version) + ", this swarmform has version " +
-                   std::to_string(kPluginAbiVersion) + " (rebuild the plugin against this swarmform's headers)");
-  }
+  if (version != kPluginAbiVersion)
+    core::failPlugin(path, "built for plugin ABI version " + std::to_string(version) + ", this swarmform has version " +
+                               std::to_string(kPluginAbiVersion) +
+                               " (rebuild the plugin against this swarmform's headers)");
   const auto entry = reinterpret_cast<EntryFunction>(entry_symbol);
   std::string error;
   {
@@ -182,11 +151,11 @@ void loadPlugin(const std::string& path, const PluginRegistries& into) {
     if (error.empty()) {
       commit(scratch, into, path);
       loaded.insert(key);
-      return;  // the library stays loaded for the life of the process
+      library.keep();  // loaded for the life of the process
+      return;
     }
-  }  // the scratch registries (and any plugin-made std::function in them) are gone before dlclose
-  dlclose(handle);
-  fail(path, error);
+  }  // the scratch registries (and any plugin-made std::function in them) are gone before the library closes
+  core::failPlugin(path, error);
 }
 
 std::string typeOrigin(PluginKind kind, const std::string& name) {

@@ -4,6 +4,8 @@
 
 #include "collision/world.h"
 #include "core/error.h"
+#include "sim/plan_request.h"
+#include "sim/replanner.h"
 
 namespace swarmform::sim {
 
@@ -115,6 +117,25 @@ std::unique_ptr<planners::Planner> makePlanner(const RunSetup& setup, const plan
   } catch (const std::invalid_argument& e) {
     throw InputError(s.file, 0, std::string("planner '") + s.planner.id + "': " + e.what());
   }
+}
+
+planners::PlanResult planScenario(const RunSetup& setup, std::uint64_t seed) {
+  const Scenario& s = setup.scenario;
+  collision::ObstacleWorld map;
+  const bool unknown = hasUnknownObstacles(s);
+  if (unknown) buildSwarmMap(s, map);
+  const planners::PlanningSpace space{unknown ? &map : setup.world.get(), nullptr, s.bounds};
+  return makePlanner(setup, space)->plan(planRequest(s, seed));
+}
+
+planners::PlanResult3 planScenario3(const RunSetup& setup, std::uint64_t seed) {
+  const Scenario& s = setup.scenario;
+  planners::PlanningSpace space;
+  space.dimensions = 3;
+  space.solids = setup.solids.get();
+  space.bounds = s.bounds;
+  space.bounds3 = bounds3(s);
+  return makePlanner(setup, space)->plan3(planRequest3(s, seed));
 }
 
 }  // namespace swarmform::sim

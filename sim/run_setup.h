@@ -52,4 +52,10 @@ void requirePlanarRun(const Scenario& scenario);
 // std::invalid_argument becomes InputError "file:0: planner 'id': ...".
 std::unique_ptr<planners::Planner> makePlanner(const RunSetup& setup, const planners::PlanningSpace& space);
 
+// The plan `swarmform plan` makes of the setup's scenario with `seed`: the run's first plan (on the
+// swarm's map at t = 0, so unknown obstacles are left out; the run's request). 2D scenarios only.
+planners::PlanResult planScenario(const RunSetup& setup, std::uint64_t seed);
+// The same for a 3D scenario: the planner on its solid world, start and goal with their heights.
+planners::PlanResult3 planScenario3(const RunSetup& setup, std::uint64_t seed);
+
 }  // namespace swarmform::sim

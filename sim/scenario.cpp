@@ -168,6 +168,17 @@ class Reader {
     const YAML::Node n = map[key];
     return n.IsDefined() && !n.IsNull() ? real(n, child(path, key)) : def;
   }
+  // A boolean at `key`: the default when absent; present, it must be true or false (null is not).
+  bool boolean(const YAML::Node& map, const std::string& path, const char* key, bool def) const {
+    const YAML::Node e = map[key];
+    if (!e.IsDefined()) return def;
+    const std::string name = child(path, key);
+    bool v = def;
+    if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
+      fail(e, name, name + " = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
+           "true or false");
+    return v;
+  }
   double positive(const YAML::Node& map, const std::string& path, const char* key, double def) const {
     const YAML::Node n = map[key];
     if (!n.IsDefined() || n.IsNull()) return def;
@@ -972,15 +983,7 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
     s.success.entering = r.real(suc, "success", "entering", s.success.entering);
     s.success.coverage = r.real(suc, "success", "coverage", s.success.coverage);
     s.success.within_s = r.real(suc, "success", "within_s", s.success.within_s);
-    if (suc["allow_collisions"].IsDefined()) {
-      const YAML::Node e = suc["allow_collisions"];
-      bool v = false;
-      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
-        r.fail(e, "success.allow_collisions",
-               "success.allow_collisions = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
-               "true or false");
-      s.success.allow_collisions = v;
-    }
+    s.success.allow_collisions = r.boolean(suc, "success", "allow_collisions", s.success.allow_collisions);
   }
   // replan (docs/dynamic.md)
   const YAML::Node rp = root["replan"];
@@ -991,23 +994,8 @@ Scenario parseRoot(const YAML::Node& root, const Reader& r, Scenario s, Scenario
                  "horizon_s", "min_interval_s", "sense_range", "navigation_field"});
     ReplanSpec& q = s.replan;
     q.line = r.line(rp);
-    if (rp["enabled"].IsDefined()) {
-      const YAML::Node e = rp["enabled"];
-      bool v = false;
-      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
-        r.fail(e, "replan.enabled", "replan.enabled = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
-               "true or false");
-      q.enabled = v;
-    }
-    if (rp["navigation_field"].IsDefined()) {
-      const YAML::Node e = rp["navigation_field"];
-      bool v = true;
-      if (!e.IsScalar() || !YAML::convert<bool>::decode(e, v))
-        r.fail(e, "replan.navigation_field",
-               "replan.navigation_field = '" + (e.IsScalar() ? e.Scalar() : std::string("?")) + "' is not a boolean",
-               "true or false");
-      q.navigation_field = v;
-    }
+    q.enabled = r.boolean(rp, "replan", "enabled", q.enabled);
+    q.navigation_field = r.boolean(rp, "replan", "navigation_field", q.navigation_field);
     q.lookahead_m = r.nonNegative(rp, "replan", "lookahead_m", q.lookahead_m);
     q.check_period_s = r.positive(rp, "replan", "check_period_s", q.check_period_s);
     q.stall_s = r.nonNegative(rp, "replan", "stall_s", q.stall_s);

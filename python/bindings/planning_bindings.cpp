@@ -89,25 +89,12 @@ py::dict planScenario(const ScenarioSource& source, const py::object& planner, c
     const std::uint64_t req_seed = plan_seed ? static_cast<std::uint64_t>(*plan_seed) : s.seed;
     id = s.planner.id;
     type = s.planner.type;
-    if (s.dimensions == 3) {
-      // As `swarmform plan` on a 3D scenario (docs/3d.md): the planner on the solid world.
-      planners::PlanningSpace space;
-      space.dimensions = 3;
-      space.solids = setup.solids.get();
-      space.bounds = s.bounds;
-      space.bounds3 = sim::bounds3(s);
-      const std::unique_ptr<planners::Planner> p = sim::makePlanner(setup, space);
-      r3 = p->plan3(sim::planRequest3(s, req_seed));
+    if (s.dimensions == 3) {  // as `swarmform plan` on a 3D scenario (docs/3d.md)
+      r3 = sim::planScenario3(setup, req_seed);
       three = true;
       return;
     }
-    // As `swarmform plan`: unknown obstacles are not on the map the swarm plans on at t = 0.
-    collision::ObstacleWorld map;
-    const bool unknown = sim::hasUnknownObstacles(s);
-    if (unknown) sim::buildSwarmMap(s, map);
-    planners::PlanningSpace space{unknown ? &map : setup.world.get(), nullptr, s.bounds};
-    const std::unique_ptr<planners::Planner> p = sim::makePlanner(setup, space);
-    r = p->plan(sim::planRequest(s, req_seed));
+    r = sim::planScenario(setup, req_seed);  // as `swarmform plan`: the run's first plan
   };
   {
     py::gil_scoped_release unlocked;
